@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(asmplan VERSION 0.1.0 LANGUAGES CXX)
+
+option(ASMPLAN_BUILD_TESTS "Build the test suite" ON)
+option(ASMPLAN_BUILD_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(asmplan_lib STATIC
+  src/model/direction.cpp
+  src/model/product.cpp
+  src/model/validation.cpp
+  src/io/file.cpp
+  src/io/csv.cpp
+  src/io/product_json.cpp
+  src/io/result_json.cpp
+  src/constraints/problem.cpp
+  src/constraints/feasibility.cpp
+  src/objective/metrics.cpp
+  src/objective/objective.cpp
+  src/solvers/solver.cpp
+  src/solvers/exact.cpp
+  src/solvers/registry.cpp
+  src/report/table.cpp
+  src/cli/cli.cpp
+)
+add_library(asmplan::asmplan ALIAS asmplan_lib)
+target_include_directories(asmplan_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(asmplan_lib PUBLIC cxx_std_20)
+target_compile_options(asmplan_lib PUBLIC -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+
+add_executable(asmplan apps/asmplan/main.cpp)
+target_link_libraries(asmplan PRIVATE asmplan::asmplan)
+
+if(ASMPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ASMPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,8 @@
+#include <iostream>
+
+#include "cli/cli.hpp"
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    return asmplan::run_cli(args, std::cout, std::cerr);
+}

@@ -1,0 +1,340 @@
+#include "cli/cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <sstream>
+
+#include "constraints/feasibility.hpp"
+#include "io/product_json.hpp"
+#include "io/result_json.hpp"
+#include "model/errors.hpp"
+#include "model/validation.hpp"
+#include "report/table.hpp"
+#include "solvers/registry.hpp"
+
+namespace asmplan {
+
+namespace {
+
+using nlohmann::json;
+
+// A loaded product and its compiled problem; the problem points into the product.
+struct Loaded {
+    Product product;
+    Problem problem;
+};
+
+std::unique_ptr<Loaded> load(const std::string& path) {
+    auto l = std::make_unique<Loaded>();
+    l->product = read_product_file(path);
+    l->problem = compile_problem(l->product);
+    const FeasibilityReport feasible = find_feasible_sequence(l->problem);
+    if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", path, feasible.reason));
+    return l;
+}
+
+std::vector<int> parse_sequence(const std::string& text) {
+    std::vector<int> ids;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        try {
+            std::size_t used = 0;
+            ids.push_back(std::stoi(item, &used));
+            if (used != item.size()) throw std::invalid_argument(item);
+        } catch (const std::exception&) {
+            throw UsageError(fmt::format("--sequence: '{}' is not a part id", item));
+        }
+    }
+    return ids;
+}
+
+std::string join_ids(const std::vector<int>& seq) { return fmt::format("{}", fmt::join(ids_from_sequence(seq), ",")); }
+
+std::string metrics_table(const Problem& pb, const Metrics& m) {
+    TextTable t({"step", "part", "name", "direction", "tool", "operation", "changes", "feasible"});
+    for (std::size_t k = 0; k < m.steps.size(); ++k) {
+        const StepChoice& s = m.steps[k];
+        std::vector<std::string> changes;
+        if (s.direction_change) changes.push_back("direction");
+        if (s.tool_change) changes.push_back("tool");
+        if (s.operation_change) changes.push_back("operation");
+        std::string feasible = s.feasible ? "yes" : "no";
+        if (s.missing_predecessors) feasible += fmt::format(" ({} missing)", s.missing_predecessors);
+        t.add({std::to_string(k + 1), std::to_string(s.part), pb.product->part(s.part).name,
+               std::string(to_string(s.direction)),
+               s.tool >= 0 ? pb.tool_names[static_cast<std::size_t>(s.tool)] : "-", pb.product->part(s.part).operation,
+               fmt::format("{}", fmt::join(changes, "+")), feasible});
+    }
+    std::string out = t.render();
+    out += fmt::format(
+        "\ndirection changes {}, tool changes {}, operation changes {}, stability index {}, base first {}, "
+        "violations {}, feasible prefix {}/{}, separations {}{}, {}\n",
+        m.direction_changes, m.tool_changes, m.operation_changes, m.stability_index, m.base_first ? "yes" : "no",
+        m.violations, m.feasible_prefix, m.n, m.separations, pb.has_transition ? fmt::format(", travel {:.4g}", m.travel) : "",
+        m.feasible ? "feasible" : "INFEASIBLE");
+    return out;
+}
+
+int cmd_check(const std::string& path, bool as_json, std::ostream& out) {
+    Product product = read_product_file(path);
+    const ValidationReport report = validate(product);
+    const Problem pb = compile_problem(product);
+    const FeasibilityReport feasible = find_feasible_sequence(pb);
+    int edges = 0;
+    for (const auto& row : product.precedence)
+        for (int v : row) edges += v;
+    if (as_json) {
+        json j;
+        j["file"] = path;
+        j["product"] = product.name;
+        j["parts"] = product.size();
+        j["precedence_relations"] = edges;
+        j["interference"] = pb.has_interference;
+        j["tools"] = pb.tool_names;
+        j["feasible"] = feasible.witness.has_value();
+        if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
+        else j["reason"] = feasible.reason;
+        json issues = json::array();
+        for (const auto& i : report.issues)
+            issues.push_back({{"severity", i.severity == ValidationIssue::Severity::Error ? "error" : "warning"},
+                              {"field", i.field},
+                              {"message", i.message}});
+        j["issues"] = issues;
+        out << j.dump(2) << "\n";
+    } else {
+        out << fmt::format("{}: product '{}', {} parts, {} precedence relations, {} tools, {}\n", path, product.name,
+                           product.size(), edges, pb.tool_names.size(),
+                           pb.has_interference ? "interference matrices given" : "precedence only");
+        out << report.format(path);
+        if (feasible.witness) out << fmt::format("ok: a feasible sequence exists, e.g. {}\n", join_ids(*feasible.witness));
+        else out << fmt::format("{}: error: {}\n", path, feasible.reason);
+    }
+    return feasible.witness ? exit_ok : exit_bad_input;
+}
+
+int cmd_eval(const std::string& path, const std::string& sequence_text, const std::vector<std::string>& objectives,
+             bool as_json, std::ostream& out) {
+    const auto loaded = load(path);
+    const Problem& pb = loaded->problem;
+    const std::vector<int> seq = sequence_from_ids(pb, parse_sequence(sequence_text));
+    const Metrics m = evaluate(pb, seq, true);
+    std::vector<std::string> specs = objectives;
+    if (specs.empty())
+        for (const auto& p : objective_presets()) specs.push_back(p.id);
+    json values = json::array();
+    TextTable t({"objective", "value", "sense", "formula"});
+    for (const auto& spec : specs) {
+        const Objective o = make_objective(spec, pb);
+        const double v = o.value(m);
+        values.push_back({{"id", o.id}, {"spec", o.spec}, {"value", v}, {"formula", o.formula},
+                          {"sense", o.sense == Sense::Minimize ? "minimize" : "maximize"}});
+        t.add({o.spec, fmt::format("{:.6f}", v), o.sense == Sense::Minimize ? "min" : "max", o.formula});
+    }
+    if (as_json) {
+        json j;
+        j["product"] = loaded->product.name;
+        j["sequence"] = ids_from_sequence(seq);
+        j["metrics"] = metrics_to_json(pb, m);
+        j["objectives"] = values;
+        out << j.dump(2) << "\n";
+    } else {
+        out << fmt::format("product '{}', sequence {}\n\n", loaded->product.name, join_ids(seq));
+        out << metrics_table(pb, m) << "\n" << t.render();
+    }
+    return exit_ok;
+}
+
+struct SolveArgs {
+    std::string path, algo = "exact", objective = "lakshman", preset;
+    std::vector<std::string> params;
+    std::uint64_t seed = 1;
+    int threads = 1;
+    int list = 0;
+    double seconds = 0;
+    std::uint64_t evaluations = 0, iterations = 0;
+    bool json = false, history = false;
+};
+
+SolverOptions solver_options(const SolveArgs& a) {
+    SolverOptions o;
+    o.seed = a.seed;
+    o.threads = a.threads;
+    o.preset = a.preset;
+    o.max_solutions = a.list;
+    for (const auto& kv : a.params) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0) throw UsageError(fmt::format("--param '{}' is not key=value", kv));
+        o.params[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    return o;
+}
+
+int cmd_solve(const SolveArgs& a, std::ostream& out) {
+    const auto loaded = load(a.path);
+    const Problem& pb = loaded->problem;
+    const Objective objective = make_objective(a.objective, pb);
+    StopCondition stop;
+    stop.max_seconds = a.seconds;
+    stop.max_evaluations = a.evaluations;
+    stop.max_iterations = a.iterations;
+    const SolveResult r = run_solver(a.algo, pb, objective, stop, solver_options(a));
+    if (a.json) {
+        out << result_to_json(pb, objective, a.algo, r, a.history).dump(2) << "\n";
+    } else {
+        out << fmt::format("product '{}', algorithm {}, objective {} ({})\n", loaded->product.name, a.algo,
+                           objective.spec, objective.formula);
+        out << fmt::format("status: {}{}\n", to_string(r.status), r.message.empty() ? "" : " — " + r.message);
+        if (!r.best.empty()) {
+            out << fmt::format("best sequence: {}\nobjective value: {:.6f}\n", join_ids(r.best), r.value);
+            out << "\n" << metrics_table(pb, r.metrics);
+        }
+        if (r.exact) {
+            const ExactSummary& e = *r.exact;
+            if (e.complete) {
+                out << fmt::format("\nfeasible sequences: {}\noptimal sequences: {}\n", e.feasible_sequences.to_string(),
+                                   e.optimal_sequences.to_string());
+                for (const auto& s : e.optimal_list) out << "  " << join_ids(s) << "\n";
+            } else {
+                out << fmt::format("\nlower bound on the weighted cost: {:.6g}\n", e.lower_bound);
+            }
+            out << fmt::format("states: {}, time: {:.3f} s\n", e.states, r.seconds);
+        } else {
+            out << fmt::format("\nseed {}, evaluations {}, time {:.3f} s\n", r.seed, r.evaluations, r.seconds);
+        }
+    }
+    return r.best.empty() || !r.metrics.feasible ? exit_no_plan : exit_ok;
+}
+
+int cmd_algorithms(bool as_json, std::ostream& out) {
+    json list = json::array();
+    std::string text;
+    for (const auto& info : solver_registry()) {
+        json params = json::array();
+        text += fmt::format("{}  {}\n    {}\n    reference: {}\n    traits: {}{}{}\n", info.id, info.name,
+                            info.description, info.reference, info.traits.exact ? "exact" : "heuristic",
+                            info.traits.stochastic ? ", stochastic (takes --seed)" : "",
+                            info.traits.handles_interference ? ", handles interference" : "");
+        for (const auto& p : info.params) {
+            params.push_back({{"name", p.name}, {"default", p.default_value}, {"min", p.min}, {"max", p.max},
+                              {"integer", p.integer}, {"meaning", p.meaning}});
+            text += fmt::format("    --param {}={} [{}, {}]  {}\n", p.name, p.default_value, p.min, p.max, p.meaning);
+        }
+        json presets = json::array();
+        for (const auto& p : info.presets) {
+            presets.push_back({{"name", p.name}, {"values", p.values}, {"note", p.note}});
+            text += fmt::format("    --preset {}: {}\n", p.name, p.note);
+        }
+        list.push_back({{"id", info.id},
+                        {"name", info.name},
+                        {"description", info.description},
+                        {"reference", info.reference},
+                        {"traits",
+                         {{"exact", info.traits.exact},
+                          {"proves_optimality", info.traits.proves_optimality},
+                          {"stochastic", info.traits.stochastic},
+                          {"handles_interference", info.traits.handles_interference},
+                          {"thread_safe", info.traits.thread_safe}}},
+                        {"params", params},
+                        {"presets", presets}});
+    }
+    out << (as_json ? list.dump(2) + "\n" : text);
+    return exit_ok;
+}
+
+int cmd_objectives(bool as_json, std::ostream& out) {
+    json list = json::array();
+    std::string text;
+    for (const auto& p : objective_presets()) {
+        json params = json::array();
+        text += fmt::format("{}  {}\n    {}\n", p.id, p.reference, p.description);
+        for (const auto& q : p.params) {
+            params.push_back({{"name", q.name}, {"default", q.default_value}, {"meaning", q.meaning}});
+            text += fmt::format("    {}={}  {}\n", q.name, q.default_value, q.meaning);
+        }
+        list.push_back({{"id", p.id}, {"reference", p.reference}, {"description", p.description}, {"params", params}});
+    }
+    out << (as_json ? list.dump(2) + "\n" : text);
+    return exit_ok;
+}
+
+}  // namespace
+
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    CLI::App app{"asmplan: robotic assembly planning — tools, sequences, robot programs"};
+    app.name("asmplan");
+    app.require_subcommand(1);
+    app.footer("Exit codes: 0 ok, 1 no feasible plan, 2 bad input or usage.");
+
+    bool json_out = false;
+    std::string path;
+
+    auto* check = app.add_subcommand("check", "Validate a product file and report what it holds");
+    check->add_option("PRODUCT", path, "product JSON file")->required();
+    check->add_flag("--json", json_out, "machine-readable output");
+    check->footer("Example: asmplan check data/products/motor_drive.json");
+
+    std::string sequence;
+    std::vector<std::string> objectives;
+    auto* eval = app.add_subcommand("eval", "Evaluate one sequence: counts, choices, every objective");
+    eval->add_option("PRODUCT", path, "product JSON file")->required();
+    eval->add_option("--sequence,-s", sequence, "comma-separated part ids, e.g. 1,2,3")->required();
+    eval->add_option("--objective,-o", objectives, "objective spec (repeatable; default: all presets)");
+    eval->add_flag("--json", json_out, "machine-readable output");
+    eval->footer("Example: asmplan eval data/products/motor_drive.json --sequence 1,5,3,2,11,7,8,4,9,12,6,10");
+
+    SolveArgs solve_args;
+    auto* solve = app.add_subcommand("solve", "Find the best sequence with an algorithm");
+    solve->add_option("PRODUCT", solve_args.path, "product JSON file")->required();
+    solve->add_option("--algo,-a", solve_args.algo, "algorithm id (see `asmplan algorithms`)")->capture_default_str();
+    solve->add_option("--objective,-o", solve_args.objective, "objective spec NAME[:key=value,...]")
+        ->capture_default_str();
+    solve->add_option("--param,-p", solve_args.params, "algorithm parameter key=value (repeatable)");
+    solve->add_option("--preset", solve_args.preset, "named parameter preset, e.g. paper");
+    solve->add_option("--seed", solve_args.seed, "random seed")->capture_default_str();
+    solve->add_option("--threads", solve_args.threads, "worker threads")->check(CLI::Range(1, 256));
+    solve->add_option("--list", solve_args.list, "exact: list up to N optimal sequences")->check(CLI::Range(0, 1000000));
+    solve->add_option("--time-limit", solve_args.seconds, "stop after this many seconds (0: none)")
+        ->check(CLI::NonNegativeNumber);
+    solve->add_option("--max-evaluations", solve_args.evaluations, "stop after this many evaluations (0: none)");
+    solve->add_option("--max-iterations", solve_args.iterations, "stop after this many iterations (0: none)");
+    solve->add_flag("--history", solve_args.history, "include the convergence history in --json output");
+    solve->add_flag("--json", solve_args.json, "machine-readable output");
+    solve->footer("Example: asmplan solve data/products/punching_machine.json --algo exact --objective lakshman --list 5");
+
+    auto* algorithms = app.add_subcommand("algorithms", "List the algorithms, their parameters and papers");
+    algorithms->add_flag("--json", json_out, "machine-readable output");
+    auto* objectives_cmd = app.add_subcommand("objectives", "List the objective presets and their parameters");
+    objectives_cmd->add_flag("--json", json_out, "machine-readable output");
+
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    try {
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        out << app.help(app.get_subcommands().empty() ? "" : app.get_subcommands().front()->get_name());
+        return exit_ok;
+    } catch (const CLI::CallForAllHelp&) {
+        out << app.help("", CLI::AppFormatMode::All);
+        return exit_ok;
+    } catch (const CLI::ParseError& e) {
+        err << "asmplan: " << e.what() << "\n";
+        if (!app.get_subcommands().empty()) err << "Run 'asmplan " << app.get_subcommands().front()->get_name() << " --help' for usage.\n";
+        else err << "Run 'asmplan --help' for usage.\n";
+        return exit_bad_input;
+    }
+    try {
+        if (check->parsed()) return cmd_check(path, json_out, out);
+        if (eval->parsed()) return cmd_eval(path, sequence, objectives, json_out, out);
+        if (solve->parsed()) return cmd_solve(solve_args, out);
+        if (algorithms->parsed()) return cmd_algorithms(json_out, out);
+        if (objectives_cmd->parsed()) return cmd_objectives(json_out, out);
+    } catch (const InputError& e) {
+        err << "asmplan: " << e.what() << "\n";
+        return exit_bad_input;
+    }
+    return exit_bad_input;
+}
+
+}  // namespace asmplan

@@ -1,0 +1,74 @@
+#include "constraints/problem.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace asmplan {
+
+Problem compile_problem(const Product& product) {
+    Problem pb;
+    pb.product = &product;
+    pb.n = product.size();
+    const auto n = static_cast<std::size_t>(pb.n);
+    pb.predecessors.assign(n, 0);
+    pb.direction_mask.assign(n, 0);
+    pb.tool_mask.assign(n, 0);
+    pb.operation.assign(n, 0);
+    pb.subassembly_of.assign(n, -1);
+    std::map<std::string, int> tool_ids, op_ids;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Part& part = product.parts[i];
+        pb.all |= bit_of(static_cast<int>(i));
+        for (std::size_t j = 0; j < n; ++j)
+            if (product.precedence[i][j]) pb.predecessors[i] |= bit_of(static_cast<int>(j));
+        if (part.directions.empty()) {
+            pb.direction_mask[i] = all_directions_mask;
+        } else {
+            for (Direction d : part.directions) pb.direction_mask[i] |= direction_bit(d);
+        }
+        for (const std::string& t : part.tools) {
+            auto [it, inserted] = tool_ids.emplace(t, static_cast<int>(pb.tool_names.size()));
+            if (inserted) pb.tool_names.push_back(t);
+            pb.tool_mask[i] |= std::uint64_t{1} << it->second;
+        }
+        auto [op, inserted] = op_ids.emplace(part.operation, static_cast<int>(pb.operation_names.size()));
+        if (inserted) pb.operation_names.push_back(part.operation);
+        pb.operation[i] = op->second;
+        if (part.base) pb.base = static_cast<int>(i);
+    }
+    // A part without tool data matches any tool, so it never forces a change.
+    const std::uint64_t any_tool = pb.tool_names.empty()   ? 1
+                                   : pb.tool_names.size() >= 64 ? ~std::uint64_t{0}
+                                                                : (std::uint64_t{1} << pb.tool_names.size()) - 1;
+    for (std::size_t i = 0; i < n; ++i)
+        if (pb.tool_mask[i] == 0) pb.tool_mask[i] = any_tool;
+    pb.stability = product.stability;
+    for (const auto& row : pb.stability)
+        for (int v : row) pb.max_stability = std::max(pb.max_stability, v);
+    pb.transition.assign(n, std::vector<double>(n, 0.0));
+    if (product.transition_cost) {
+        pb.transition = *product.transition_cost;
+        pb.has_transition = true;
+    }
+    for (auto& b : pb.blockers) b.assign(n, 0);
+    for (const auto& [d, m] : product.interference) {
+        pb.has_interference = true;
+        auto& blockers = pb.blockers[static_cast<std::size_t>(d)];
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = 0; j < n; ++j)
+                if (m[i][j]) blockers[i] |= bit_of(static_cast<int>(j));
+    }
+    // A direction without a matrix is treated as free when other matrices exist: a file that
+    // gives only some directions states that the others do not collide.
+    for (std::size_t s = 0; s < product.subassemblies.size(); ++s) {
+        PartMask mask = 0;
+        for (int id : product.subassemblies[s].parts) {
+            pb.subassembly_of[static_cast<std::size_t>(id - 1)] = static_cast<int>(s);
+            mask |= bit_of(id - 1);
+        }
+        pb.subassembly_mask.push_back(mask);
+    }
+    return pb;
+}
+
+}  // namespace asmplan

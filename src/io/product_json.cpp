@@ -1,0 +1,276 @@
+#include "io/product_json.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <set>
+
+#include "io/csv.hpp"
+#include "io/file.hpp"
+#include "model/errors.hpp"
+#include "model/validation.hpp"
+
+namespace asmplan {
+
+using nlohmann::json;
+
+json parse_json_text(const std::string& text, const std::string& source) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        // nlohmann reports a byte offset; people read lines and columns.
+        std::size_t line = 1, column = 1;
+        const std::size_t limit = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+        for (std::size_t k = 0; k < limit; ++k) {
+            if (text[k] == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
+        }
+        std::string what = e.what();
+        const auto pos = what.find("parse error");
+        if (pos != std::string::npos) what = what.substr(pos);
+        throw ParseError(fmt::format("{}:{}:{}: malformed JSON: {}", source, line, column, what));
+    }
+}
+
+namespace {
+
+class Reader {
+public:
+    explicit Reader(std::string source) : source_(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& message) const {
+        throw ValidationError(fmt::format("{}: {}: {}", source_, field, message));
+    }
+
+    static std::string kind(const json& v) { return v.type_name(); }
+
+    const json& member(const json& obj, const std::string& key, const std::string& path) const {
+        if (!obj.contains(key)) fail(path, fmt::format("required field '{}' is missing", key));
+        return obj.at(key);
+    }
+
+    void only_keys(const json& obj, const std::string& path,
+                   std::initializer_list<const char*> allowed) const {
+        for (const auto& [key, value] : obj.items()) {
+            bool ok = false;
+            for (const char* a : allowed) ok = ok || key == a;
+            if (!ok) {
+                std::string list;
+                for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+                fail(path.empty() ? key : path + "." + key,
+                     fmt::format("unknown field (expected one of: {})", list));
+            }
+        }
+    }
+
+    std::string string_field(const json& v, const std::string& path) const {
+        if (!v.is_string()) fail(path, fmt::format("expected a string, got {}", kind(v)));
+        return v.get<std::string>();
+    }
+
+    int int_field(const json& v, const std::string& path) const {
+        if (!v.is_number_integer())
+            fail(path, fmt::format("expected an integer, got {} {}", kind(v), v.dump()));
+        return v.get<int>();
+    }
+
+    bool bool_field(const json& v, const std::string& path) const {
+        if (!v.is_boolean()) fail(path, fmt::format("expected true or false, got {}", v.dump()));
+        return v.get<bool>();
+    }
+
+    template <typename T>
+    std::vector<std::vector<T>> matrix(const json& v, const std::string& path) const {
+        if (!v.is_array()) fail(path, fmt::format("expected a matrix (array of rows), got {}", kind(v)));
+        std::vector<std::vector<T>> m;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            const json& row = v[i];
+            const std::string row_path = fmt::format("{}[{}]", path, i);
+            if (!row.is_array()) fail(row_path, fmt::format("expected a row (array), got {}", kind(row)));
+            std::vector<T> r;
+            for (std::size_t j = 0; j < row.size(); ++j) {
+                const std::string cell = fmt::format("{}[{}]", row_path, j);
+                if constexpr (std::is_same_v<T, int>)
+                    r.push_back(int_field(row[j], cell));
+                else {
+                    if (!row[j].is_number()) fail(cell, fmt::format("expected a number, got {}", row[j].dump()));
+                    r.push_back(row[j].get<double>());
+                }
+            }
+            m.push_back(std::move(r));
+        }
+        return m;
+    }
+
+    std::vector<std::string> strings(const json& v, const std::string& path) const {
+        std::vector<std::string> out;
+        if (v.is_string()) return {v.get<std::string>()};
+        if (!v.is_array()) fail(path, fmt::format("expected a string or an array of strings, got {}", kind(v)));
+        for (std::size_t k = 0; k < v.size(); ++k)
+            out.push_back(string_field(v[k], fmt::format("{}[{}]", path, k)));
+        return out;
+    }
+
+    Part part(const json& v, const std::string& path) const {
+        if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
+        only_keys(v, path, {"id", "name", "type", "count", "base", "tools", "directions", "operation"});
+        Part p;
+        p.id = int_field(member(v, "id", path), path + ".id");
+        p.name = v.contains("name") ? string_field(v["name"], path + ".name") : fmt::format("part {}", p.id);
+        if (v.contains("type")) {
+            const std::string t = string_field(v["type"], path + ".type");
+            if (t == "functional") p.type = PartType::Functional;
+            else if (t == "fastener") p.type = PartType::Fastener;
+            else fail(path + ".type", fmt::format("unknown part type '{}' (expected functional or fastener)", t));
+        }
+        if (v.contains("count")) p.count = int_field(v["count"], path + ".count");
+        if (v.contains("base")) p.base = bool_field(v["base"], path + ".base");
+        if (v.contains("tools")) p.tools = strings(v["tools"], path + ".tools");
+        if (v.contains("directions")) {
+            const auto labels = strings(v["directions"], path + ".directions");
+            for (std::size_t k = 0; k < labels.size(); ++k) {
+                const auto d = parse_direction(labels[k]);
+                if (!d)
+                    fail(fmt::format("{}.directions[{}]", path, k),
+                         fmt::format("unknown direction label '{}' (expected one of +x -x +y -y +z -z)", labels[k]));
+                p.directions.push_back(*d);
+            }
+        }
+        if (v.contains("operation")) p.operation = string_field(v["operation"], path + ".operation");
+        return p;
+    }
+
+private:
+    std::string source_;
+};
+
+}  // namespace
+
+Product parse_product(const std::string& text, const std::string& source, const std::string& base_dir) {
+    const json doc = parse_json_text(text, source);
+    Reader r(source);
+    if (!doc.is_object()) r.fail("(top level)", fmt::format("expected an object, got {}", doc.type_name()));
+    r.only_keys(doc, "", {"format", "version", "name", "description", "parts", "precedence", "stability",
+                          "contact", "interference", "transition_cost", "subassemblies", "provenance"});
+    if (doc.contains("format") && r.string_field(doc["format"], "format") != "asmplan-product")
+        r.fail("format", fmt::format("is '{}'; expected 'asmplan-product'", doc["format"].get<std::string>()));
+    if (doc.contains("version")) {
+        const int version = r.int_field(doc["version"], "version");
+        if (version != product_format_version)
+            r.fail("version", fmt::format("format version {} is not supported (this build reads version {})",
+                                          version, product_format_version));
+    }
+    Product p;
+    p.source = source;
+    p.name = doc.contains("name") ? r.string_field(doc["name"], "name")
+                                  : std::filesystem::path(source).stem().string();
+    if (doc.contains("description")) p.description = r.string_field(doc["description"], "description");
+    const json& parts = r.member(doc, "parts", "(top level)");
+    if (!parts.is_array()) r.fail("parts", fmt::format("expected an array, got {}", parts.type_name()));
+    for (std::size_t k = 0; k < parts.size(); ++k) p.parts.push_back(r.part(parts[k], fmt::format("parts[{}]", k)));
+    const int n = p.size();
+
+    const json& precedence = r.member(doc, "precedence", "(top level)");
+    if (precedence.is_string()) {
+        // The papers' code keeps the precedence matrix in a CSV file beside the script.
+        const std::filesystem::path csv = std::filesystem::path(base_dir) / precedence.get<std::string>();
+        p.precedence = read_matrix_csv(csv.string());
+    } else {
+        p.precedence = r.matrix<int>(precedence, "precedence");
+    }
+    if (doc.contains("stability"))
+        p.stability = r.matrix<int>(doc["stability"], "stability");
+    else
+        p.stability.assign(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0));
+    if (doc.contains("contact")) p.contact = r.matrix<int>(doc["contact"], "contact");
+    if (doc.contains("interference")) {
+        const json& inter = doc["interference"];
+        if (!inter.is_object()) r.fail("interference", "expected an object keyed by direction (+x, -x, ...)");
+        for (const auto& [label, m] : inter.items()) {
+            const auto d = parse_direction(label);
+            if (!d)
+                r.fail("interference." + label,
+                       fmt::format("unknown direction label '{}' (expected one of +x -x +y -y +z -z)", label));
+            if (p.interference.count(*d)) r.fail("interference." + label, "direction given twice");
+            p.interference[*d] = r.matrix<int>(m, "interference." + label);
+        }
+    }
+    if (doc.contains("transition_cost")) p.transition_cost = r.matrix<double>(doc["transition_cost"], "transition_cost");
+    if (doc.contains("subassemblies")) {
+        const json& subs = doc["subassemblies"];
+        if (!subs.is_array()) r.fail("subassemblies", "expected an array");
+        for (std::size_t s = 0; s < subs.size(); ++s) {
+            const std::string path = fmt::format("subassemblies[{}]", s);
+            if (!subs[s].is_object()) r.fail(path, "expected an object with name and parts");
+            r.only_keys(subs[s], path, {"name", "parts"});
+            Subassembly sub;
+            sub.name = subs[s].contains("name") ? r.string_field(subs[s]["name"], path + ".name")
+                                                : fmt::format("S{}", s + 1);
+            const json& ids = r.member(subs[s], "parts", path);
+            if (!ids.is_array()) r.fail(path + ".parts", "expected an array of part ids");
+            for (std::size_t k = 0; k < ids.size(); ++k)
+                sub.parts.push_back(r.int_field(ids[k], fmt::format("{}.parts[{}]", path, k)));
+            p.subassemblies.push_back(std::move(sub));
+        }
+    }
+    if (doc.contains("provenance")) p.provenance = doc["provenance"];
+    require_valid(p);
+    return p;
+}
+
+Product read_product_file(const std::string& path) {
+    const std::string text = read_text_file(path);
+    return parse_product(text, path, std::filesystem::path(path).parent_path().string().empty()
+                                         ? std::string(".")
+                                         : std::filesystem::path(path).parent_path().string());
+}
+
+json product_to_json(const Product& product) {
+    json doc;
+    doc["format"] = "asmplan-product";
+    doc["version"] = product_format_version;
+    doc["name"] = product.name;
+    if (!product.description.empty()) doc["description"] = product.description;
+    json parts = json::array();
+    for (const Part& p : product.parts) {
+        json jp;
+        jp["id"] = p.id;
+        jp["name"] = p.name;
+        jp["type"] = std::string(to_string(p.type));
+        jp["count"] = p.count;
+        jp["base"] = p.base;
+        jp["tools"] = p.tools;
+        json dirs = json::array();
+        for (Direction d : p.directions) dirs.push_back(std::string(to_string(d)));
+        jp["directions"] = dirs;
+        jp["operation"] = p.operation;
+        parts.push_back(jp);
+    }
+    doc["parts"] = parts;
+    doc["precedence"] = product.precedence;
+    doc["stability"] = product.stability;
+    if (!product.contact.empty()) doc["contact"] = product.contact;
+    if (!product.interference.empty()) {
+        json inter = json::object();
+        for (const auto& [d, m] : product.interference) inter[std::string(to_string(d))] = m;
+        doc["interference"] = inter;
+    }
+    if (product.transition_cost) doc["transition_cost"] = *product.transition_cost;
+    if (!product.subassemblies.empty()) {
+        json subs = json::array();
+        for (const auto& s : product.subassemblies) subs.push_back({{"name", s.name}, {"parts", s.parts}});
+        doc["subassemblies"] = subs;
+    }
+    if (!product.provenance.empty()) doc["provenance"] = product.provenance;
+    return doc;
+}
+
+void write_product_file(const std::string& path, const Product& product) {
+    write_text_file_atomic(path, product_to_json(product).dump(2) + "\n");
+}
+
+}  // namespace asmplan

@@ -1,0 +1,26 @@
+// The product file format (docs/product-format.md): reading with field-level errors, writing.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "model/product.hpp"
+
+namespace asmplan {
+
+inline constexpr int product_format_version = 1;
+
+// Parses and validates. `source` names the file in messages; `base_dir` resolves a precedence
+// matrix given as a CSV file name. Throws ParseError / ValidationError / IoError.
+Product parse_product(const std::string& text, const std::string& source,
+                      const std::string& base_dir = ".");
+Product read_product_file(const std::string& path);
+
+nlohmann::json product_to_json(const Product& product);
+void write_product_file(const std::string& path, const Product& product);
+
+// Parses JSON text; a syntax error becomes ParseError "SOURCE:LINE:COLUMN: ...".
+nlohmann::json parse_json_text(const std::string& text, const std::string& source);
+
+}  // namespace asmplan

@@ -1,0 +1,63 @@
+// The product model: parts, their candidate tools and directions, and the relation matrices.
+//
+// Parts are numbered 1..n as in the papers. Matrices are indexed [i-1][j-1]. PM[i][j] = 1 means
+// part j must be assembled before part i (row = the part, columns = its predecessors), as in
+// seeds/000 Figure 7 and seeds/003 Tables 1-2.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "model/direction.hpp"
+
+namespace asmplan {
+
+using IntMatrix = std::vector<std::vector<int>>;
+using RealMatrix = std::vector<std::vector<double>>;
+
+enum class PartType { Functional, Fastener };
+
+std::string_view to_string(PartType t);
+
+struct Part {
+    int id = 0;
+    std::string name;
+    PartType type = PartType::Functional;
+    int count = 1;      // a "bolt set" of 4 is one part with count 4
+    bool base = false;  // the base (foundation) component the assembly starts from
+    // Candidate tools or grippers; empty means "no tool data": the part then never causes a
+    // tool change.
+    std::vector<std::string> tools;
+    // Candidate assembly directions; empty means any of the six.
+    std::vector<Direction> directions;
+    std::string operation = "insert";  // operation type (insert, screw, rivet, press, ...)
+};
+
+struct Subassembly {
+    std::string name;
+    std::vector<int> parts;  // 1-based part ids
+};
+
+struct Product {
+    std::string name;
+    std::string description;
+    std::vector<Part> parts;
+    IntMatrix precedence;  // n x n, 0/1
+    IntMatrix stability;   // n x n, 0..3 (0/1/2 in seeds/000, 1/2/3 in seeds/001)
+    IntMatrix contact;     // n x n, 0/1 liaison matrix; may be empty
+    // I_d[i][j] = 1 when part i, moved along d, collides with part j (seeds/001, seeds/003 ACO).
+    std::map<Direction, IntMatrix> interference;
+    std::optional<RealMatrix> transition_cost;  // e.g. robot travel between part i and part j
+    std::vector<Subassembly> subassemblies;     // preferred groupings (seeds/002)
+    nlohmann::json provenance = nlohmann::json::object();
+    std::string source;  // file the product was read from, for messages
+
+    int size() const { return static_cast<int>(parts.size()); }
+    const Part& part(int id) const { return parts.at(static_cast<std::size_t>(id - 1)); }
+};
+
+}  // namespace asmplan

@@ -1,0 +1,203 @@
+#include "model/validation.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <functional>
+#include <set>
+
+#include "model/errors.hpp"
+
+namespace asmplan {
+
+bool ValidationReport::ok() const {
+    return std::none_of(issues.begin(), issues.end(), [](const ValidationIssue& i) {
+        return i.severity == ValidationIssue::Severity::Error;
+    });
+}
+
+void ValidationReport::error(std::string field, std::string message) {
+    issues.push_back({ValidationIssue::Severity::Error, std::move(field), std::move(message)});
+}
+
+void ValidationReport::warning(std::string field, std::string message) {
+    issues.push_back({ValidationIssue::Severity::Warning, std::move(field), std::move(message)});
+}
+
+std::string ValidationReport::format(const std::string& source) const {
+    std::string out;
+    for (const auto& issue : issues) {
+        const char* kind = issue.severity == ValidationIssue::Severity::Error ? "error" : "warning";
+        out += fmt::format("{}: {}: {}: {}\n", source.empty() ? "<product>" : source, kind,
+                           issue.field, issue.message);
+    }
+    return out;
+}
+
+namespace {
+
+// Checks an n x n matrix's shape and that every value lies in [low, high].
+template <typename T>
+bool check_square(ValidationReport& report, const std::string& field,
+                  const std::vector<std::vector<T>>& m, int n, double low, double high) {
+    if (static_cast<int>(m.size()) != n) {
+        report.error(field, fmt::format("has {} rows; the product has {} parts, so it must be "
+                                        "{} x {}",
+                                        m.size(), n, n, n));
+        return false;
+    }
+    bool shape_ok = true;
+    for (int i = 0; i < n; ++i) {
+        const auto& row = m[static_cast<std::size_t>(i)];
+        if (static_cast<int>(row.size()) != n) {
+            report.error(fmt::format("{}[{}]", field, i),
+                         fmt::format("row {} (part {}) has {} entries; expected {}", i + 1, i + 1,
+                                     row.size(), n));
+            shape_ok = false;
+            continue;
+        }
+        for (int j = 0; j < n; ++j) {
+            const double v = static_cast<double>(row[static_cast<std::size_t>(j)]);
+            if (v < low || v > high)
+                report.error(fmt::format("{}[{}][{}]", field, i, j),
+                             fmt::format("value {} out of range [{}, {}]", v, low, high));
+        }
+    }
+    return shape_ok;
+}
+
+}  // namespace
+
+std::vector<int> find_precedence_cycle(const IntMatrix& precedence) {
+    const int n = static_cast<int>(precedence.size());
+    std::vector<int> state(static_cast<std::size_t>(n), 0);  // 0 new, 1 on stack, 2 done
+    std::vector<int> stack;
+    std::vector<int> cycle;
+    std::function<bool(int)> visit = [&](int i) {
+        state[static_cast<std::size_t>(i)] = 1;
+        stack.push_back(i);
+        const auto& row = precedence[static_cast<std::size_t>(i)];
+        for (int j = 0; j < n && j < static_cast<int>(row.size()); ++j) {
+            if (row[static_cast<std::size_t>(j)] == 0) continue;
+            if (state[static_cast<std::size_t>(j)] == 1) {
+                auto it = std::find(stack.begin(), stack.end(), j);
+                for (; it != stack.end(); ++it) cycle.push_back(*it + 1);
+                cycle.push_back(j + 1);
+                return true;
+            }
+            if (state[static_cast<std::size_t>(j)] == 0 && visit(j)) return true;
+        }
+        stack.pop_back();
+        state[static_cast<std::size_t>(i)] = 2;
+        return false;
+    };
+    for (int i = 0; i < n; ++i)
+        if (state[static_cast<std::size_t>(i)] == 0 && visit(i)) return cycle;
+    return {};
+}
+
+ValidationReport validate(const Product& product) {
+    ValidationReport report;
+    const int n = product.size();
+    if (n == 0) {
+        report.error("parts", "the product has no parts");
+        return report;
+    }
+    if (n > 64) report.error("parts", fmt::format("{} parts; at most 64 are supported", n));
+
+    std::map<int, int> first_index_of_id;
+    int bases = 0;
+    for (int k = 0; k < n; ++k) {
+        const Part& p = product.parts[static_cast<std::size_t>(k)];
+        const std::string field = fmt::format("parts[{}]", k);
+        auto [it, inserted] = first_index_of_id.emplace(p.id, k);
+        if (!inserted)
+            report.error(field + ".id",
+                         fmt::format("duplicate id {} (also parts[{}])", p.id, it->second));
+        else if (p.id != k + 1)
+            report.error(field + ".id", fmt::format("id {} where {} was expected: ids are 1..{} "
+                                                    "in the order the parts are listed",
+                                                    p.id, k + 1, n));
+        if (p.count < 1) report.error(field + ".count", fmt::format("count {} must be >= 1", p.count));
+        if (p.base) ++bases;
+        std::set<Direction> seen;
+        for (std::size_t d = 0; d < p.directions.size(); ++d)
+            if (!seen.insert(p.directions[d]).second)
+                report.error(fmt::format("{}.directions[{}]", field, d),
+                             fmt::format("direction {} listed twice", to_string(p.directions[d])));
+        std::set<std::string> tools;
+        for (std::size_t t = 0; t < p.tools.size(); ++t) {
+            if (p.tools[t].empty())
+                report.error(fmt::format("{}.tools[{}]", field, t), "empty tool name");
+            else if (!tools.insert(p.tools[t]).second)
+                report.error(fmt::format("{}.tools[{}]", field, t),
+                             fmt::format("tool '{}' listed twice", p.tools[t]));
+        }
+        if (p.tools.empty())
+            report.warning(field + ".tools",
+                           fmt::format("part {} has no candidate tool; it never causes a tool change", p.id));
+    }
+    if (bases > 1) report.error("parts", fmt::format("{} parts are marked base; at most one may be", bases));
+
+    if (check_square(report, "precedence", product.precedence, n, 0, 1)) {
+        bool self = false;
+        for (int i = 0; i < n; ++i)
+            if (product.precedence[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)] != 0) {
+                report.error(fmt::format("precedence[{}][{}]", i, i),
+                             fmt::format("part {} is listed as its own predecessor", i + 1));
+                self = true;
+            }
+        if (!self) {
+            const std::vector<int> cycle = find_precedence_cycle(product.precedence);
+            if (!cycle.empty()) {
+                std::vector<std::string> steps;
+                for (std::size_t k = 0; k + 1 < cycle.size(); ++k)
+                    steps.push_back(fmt::format("{} needs {} before it", cycle[k], cycle[k + 1]));
+                report.error("precedence",
+                             fmt::format("precedence is cyclic: {} (cycle {}), so no sequence can "
+                                         "satisfy it",
+                                         fmt::join(steps, ", "), fmt::join(cycle, " -> ")));
+            }
+        }
+    }
+    check_square(report, "stability", product.stability, n, 0, 3);
+    if (!product.contact.empty()) check_square(report, "contact", product.contact, n, 0, 1);
+    for (const auto& [d, m] : product.interference) {
+        const std::string field = fmt::format("interference.{}", to_string(d));
+        if (check_square(report, field, m, n, 0, 1))
+            for (int i = 0; i < n; ++i)
+                if (m[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)] != 0)
+                    report.error(fmt::format("{}[{}][{}]", field, i, i),
+                                 fmt::format("part {} cannot interfere with itself", i + 1));
+    }
+    if (product.transition_cost)
+        check_square(report, "transition_cost", *product.transition_cost, n, 0, 1e12);
+    std::set<int> grouped;
+    for (std::size_t s = 0; s < product.subassemblies.size(); ++s) {
+        const auto& sub = product.subassemblies[s];
+        for (std::size_t k = 0; k < sub.parts.size(); ++k) {
+            const int id = sub.parts[k];
+            const std::string field = fmt::format("subassemblies[{}].parts[{}]", s, k);
+            if (id < 1 || id > n)
+                report.error(field, fmt::format("part id {} does not exist (1..{})", id, n));
+            else if (!grouped.insert(id).second)
+                report.error(field, fmt::format("part {} belongs to two subassemblies", id));
+        }
+    }
+    return report;
+}
+
+void require_valid(const Product& product) {
+    ValidationReport report = validate(product);
+    if (!report.ok()) {
+        ValidationReport errors;
+        for (const auto& i : report.issues)
+            if (i.severity == ValidationIssue::Severity::Error) errors.issues.push_back(i);
+        std::string text = errors.format(product.source);
+        if (!text.empty() && text.back() == '\n') text.pop_back();
+        throw ValidationError(text);
+    }
+}
+
+}  // namespace asmplan

@@ -1,0 +1,33 @@
+#include "report/table.hpp"
+
+#include <algorithm>
+
+namespace asmplan {
+
+std::string TextTable::render() const {
+    std::vector<std::size_t> width(header_.size(), 0);
+    auto measure = [&](const std::vector<std::string>& row) {
+        for (std::size_t c = 0; c < row.size() && c < width.size(); ++c) width[c] = std::max(width[c], row[c].size());
+    };
+    measure(header_);
+    for (const auto& r : rows_) measure(r);
+    std::string out;
+    auto line = [&](const std::vector<std::string>& row) {
+        std::string text;
+        for (std::size_t c = 0; c < width.size(); ++c) {
+            const std::string cell = c < row.size() ? row[c] : "";
+            text += cell;
+            if (c + 1 < width.size()) text += std::string(width[c] - cell.size() + 2, ' ');
+        }
+        while (!text.empty() && text.back() == ' ') text.pop_back();
+        out += text + "\n";
+    };
+    line(header_);
+    std::vector<std::string> rule;
+    for (std::size_t w : width) rule.emplace_back(w, '-');
+    line(rule);
+    for (const auto& r : rows_) line(r);
+    return out;
+}
+
+}  // namespace asmplan

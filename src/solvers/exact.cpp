@@ -1,0 +1,309 @@
+// Exact solver: forward dynamic programming over feasible partial sequences.
+//
+// The idea: a sequence's cost under any objective here is, on feasible sequences, a sum of step
+// terms (changes, stability of the consecutive pair, travel, separations) plus a position term
+// (base first). The greedy run rule of objective/metrics.hpp makes the fewest changes of a
+// prefix a function of the prefix alone, so the state after k steps is
+//   (assembled set S, last part, direction run mask, tool run mask)
+// and every sequence follows exactly one path of states. Layer k holds the states with |S| = k,
+// each with the least cost to reach it, the number of prefixes that reach it at that cost, and
+// the number of feasible prefixes that reach it at all. Summing over the last layer gives the
+// proven optimum, the number of optimal sequences and the number of feasible sequences; the
+// kept layers are walked backwards to list optimal sequences.
+//
+// Reference: none of the seeds has an exact method beyond brute force (seeds/003 Appendix [2],
+// 27.68 min for 12 parts); this is the classic Held-Karp style DP over subsets, with the
+// choice state added.
+//
+// Budget: every state is expanded once per remaining part. The memory budget (max_states) and
+// the stop condition are checked while a layer is built; when either runs out the solver stops
+// cleanly, returns the best sequence it can complete from the best state reached, and a lower
+// bound from the open layer.
+#include "solvers/exact.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "constraints/feasibility.hpp"
+
+namespace asmplan {
+
+namespace {
+
+struct State {
+    std::uint8_t last = 0;
+    std::uint8_t dir_run = 0;
+    std::uint64_t tool_run = 0;
+    double cost = 0;
+    Count optimal;   // prefixes reaching this state at `cost`
+    Count feasible;  // all feasible prefixes reaching this state
+};
+
+using Layer = std::unordered_map<PartMask, std::vector<State>>;
+
+constexpr double tie_tolerance = 1e-9;
+
+bool same_cost(double a, double b) { return std::fabs(a - b) <= tie_tolerance * (1 + std::fabs(a) + std::fabs(b)); }
+
+struct Step {
+    std::uint8_t dir_run;
+    std::uint64_t tool_run;
+    double cost;
+};
+
+// The cost of appending `next` to a prefix ending in state `from` over set `assembled`, or
+// nullopt when `next` cannot be added there.
+std::optional<Step> step(const Problem& pb, const LinearWeights& w, PartMask assembled, const State* from, int next) {
+    const std::uint8_t dirs = pb.insertion_directions(next, assembled);
+    if (!dirs) return std::nullopt;
+    const auto ni = static_cast<std::size_t>(next);
+    Step s{0, 0, 0};
+    if (!from) {
+        s.dir_run = dirs;
+        s.tool_run = pb.tool_mask[ni];
+        s.cost = next == pb.base ? -w.base_first : 0.0;
+        return s;
+    }
+    const auto li = static_cast<std::size_t>(from->last);
+    s.dir_run = from->dir_run;
+    s.tool_run = from->tool_run;
+    const bool dchange = advance_run(s.dir_run, dirs);
+    const bool tchange = advance_run(s.tool_run, pb.tool_mask[ni]);
+    s.cost = from->cost + w.direction * dchange + w.tool * tchange +
+             w.operation * (pb.operation[li] != pb.operation[ni]) - w.stability * pb.stability[li][ni] +
+             w.transition * pb.transition[li][ni];
+    if (w.separation != 0 && !pb.subassembly_mask.empty())
+        s.cost += w.separation * pb.separation(from->last, next, assembled);
+    return s;
+}
+
+// The least any single step after the first can cost: a valid per-step lower bound.
+double least_step_cost(const Problem& pb, const LinearWeights& w) {
+    double least_travel = pb.has_transition ? std::numeric_limits<double>::infinity() : 0.0;
+    for (int i = 0; i < pb.n; ++i)
+        for (int j = 0; j < pb.n; ++j)
+            if (i != j) least_travel = std::min(least_travel, pb.transition[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]);
+    if (!std::isfinite(least_travel)) least_travel = 0;
+    return -w.stability * pb.max_stability + w.transition * least_travel;
+}
+
+class Search {
+public:
+    Search(const Problem& pb, const Objective& obj, const StopCondition& stop, double max_states)
+        : pb_(pb), w_(obj.weights), stop_(stop), max_states_(max_states) {}
+
+    // Returns false when stopped by the budget.
+    bool run() {
+        layers_.assign(static_cast<std::size_t>(pb_.n + 1), Layer{});
+        for (int p = 0; p < pb_.n; ++p) {
+            const auto s = step(pb_, w_, 0, nullptr, p);
+            if (!s) continue;
+            insert(layers_[1], bit_of(p), static_cast<std::uint8_t>(p), *s, Count(1), Count(1));
+        }
+        for (int k = 1; k < pb_.n; ++k) {
+            Layer& next = layers_[static_cast<std::size_t>(k + 1)];
+            for (const auto& [assembled, states] : layers_[static_cast<std::size_t>(k)]) {
+                for (const State& from : states) {
+                    for (int p = 0; p < pb_.n; ++p) {
+                        if (assembled & bit_of(p)) continue;
+                        const auto s = step(pb_, w_, assembled, &from, p);
+                        if (!s) continue;
+                        insert(next, assembled | bit_of(p), static_cast<std::uint8_t>(p), *s, from.optimal,
+                               from.feasible);
+                        if ((++work_ & 4095) == 0 && (stop_.reached(0, 0, std::numeric_limits<double>::infinity()) ||
+                                                      static_cast<double>(states_) > max_states_)) {
+                            open_layer_ = k;
+                            return false;
+                        }
+                    }
+                }
+            }
+            if (next.empty()) break;  // no feasible continuation: nothing reaches the end
+        }
+        return true;
+    }
+
+    const Layer& layer(int k) const { return layers_[static_cast<std::size_t>(k)]; }
+    std::uint64_t states() const { return states_; }
+    int open_layer() const { return open_layer_; }
+
+    // Up to `limit` prefixes that reach `target` at its cost, as 0-based sequences.
+    void collect(int k, PartMask assembled, const State& target, double cost, std::vector<int>& suffix,
+                 std::vector<std::vector<int>>& out, std::size_t limit) const {
+        if (out.size() >= limit) return;
+        suffix.push_back(target.last);
+        if (k == 1) {
+            out.emplace_back(suffix.rbegin(), suffix.rend());
+            suffix.pop_back();
+            return;
+        }
+        const PartMask before = assembled & ~bit_of(target.last);
+        const auto it = layers_[static_cast<std::size_t>(k - 1)].find(before);
+        if (it != layers_[static_cast<std::size_t>(k - 1)].end()) {
+            for (const State& from : it->second) {
+                const auto s = step(pb_, w_, before, &from, target.last);
+                if (!s || s->dir_run != target.dir_run || s->tool_run != target.tool_run || !same_cost(s->cost, cost))
+                    continue;
+                collect(k - 1, before, from, from.cost, suffix, out, limit);
+                if (out.size() >= limit) break;
+            }
+        }
+        suffix.pop_back();
+    }
+
+private:
+    void insert(Layer& layer, PartMask assembled, std::uint8_t last, const Step& s, const Count& optimal,
+                const Count& feasible) {
+        auto& states = layer[assembled];
+        for (State& st : states) {
+            if (st.last != last || st.dir_run != s.dir_run || st.tool_run != s.tool_run) continue;
+            if (same_cost(s.cost, st.cost)) {
+                st.optimal += optimal;
+            } else if (s.cost < st.cost) {
+                st.cost = s.cost;
+                st.optimal = optimal;
+            }
+            st.feasible += feasible;
+            return;
+        }
+        states.push_back(State{last, s.dir_run, s.tool_run, s.cost, optimal, feasible});
+        ++states_;
+    }
+
+    const Problem& pb_;
+    const LinearWeights& w_;
+    const StopCondition& stop_;
+    double max_states_;
+    std::vector<Layer> layers_;
+    std::uint64_t states_ = 0;
+    std::uint64_t work_ = 0;
+    int open_layer_ = -1;
+};
+
+// Extends `prefix` to a full feasible sequence, cheapest step first, backtracking on dead ends.
+std::optional<std::vector<int>> complete_greedily(const Problem& pb, const LinearWeights& w, std::vector<int> prefix) {
+    PartMask assembled = 0;
+    for (int p : prefix) assembled |= bit_of(p);
+    std::unordered_map<PartMask, bool> dead;
+    std::function<bool(State&)> extend = [&](State& from) -> bool {
+        if (assembled == pb.all) return true;
+        if (dead.count(assembled)) return false;
+        std::vector<std::pair<double, int>> options;
+        for (int p = 0; p < pb.n; ++p)
+            if (!(assembled & bit_of(p)))
+                if (const auto s = step(pb, w, assembled, &from, p)) options.emplace_back(s->cost, p);
+        std::sort(options.begin(), options.end());
+        for (const auto& [cost, p] : options) {
+            const auto s = step(pb, w, assembled, &from, p);
+            State next{static_cast<std::uint8_t>(p), s->dir_run, s->tool_run, s->cost, {}, {}};
+            prefix.push_back(p);
+            assembled |= bit_of(p);
+            if (extend(next)) return true;
+            assembled &= ~bit_of(p);
+            prefix.pop_back();
+        }
+        dead[assembled] = true;
+        return false;
+    };
+    // Rebuild the state at the end of the prefix.
+    State state{};
+    PartMask replay = 0;
+    for (std::size_t k = 0; k < prefix.size(); ++k) {
+        const auto s = step(pb, w, replay, k == 0 ? nullptr : &state, prefix[k]);
+        if (!s) return std::nullopt;
+        state = State{static_cast<std::uint8_t>(prefix[k]), s->dir_run, s->tool_run, s->cost, {}, {}};
+        replay |= bit_of(prefix[k]);
+    }
+    if (prefix.empty()) {
+        const auto found = find_feasible_sequence(pb);
+        return found.witness;
+    }
+    if (extend(state)) return prefix;
+    return std::nullopt;
+}
+
+}  // namespace
+
+SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, const StopCondition& stop,
+                               const SolverOptions& options, const ParamValues& params, Observer*) const {
+    SolveResult result;
+    result.seed = options.seed;
+    const double max_states = params.count("max_states") ? params.at("max_states") : 2e7;
+    Search search(pb, objective, stop, max_states);
+    const bool complete = search.run();
+    ExactSummary summary;
+    summary.complete = complete;
+    summary.states = search.states();
+    result.evaluations = search.states();
+    if (complete) {
+        const Layer& last = search.layer(pb.n);
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& [assembled, states] : last)
+            for (const State& s : states) best = std::min(best, s.cost);
+        for (const auto& [assembled, states] : last)
+            for (const State& s : states) {
+                summary.feasible_sequences += s.feasible;
+                if (same_cost(s.cost, best)) summary.optimal_sequences += s.optimal;
+            }
+        if (!std::isfinite(best)) {
+            result.status = Status::Infeasible;
+            result.message = find_feasible_sequence(pb).reason;
+            summary.lower_bound = best;
+        } else {
+            const std::size_t limit = static_cast<std::size_t>(std::max(1, options.max_solutions));
+            std::vector<int> suffix;
+            // Visit end states in a fixed order so the listed optima do not depend on hashing.
+            std::vector<const State*> ends;
+            for (const auto& [assembled, states] : last)
+                for (const State& s : states)
+                    if (same_cost(s.cost, best)) ends.push_back(&s);
+            std::sort(ends.begin(), ends.end(), [](const State* a, const State* b) {
+                return std::tie(a->last, a->dir_run, a->tool_run) < std::tie(b->last, b->dir_run, b->tool_run);
+            });
+            for (const State* s : ends) search.collect(pb.n, pb.all, *s, s->cost, suffix, summary.optimal_list, limit);
+            std::sort(summary.optimal_list.begin(), summary.optimal_list.end());
+            result.best = summary.optimal_list.front();
+            if (options.max_solutions <= 0) summary.optimal_list.clear();
+            summary.optimal_weighted_cost = best;
+            summary.lower_bound = best;
+            result.status = Status::Optimal;
+        }
+    } else {
+        // Stopped: the open layer bounds every completion from below.
+        const int k = search.open_layer();
+        double bound = std::numeric_limits<double>::infinity();
+        const State* best_state = nullptr;
+        PartMask best_set = 0;
+        for (const auto& [assembled, states] : search.layer(k))
+            for (const State& s : states)
+                if (s.cost < bound) {
+                    bound = s.cost;
+                    best_state = &s;
+                    best_set = assembled;
+                }
+        summary.lower_bound = bound + (pb.n - k) * least_step_cost(pb, objective.weights);
+        std::vector<int> prefix;
+        if (best_state) {
+            std::vector<std::vector<int>> one;
+            std::vector<int> suffix;
+            search.collect(k, best_set, *best_state, best_state->cost, suffix, one, 1);
+            if (!one.empty()) prefix = one.front();
+        }
+        if (auto full = complete_greedily(pb, objective.weights, prefix)) result.best = *full;
+        else if (auto any = complete_greedily(pb, objective.weights, {})) result.best = *any;
+        result.status = Status::Timeout;
+        result.message = fmt::format("stopped at layer {} of {} after {} states; lower bound {:.6g} on the weighted "
+                                     "cost",
+                                     k, pb.n, search.states(), summary.lower_bound);
+    }
+    result.exact = std::move(summary);
+    result.seconds = stop.elapsed();
+    finish_result(result, pb, objective);
+    return result;
+}
+
+}  // namespace asmplan

@@ -1,0 +1,14 @@
+// Exact solver: dynamic programming over feasible partial sequences.
+#pragma once
+
+#include "solvers/solver.hpp"
+
+namespace asmplan {
+
+class ExactSolver final : public Solver {
+public:
+    SolveResult solve(const Problem& problem, const Objective& objective, const StopCondition& stop,
+                      const SolverOptions& options, const ParamValues& params, Observer* observer) const override;
+};
+
+}  // namespace asmplan

@@ -1,0 +1,22 @@
+#include "solvers/solver.hpp"
+
+namespace asmplan {
+
+std::string_view to_string(Status s) {
+    switch (s) {
+        case Status::Optimal: return "optimal";
+        case Status::Feasible: return "feasible";
+        case Status::Timeout: return "timeout";
+        case Status::Infeasible: return "infeasible";
+    }
+    return "unknown";
+}
+
+void finish_result(SolveResult& result, const Problem& problem, const Objective& objective) {
+    if (result.best.empty()) return;
+    result.metrics = evaluate(problem, result.best, true);
+    result.value = objective.value(result.metrics);
+    result.cost = objective.cost(result.metrics);
+}
+
+}  // namespace asmplan

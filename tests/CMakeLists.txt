@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(asmplan_tests
+  model/validation_test.cpp
+  io/product_json_test.cpp
+  objective/metrics_test.cpp
+  objective/objective_test.cpp
+  solvers/exact_test.cpp
+  cli/cli_test.cpp
+)
+target_link_libraries(asmplan_tests PRIVATE asmplan::asmplan GTest::gtest GTest::gtest_main)
+target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(asmplan_tests DISCOVERY_TIMEOUT 60)

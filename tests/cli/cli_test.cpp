@@ -1,0 +1,142 @@
+// The command line, in-process: exit codes and messages for users.
+#include "cli/cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/paths.hpp"
+
+namespace asmplan {
+namespace {
+
+struct CliRun {
+    int code;
+    std::string out, err;
+};
+
+CliRun run(const std::vector<std::string>& args) {
+    std::ostringstream out, err;
+    const int code = run_cli(args, out, err);
+    return {code, out.str(), err.str()};
+}
+
+// A temporary directory that cleans itself.
+class TempDir {
+public:
+    TempDir() : path_(std::filesystem::temp_directory_path() / ("asmplan_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++))) {
+        std::filesystem::create_directories(path_);
+    }
+    ~TempDir() { std::filesystem::remove_all(path_); }
+    std::string write(const std::string& name, const std::string& text) const {
+        const auto p = path_ / name;
+        std::ofstream(p) << text;
+        return p.string();
+    }
+
+private:
+    static inline int counter_ = 0;
+    std::filesystem::path path_;
+};
+
+TEST(Cli, CheckAcceptsABundledProduct) {
+    const CliRun r = run({"check", testing::product_path("motor_drive")});
+    EXPECT_EQ(r.code, exit_ok);
+    EXPECT_NE(r.out.find("12 parts"), std::string::npos);
+    EXPECT_NE(r.out.find("ok: a feasible sequence exists"), std::string::npos);
+}
+
+TEST(Cli, EveryBadInputGivesExitCode2AndAMessage) {
+    TempDir dir;
+    struct Case {
+        std::string file, text, fragment;
+    };
+    const std::vector<Case> cases{
+        {"size.json", R"({"parts": [{"id": 1}, {"id": 2}], "precedence": [[0,0]]})", "precedence: has 1 rows"},
+        {"dir.json", R"({"parts": [{"id": 1, "directions": ["z"]}], "precedence": [[0]]})", "unknown direction label 'z'"},
+        {"dup.json", R"({"parts": [{"id": 1}, {"id": 1}], "precedence": [[0,0],[0,0]]})", "duplicate id 1"},
+        {"self.json", R"({"parts": [{"id": 1}], "precedence": [[1]]})", "its own predecessor"},
+        {"cycle.json", R"({"parts": [{"id": 1}, {"id": 2}], "precedence": [[0,1],[1,0]]})", "cycle 1 -> 2 -> 1"},
+        {"range.json", R"({"parts": [{"id": 1}, {"id": 2}], "precedence": [[0,0],[3,0]]})", "value 3 out of range"},
+        {"syntax.json", "{\"parts\": [\n{\"id\": 1\n]}", "syntax.json:3:1: malformed JSON"},
+        {"blocked.json",
+         R"({"parts": [{"id": 1, "directions": ["+z"]}, {"id": 2, "directions": ["+z"]}], "precedence": [[0,0],[0,0]],
+             "interference": {"+z": [[0,1],[1,0]]}})",
+         "no feasible sequence: after assembling {1} no remaining part can be added: part 2 collides along every candidate direction (+z by 1)"},
+    };
+    for (const auto& c : cases) {
+        const std::string path = dir.write(c.file, c.text);
+        for (const std::string cmd : {"check", "solve"}) {
+            const CliRun r = run({cmd, path});
+            EXPECT_EQ(r.code, exit_bad_input) << cmd << " " << c.file;
+            const std::string all = r.out + r.err;
+            EXPECT_NE(all.find(c.fragment), std::string::npos) << cmd << " " << c.file << ": " << all;
+            EXPECT_NE(all.find(c.file), std::string::npos) << all;
+        }
+    }
+}
+
+TEST(Cli, WallRackAsPrintedHasNoFeasibleSequence) {
+    const CliRun r = run({"check", std::string(ASMPLAN_DATA_DIR) + "/../tests/data/wall_rack_as_printed.json"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.out.find("no feasible sequence"), std::string::npos);
+}
+
+TEST(Cli, MissingFileAndBadUsage) {
+    CliRun r = run({"check", "/nonexistent.json"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("/nonexistent.json: cannot open"), std::string::npos);
+    r = run({"frobnicate"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    r = run({"solve", testing::product_path("motor_drive"), "--algo", "nosuch"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("unknown algorithm 'nosuch' (algorithms: exact"), std::string::npos);
+    r = run({"eval", testing::product_path("motor_drive"), "--sequence", "1,2,3"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("sequence has 3 parts; the product has 12"), std::string::npos);
+    r = run({"solve", testing::product_path("motor_drive"), "--param", "max_states=-4"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("`exact.max_states` must lie in"), std::string::npos);
+}
+
+TEST(Cli, EvalPrintsCountsAndObjectives) {
+    const CliRun r = run({"eval", testing::product_path("fourteen_component"), "--sequence", "1,2,3,4,5,6,7,8,9,10,11,12,13,14",
+                       "--json"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["metrics"]["tool_changes"], 7);
+    EXPECT_EQ(j["metrics"]["stability_index"], 9);
+    EXPECT_EQ(j["metrics"]["steps"].size(), 14u);
+    bool found = false;
+    for (const auto& o : j["objectives"])
+        if (o["id"] == "mishra-deb") {
+            EXPECT_NEAR(o["value"].get<double>(), 1.5269, 5e-5);
+            found = true;
+        }
+    EXPECT_TRUE(found);
+}
+
+TEST(Cli, SolveExactJson) {
+    const CliRun r = run({"solve", testing::product_path("punching_machine"), "--algo", "exact", "--objective", "lakshman",
+                       "--list", "3", "--json"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "optimal");
+    EXPECT_EQ(j["exact"]["feasible_sequences"], 870912);
+    EXPECT_EQ(j["exact"]["optimal_sequences"], 3072);
+    EXPECT_EQ(j["exact"]["optimal_list"].size(), 3u);
+    EXPECT_EQ(j["metrics"]["direction_changes"].get<int>() + j["metrics"]["tool_changes"].get<int>(), 9);
+}
+
+TEST(Cli, HelpOnSubcommands) {
+    const CliRun r = run({"solve", "--help"});
+    EXPECT_EQ(r.code, exit_ok);
+    EXPECT_NE(r.out.find("Example:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace asmplan
