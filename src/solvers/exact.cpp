@@ -265,7 +265,6 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
                 return std::tie(a->last, a->dir_run, a->tool_run) < std::tie(b->last, b->dir_run, b->tool_run);
             });
             for (const State* s : ends) search.collect(pb.n, pb.all, *s, s->cost, suffix, summary.optimal_list, limit);
-            std::sort(summary.optimal_list.begin(), summary.optimal_list.end());
             result.best = summary.optimal_list.front();
             if (options.max_solutions <= 0) summary.optimal_list.clear();
             summary.optimal_weighted_cost = best;
