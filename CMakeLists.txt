@@ -31,7 +31,18 @@ add_library(asmplan_lib STATIC
   src/solvers/solver.cpp
   src/solvers/exact.cpp
   src/solvers/registry.cpp
+  src/solvers/operators.cpp
+  src/solvers/random_search.cpp
+  src/solvers/genetic_algorithm.cpp
+  src/solvers/simulated_annealing.cpp
+  src/solvers/genetic_simulated_annealing.cpp
+  src/solvers/cuckoo_search.cpp
+  src/solvers/improved_cuckoo_search.cpp
+  src/solvers/ant_colony.cpp
+  src/solvers/particle_swarm.cpp
+  src/solvers/harmony_search.cpp
   src/report/table.cpp
+  src/experiments/compare.cpp
   src/cli/cli.cpp
 )
 add_library(asmplan::asmplan ALIAS asmplan_lib)

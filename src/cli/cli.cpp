@@ -6,7 +6,9 @@
 
 #include <sstream>
 
+#include "cli/progress.hpp"
 #include "constraints/feasibility.hpp"
+#include "experiments/compare.hpp"
 #include "io/product_json.hpp"
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
@@ -158,6 +160,23 @@ struct SolveArgs {
     bool json = false, history = false;
 };
 
+// Progress for one solve: the best so far, with a bar when the budget is known.
+class SolveProgress final : public Observer {
+public:
+    SolveProgress(ProgressBar& bar, const StopCondition& stop) : bar_(bar), stop_(stop) {}
+    void on_improvement(const HistoryPoint& h) override {
+        double fraction = -1;
+        if (stop_.max_evaluations) fraction = static_cast<double>(h.evaluations) / static_cast<double>(stop_.max_evaluations);
+        else if (stop_.max_seconds > 0) fraction = h.seconds / stop_.max_seconds;
+        bar_.set_label(fmt::format("evaluations {}", h.evaluations));
+        bar_.update(fraction, fmt::format("{:.6g}", h.best_cost));
+    }
+
+private:
+    ProgressBar& bar_;
+    const StopCondition& stop_;
+};
+
 SolverOptions solver_options(const SolveArgs& a) {
     SolverOptions o;
     o.seed = a.seed;
@@ -172,7 +191,7 @@ SolverOptions solver_options(const SolveArgs& a) {
     return o;
 }
 
-int cmd_solve(const SolveArgs& a, std::ostream& out) {
+int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
     const auto loaded = load(a.path);
     const Problem& pb = loaded->problem;
     const Objective objective = make_objective(a.objective, pb);
@@ -180,7 +199,10 @@ int cmd_solve(const SolveArgs& a, std::ostream& out) {
     stop.max_seconds = a.seconds;
     stop.max_evaluations = a.evaluations;
     stop.max_iterations = a.iterations;
-    const SolveResult r = run_solver(a.algo, pb, objective, stop, solver_options(a));
+    ProgressBar bar(err, show_progress && !a.json);
+    SolveProgress progress(bar, stop);
+    const SolveResult r = run_solver(a.algo, pb, objective, stop, solver_options(a), &progress);
+    bar.finish();
     if (a.json) {
         out << result_to_json(pb, objective, a.algo, r, a.history).dump(2) << "\n";
     } else {
@@ -206,6 +228,51 @@ int cmd_solve(const SolveArgs& a, std::ostream& out) {
         }
     }
     return r.best.empty() || !r.metrics.feasible ? exit_no_plan : exit_ok;
+}
+
+struct CompareArgs {
+    std::string path, algos = "cs,ihs,ga", objective = "lakshman", preset, sweep;
+    std::vector<std::string> params;
+    int runs = 30, threads = 1;
+    std::uint64_t seed = 1;
+    double seconds = 0;
+    std::uint64_t evaluations = 0;
+    bool json = false, history = false;
+};
+
+int cmd_compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
+    const auto loaded = load(a.path);
+    const Problem& pb = loaded->problem;
+    const Objective objective = make_objective(a.objective, pb);
+    CompareConfig config;
+    std::stringstream list(a.algos);
+    std::string id;
+    while (std::getline(list, id, ',')) {
+        find_solver(id);
+        config.algorithms.push_back(id);
+    }
+    if (config.algorithms.empty()) throw UsageError("--algos: no algorithm given");
+    config.runs = a.runs;
+    config.base_seed = a.seed;
+    config.threads = a.threads;
+    config.preset = a.preset;
+    config.params = a.params;
+    config.stop.max_seconds = a.seconds;
+    config.stop.max_evaluations = a.evaluations;
+    ProgressBar bar(err, show_progress && !a.json);
+    auto progress = [&](int done, int total, double best) {
+        bar.update(static_cast<double>(done) / total, fmt::format("{:.6g} ({}/{} runs)", best, done, total));
+    };
+    if (!a.sweep.empty()) {
+        const auto rows = run_sweep(pb, objective, config, a.sweep, progress);
+        bar.finish();
+        out << (a.json ? sweep_to_json(a.sweep, rows).dump(2) + "\n" : format_sweep(a.sweep, objective, rows));
+        return exit_ok;
+    }
+    const CompareReport report = run_comparison(pb, objective, config, progress);
+    bar.finish();
+    out << (a.json ? comparison_to_json(pb, report, a.history).dump(2) + "\n" : format_comparison(report));
+    return exit_ok;
 }
 
 int cmd_algorithms(bool as_json, std::ostream& out) {
@@ -262,14 +329,16 @@ int cmd_objectives(bool as_json, std::ostream& out) {
 
 }  // namespace
 
-int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
     CLI::App app{"asmplan: robotic assembly planning — tools, sequences, robot programs"};
     app.name("asmplan");
     app.require_subcommand(1);
     app.footer("Exit codes: 0 ok, 1 no feasible plan, 2 bad input or usage.");
 
     bool json_out = false;
+    bool quiet = false;
     std::string path;
+    app.add_flag("--quiet,-q", quiet, "no progress output");
 
     auto* check = app.add_subcommand("check", "Validate a product file and report what it holds");
     check->add_option("PRODUCT", path, "product JSON file")->required();
@@ -304,6 +373,25 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     solve->add_flag("--json", solve_args.json, "machine-readable output");
     solve->footer("Example: asmplan solve data/products/punching_machine.json --algo exact --objective lakshman --list 5");
 
+    CompareArgs compare_args;
+    auto* compare = app.add_subcommand("compare", "Run several algorithms many times: the table of seeds/000 Table 2");
+    compare->add_option("PRODUCT", compare_args.path, "product JSON file")->required();
+    compare->add_option("--algos", compare_args.algos, "comma-separated algorithm ids")->capture_default_str();
+    compare->add_option("--objective,-o", compare_args.objective, "objective spec NAME[:key=value,...]")
+        ->capture_default_str();
+    compare->add_option("--runs", compare_args.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));
+    compare->add_option("--seed", compare_args.seed, "seed of run 0; run r uses seed + r")->capture_default_str();
+    compare->add_option("--threads", compare_args.threads, "worker threads (results do not depend on it)")
+        ->check(CLI::Range(1, 256));
+    compare->add_option("--param,-p", compare_args.params, "key=value for every algorithm that has it, or algo.key=value");
+    compare->add_option("--preset", compare_args.preset, "preset for every algorithm that has it, e.g. paper");
+    compare->add_option("--sweep", compare_args.sweep, "key=v1,v2,...: a parameter sweep (seeds/000 Table 1)");
+    compare->add_option("--time-limit", compare_args.seconds, "per run, seconds (0: none)")->check(CLI::NonNegativeNumber);
+    compare->add_option("--max-evaluations", compare_args.evaluations, "per run (0: none)");
+    compare->add_flag("--history", compare_args.history, "include convergence histories in --json output");
+    compare->add_flag("--json", compare_args.json, "machine-readable output with every run");
+    compare->footer("Example: asmplan compare data/products/punching_machine.json --algos cs,ihs,ga --runs 30 --threads 2");
+
     auto* algorithms = app.add_subcommand("algorithms", "List the algorithms, their parameters and papers");
     algorithms->add_flag("--json", json_out, "machine-readable output");
     auto* objectives_cmd = app.add_subcommand("objectives", "List the objective presets and their parameters");
@@ -327,7 +415,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     try {
         if (check->parsed()) return cmd_check(path, json_out, out);
         if (eval->parsed()) return cmd_eval(path, sequence, objectives, json_out, out);
-        if (solve->parsed()) return cmd_solve(solve_args, out);
+        if (solve->parsed()) return cmd_solve(solve_args, out, err, terminal && !quiet);
+        if (compare->parsed()) return cmd_compare(compare_args, out, err, terminal && !quiet);
         if (algorithms->parsed()) return cmd_algorithms(json_out, out);
         if (objectives_cmd->parsed()) return cmd_objectives(json_out, out);
     } catch (const InputError& e) {

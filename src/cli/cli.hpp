@@ -12,6 +12,7 @@ inline constexpr int exit_ok = 0;
 inline constexpr int exit_no_plan = 1;
 inline constexpr int exit_bad_input = 2;
 
-int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// `terminal`: stderr is a terminal, so progress may be drawn there.
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal = false);
 
 }  // namespace asmplan

@@ -72,4 +72,15 @@ struct Problem {
 
 Problem compile_problem(const Product& product);
 
+// Whether `sequence` (0-based) can be built step by step: a cheap constraint check that solvers
+// do not count as an objective evaluation.
+inline bool is_feasible(const Problem& pb, const std::vector<int>& sequence) {
+    PartMask assembled = 0;
+    for (int p : sequence) {
+        if (!pb.insertion_directions(p, assembled)) return false;
+        assembled |= bit_of(p);
+    }
+    return assembled == pb.all;
+}
+
 }  // namespace asmplan

@@ -29,6 +29,7 @@
 #include <unordered_map>
 
 #include "constraints/feasibility.hpp"
+#include "objective/step_cost.hpp"
 
 namespace asmplan {
 
@@ -55,30 +56,19 @@ struct Step {
     double cost;
 };
 
-// The cost of appending `next` to a prefix ending in state `from` over set `assembled`, or
-// nullopt when `next` cannot be added there.
+// The cost of the prefix ending in `next` after state `from` over set `assembled` (the DP
+// transition), or nullopt when `next` cannot be added there.
 std::optional<Step> step(const Problem& pb, const LinearWeights& w, PartMask assembled, const State* from, int next) {
-    const std::uint8_t dirs = pb.insertion_directions(next, assembled);
-    if (!dirs) return std::nullopt;
-    const auto ni = static_cast<std::size_t>(next);
-    Step s{0, 0, 0};
-    if (!from) {
-        s.dir_run = dirs;
-        s.tool_run = pb.tool_mask[ni];
-        s.cost = next == pb.base ? -w.base_first : 0.0;
-        return s;
+    PrefixState prefix;
+    prefix.assembled = assembled;
+    if (from) {
+        prefix.last = from->last;
+        prefix.dir_run = from->dir_run;
+        prefix.tool_run = from->tool_run;
     }
-    const auto li = static_cast<std::size_t>(from->last);
-    s.dir_run = from->dir_run;
-    s.tool_run = from->tool_run;
-    const bool dchange = advance_run(s.dir_run, dirs);
-    const bool tchange = advance_run(s.tool_run, pb.tool_mask[ni]);
-    s.cost = from->cost + w.direction * dchange + w.tool * tchange +
-             w.operation * (pb.operation[li] != pb.operation[ni]) - w.stability * pb.stability[li][ni] +
-             w.transition * pb.transition[li][ni];
-    if (w.separation != 0 && !pb.subassembly_mask.empty())
-        s.cost += w.separation * pb.separation(from->last, next, assembled);
-    return s;
+    const auto a = append(pb, w, prefix, next);
+    if (!a) return std::nullopt;
+    return Step{a->state.dir_run, a->state.tool_run, (from ? from->cost : 0.0) + a->cost};
 }
 
 // The least any single step after the first can cost: a valid per-step lower bound.

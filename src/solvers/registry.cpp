@@ -5,11 +5,45 @@
 #include <cmath>
 
 #include "model/errors.hpp"
+#include "solvers/ant_colony.hpp"
+#include "solvers/cuckoo_search.hpp"
 #include "solvers/exact.hpp"
+#include "solvers/genetic_algorithm.hpp"
+#include "solvers/genetic_simulated_annealing.hpp"
+#include "solvers/harmony_search.hpp"
+#include "solvers/improved_cuckoo_search.hpp"
+#include "solvers/particle_swarm.hpp"
+#include "solvers/random_search.hpp"
+#include "solvers/simulated_annealing.hpp"
 
 namespace asmplan {
 
 const std::vector<SolverInfo>& solver_registry() {
+    const SolverTraits stochastic{false, false, true, true, true};
+    const ParamSpec feasible_space{"feasible_space", 1, 0, 1, true,
+                                   "1: construct and repair into the feasible space; 0: raw permutations as in the paper"};
+    const std::vector<ParamSpec> cuckoo_params{
+        {"nests", 10, 1, 10000, true, "number of nests"},
+        {"iterations", 5000, 0, 1e9, true, "iterations (one cuckoo each)"},
+        {"p_w", 0.1, 0, 1, false, "fraction of worst nests abandoned per iteration"},
+        {"p", 0.9, 0, 1, false, "probability of the least-precedences rule in new eggs"},
+        {"alpha", 1, 0, 1000, false, "Levy step scale"},
+        {"beta", 1.5, 0.3, 1.99, false, "Levy exponent (Mantegna)"},
+        {"levy", 1, 0, 1, true, "1: Levy-distributed number of feasible insert moves; 0: the paper's elementwise step"},
+        {"polish_every", 50, 0, 1e9, true, "insertion descent on the best nest every k iterations (0: never)"},
+        feasible_space};
+    const std::map<std::string, double> cuckoo_paper{{"nests", 10}, {"iterations", 5000}, {"p_w", 0.1}, {"p", 0.9},
+                                                     {"alpha", 1}, {"beta", 1.5}, {"levy", 0}, {"polish_every", 0},
+                                                     {"feasible_space", 0}};
+    std::vector<ParamSpec> ics_params = cuckoo_params;
+    ics_params.insert(ics_params.begin() + 1, ParamSpec{"random_samples", 20, 1, 1e6, true,
+                                                        "random feasible sequences per nest before its descent"});
+    ics_params[2].default_value = 300;  // iterations, as in seeds/001
+    std::map<std::string, double> ics_paper = cuckoo_paper;
+    ics_paper["iterations"] = 300;
+    ics_paper["random_samples"] = 20;
+    ics_paper["feasible_space"] = 1;  // the random search of seeds/001 yields feasible sequences
+
     static const std::vector<SolverInfo> table{
         {"exact", "Exact dynamic programme",
          "DP over feasible partial sequences: proven optimum, number of optimal and feasible sequences",
@@ -18,6 +52,101 @@ const std::vector<SolverInfo>& solver_registry() {
          {{"max_states", 2e7, 1, 1e10, true, "memory budget in DP states (about 64 bytes each)"}},
          {},
          [] { return std::make_unique<ExactSolver>(); }},
+        {"ga", "Genetic algorithm", "tournament selection, cut-and-crossfill crossover, swap mutation, elitism",
+         "seeds/003 'Genetic Algorithm', Appendix [3] (pyevolve GSimpleGA)", stochastic,
+         {{"population", 16, 2, 1e6, true, "population size"},
+          {"generations", 200, 0, 1e9, true, "generations"},
+          {"crossover_rate", 0.9, 0, 1, false, "cut-and-crossfill probability"},
+          {"mutation_rate", 0.1, 0, 1, false, "per gene: a swap (paper) or a feasible insert move (default)"},
+          {"tournament", 3, 1, 1000, true, "tournament size"},
+          {"elitism", 1, 0, 1000, true, "best individuals kept"},
+          feasible_space},
+         {{"paper", {{"population", 60}, {"generations", 200}, {"crossover_rate", 0.9}, {"mutation_rate", 0.02},
+                     {"tournament", 2}, {"elitism", 1}, {"feasible_space", 0}},
+           "seeds/003: population 60, 200 generations, crossover 0.9, swap mutation 0.02, raw permutations"}},
+         [] { return std::make_unique<GeneticAlgorithm>(); }},
+        {"sa", "Simulated annealing", "Metropolis acceptance of moves under geometric cooling",
+         "seeds/004 section 4.4", stochastic,
+         {{"initial_temperature", 0, 0, 1e12, false, "T0; 0: from the objective's scale"},
+          {"cooling", 0.9, 0.01, 0.9999, false, "T <- cooling * T per step"},
+          {"markov_length", 25, 1, 1e9, true, "moves per temperature"},
+          {"cooling_steps", 150, 0, 1e9, true, "number of temperatures"},
+          feasible_space},
+         {{"paper", {{"initial_temperature", 1000}, {"cooling", 0.85}, {"markov_length", 500}, {"cooling_steps", 150},
+                     {"feasible_space", 0}},
+           "seeds/004: T0 1000, Markov chain 500, 150 coolings, swap moves; cooling 0.85 assumed (not given)"}},
+         [] { return std::make_unique<SimulatedAnnealing>(); }},
+        {"gsa", "Genetic simulated annealing", "GA whose children are refined by annealing chains of sub-sequence moves",
+         "seeds/004 section 3", stochastic,
+         {{"population", 8, 2, 1e6, true, "population size"},
+          {"generations", 500, 0, 1e9, true, "generations"},
+          {"crossover_rate", 0.5, 0, 1, false, "cut-and-crossfill probability"},
+          {"mutation_rate", 0.1, 0, 1, false, "swap probability per gene"},
+          {"initial_temperature", 0, 0, 1e12, false, "T0; 0: from the objective's scale"},
+          {"cooling", 0.75, 0.01, 0.9999, false, "T <- cooling * T per generation"},
+          {"markov_length", 5, 0, 1e9, true, "annealing moves per child"},
+          {"cooling_steps", 65, 0, 1e9, true, "coolings before the chains turn greedy"},
+          feasible_space},
+         {{"paper", {{"population", 24}, {"generations", 500}, {"crossover_rate", 0.5}, {"mutation_rate", 0.1},
+                     {"initial_temperature", 100}, {"cooling", 0.75}, {"markov_length", 40}, {"cooling_steps", 65},
+                     {"feasible_space", 0}},
+           "seeds/004 4.5 schedule 2: population 24, pc 0.5, pm 0.1, T0 100, C 0.75, L 40, 65 coolings, 500 generations"}},
+         [] { return std::make_unique<GeneticSimulatedAnnealing>(); }},
+        {"cs", "Discrete cuckoo search", "Levy-flight eggs, abandonment of worst nests, least-precedences new eggs",
+         "seeds/000 section 2.2", stochastic, cuckoo_params,
+         {{"paper", cuckoo_paper, "seeds/000: 10 nests, p_w 0.1, p 0.9, elementwise Levy step with repair, raw permutations"}},
+         [] { return std::make_unique<CuckooSearch>(); }},
+        {"ics", "Improved cuckoo search", "cuckoo search started from random-search local optima", "seeds/001 section 2",
+         stochastic, ics_params,
+         {{"paper", ics_paper, "seeds/001: 300 iterations; cuckoo settings of seeds/000"}},
+         [] { return std::make_unique<ImprovedCuckooSearch>(); }},
+        {"aco", "Ant colony (Wang et al. 2005)", "ants over (part, direction) operations; eta 1 / 0.2; local and global updates",
+         "seeds/003 'Ant colony optimization' after Wang, Liu, Zhong 2005", stochastic,
+         {{"ants", 10, 1, 1e6, true, "ants per iteration"},
+          {"iterations", 200, 0, 1e9, true, "iterations"},
+          {"beta", 2, 0, 100, false, "weight of the heuristic information"},
+          {"rho", 0.1, 0, 1, false, "local evaporation"},
+          {"gamma", 0.1, 0, 1, false, "global decay"},
+          {"q", 1, 0, 1e9, false, "deposit Q / (R + 1)"},
+          {"tau0", 1, 1e-9, 1e9, false, "initial pheromone"},
+          {"eta_same", 1, 1e-9, 1e9, false, "eta when the direction is kept"},
+          {"eta_changed", 0.2, 1e-9, 1e9, false, "eta when it changes"},
+          {"tools", 1, 0, 1, true, "1: eta and R also count tool changes; 0: directions only (the paper)"}},
+         {{"paper", {{"ants", 10}, {"iterations", 200}, {"beta", 2}, {"rho", 0.1}, {"gamma", 0.1}, {"q", 1}, {"tau0", 1},
+                     {"eta_same", 1}, {"eta_changed", 0.2}, {"tools", 0}},
+           "Wang et al. 2005 via seeds/003: eta 1 / 0.2 on direction changes, R = reorientations"}},
+         [] { return std::make_unique<AntColony>(); }},
+        {"pso", "Discrete particle swarm", "swap-sequence velocities towards personal and swarm bests",
+         "seeds/003 'Particle swarm optimization' (made convergent)", stochastic,
+         {{"particles", 20, 1, 1e6, true, "swarm size"},
+          {"iterations", 200, 0, 1e9, true, "iterations"},
+          {"w", 0.5, 0, 1, false, "probability of keeping each old swap"},
+          {"c1", 0.5, 0, 1, false, "probability of each swap towards the personal best"},
+          {"c2", 0.5, 0, 1, false, "probability of each swap towards the swarm best"},
+          {"max_velocity", 16, 1, 1e6, true, "longest velocity (swaps)"},
+          {"swap_velocity", 1, 0, 1, true, "1: swap sequences with repair; 0: the paper's integer update"}},
+         {{"paper", {{"particles", 20}, {"iterations", 200}, {"w", 1}, {"c1", 1}, {"c2", 1}, {"max_velocity", 16},
+                     {"swap_velocity", 0}},
+           "seeds/003: omega = phi_p = phi_g = 1 on integer positions, repeats repaired"}},
+         [] { return std::make_unique<ParticleSwarm>(); }},
+        {"ihs", "Improved harmony search", "opposition-based initial memory, pitch adjustment, local search",
+         "Li et al. 2016 (seeds/000 ref. [12], its comparator)", stochastic,
+         {{"hms", 10, 1, 1e6, true, "harmony memory size"},
+          {"iterations", 5000, 0, 1e9, true, "improvisations"},
+          {"hmcr", 0.9, 0, 1, false, "memory consideration rate"},
+          {"par", 0.3, 0, 1, false, "pitch adjustment rate"},
+          {"opposition", 1, 0, 1, true, "opposition-based initial memory"},
+          {"local_search_every", 50, 0, 1e9, true, "insertion descent on the best harmony every k iterations (0: never)"},
+          feasible_space},
+         {{"paper", {{"hms", 10}, {"iterations", 5000}, {"hmcr", 0.9}, {"par", 0.3}, {"opposition", 1},
+                     {"local_search_every", 50}, {"feasible_space", 0}},
+           "features named in seeds/000 (OBL memory, local search); common HS values; raw permutations"}},
+         [] { return std::make_unique<HarmonySearch>(); }},
+        {"random", "Random search", "independent random feasible sequences: the baseline", "the control of every comparison",
+         stochastic,
+         {{"samples", 10000, 0, 1e12, true, "sequences drawn"}},
+         {},
+         [] { return std::make_unique<RandomSearch>(); }},
     };
     return table;
 }

@@ -81,6 +81,7 @@ struct SolveResult {
     Metrics metrics;
     double cost = 0;        // objective cost, smaller is better
     double value = 0;       // objective value in the objective's own sense
+    double population_mean_value = 0;  // mean value of the solutions held at the end
     std::uint64_t evaluations = 0;
     std::uint64_t iterations = 0;
     std::uint64_t evaluations_to_best = 0;

@@ -1,0 +1,83 @@
+// Experiments in the form of the papers' tables: independent runs of several algorithms on the
+// same product and objective (seeds/000 Table 2), and parameter sweeps (seeds/000 Table 1).
+//
+// Runs are independent and seeded seed_r = base_seed + r, so a run's result does not depend on
+// which thread ran it or how many threads there were.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "solvers/registry.hpp"
+
+namespace asmplan {
+
+struct CompareConfig {
+    std::vector<std::string> algorithms;
+    int runs = 30;
+    std::uint64_t base_seed = 1;
+    int threads = 1;
+    StopCondition stop;  // per run
+    std::string preset;  // applied to every algorithm that has it
+    // "key=value" applies to every algorithm with that parameter; "algo.key=value" to one.
+    std::vector<std::string> params;
+    double exact_seconds = 10;  // budget of the exact solver that supplies the optimum
+};
+
+struct RunRecord {
+    std::string algorithm;
+    int run = 0;
+    std::uint64_t seed = 0;
+    SolveResult result;
+    bool reached_optimum = false;
+};
+
+struct AlgorithmSummary {
+    std::string algorithm;
+    double best_value = 0;           // best over runs, in the objective's own sense
+    double mean_average_value = 0;   // mean over runs of the final population's mean value
+    double mean_best_value = 0;      // mean over runs of each run's best
+    int runs_optimal = 0;
+    double success_percent = 0;
+    double mean_evaluations_to_best = 0;
+    double mean_seconds_to_best = 0;
+    double median_seconds_to_optimum = -1;  // over the runs that reached it; -1 when none did
+    double evaluations_per_second = 0;
+    int runs_feasible = 0;
+};
+
+struct CompareReport {
+    std::string product;
+    Objective objective;
+    std::optional<double> optimum_value;  // proven by the exact solver
+    std::string optimum_source;           // "exact" or "best found (not proven)"
+    double reference_value = 0;           // the optimum, or the best found over all runs
+    std::vector<AlgorithmSummary> summaries;
+    std::vector<RunRecord> runs;
+};
+
+// Progress: called from worker threads with (runs done, runs total, best cost so far).
+using CompareProgress = std::function<void(int, int, double)>;
+
+CompareReport run_comparison(const Problem& pb, const Objective& objective, const CompareConfig& config,
+                             const CompareProgress& progress = {});
+
+std::string format_comparison(const CompareReport& report);
+nlohmann::json comparison_to_json(const Problem& pb, const CompareReport& report, bool with_history);
+
+// seeds/000 Table 1: for each value of one parameter, `runs` runs of each algorithm.
+struct SweepRow {
+    std::string algorithm;
+    std::string value;
+    AlgorithmSummary summary;
+};
+std::vector<SweepRow> run_sweep(const Problem& pb, const Objective& objective, const CompareConfig& config,
+                                const std::string& sweep, const CompareProgress& progress = {});
+std::string format_sweep(const std::string& sweep, const Objective& objective, const std::vector<SweepRow>& rows);
+nlohmann::json sweep_to_json(const std::string& sweep, const std::vector<SweepRow>& rows);
+
+}  // namespace asmplan

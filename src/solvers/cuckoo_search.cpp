@@ -1,0 +1,117 @@
+// Discrete cuckoo search: Levy-flight eggs, replacement of a random nest, abandonment of the
+// worst nests and new eggs built by the least-precedences rule.
+//
+// Each iteration: an egg other than the best is modified by a Levy flight and repaired; it
+// replaces a randomly chosen nest if better; then the fraction p_w of worst nests is thrown out
+// and rebuilt: the next part is, with probability p, the one with the fewest precedences, else a
+// random one. The best nest always survives.
+//
+// Reference: seeds/000 section 2.2 (Figure 2; "Proposed implementation of Levy flight";
+// "Proposed strategy for new cuckoo egg generation"); after Yang and Deb 2010. Defaults of the
+// paper: 10 nests, p_w = 0.1, p = 0.9; its best was found after 3,421 iterations.
+// `--preset paper`: the Levy flight adds alpha * Levy to every element (the part number) of
+// the egg, rounds, and repairs repeats (ops::repair_permutation, Figure 3 as its text
+// describes it); new eggs use the rule on all parts not yet placed, so they may be infeasible.
+//
+// Departures in the defaults (feasible_space = 1, levy = moves): adding real steps to part
+// numbers moves parts to the positions of other parts with similar numbers, which carries no
+// meaning for a sequence; instead the Levy step sets how many random feasible insert moves the
+// egg undergoes (1 + floor(alpha * |Levy|), at most n): mostly small changes, rarely large
+// jumps, which is what a Levy flight is for. Eggs are repaired into the feasible space and the
+// least-precedences rule draws among the parts that can be added next. The best nest is
+// polished by an insertion descent every `polish_every` iterations (0: never).
+//
+// Budget: 1 + ceil(p_w * nests) evaluations per iteration, plus the descents.
+#include "solvers/cuckoo_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "solvers/operators.hpp"
+
+namespace asmplan {
+
+double levy_step(double beta, Rng& rng) {
+    const double sigma = std::pow(std::tgamma(1 + beta) * std::sin(std::numbers::pi * beta / 2) /
+                                      (std::tgamma((1 + beta) / 2) * beta * std::pow(2.0, (beta - 1) / 2)),
+                                  1 / beta);
+    std::normal_distribution<double> normal(0, 1);
+    const double u = normal(rng) * sigma;
+    const double v = normal(rng);
+    return u / std::pow(std::fabs(v), 1 / beta);
+}
+
+SolveResult cuckoo_search_from(const Problem& pb, const ParamValues& params, Rng& rng, RunTracker& tracker,
+                               std::vector<std::vector<int>> nests, std::vector<double> costs) {
+    const int size = static_cast<int>(nests.size());
+    const int iterations = int_param(params, "iterations");
+    const double pw = param(params, "p_w"), p = param(params, "p");
+    const double alpha = param(params, "alpha"), beta = param(params, "beta");
+    const bool feasible_space = param(params, "feasible_space") != 0;
+    const bool levy_moves = param(params, "levy") != 0;
+    const int polish_every = int_param(params, "polish_every");
+    const int abandon = size > 1 ? std::max(1, static_cast<int>(std::ceil(pw * size))) : 0;
+    std::uniform_int_distribution<int> member(0, std::max(0, size - 1));
+    auto best_index = [&] {
+        return static_cast<int>(std::min_element(costs.begin(), costs.end()) - costs.begin());
+    };
+    for (int it = 0; it < iterations && size > 0 && !tracker.should_stop(); ++it) {
+        // A cuckoo: a Levy flight from an egg other than the best.
+        const int best = best_index();
+        int i = member(rng);
+        if (size > 1)
+            while (i == best) i = member(rng);
+        std::vector<int> egg = nests[static_cast<std::size_t>(i)];
+        if (levy_moves) {
+            const int moves = std::min(pb.n, 1 + static_cast<int>(std::floor(alpha * std::fabs(levy_step(beta, rng)))));
+            for (int m = 0; m < moves; ++m) ops::random_feasible_move(pb, egg, rng);
+        } else {
+            for (int& v : egg) v = static_cast<int>(std::lround(v + alpha * levy_step(beta, rng)));
+            for (int& v : egg) v = std::clamp(v, 0, pb.n - 1);
+            ops::repair_permutation(egg, pb.n);
+            if (feasible_space) ops::repair_precedence(pb, egg);
+        }
+        const double egg_cost = tracker.evaluate(egg);
+        const int j = member(rng);
+        if (egg_cost < costs[static_cast<std::size_t>(j)]) {
+            nests[static_cast<std::size_t>(j)] = std::move(egg);
+            costs[static_cast<std::size_t>(j)] = egg_cost;
+        }
+        // Abandon the worst nests and build new ones.
+        std::vector<int> order(static_cast<std::size_t>(size));
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return costs[static_cast<std::size_t>(a)] > costs[static_cast<std::size_t>(b)]; });
+        for (int k = 0; k < abandon && !tracker.should_stop(); ++k) {
+            const auto w = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+            if (static_cast<int>(w) == best_index()) continue;
+            nests[w] = ops::least_precedences(pb, rng, p, feasible_space);
+            costs[w] = tracker.evaluate(nests[w]);
+        }
+        if (polish_every > 0 && (it + 1) % polish_every == 0) {
+            const auto b = static_cast<std::size_t>(best_index());
+            costs[b] = ops::insertion_descent(pb, tracker, nests[b], costs[b], rng);
+        }
+        tracker.next_iteration();
+    }
+    tracker.set_final_population(costs);
+    return tracker.finish();
+}
+
+SolveResult CuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
+                                const SolverOptions& options, const ParamValues& params, Observer* observer) const {
+    Rng rng(options.seed);
+    RunTracker tracker(pb, obj, stop, observer);
+    const bool feasible_space = param(params, "feasible_space") != 0;
+    std::vector<std::vector<int>> nests;
+    std::vector<double> costs;
+    // seeds/000 starts from a random population, feasible or not.
+    for (int k = 0; k < int_param(params, "nests") && !tracker.should_stop(); ++k) {
+        nests.push_back(feasible_space ? ops::random_feasible(pb, rng) : ops::random_permutation(pb.n, rng));
+        costs.push_back(tracker.evaluate(nests.back()));
+    }
+    return cuckoo_search_from(pb, params, rng, tracker, std::move(nests), std::move(costs));
+}
+
+}  // namespace asmplan

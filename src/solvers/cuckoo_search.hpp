@@ -1,0 +1,22 @@
+#pragma once
+#include <functional>
+
+#include "solvers/run_tracker.hpp"
+#include "solvers/solver.hpp"
+namespace asmplan {
+
+class CuckooSearch final : public Solver {
+public:
+    SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverOptions&, const ParamValues&,
+                      Observer*) const override;
+};
+
+// The discrete cuckoo search loop of seeds/000, from the given initial nests; shared with the
+// improved cuckoo search of seeds/001, which differs only in its initial nests.
+SolveResult cuckoo_search_from(const Problem& pb, const ParamValues& params, Rng& rng, RunTracker& tracker,
+                               std::vector<std::vector<int>> nests, std::vector<double> costs);
+
+// A Levy-distributed step (Mantegna's algorithm with exponent beta), as in Yang and Deb 2010.
+double levy_step(double beta, Rng& rng);
+
+}  // namespace asmplan

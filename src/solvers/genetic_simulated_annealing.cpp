@@ -1,0 +1,131 @@
+// Genetic simulated annealing: a GA whose children are refined by annealing Markov chains of
+// sub-sequence moves, under one cooling schedule for the whole population.
+//
+// Each generation: tournament selection, cut-and-crossfill with probability crossover_rate,
+// swap mutation with probability mutation_rate, then for every child a Markov chain of
+// `markov_length` sub-sequence moves (shift, reverse, or shift-and-reverse, seeds/004 section
+// 3.2) accepted by the Metropolis rule at the current temperature; the child replaces its
+// parent when accepted against it. After each generation T <- cooling * T until
+// `cooling_steps` coolings, then the chains run greedily (T = 0).
+//
+// Reference: seeds/004 section 3 (procedure, generation mechanisms) and 4.5: population 24,
+// crossover 0.5, mutation 0.1, T0 = 100, cooling 0.75, Markov chain length 40, 65 coolings,
+// 500 generations (the second of its three schedules). `--preset paper`.
+//
+// Departures: the genome of seeds/004 also carries a tool and a direction per part (with their
+// own mutation rates); asmplan decodes the best tool and direction for every order exactly
+// (objective/metrics.hpp), so those genes are dropped — no choice they could make is better.
+// In the defaults the population stays in the feasible space (crossover children are repaired;
+// mutation moves a part to another feasible position, as in `ga`; the chains draw sub-sequence
+// moves until one keeps the sequence feasible), and T0 follows the objective's scale (annealing::adaptive_temperature), as in
+// `sa`. The paper
+// favours mechanism 2 (reverse); moves are drawn shift 1/4, reverse 1/2, shift-and-reverse 1/4.
+//
+// Budget: population * (1 + markov_length) evaluations per generation.
+#include "solvers/genetic_simulated_annealing.hpp"
+
+#include "solvers/annealing_schedule.hpp"
+
+namespace asmplan {
+
+namespace {
+
+void subsequence_move(std::vector<int>& seq, Rng& rng) {
+    const int n = static_cast<int>(seq.size());
+    if (n < 2) return;
+    std::uniform_int_distribution<int> pos(0, n - 1);
+    int a = pos(rng), b = pos(rng);
+    if (a > b) std::swap(a, b);
+    const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
+    if (kind == 1 || kind == 2) {
+        ops::reverse_subsequence(seq, a, b);
+        if (kind == 2) return;
+    }
+    const int rest = n - (b - a + 1);
+    const int to = std::uniform_int_distribution<int>(0, rest)(rng);
+    if (kind == 3) ops::reverse_subsequence(seq, a, b);
+    ops::shift_subsequence(seq, a, b, to);
+}
+
+// A sub-sequence move that keeps the sequence feasible: random moves are drawn until one is
+// (a constraint check each); after 20 misses a single part moves instead.
+void feasible_subsequence_move(const Problem& pb, std::vector<int>& seq, Rng& rng) {
+    for (int attempt = 0; attempt < 20; ++attempt) {
+        std::vector<int> trial = seq;
+        subsequence_move(trial, rng);
+        if (trial != seq && is_feasible(pb, trial)) {
+            seq = std::move(trial);
+            return;
+        }
+    }
+    ops::random_feasible_move(pb, seq, rng);
+}
+
+}  // namespace
+
+SolveResult GeneticSimulatedAnnealing::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
+                                             const SolverOptions& options, const ParamValues& params,
+                                             Observer* observer) const {
+    Rng rng(options.seed);
+    RunTracker tracker(pb, obj, stop, observer);
+    const int size = std::max(2, int_param(params, "population"));
+    const int generations = int_param(params, "generations");
+    const double pc = param(params, "crossover_rate"), pm = param(params, "mutation_rate");
+    const int chain = int_param(params, "markov_length");
+    const int coolings = int_param(params, "cooling_steps");
+    const double cooling = param(params, "cooling");
+    const bool feasible_space = param(params, "feasible_space") != 0;
+    std::uniform_real_distribution<double> unit(0, 1);
+    std::uniform_int_distribution<int> member(0, size - 1);
+
+    std::vector<std::vector<int>> pop;
+    std::vector<double> cost;
+    for (int k = 0; k < size && !tracker.should_stop(); ++k) {
+        pop.push_back(feasible_space ? ops::random_feasible(pb, rng) : ops::random_permutation(pb.n, rng));
+        cost.push_back(tracker.evaluate(pop.back()));
+    }
+    double temperature = param(params, "initial_temperature");
+    if (temperature <= 0 && !pop.empty())
+        temperature = annealing::adaptive_temperature(pb, tracker, pop.front(), cost.front(), rng, 20);
+    for (int g = 0; g < generations && static_cast<int>(pop.size()) == size && !tracker.should_stop(); ++g) {
+        for (int k = 0; k < size && !tracker.should_stop(); ++k) {
+            // Crossover and mutation build the chain's starting point from parent k and a mate.
+            int mate = member(rng);
+            const int rival = member(rng);
+            if (cost[static_cast<std::size_t>(rival)] < cost[static_cast<std::size_t>(mate)]) mate = rival;
+            std::vector<int> child = pop[static_cast<std::size_t>(k)];
+            if (pb.n > 1 && unit(rng) < pc)
+                child = ops::cut_crossfill(child, pop[static_cast<std::size_t>(mate)],
+                                           std::uniform_int_distribution<int>(1, pb.n - 1)(rng));
+            if (feasible_space) {
+                ops::repair_precedence(pb, child);
+                for (int gene = 0; gene < pb.n; ++gene)
+                    if (unit(rng) < pm) ops::random_feasible_move(pb, child, rng);
+            } else {
+                ops::swap_mutation(child, pm, rng);
+            }
+            double child_cost = tracker.evaluate(child);
+            // The annealing chain on the child.
+            for (int m = 0; m < chain && !tracker.should_stop(); ++m) {
+                std::vector<int> trial = child;
+                if (feasible_space) feasible_subsequence_move(pb, trial, rng);
+                else subsequence_move(trial, rng);
+                const double c = tracker.evaluate(trial);
+                if (annealing::accept(c - child_cost, temperature, rng)) {
+                    child = std::move(trial);
+                    child_cost = c;
+                }
+            }
+            if (annealing::accept(child_cost - cost[static_cast<std::size_t>(k)], temperature, rng)) {
+                pop[static_cast<std::size_t>(k)] = std::move(child);
+                cost[static_cast<std::size_t>(k)] = child_cost;
+            }
+        }
+        temperature = g + 1 < coolings ? temperature * cooling : 0.0;
+        tracker.next_iteration();
+    }
+    tracker.set_final_population(cost);
+    return tracker.finish();
+}
+
+}  // namespace asmplan

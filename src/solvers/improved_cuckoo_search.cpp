@@ -1,0 +1,47 @@
+// Improved cuckoo search: the cuckoo search of seeds/000 started from random-search local
+// optima instead of random nests.
+//
+// Each initial nest is the best of `random_samples` random feasible sequences, then improved
+// by an insertion descent to a local optimum; the cuckoo loop (cuckoo_search_from) follows.
+//
+// Reference: seeds/001 section 2 and Figure 1 ("by using random search algorithm a local
+// optimal solution is assigned as the input"). The paper does not say how its random search
+// reaches a local optimum; the descent over insert moves is asmplan's reading of it. The paper
+// runs 300 iterations; `--preset paper` keeps its iteration count with the seeds/000 cuckoo
+// settings.
+//
+// Budget: nests * (random_samples + a descent) evaluations up front, then as `cs`.
+#include "solvers/improved_cuckoo_search.hpp"
+
+#include "solvers/cuckoo_search.hpp"
+#include "solvers/operators.hpp"
+
+namespace asmplan {
+
+SolveResult ImprovedCuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
+                                        const SolverOptions& options, const ParamValues& params,
+                                        Observer* observer) const {
+    Rng rng(options.seed);
+    RunTracker tracker(pb, obj, stop, observer);
+    std::vector<std::vector<int>> nests;
+    std::vector<double> costs;
+    for (int k = 0; k < int_param(params, "nests") && !tracker.should_stop(); ++k) {
+        std::vector<int> best;
+        double best_cost = 0;
+        for (int s = 0; s < std::max(1, int_param(params, "random_samples")) && !tracker.should_stop(); ++s) {
+            std::vector<int> seq = ops::random_feasible(pb, rng);
+            const double c = tracker.evaluate(seq);
+            if (best.empty() || c < best_cost) {
+                best = std::move(seq);
+                best_cost = c;
+            }
+        }
+        if (best.empty()) break;
+        best_cost = ops::insertion_descent(pb, tracker, best, best_cost, rng);
+        nests.push_back(std::move(best));
+        costs.push_back(best_cost);
+    }
+    return cuckoo_search_from(pb, params, rng, tracker, std::move(nests), std::move(costs));
+}
+
+}  // namespace asmplan

@@ -1,0 +1,279 @@
+#include "solvers/operators.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "constraints/feasibility.hpp"
+#include "objective/step_cost.hpp"
+
+namespace asmplan::ops {
+
+std::vector<int> identity(int n) {
+    std::vector<int> s(static_cast<std::size_t>(n));
+    std::iota(s.begin(), s.end(), 0);
+    return s;
+}
+
+std::vector<int> random_permutation(int n, Rng& rng) {
+    std::vector<int> s = identity(n);
+    std::shuffle(s.begin(), s.end(), rng);
+    return s;
+}
+
+namespace {
+
+int pick(Rng& rng, std::size_t count) {
+    return static_cast<int>(std::uniform_int_distribution<std::size_t>(0, count - 1)(rng));
+}
+
+bool coin(Rng& rng, double p) { return std::uniform_real_distribution<double>(0, 1)(rng) < p; }
+
+std::vector<int> fallback_witness(const Problem& pb) {
+    const auto found = find_feasible_sequence(pb);
+    return found.witness ? *found.witness : identity(pb.n);
+}
+
+}  // namespace
+
+std::vector<int> random_feasible(const Problem& pb, Rng& rng) {
+    std::vector<int> candidates;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        std::vector<int> seq;
+        PartMask assembled = 0;
+        while (static_cast<int>(seq.size()) < pb.n) {
+            candidates.clear();
+            for (int p = 0; p < pb.n; ++p)
+                if (!(assembled & bit_of(p)) && pb.insertion_directions(p, assembled)) candidates.push_back(p);
+            if (candidates.empty()) break;
+            const int p = candidates[static_cast<std::size_t>(pick(rng, candidates.size()))];
+            seq.push_back(p);
+            assembled |= bit_of(p);
+        }
+        if (static_cast<int>(seq.size()) == pb.n) return seq;
+    }
+    return fallback_witness(pb);
+}
+
+std::vector<int> greedy_feasible(const Problem& pb, const LinearWeights& w, Rng& rng, double greediness) {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        std::vector<int> seq;
+        PrefixState state;
+        std::vector<std::pair<double, int>> options;
+        std::vector<PrefixState> next_states(static_cast<std::size_t>(pb.n));
+        while (static_cast<int>(seq.size()) < pb.n) {
+            options.clear();
+            for (int p = 0; p < pb.n; ++p) {
+                if (state.assembled & bit_of(p)) continue;
+                if (const auto a = append(pb, w, state, p)) {
+                    options.emplace_back(a->cost, p);
+                    next_states[static_cast<std::size_t>(p)] = a->state;
+                }
+            }
+            if (options.empty()) break;
+            int chosen;
+            if (coin(rng, greediness)) {
+                double least = options.front().first;
+                for (const auto& o : options) least = std::min(least, o.first);
+                std::vector<int> best;
+                for (const auto& o : options)
+                    if (o.first <= least + 1e-12) best.push_back(o.second);
+                chosen = best[static_cast<std::size_t>(pick(rng, best.size()))];
+            } else {
+                chosen = options[static_cast<std::size_t>(pick(rng, options.size()))].second;
+            }
+            seq.push_back(chosen);
+            state = next_states[static_cast<std::size_t>(chosen)];
+        }
+        if (static_cast<int>(seq.size()) == pb.n) return seq;
+    }
+    return fallback_witness(pb);
+}
+
+std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool feasible_only) {
+    std::vector<int> seq;
+    PartMask assembled = 0;
+    std::vector<int> pool;
+    while (static_cast<int>(seq.size()) < pb.n) {
+        pool.clear();
+        for (int q = 0; q < pb.n; ++q)
+            if (!(assembled & bit_of(q)) && (!feasible_only || pb.insertion_directions(q, assembled))) pool.push_back(q);
+        if (pool.empty())  // an interference dead end: continue with any part left
+            for (int q = 0; q < pb.n; ++q)
+                if (!(assembled & bit_of(q))) pool.push_back(q);
+        int chosen;
+        if (coin(rng, p)) {
+            int fewest = pb.n + 1;
+            std::vector<int> ties;
+            for (int q : pool) {
+                const int k = popcount(pb.predecessors[static_cast<std::size_t>(q)]);
+                if (k < fewest) {
+                    fewest = k;
+                    ties.clear();
+                }
+                if (k == fewest) ties.push_back(q);
+            }
+            chosen = ties[static_cast<std::size_t>(pick(rng, ties.size()))];
+        } else {
+            chosen = pool[static_cast<std::size_t>(pick(rng, pool.size()))];
+        }
+        seq.push_back(chosen);
+        assembled |= bit_of(chosen);
+    }
+    return seq;
+}
+
+void repair_permutation(std::vector<int>& seq, int n) {
+    std::vector<char> seen(static_cast<std::size_t>(n), 0);
+    std::vector<std::size_t> repeated;
+    for (std::size_t k = 0; k < seq.size(); ++k) {
+        const int v = seq[k];
+        if (v < 0 || v >= n || seen[static_cast<std::size_t>(v)]) {
+            repeated.push_back(k);
+        } else {
+            seen[static_cast<std::size_t>(v)] = 1;
+        }
+    }
+    std::size_t r = 0;
+    for (int v = 0; v < n && r < repeated.size(); ++v)
+        if (!seen[static_cast<std::size_t>(v)]) seq[repeated[r++]] = v;
+}
+
+void repair_precedence(const Problem& pb, std::vector<int>& seq) {
+    std::vector<int> out;
+    out.reserve(seq.size());
+    std::vector<char> used(seq.size(), 0);
+    PartMask assembled = 0;
+    for (std::size_t placed = 0; placed < seq.size(); ++placed) {
+        std::size_t chosen = seq.size();
+        for (std::size_t k = 0; k < seq.size(); ++k)
+            if (!used[k] && pb.insertion_directions(seq[k], assembled)) {
+                chosen = k;
+                break;
+            }
+        if (chosen == seq.size()) {
+            for (std::size_t k = 0; k < seq.size(); ++k)
+                if (!used[k]) out.push_back(seq[k]);
+            break;
+        }
+        used[chosen] = 1;
+        out.push_back(seq[chosen]);
+        assembled |= bit_of(seq[chosen]);
+    }
+    seq = std::move(out);
+}
+
+void swap_move(std::vector<int>& seq, int i, int j) {
+    std::swap(seq[static_cast<std::size_t>(i)], seq[static_cast<std::size_t>(j)]);
+}
+
+void insert_move(std::vector<int>& seq, int i, int j) {
+    const int v = seq[static_cast<std::size_t>(i)];
+    seq.erase(seq.begin() + i);
+    seq.insert(seq.begin() + j, v);
+}
+
+void shift_subsequence(std::vector<int>& seq, int a, int b, int to) {
+    std::vector<int> block(seq.begin() + a, seq.begin() + b + 1);
+    seq.erase(seq.begin() + a, seq.begin() + b + 1);
+    to = std::clamp(to, 0, static_cast<int>(seq.size()));
+    seq.insert(seq.begin() + to, block.begin(), block.end());
+}
+
+void reverse_subsequence(std::vector<int>& seq, int a, int b) {
+    std::reverse(seq.begin() + a, seq.begin() + b + 1);
+}
+
+void random_feasible_move(const Problem& pb, std::vector<int>& seq, Rng& rng) {
+    const int n = static_cast<int>(seq.size());
+    if (n < 2) return;
+    if (!is_feasible(pb, seq)) {
+        // Outside the feasible space a plain insert move and the repair lead back into it.
+        const int i = pick(rng, static_cast<std::size_t>(n));
+        int j = pick(rng, static_cast<std::size_t>(n - 1));
+        if (j >= i) ++j;
+        insert_move(seq, i, j);
+        repair_precedence(pb, seq);
+        return;
+    }
+    // Try the parts in random order; move the first one that has another feasible position to a
+    // random such position. Each trial is a constraint check, not an evaluation.
+    std::vector<int> parts = identity(n);
+    std::shuffle(parts.begin(), parts.end(), rng);
+    std::vector<int> targets;
+    std::vector<int> trial;
+    for (int i : parts) {
+        targets.clear();
+        for (int j = 0; j < n; ++j) {
+            if (j == i) continue;
+            trial = seq;
+            insert_move(trial, i, j);
+            if (is_feasible(pb, trial)) targets.push_back(j);
+        }
+        if (targets.empty()) continue;
+        insert_move(seq, i, targets[static_cast<std::size_t>(pick(rng, targets.size()))]);
+        return;
+    }
+}
+
+std::vector<int> cut_crossfill(const std::vector<int>& mom, const std::vector<int>& dad, int cut) {
+    std::vector<int> child(mom.begin(), mom.begin() + cut);
+    std::vector<char> in(mom.size(), 0);
+    for (int v : child) in[static_cast<std::size_t>(v)] = 1;
+    for (int v : dad)
+        if (!in[static_cast<std::size_t>(v)]) child.push_back(v);
+    return child;
+}
+
+int swap_mutation(std::vector<int>& seq, double pmut, Rng& rng) {
+    const int n = static_cast<int>(seq.size());
+    if (pmut <= 0 || n < 2) return 0;
+    int swaps = 0;
+    const double expected = pmut * n;
+    if (expected < 1.0) {
+        for (int k = 0; k < n; ++k)
+            if (coin(rng, pmut)) {
+                swap_move(seq, k, pick(rng, static_cast<std::size_t>(n)));
+                ++swaps;
+            }
+    } else {
+        const int count = static_cast<int>(std::lround(expected));
+        for (int k = 0; k < count; ++k) {
+            swap_move(seq, pick(rng, static_cast<std::size_t>(n)), pick(rng, static_cast<std::size_t>(n)));
+            ++swaps;
+        }
+    }
+    return swaps;
+}
+
+double insertion_descent(const Problem& pb, RunTracker& tracker, std::vector<int>& seq, double cost, Rng& rng) {
+    const int n = static_cast<int>(seq.size());
+    bool improved = true;
+    std::vector<int> order = identity(n);
+    while (improved && !tracker.should_stop()) {
+        improved = false;
+        std::shuffle(order.begin(), order.end(), rng);
+        for (int length = 1; length <= 3 && !improved; ++length) {
+            for (int a : order) {
+                const int b = a + length - 1;
+                if (b >= n) continue;
+                for (int to = 0; to <= n - length && !improved; ++to) {
+                    if (to == a) continue;
+                    std::vector<int> trial = seq;
+                    shift_subsequence(trial, a, b, to);
+                    if (!is_feasible(pb, trial)) continue;  // a constraint check, not an evaluation
+                    const double c = tracker.evaluate(trial);
+                    if (c < cost - 1e-12) {
+                        seq = std::move(trial);
+                        cost = c;
+                        improved = true;
+                    }
+                    if (tracker.should_stop()) return cost;
+                }
+                if (improved) break;
+            }
+        }
+    }
+    return cost;
+}
+
+}  // namespace asmplan::ops

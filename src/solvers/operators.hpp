@@ -1,0 +1,73 @@
+// Operators shared by several algorithms: constructions, repairs, moves and crossover.
+// Sequences hold 0-based part indices.
+#pragma once
+
+#include <vector>
+
+#include "objective/objective.hpp"
+#include "solvers/run_tracker.hpp"
+
+namespace asmplan::ops {
+
+std::vector<int> identity(int n);
+std::vector<int> random_permutation(int n, Rng& rng);
+
+// A random feasible sequence: each step picks uniformly among the parts that can be added.
+// Under interference a dead end restarts the construction (then falls back to a witness).
+std::vector<int> random_feasible(const Problem& pb, Rng& rng);
+
+// GRASP-style construction: with probability `greediness` the next part is drawn among the
+// feasible parts of least step cost (LinearWeights), otherwise among all feasible parts.
+std::vector<int> greedy_feasible(const Problem& pb, const LinearWeights& w, Rng& rng, double greediness);
+
+// seeds/000 section 2.2, new eggs: with probability p the next part is the one (not yet placed)
+// with the fewest precedences, otherwise a random part not yet placed. With
+// `feasible_only`, both draws are limited to the parts that can be added now.
+std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool feasible_only);
+
+// Turns a vector of part indices with repeats or gaps into a permutation: the first occurrence
+// of each part stays, repeated positions take the missing parts in increasing order
+// (the repair of seeds/000 Figure 3 as described in its text).
+//   3 1 3 0 1  ->  3 1 2 0 4
+void repair_permutation(std::vector<int>& seq, int n);
+
+// Moves a permutation into the feasible space while keeping its order where it can: at each
+// step the earliest part of `seq` that can be added is placed next (a stable topological
+// order). Under interference a dead end leaves the rest in its order (the result is then
+// infeasible and evaluated as such).
+//   with 4 before 2 required:  2 4 1 3  ->  4 2 1 3
+void repair_precedence(const Problem& pb, std::vector<int>& seq);
+
+// swap: 1 2 3 4 5 (i=1, j=3) -> 1 4 3 2 5
+void swap_move(std::vector<int>& seq, int i, int j);
+// insert: take the element at i and put it at j:  1 2 3 4 5 (i=1, j=3) -> 1 3 4 2 5
+void insert_move(std::vector<int>& seq, int i, int j);
+// shift sub-sequence [a, b] to start at position `to` (seeds/004 mechanism 1):
+//   1 2 3 (4 5 6 7) 8 9 -> 1 (4 5 6 7) 2 3 8 9
+void shift_subsequence(std::vector<int>& seq, int a, int b, int to);
+// reverse sub-sequence [a, b] in place (seeds/004 mechanism 2):
+//   1 2 3 (4 5 6 7) 8 9 -> 1 2 3 (7 6 5 4) 8 9
+void reverse_subsequence(std::vector<int>& seq, int a, int b);
+
+// One random neighbour in the feasible space: a random part moved to a random other position
+// where the sequence stays feasible (from an infeasible sequence: an insert move and repair).
+// Never returns the same feasible sequence unless no part can move at all.
+void random_feasible_move(const Problem& pb, std::vector<int>& seq, Rng& rng);
+
+// Cut-and-crossfill (pyevolve G1DListCrossoverCutCrossfill, used by seeds/003): the child keeps
+// mom[0..cut) and fills the rest with dad's parts in dad's order.
+//   mom 1 2 3 4 5, dad 5 4 3 2 1, cut 2 -> 1 2 5 4 3
+std::vector<int> cut_crossfill(const std::vector<int>& mom, const std::vector<int>& dad, int cut);
+
+// Swap mutation (pyevolve G1DListMutatorSwap): each position swaps with a random position with
+// probability pmut (or round(pmut*n) random swaps when pmut*n >= 1). Returns the swaps made.
+int swap_mutation(std::vector<int>& seq, double pmut, Rng& rng);
+
+// First-improvement descent over block moves (Or-opt: a block of 1, 2 or 3 consecutive parts
+// moved elsewhere, single parts first) kept in the feasible space; stops at a local optimum or
+// when the tracker says stop. Returns the final cost. Blocks matter: on the 14-component
+// product the IHS sequence of seeds/000 is a local optimum for single-part moves, left only by
+// moving the pair (5 6) or the run (11 12 13 14) at once.
+double insertion_descent(const Problem& pb, RunTracker& tracker, std::vector<int>& seq, double cost, Rng& rng);
+
+}  // namespace asmplan::ops

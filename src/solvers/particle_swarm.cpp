@@ -1,0 +1,113 @@
+// Discrete particle swarm: positions are sequences, velocities are lists of swaps.
+//
+// For a particle at x with personal best p and swarm best g, the new velocity keeps each swap
+// of the old one with probability w, then appends each swap of the swap sequence x -> p with
+// probability c1 and of x -> g with probability c2 (a swap sequence a -> b is the list of
+// transpositions that turns a into b, position by position); the position becomes x with the
+// velocity applied, repaired into the feasible space.
+//
+//   x = 1 2 3 4, g = 3 1 2 4: swaps x -> g = (0,2) (1,2): 1 2 3 4 -> 3 2 1 4 -> 3 1 2 4
+//
+// Reference: seeds/003 section "Particle swarm optimization", which writes the continuous
+// update with omega = phi_p = phi_g = 1 on integer positions and then makes the positions
+// distinct; the report states that it does not converge on the motor drive. `--preset paper`
+// is that update (v <- round(v + r_p (p - x) + r_g (g - x)), x <- x + v, clamped, repeats
+// repaired). The default is the swap-sequence form (Clerc 2004; Wang and Liu 2010, seeds/000
+// ref. [8]) with repair, which converges: swaps towards the bests shrink as x approaches them.
+//
+// Budget: `particles` evaluations per iteration.
+#include "solvers/particle_swarm.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solvers/operators.hpp"
+
+namespace asmplan {
+
+namespace {
+
+using Swaps = std::vector<std::pair<int, int>>;
+
+Swaps swaps_to(std::vector<int> x, const std::vector<int>& target) {
+    Swaps swaps;
+    std::vector<int> where(x.size());
+    for (std::size_t k = 0; k < x.size(); ++k) where[static_cast<std::size_t>(x[k])] = static_cast<int>(k);
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        if (x[k] == target[k]) continue;
+        const int j = where[static_cast<std::size_t>(target[k])];
+        swaps.emplace_back(static_cast<int>(k), j);
+        where[static_cast<std::size_t>(x[k])] = j;
+        where[static_cast<std::size_t>(x[static_cast<std::size_t>(j)])] = static_cast<int>(k);
+        std::swap(x[k], x[static_cast<std::size_t>(j)]);
+    }
+    return swaps;
+}
+
+}  // namespace
+
+SolveResult ParticleSwarm::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
+                                 const SolverOptions& options, const ParamValues& params, Observer* observer) const {
+    Rng rng(options.seed);
+    RunTracker tracker(pb, obj, stop, observer);
+    const int size = std::max(1, int_param(params, "particles"));
+    const int iterations = int_param(params, "iterations");
+    const double w = param(params, "w"), c1 = param(params, "c1"), c2 = param(params, "c2");
+    const bool paper = param(params, "swap_velocity") == 0;
+    const auto max_velocity = static_cast<std::size_t>(std::max(1, int_param(params, "max_velocity")));
+    std::uniform_real_distribution<double> unit(0, 1);
+
+    std::vector<std::vector<int>> x, pbest;
+    std::vector<double> cost, pbest_cost;
+    std::vector<Swaps> v(static_cast<std::size_t>(size));
+    std::vector<std::vector<double>> v_real(static_cast<std::size_t>(size), std::vector<double>(static_cast<std::size_t>(pb.n), 0.0));
+    for (int k = 0; k < size && !tracker.should_stop(); ++k) {
+        x.push_back(paper ? ops::random_permutation(pb.n, rng) : ops::random_feasible(pb, rng));
+        cost.push_back(tracker.evaluate(x.back()));
+    }
+    pbest = x;
+    pbest_cost = cost;
+    auto gbest_index = [&] {
+        return static_cast<std::size_t>(std::min_element(pbest_cost.begin(), pbest_cost.end()) - pbest_cost.begin());
+    };
+    for (int it = 0; it < iterations && static_cast<int>(x.size()) == size && !tracker.should_stop(); ++it) {
+        for (std::size_t k = 0; k < x.size() && !tracker.should_stop(); ++k) {
+            const std::vector<int> g = pbest[gbest_index()];
+            if (paper) {
+                const double rp = unit(rng), rg = unit(rng);
+                for (std::size_t d = 0; d < x[k].size(); ++d) {
+                    v_real[k][d] = std::round(v_real[k][d] + rp * (pbest[k][d] - x[k][d]) + rg * (g[d] - x[k][d]));
+                    x[k][d] = std::clamp(static_cast<int>(x[k][d] + v_real[k][d]), 0, pb.n - 1);
+                }
+                ops::repair_permutation(x[k], pb.n);
+            } else {
+                Swaps next;
+                for (const auto& s : v[k])
+                    if (unit(rng) < w) next.push_back(s);
+                for (const auto& s : swaps_to(x[k], pbest[k]))
+                    if (unit(rng) < c1) next.push_back(s);
+                for (const auto& s : swaps_to(x[k], g))
+                    if (unit(rng) < c2) next.push_back(s);
+                if (next.size() > max_velocity) next.resize(max_velocity);
+                if (next.empty() && pb.n > 1) {
+                    // A particle at both bests would stop; a random swap keeps it exploring.
+                    std::uniform_int_distribution<int> pos(0, pb.n - 1);
+                    next.emplace_back(pos(rng), pos(rng));
+                }
+                for (const auto& [a, b] : next) ops::swap_move(x[k], a, b);
+                ops::repair_precedence(pb, x[k]);
+                v[k] = std::move(next);
+            }
+            cost[k] = tracker.evaluate(x[k]);
+            if (cost[k] < pbest_cost[k]) {
+                pbest[k] = x[k];
+                pbest_cost[k] = cost[k];
+            }
+        }
+        tracker.next_iteration();
+    }
+    tracker.set_final_population(cost);
+    return tracker.finish();
+}
+
+}  // namespace asmplan

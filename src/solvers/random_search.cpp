@@ -1,0 +1,29 @@
+// Random search: independent random feasible sequences, the baseline every algorithm must beat.
+//
+// Each sample builds a sequence part by part, drawing uniformly among the parts that can be
+// added next (so every sample is feasible). Not uniform over feasible sequences: orders with
+// more choices early are drawn less often.
+//
+// Reference: the control of the comparisons; seeds/001 seeds its cuckoos from random search.
+// Budget: one evaluation per sample.
+#include "solvers/random_search.hpp"
+
+#include "solvers/operators.hpp"
+
+namespace asmplan {
+
+SolveResult RandomSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
+                                const SolverOptions& options, const ParamValues& params, Observer* observer) const {
+    Rng rng(options.seed);
+    RunTracker tracker(pb, obj, stop, observer);
+    const auto samples = static_cast<std::uint64_t>(param(params, "samples"));
+    double sum = 0;
+    for (std::uint64_t k = 0; k < samples && !tracker.should_stop(); ++k) {
+        sum += tracker.evaluate(ops::random_feasible(pb, rng));
+        tracker.next_iteration();
+    }
+    if (tracker.evaluations()) tracker.set_final_population({sum / static_cast<double>(tracker.evaluations())});
+    return tracker.finish();
+}
+
+}  // namespace asmplan

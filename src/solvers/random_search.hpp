@@ -1,0 +1,9 @@
+#pragma once
+#include "solvers/solver.hpp"
+namespace asmplan {
+class RandomSearch final : public Solver {
+public:
+    SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverOptions&, const ParamValues&,
+                      Observer*) const override;
+};
+}  // namespace asmplan

@@ -1,0 +1,85 @@
+// Book-keeping every stochastic solver shares: counting evaluations, keeping the best sequence,
+// recording the convergence history (one point per improvement), polling the stop condition.
+#pragma once
+
+#include <limits>
+#include <random>
+
+#include "solvers/solver.hpp"
+
+namespace asmplan {
+
+using Rng = std::mt19937_64;
+
+class RunTracker {
+public:
+    RunTracker(const Problem& pb, const Objective& obj, const StopCondition& stop, Observer* observer)
+        : pb_(pb), obj_(obj), stop_(stop), observer_(observer) {}
+
+    // The objective cost of `seq` (smaller is better); counts one evaluation.
+    double evaluate(const std::vector<int>& seq) {
+        const Metrics m = evaluate_metrics(seq);
+        return obj_.cost(m);
+    }
+    Metrics evaluate_metrics(const std::vector<int>& seq) {
+        Metrics m = asmplan::evaluate(pb_, seq);
+        ++evaluations_;
+        const double c = obj_.cost(m);
+        // Ties keep the earlier sequence, so the history is strictly improving.
+        if (best_.empty() || c < best_cost_ - 1e-12 * (1 + std::abs(best_cost_))) {
+            best_cost_ = c;
+            best_ = seq;
+            evaluations_to_best_ = evaluations_;
+            seconds_to_best_ = stop_.elapsed();
+            HistoryPoint h{evaluations_, iterations_, seconds_to_best_, c};
+            history_.push_back(h);
+            if (observer_) observer_->on_improvement(h);
+        }
+        return m;
+    }
+    void next_iteration() { ++iterations_; }
+    bool should_stop() const { return stop_.reached(evaluations_, iterations_, best_cost_); }
+    double best_cost() const { return best_cost_; }
+    const std::vector<int>& best() const { return best_; }
+    std::uint64_t evaluations() const { return evaluations_; }
+    std::uint64_t iterations() const { return iterations_; }
+
+    // The mean objective value of the solutions a solver holds at the end (its population,
+    // nests, memory or current point), for the "mean of the average fitness" of seeds/000 Table 2.
+    void set_final_population(const std::vector<double>& costs) { final_costs_ = costs; }
+
+    SolveResult finish() const {
+        SolveResult r;
+        r.best = best_;
+        r.evaluations = evaluations_;
+        r.iterations = iterations_;
+        r.evaluations_to_best = evaluations_to_best_;
+        r.seconds = stop_.elapsed();
+        r.seconds_to_best = seconds_to_best_;
+        r.history = history_;
+        finish_result(r, pb_, obj_);
+        r.status = !best_.empty() && r.metrics.feasible ? Status::Feasible : Status::Infeasible;
+        double sum = 0;
+        for (double c : final_costs_) sum += obj_.sense == Sense::Minimize ? c : -c;
+        r.population_mean_value = final_costs_.empty() ? r.value : sum / static_cast<double>(final_costs_.size());
+        return r;
+    }
+
+private:
+    const Problem& pb_;
+    const Objective& obj_;
+    const StopCondition& stop_;
+    Observer* observer_;
+    std::vector<int> best_;
+    double best_cost_ = std::numeric_limits<double>::infinity();
+    std::uint64_t evaluations_ = 0, iterations_ = 0, evaluations_to_best_ = 0;
+    double seconds_to_best_ = 0;
+    std::vector<HistoryPoint> history_;
+    std::vector<double> final_costs_;
+};
+
+// A parameter the registry resolved; every declared parameter is present.
+inline double param(const ParamValues& p, const std::string& name) { return p.at(name); }
+inline int int_param(const ParamValues& p, const std::string& name) { return static_cast<int>(p.at(name)); }
+
+}  // namespace asmplan
