@@ -40,6 +40,37 @@ void BM_EvaluateMishraDeb(benchmark::State& state, const std::string& name) {
     state.SetItemsProcessed(state.iterations());
 }
 
+// Evaluations per second of each algorithm on the 16-part punching machine (20,000 per run).
+void BM_Solver(benchmark::State& state, const std::string& algo) {
+    const Product product = read_product_file(path_of("punching_machine"));
+    const Problem pb = compile_problem(product);
+    const Objective o = make_objective("lakshman", pb);
+    std::uint64_t evaluations = 0, seed = 1;
+    for (auto _ : state) {
+        StopCondition stop;
+        stop.max_evaluations = 20000;
+        SolverOptions options;
+        options.seed = seed++;
+        // Each algorithm's own iteration limits are raised so that the evaluation budget binds.
+        for (const auto& p : find_solver(algo).params)
+            if (p.name == "iterations" || p.name == "generations" || p.name == "cooling_steps" || p.name == "samples")
+                options.params[p.name] = "1000000";
+        const SolveResult r = run_solver(algo, pb, o, stop, options);
+        evaluations += r.evaluations;
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(evaluations));
+}
+
+BENCHMARK_CAPTURE(BM_Solver, ga, std::string("ga"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, sa, std::string("sa"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, gsa, std::string("gsa"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, cs, std::string("cs"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, ics, std::string("ics"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, aco, std::string("aco"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, pso, std::string("pso"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, ihs, std::string("ihs"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, random, std::string("random"))->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(BM_ExactSolve, motor_drive, std::string("motor_drive"), std::string("lakshman"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExactSolve, punching_machine, std::string("punching_machine"), std::string("lakshman"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExactSolve, fourteen_component, std::string("fourteen_component"), std::string("mishra-deb"))->Unit(benchmark::kMillisecond);

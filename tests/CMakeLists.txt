@@ -7,6 +7,9 @@ add_executable(asmplan_tests
   objective/metrics_test.cpp
   objective/objective_test.cpp
   solvers/exact_test.cpp
+  solvers/conformance_test.cpp
+  solvers/success_rate_test.cpp
+  solvers/operators_test.cpp
   cli/cli_test.cpp
 )
 target_link_libraries(asmplan_tests PRIVATE asmplan::asmplan GTest::gtest GTest::gtest_main)

@@ -95,6 +95,10 @@ public:
             insert(layers_[1], bit_of(p), static_cast<std::uint8_t>(p), *s, Count(1), Count(1));
         }
         for (int k = 1; k < pb_.n; ++k) {
+            if (stop_.reached(0, 0, std::numeric_limits<double>::infinity())) {
+                open_layer_ = k;
+                return false;
+            }
             Layer& next = layers_[static_cast<std::size_t>(k + 1)];
             for (const auto& [assembled, states] : layers_[static_cast<std::size_t>(k)]) {
                 for (const State& from : states) {

@@ -71,7 +71,7 @@ SolveResult GeneticAlgorithm::solve(const Problem& pb, const Objective& obj, con
                 brother = ops::cut_crossfill(dad, mom, cut);
             }
             for (auto* child : {&sister, &brother}) {
-                if (static_cast<int>(next.size()) >= size) break;
+                if (static_cast<int>(next.size()) >= size || tracker.should_stop()) break;
                 if (feasible_space) {
                     ops::repair_precedence(pb, *child);
                     for (int gene = 0; gene < pb.n; ++gene)

@@ -1,0 +1,142 @@
+// Every solver of the registry: solves, solves again, stops when told, is deterministic per
+// seed whatever the thread count, returns only feasible sequences, and keeps an honest history.
+#include <gtest/gtest.h>
+
+#include "io/product_json.hpp"
+#include "solvers/registry.hpp"
+#include "../support/paths.hpp"
+
+namespace asmplan {
+namespace {
+
+class Conformance : public ::testing::TestWithParam<std::string> {};
+
+struct Loaded {
+    Product product;
+    Problem pb;
+    explicit Loaded(const std::string& name) : product(read_product_file(testing::product_path(name))) {
+        pb = compile_problem(product);
+    }
+};
+
+StopCondition budget(std::uint64_t evaluations) {
+    StopCondition s;
+    s.max_evaluations = evaluations;
+    return s;
+}
+
+TEST_P(Conformance, ReturnsFeasibleSequencesOnThePapersProducts) {
+    for (const std::string name : {"motor_drive", "punching_machine"}) {
+        const Loaded l(name);
+        const Objective o = make_objective("lakshman", l.pb);
+        for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+            SolverOptions opt;
+            opt.seed = seed;
+            const SolveResult r = run_solver(GetParam(), l.pb, o, budget(2000), opt);
+            ASSERT_EQ(r.best.size(), static_cast<std::size_t>(l.pb.n)) << name;
+            EXPECT_TRUE(r.metrics.feasible) << name << " seed " << seed;
+            EXPECT_TRUE(is_feasible(l.pb, r.best));
+            EXPECT_NE(r.status, Status::Infeasible);
+        }
+    }
+}
+
+TEST_P(Conformance, SameSeedSameResultWithOneOrTwoThreads) {
+    const Loaded l("punching_machine");
+    const Objective o = make_objective("mishra-deb", l.pb);
+    SolverOptions one, two;
+    one.seed = two.seed = 42;
+    one.threads = 1;
+    two.threads = 2;
+    const SolveResult a = run_solver(GetParam(), l.pb, o, budget(3000), one);
+    const SolveResult b = run_solver(GetParam(), l.pb, o, budget(3000), two);
+    EXPECT_EQ(a.best, b.best);
+    EXPECT_EQ(a.evaluations, b.evaluations);
+    EXPECT_EQ(a.value, b.value);
+    // And again from the same solver configuration: no state survives a solve.
+    const SolveResult c = run_solver(GetParam(), l.pb, o, budget(3000), one);
+    EXPECT_EQ(a.best, c.best);
+}
+
+TEST_P(Conformance, StopNowGivesAPromptValidAnswer) {
+    const Loaded l("punching_machine");
+    const Objective o = make_objective("lakshman", l.pb);
+    std::atomic<bool> stop_now{true};
+    StopCondition stop;
+    stop.stop_now = &stop_now;
+    const SolveResult r = run_solver(GetParam(), l.pb, o, stop, SolverOptions{});
+    EXPECT_LE(r.evaluations, 64u) << "a solver told to stop kept evaluating";
+    if (!r.best.empty()) {
+        EXPECT_EQ(r.best.size(), static_cast<std::size_t>(l.pb.n));
+    }
+}
+
+TEST_P(Conformance, HistoryIsMonotoneAndEndsAtTheBest) {
+    if (GetParam() == "exact") GTEST_SKIP() << "the exact solver has no convergence history";
+    const Loaded l("fourteen_component");
+    const Objective o = make_objective("mishra-deb", l.pb);
+    SolverOptions opt;
+    opt.seed = 3;
+    const SolveResult r = run_solver(GetParam(), l.pb, o, budget(5000), opt);
+    ASSERT_FALSE(r.history.empty());
+    for (std::size_t k = 1; k < r.history.size(); ++k) {
+        EXPECT_LT(r.history[k].best_cost, r.history[k - 1].best_cost);
+        EXPECT_GE(r.history[k].evaluations, r.history[k - 1].evaluations);
+    }
+    EXPECT_DOUBLE_EQ(r.history.back().best_cost, r.cost);
+    EXPECT_EQ(r.history.back().evaluations, r.evaluations_to_best);
+    EXPECT_LE(r.evaluations, 5000u);
+}
+
+TEST_P(Conformance, RespectsTheEvaluationBudget) {
+    if (GetParam() == "exact") GTEST_SKIP();
+    const Loaded l("motor_drive");
+    const SolveResult r = run_solver(GetParam(), l.pb, make_objective("lakshman", l.pb), budget(123), SolverOptions{});
+    EXPECT_LE(r.evaluations, 123u);
+}
+
+std::vector<std::string> all_ids() {
+    std::vector<std::string> ids;
+    for (const auto& info : solver_registry()) ids.push_back(info.id);
+    return ids;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, Conformance, ::testing::ValuesIn(all_ids()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Registry, UnknownIdsAndParametersAreErrorsNamingTheValidOnes) {
+    try {
+        find_solver("nope");
+        FAIL();
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("ga, sa, gsa, cs, ics, aco, pso, ihs, random"), std::string::npos) << e.what();
+    }
+    SolverOptions o;
+    o.params["population"] = "1";
+    try {
+        resolve_params(find_solver("ga"), o);
+        FAIL();
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("`ga.population` must lie in [2, 1000000]; got 1"), std::string::npos) << e.what();
+    }
+    o.params = {{"colour", "red"}};
+    EXPECT_THROW(resolve_params(find_solver("sa"), o), std::exception);
+    o.params.clear();
+    o.preset = "nosuch";
+    EXPECT_THROW(resolve_params(find_solver("sa"), o), std::exception);
+}
+
+TEST(Registry, EveryStochasticAlgorithmHasAPaperPreset) {
+    for (const auto& info : solver_registry()) {
+        if (!info.traits.stochastic || info.id == "random") continue;
+        bool found = false;
+        for (const auto& p : info.presets) found = found || p.name == "paper";
+        EXPECT_TRUE(found) << info.id;
+        SolverOptions o;
+        o.preset = "paper";
+        EXPECT_NO_THROW(resolve_params(info, o)) << info.id;
+    }
+}
+
+}  // namespace
+}  // namespace asmplan
