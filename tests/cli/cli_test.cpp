@@ -132,6 +132,45 @@ TEST(Cli, SolveExactJson) {
     EXPECT_EQ(j["metrics"]["direction_changes"].get<int>() + j["metrics"]["tool_changes"].get<int>(), 9);
 }
 
+TEST(Cli, CompareAndSweep) {
+    CliRun r = run({"compare", testing::product_path("motor_drive"), "--algos", "cs,ga", "--runs", "4", "--threads", "2",
+                    "--max-evaluations", "300", "--json", "--history"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["global_best_source"], "exact");
+    EXPECT_NEAR(j["global_best"].get<double>(), 0.006, 1e-12);
+    EXPECT_EQ(j["summaries"].size(), 2u);
+    EXPECT_EQ(j["runs"].size(), 8u);
+    EXPECT_FALSE(j["runs"][0]["history"].empty());
+    r = run({"compare", testing::product_path("motor_drive"), "--algos", "cs", "--runs", "3", "--sweep", "p_w=0.1,0.3"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    EXPECT_NE(r.out.find("Average of the best fitness"), std::string::npos);
+    r = run({"compare", testing::product_path("motor_drive"), "--algos", "cs", "--runs", "3", "--sweep", "nosuch=1"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("has no parameter 'nosuch'"), std::string::npos);
+    r = run({"compare", testing::product_path("motor_drive"), "--algos", "cs", "--param", "bogus=1"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("none of the algorithms has a parameter 'bogus'"), std::string::npos);
+}
+
+TEST(Cli, AlgorithmsListsTheRegistry) {
+    const CliRun r = run({"algorithms", "--json"});
+    ASSERT_EQ(r.code, exit_ok);
+    const auto j = nlohmann::json::parse(r.out);
+    std::vector<std::string> ids;
+    for (const auto& a : j) ids.push_back(a["id"]);
+    EXPECT_EQ(ids, (std::vector<std::string>{"exact", "ga", "sa", "gsa", "cs", "ics", "aco", "pso", "ihs", "random"}));
+}
+
+TEST(Cli, SolveWithAHeuristic) {
+    const CliRun r = run({"solve", testing::product_path("punching_machine"), "--algo", "cs", "--seed", "7", "--json"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "feasible");
+    EXPECT_EQ(j["seed"], 7);
+    EXPECT_TRUE(j["metrics"]["feasible"].get<bool>());
+}
+
 TEST(Cli, HelpOnSubcommands) {
     const CliRun r = run({"solve", "--help"});
     EXPECT_EQ(r.code, exit_ok);
