@@ -15,15 +15,20 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 add_library(asmplan_lib STATIC
   src/model/direction.cpp
   src/model/product.cpp
   src/model/validation.cpp
+  src/model/resource.cpp
   src/io/file.cpp
   src/io/csv.cpp
   src/io/product_json.cpp
   src/io/result_json.cpp
+  src/io/resource_json.cpp
+  src/io/sqlite.cpp
+  src/io/product_store.cpp
   src/constraints/problem.cpp
   src/constraints/feasibility.cpp
   src/objective/metrics.cpp
@@ -49,10 +54,26 @@ add_library(asmplan::asmplan ALIAS asmplan_lib)
 target_include_directories(asmplan_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(asmplan_lib PUBLIC cxx_std_20)
 target_compile_options(asmplan_lib PUBLIC -Wall -Wextra -Wpedantic -Werror)
-target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads SQLite::SQLite3)
 
 add_executable(asmplan apps/asmplan/main.cpp)
 target_link_libraries(asmplan PRIVATE asmplan::asmplan)
+
+# The bundled case studies as a ready database: build/asmplan.db.
+file(GLOB ASMPLAN_PRODUCTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/products/*.json)
+set(ASMPLAN_DB ${CMAKE_BINARY_DIR}/asmplan.db)
+set(ASMPLAN_DB_COMMANDS COMMAND ${CMAKE_COMMAND} -E rm -f ${ASMPLAN_DB}.tmp ${ASMPLAN_DB}.tmp-wal ${ASMPLAN_DB}.tmp-shm
+    COMMAND asmplan db init ${ASMPLAN_DB}.tmp)
+foreach(product ${ASMPLAN_PRODUCTS})
+  list(APPEND ASMPLAN_DB_COMMANDS COMMAND asmplan --quiet db import ${ASMPLAN_DB}.tmp ${product} --add-tools)
+endforeach()
+add_custom_command(OUTPUT ${ASMPLAN_DB}
+  ${ASMPLAN_DB_COMMANDS}
+  COMMAND ${CMAKE_COMMAND} -E rm -f ${ASMPLAN_DB}-wal ${ASMPLAN_DB}-shm
+  COMMAND ${CMAKE_COMMAND} -E rename ${ASMPLAN_DB}.tmp ${ASMPLAN_DB}
+  DEPENDS asmplan ${ASMPLAN_PRODUCTS}
+  COMMENT "Building the bundled product database ${ASMPLAN_DB}")
+add_custom_target(bundled_db ALL DEPENDS ${ASMPLAN_DB})
 
 if(ASMPLAN_BUILD_TESTS)
   enable_testing()

@@ -12,8 +12,8 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
-	$(BUILD)/asmplan check data/products/punching_machine.json
-	$(BUILD)/asmplan solve data/products/punching_machine.json --algo exact --objective lakshman --list 3
+	$(BUILD)/asmplan db list $(BUILD)/asmplan.db
+	$(BUILD)/asmplan solve --db $(BUILD)/asmplan.db --product punching_machine --algo exact --objective lakshman --list 3
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

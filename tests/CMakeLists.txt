@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(asmplan_tests
   model/validation_test.cpp
   io/product_json_test.cpp
+  io/product_store_test.cpp
   objective/metrics_test.cpp
   objective/objective_test.cpp
   solvers/exact_test.cpp
@@ -13,5 +14,6 @@ add_executable(asmplan_tests
   cli/cli_test.cpp
 )
 target_link_libraries(asmplan_tests PRIVATE asmplan::asmplan GTest::gtest GTest::gtest_main)
-target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(asmplan_tests bundled_db)
 gtest_discover_tests(asmplan_tests DISCOVERY_TIMEOUT 60)

@@ -10,6 +10,9 @@
 #include "constraints/feasibility.hpp"
 #include "experiments/compare.hpp"
 #include "io/product_json.hpp"
+#include "io/product_store.hpp"
+#include "io/resource_json.hpp"
+#include "io/file.hpp"
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
 #include "model/validation.hpp"
@@ -28,12 +31,38 @@ struct Loaded {
     Problem problem;
 };
 
-std::unique_ptr<Loaded> load(const std::string& path) {
+// Where a product comes from: a JSON file, or a database and a product name.
+struct ProductSource {
+    std::string path;
+    std::string db;
+    std::string name;
+};
+
+void add_product_options(CLI::App* cmd, ProductSource& source) {
+    cmd->add_option("PRODUCT", source.path, "product JSON file (or use --db and --product)");
+    cmd->add_option("--db", source.db, "product database (SQLite) instead of a JSON file");
+    cmd->add_option("--product", source.name, "product name in the database given by --db");
+}
+
+Product read_source(const ProductSource& source) {
+    const bool from_db = !source.db.empty() || !source.name.empty();
+    if (from_db && !source.path.empty())
+        throw UsageError("give either a PRODUCT file or --db FILE --product NAME, not both");
+    if (from_db) {
+        if (source.db.empty() || source.name.empty()) throw UsageError("--db and --product go together");
+        ProductStore store(source.db, true);
+        return store.load_product(source.name);
+    }
+    if (source.path.empty()) throw UsageError("no product given: pass a PRODUCT file, or --db FILE --product NAME");
+    return read_product_file(source.path);
+}
+
+std::unique_ptr<Loaded> load(const ProductSource& source) {
     auto l = std::make_unique<Loaded>();
-    l->product = read_product_file(path);
+    l->product = read_source(source);
     l->problem = compile_problem(l->product);
     const FeasibilityReport feasible = find_feasible_sequence(l->problem);
-    if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", path, feasible.reason));
+    if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", l->product.source, feasible.reason));
     return l;
 }
 
@@ -80,8 +109,9 @@ std::string metrics_table(const Problem& pb, const Metrics& m) {
     return out;
 }
 
-int cmd_check(const std::string& path, bool as_json, std::ostream& out) {
-    Product product = read_product_file(path);
+int cmd_check(const ProductSource& source, bool as_json, std::ostream& out) {
+    Product product = read_source(source);
+    const std::string path = product.source;
     const ValidationReport report = validate(product);
     const Problem pb = compile_problem(product);
     const FeasibilityReport feasible = find_feasible_sequence(pb);
@@ -117,7 +147,7 @@ int cmd_check(const std::string& path, bool as_json, std::ostream& out) {
     return feasible.witness ? exit_ok : exit_bad_input;
 }
 
-int cmd_eval(const std::string& path, const std::string& sequence_text, const std::vector<std::string>& objectives,
+int cmd_eval(const ProductSource& path, const std::string& sequence_text, const std::vector<std::string>& objectives,
              bool as_json, std::ostream& out) {
     const auto loaded = load(path);
     const Problem& pb = loaded->problem;
@@ -150,14 +180,15 @@ int cmd_eval(const std::string& path, const std::string& sequence_text, const st
 }
 
 struct SolveArgs {
-    std::string path, algo = "exact", objective = "lakshman", preset;
+    ProductSource source;
+    std::string algo = "exact", objective = "lakshman", preset;
     std::vector<std::string> params;
     std::uint64_t seed = 1;
     int threads = 1;
     int list = 0;
     double seconds = 0;
     std::uint64_t evaluations = 0, iterations = 0;
-    bool json = false, history = false;
+    bool json = false, history = false, save = false;
 };
 
 // Progress for one solve: the best so far, with a bar when the budget is known.
@@ -192,7 +223,8 @@ SolverOptions solver_options(const SolveArgs& a) {
 }
 
 int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
-    const auto loaded = load(a.path);
+    if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
+    const auto loaded = load(a.source);
     const Problem& pb = loaded->problem;
     const Objective objective = make_objective(a.objective, pb);
     StopCondition stop;
@@ -203,6 +235,23 @@ int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool sho
     SolveProgress progress(bar, stop);
     const SolveResult r = run_solver(a.algo, pb, objective, stop, solver_options(a), &progress);
     bar.finish();
+    std::int64_t saved = 0;
+    if (a.save && !r.best.empty()) {
+        ProductStore store(a.source.db, true);
+        SavedPlan plan;
+        plan.product = a.source.name;
+        plan.algorithm = a.algo;
+        plan.objective = objective.spec;
+        plan.seed = r.seed;
+        plan.options = {{"preset", a.preset}, {"params", a.params}, {"time_limit", a.seconds},
+                        {"max_evaluations", a.evaluations}, {"max_iterations", a.iterations}};
+        plan.sequence = ids_from_sequence(r.best);
+        plan.value = r.value;
+        plan.status = std::string(to_string(r.status));
+        plan.metrics = metrics_to_json(pb, r.metrics);
+        plan.seconds = r.seconds;
+        saved = store.save_plan(plan);
+    }
     if (a.json) {
         out << result_to_json(pb, objective, a.algo, r, a.history).dump(2) << "\n";
     } else {
@@ -226,12 +275,14 @@ int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool sho
         } else {
             out << fmt::format("\nseed {}, evaluations {}, time {:.3f} s\n", r.seed, r.evaluations, r.seconds);
         }
+        if (saved) out << fmt::format("saved as plan {} in {}\n", saved, a.source.db);
     }
     return r.best.empty() || !r.metrics.feasible ? exit_no_plan : exit_ok;
 }
 
 struct CompareArgs {
-    std::string path, algos = "cs,ihs,ga", objective = "lakshman", preset, sweep;
+    ProductSource source;
+    std::string algos = "cs,ihs,ga", objective = "lakshman", preset, sweep;
     std::vector<std::string> params;
     int runs = 30, threads = 1;
     std::uint64_t seed = 1;
@@ -241,7 +292,7 @@ struct CompareArgs {
 };
 
 int cmd_compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
-    const auto loaded = load(a.path);
+    const auto loaded = load(a.source);
     const Problem& pb = loaded->problem;
     const Objective objective = make_objective(a.objective, pb);
     CompareConfig config;
@@ -272,6 +323,86 @@ int cmd_compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool
     const CompareReport report = run_comparison(pb, objective, config, progress);
     bar.finish();
     out << (a.json ? comparison_to_json(pb, report, a.history).dump(2) + "\n" : format_comparison(report));
+    return exit_ok;
+}
+
+struct DbArgs {
+    std::string file, input, name, out;
+    bool replace = false, add_tools = false, json = false;
+};
+
+int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out) {
+    const std::string which = db->get_subcommands().front()->get_name();
+    if (which == "init") {
+        ProductStore::init(a.file);
+        out << fmt::format("{}: created (schema version {})\n", a.file, store_schema_version);
+        return exit_ok;
+    }
+    ProductStore store(a.file, true);
+    if (which == "import") {
+        Product product = read_product_file(a.input);
+        const Problem pb = compile_problem(product);
+        const FeasibilityReport feasible = find_feasible_sequence(pb);
+        if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", a.input, feasible.reason));
+        ImportOptions options;
+        options.replace = a.replace;
+        options.add_tools = a.add_tools;
+        store.import_product(product, options);
+        out << fmt::format("{}: imported '{}' ({} parts)\n", a.file, product.name, product.size());
+    } else if (which == "import-resources") {
+        const ResourceCatalogue c = read_catalogue_file(a.input);
+        store.import_resources(c, a.replace);
+        out << fmt::format("{}: imported {} resources\n", a.file, c.resources.size());
+    } else if (which == "export") {
+        const std::string text = product_to_json(store.load_product(a.name)).dump(2) + "\n";
+        if (a.out.empty()) out << text;
+        else write_text_file_atomic(a.out, text);
+    } else if (which == "list") {
+        const auto products = store.list_products();
+        if (a.json) {
+            json list = json::array();
+            for (const auto& p : products)
+                list.push_back({{"name", p.name}, {"description", p.description}, {"parts", p.parts}, {"plans", p.plans}});
+            out << list.dump(2) << "\n";
+        } else {
+            TextTable t({"product", "parts", "plans", "description"});
+            for (const auto& p : products) t.add({p.name, std::to_string(p.parts), std::to_string(p.plans), p.description});
+            out << t.render();
+        }
+    } else if (which == "show") {
+        const Product p = store.load_product(a.name);
+        if (a.json) {
+            out << product_to_json(p).dump(2) << "\n";
+        } else {
+            out << fmt::format("product '{}': {}\n\n", p.name, p.description);
+            TextTable t({"part", "name", "type", "count", "base", "tools", "directions", "operation"});
+            for (const Part& part : p.parts) {
+                std::vector<std::string> dirs;
+                for (Direction d : part.directions) dirs.emplace_back(to_string(d));
+                t.add({std::to_string(part.id), part.name, std::string(to_string(part.type)), std::to_string(part.count),
+                       part.base ? "yes" : "", fmt::format("{}", fmt::join(part.tools, " | ")),
+                       dirs.empty() ? "any" : fmt::format("{}", fmt::join(dirs, " ")), part.operation});
+            }
+            out << t.render();
+        }
+    } else if (which == "plans") {
+        const auto plans = store.list_plans(a.name);
+        if (a.json) {
+            json list = json::array();
+            for (const auto& p : plans)
+                list.push_back({{"id", p.id}, {"created", p.created}, {"algorithm", p.algorithm}, {"objective", p.objective},
+                                {"seed", p.seed}, {"options", p.options}, {"sequence", p.sequence}, {"value", p.value},
+                                {"status", p.status}, {"metrics", p.metrics}, {"seconds", p.seconds}});
+            out << list.dump(2) << "\n";
+        } else {
+            TextTable t({"plan", "created", "algorithm", "objective", "seed", "value", "dir.", "tools", "status", "sequence"});
+            for (const auto& p : plans)
+                t.add({std::to_string(p.id), p.created, p.algorithm, p.objective, std::to_string(p.seed),
+                       fmt::format("{:.6g}", p.value), p.metrics.value("direction_changes", json(0)).dump(),
+                       p.metrics.value("tool_changes", json(0)).dump(), p.status, fmt::format("{}", fmt::join(p.sequence, ","))});
+            out << t.render();
+        }
+    }
     return exit_ok;
 }
 
@@ -337,18 +468,18 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
     bool json_out = false;
     bool quiet = false;
-    std::string path;
     app.add_flag("--quiet,-q", quiet, "no progress output");
 
     auto* check = app.add_subcommand("check", "Validate a product file and report what it holds");
-    check->add_option("PRODUCT", path, "product JSON file")->required();
+    ProductSource source;
+    add_product_options(check, source);
     check->add_flag("--json", json_out, "machine-readable output");
     check->footer("Example: asmplan check data/products/motor_drive.json");
 
     std::string sequence;
     std::vector<std::string> objectives;
     auto* eval = app.add_subcommand("eval", "Evaluate one sequence: counts, choices, every objective");
-    eval->add_option("PRODUCT", path, "product JSON file")->required();
+    add_product_options(eval, source);
     eval->add_option("--sequence,-s", sequence, "comma-separated part ids, e.g. 1,2,3")->required();
     eval->add_option("--objective,-o", objectives, "objective spec (repeatable; default: all presets)");
     eval->add_flag("--json", json_out, "machine-readable output");
@@ -356,7 +487,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
     SolveArgs solve_args;
     auto* solve = app.add_subcommand("solve", "Find the best sequence with an algorithm");
-    solve->add_option("PRODUCT", solve_args.path, "product JSON file")->required();
+    add_product_options(solve, solve_args.source);
+    solve->add_flag("--save", solve_args.save, "save the plan in the database given by --db");
     solve->add_option("--algo,-a", solve_args.algo, "algorithm id (see `asmplan algorithms`)")->capture_default_str();
     solve->add_option("--objective,-o", solve_args.objective, "objective spec NAME[:key=value,...]")
         ->capture_default_str();
@@ -375,7 +507,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
     CompareArgs compare_args;
     auto* compare = app.add_subcommand("compare", "Run several algorithms many times: the table of seeds/000 Table 2");
-    compare->add_option("PRODUCT", compare_args.path, "product JSON file")->required();
+    add_product_options(compare, compare_args.source);
     compare->add_option("--algos", compare_args.algos, "comma-separated algorithm ids")->capture_default_str();
     compare->add_option("--objective,-o", compare_args.objective, "objective spec NAME[:key=value,...]")
         ->capture_default_str();
@@ -391,6 +523,37 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     compare->add_flag("--history", compare_args.history, "include convergence histories in --json output");
     compare->add_flag("--json", compare_args.json, "machine-readable output with every run");
     compare->footer("Example: asmplan compare data/products/punching_machine.json --algos cs,ihs,ga --runs 30 --threads 2");
+
+    DbArgs db_args;
+    auto* db = app.add_subcommand("db", "The product and resource database (SQLite)");
+    db->require_subcommand(1);
+    db->footer("Example: asmplan db init plant.db && asmplan db import plant.db data/products/motor_drive.json --add-tools");
+    auto* db_init = db->add_subcommand("init", "Create a new database");
+    db_init->add_option("FILE", db_args.file, "database file")->required();
+    auto* db_import = db->add_subcommand("import", "Import a product JSON file (one transaction)");
+    db_import->add_option("FILE", db_args.file, "database file")->required();
+    db_import->add_option("PRODUCT", db_args.input, "product JSON file")->required();
+    db_import->add_flag("--replace", db_args.replace, "replace a product of the same name");
+    db_import->add_flag("--add-tools", db_args.add_tools, "register unknown tool names as bare resources");
+    auto* db_resources = db->add_subcommand("import-resources", "Import a resource catalogue (grippers and tools)");
+    db_resources->add_option("FILE", db_args.file, "database file")->required();
+    db_resources->add_option("CATALOGUE", db_args.input, "resource catalogue JSON file")->required();
+    db_resources->add_flag("--replace", db_args.replace, "update resources of the same name");
+    auto* db_export = db->add_subcommand("export", "Write a product as JSON (stdout, or --out)");
+    db_export->add_option("FILE", db_args.file, "database file")->required();
+    db_export->add_option("NAME", db_args.name, "product name")->required();
+    db_export->add_option("--out", db_args.out, "output file (written atomically)");
+    auto* db_list = db->add_subcommand("list", "List the products");
+    db_list->add_option("FILE", db_args.file, "database file")->required();
+    db_list->add_flag("--json", db_args.json, "machine-readable output");
+    auto* db_show = db->add_subcommand("show", "Show one product's parts, tools and directions");
+    db_show->add_option("FILE", db_args.file, "database file")->required();
+    db_show->add_option("NAME", db_args.name, "product name")->required();
+    db_show->add_flag("--json", db_args.json, "machine-readable output");
+    auto* db_plans = db->add_subcommand("plans", "List and compare the saved plans of a product");
+    db_plans->add_option("FILE", db_args.file, "database file")->required();
+    db_plans->add_option("NAME", db_args.name, "product name")->required();
+    db_plans->add_flag("--json", db_args.json, "machine-readable output");
 
     auto* algorithms = app.add_subcommand("algorithms", "List the algorithms, their parameters and papers");
     algorithms->add_flag("--json", json_out, "machine-readable output");
@@ -413,8 +576,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         return exit_bad_input;
     }
     try {
-        if (check->parsed()) return cmd_check(path, json_out, out);
-        if (eval->parsed()) return cmd_eval(path, sequence, objectives, json_out, out);
+        if (check->parsed()) return cmd_check(source, json_out, out);
+        if (eval->parsed()) return cmd_eval(source, sequence, objectives, json_out, out);
+        if (db->parsed()) return cmd_db(db_args, db, out);
         if (solve->parsed()) return cmd_solve(solve_args, out, err, terminal && !quiet);
         if (compare->parsed()) return cmd_compare(compare_args, out, err, terminal && !quiet);
         if (algorithms->parsed()) return cmd_algorithms(json_out, out);

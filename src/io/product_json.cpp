@@ -117,7 +117,7 @@ public:
 
     Part part(const json& v, const std::string& path) const {
         if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
-        only_keys(v, path, {"id", "name", "type", "count", "base", "tools", "directions", "operation"});
+        only_keys(v, path, {"id", "name", "type", "count", "base", "tools", "directions", "operation", "attributes"});
         Part p;
         p.id = int_field(member(v, "id", path), path + ".id");
         p.name = v.contains("name") ? string_field(v["name"], path + ".name") : fmt::format("part {}", p.id);
@@ -141,7 +141,37 @@ public:
             }
         }
         if (v.contains("operation")) p.operation = string_field(v["operation"], path + ".operation");
+        if (v.contains("attributes")) p.attributes = attributes(v["attributes"], path + ".attributes");
         return p;
+    }
+
+    PartAttributes attributes(const json& v, const std::string& path) const {
+        if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
+        only_keys(v, path, {"mass", "shape", "length", "breadth", "height", "diameter", "fastener_type",
+                            "specification", "head_type", "head_size_1", "head_size_2"});
+        PartAttributes a;
+        auto number = [&](const char* key, std::optional<double>& out) {
+            if (!v.contains(key)) return;
+            const json& x = v[key];
+            if (!x.is_number()) fail(path + "." + key, fmt::format("expected a number, got {}", x.dump()));
+            if (x.get<double>() < 0) fail(path + "." + key, fmt::format("must be >= 0; got {}", x.dump()));
+            out = x.get<double>();
+        };
+        auto text = [&](const char* key, std::optional<std::string>& out) {
+            if (v.contains(key)) out = string_field(v[key], path + "." + key);
+        };
+        number("mass", a.mass);
+        text("shape", a.shape);
+        number("length", a.length);
+        number("breadth", a.breadth);
+        number("height", a.height);
+        number("diameter", a.diameter);
+        text("fastener_type", a.fastener_type);
+        text("specification", a.specification);
+        text("head_type", a.head_type);
+        number("head_size_1", a.head_size_1);
+        number("head_size_2", a.head_size_2);
+        return a;
     }
 
 private:
@@ -229,6 +259,25 @@ Product read_product_file(const std::string& path) {
                                          : std::filesystem::path(path).parent_path().string());
 }
 
+json attributes_to_json(const PartAttributes& a) {
+    json j = json::object();
+    auto put = [&](const char* key, const auto& value) {
+        if (value) j[key] = *value;
+    };
+    put("mass", a.mass);
+    put("shape", a.shape);
+    put("length", a.length);
+    put("breadth", a.breadth);
+    put("height", a.height);
+    put("diameter", a.diameter);
+    put("fastener_type", a.fastener_type);
+    put("specification", a.specification);
+    put("head_type", a.head_type);
+    put("head_size_1", a.head_size_1);
+    put("head_size_2", a.head_size_2);
+    return j;
+}
+
 json product_to_json(const Product& product) {
     json doc;
     doc["format"] = "asmplan-product";
@@ -248,6 +297,7 @@ json product_to_json(const Product& product) {
         for (Direction d : p.directions) dirs.push_back(std::string(to_string(d)));
         jp["directions"] = dirs;
         jp["operation"] = p.operation;
+        if (!p.attributes.empty()) jp["attributes"] = attributes_to_json(p.attributes);
         parts.push_back(jp);
     }
     doc["parts"] = parts;

@@ -18,6 +18,7 @@ Product parse_product(const std::string& text, const std::string& source,
 Product read_product_file(const std::string& path);
 
 nlohmann::json product_to_json(const Product& product);
+nlohmann::json attributes_to_json(const PartAttributes& attributes);
 void write_product_file(const std::string& path, const Product& product);
 
 // Parses JSON text; a syntax error becomes ParseError "SOURCE:LINE:COLUMN: ...".

@@ -23,6 +23,22 @@ enum class PartType { Functional, Fastener };
 
 std::string_view to_string(PartType t);
 
+// The attributes resource selection reads (seeds/003 CLIPS templates; seeds/000's database).
+// Every one is optional: a product for sequencing alone needs none of them.
+struct PartAttributes {
+    std::optional<double> mass;      // kg
+    std::optional<std::string> shape;  // cuboidal, cylindrical, spherical, disc_shaped, flat, others
+    std::optional<double> length, breadth, height, diameter;  // mm
+    std::optional<std::string> fastener_type;  // screw, bolt, nut, rivet, ...
+    std::optional<std::string> specification;  // e.g. M5
+    std::optional<std::string> head_type;      // slotted, hexagonal, phillips, ...
+    std::optional<double> head_size_1, head_size_2;  // mm
+    bool empty() const {
+        return !mass && !shape && !length && !breadth && !height && !diameter && !fastener_type && !specification &&
+               !head_type && !head_size_1 && !head_size_2;
+    }
+};
+
 struct Part {
     int id = 0;
     std::string name;
@@ -35,6 +51,7 @@ struct Part {
     // Candidate assembly directions; empty means any of the six.
     std::vector<Direction> directions;
     std::string operation = "insert";  // operation type (insert, screw, rivet, press, ...)
+    PartAttributes attributes;
 };
 
 struct Subassembly {

@@ -1,0 +1,547 @@
+#include "io/product_store.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <map>
+
+#include "io/product_json.hpp"
+#include "model/validation.hpp"
+
+namespace asmplan {
+
+namespace {
+
+// Forward migrations: migrations[k] takes schema version k to k + 1. Never edit a released
+// step; add a new one.
+const std::vector<const char*> migrations{
+    // 0 -> 1: products, parts, relations, resources.
+    R"sql(
+CREATE TABLE products (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  description TEXT NOT NULL DEFAULT '',
+  provenance TEXT NOT NULL DEFAULT '{}' CHECK (json_valid(provenance))
+);
+CREATE TABLE parts (
+  product_id INTEGER NOT NULL REFERENCES products(id) ON DELETE CASCADE,
+  part_no INTEGER NOT NULL CHECK (part_no >= 1),
+  name TEXT NOT NULL,
+  type TEXT NOT NULL CHECK (type IN ('functional', 'fastener')),
+  count INTEGER NOT NULL CHECK (count >= 1),
+  base INTEGER NOT NULL CHECK (base IN (0, 1)),
+  operation TEXT NOT NULL,
+  mass REAL CHECK (mass IS NULL OR mass >= 0),
+  shape TEXT,
+  length REAL CHECK (length IS NULL OR length >= 0),
+  breadth REAL CHECK (breadth IS NULL OR breadth >= 0),
+  height REAL CHECK (height IS NULL OR height >= 0),
+  diameter REAL CHECK (diameter IS NULL OR diameter >= 0),
+  fastener_type TEXT,
+  specification TEXT,
+  head_type TEXT,
+  head_size_1 REAL CHECK (head_size_1 IS NULL OR head_size_1 >= 0),
+  head_size_2 REAL CHECK (head_size_2 IS NULL OR head_size_2 >= 0),
+  PRIMARY KEY (product_id, part_no)
+);
+CREATE TABLE part_directions (
+  product_id INTEGER NOT NULL,
+  part_no INTEGER NOT NULL,
+  rank INTEGER NOT NULL,
+  direction TEXT NOT NULL CHECK (direction IN ('+x', '-x', '+y', '-y', '+z', '-z')),
+  PRIMARY KEY (product_id, part_no, direction),
+  FOREIGN KEY (product_id, part_no) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
+);
+CREATE TABLE resources (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
+  kind TEXT NOT NULL CHECK (kind IN ('gripper', 'tool')),
+  type TEXT NOT NULL DEFAULT '',
+  max_opening REAL CHECK (max_opening IS NULL OR max_opening >= 0),
+  gripping_force REAL CHECK (gripping_force IS NULL OR gripping_force >= 0),
+  fingers INTEGER CHECK (fingers IS NULL OR fingers >= 1),
+  tip_type TEXT,
+  shape TEXT,
+  size_1 REAL,
+  size_2 REAL,
+  actuation TEXT,
+  assembly_type TEXT,
+  preference INTEGER
+);
+CREATE TABLE part_tools (
+  product_id INTEGER NOT NULL,
+  part_no INTEGER NOT NULL,
+  rank INTEGER NOT NULL,
+  resource_id INTEGER NOT NULL REFERENCES resources(id) ON DELETE RESTRICT,
+  PRIMARY KEY (product_id, part_no, resource_id),
+  FOREIGN KEY (product_id, part_no) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
+);
+CREATE TABLE matrices (
+  product_id INTEGER NOT NULL REFERENCES products(id) ON DELETE CASCADE,
+  kind TEXT NOT NULL CHECK (kind IN ('precedence', 'stability', 'contact', 'interference', 'transition')),
+  direction TEXT NOT NULL DEFAULT '' CHECK (direction IN ('', '+x', '-x', '+y', '-y', '+z', '-z')),
+  PRIMARY KEY (product_id, kind, direction)
+);
+CREATE TABLE relations (
+  product_id INTEGER NOT NULL,
+  kind TEXT NOT NULL,
+  direction TEXT NOT NULL DEFAULT '',
+  i INTEGER NOT NULL CHECK (i >= 1),
+  j INTEGER NOT NULL CHECK (j >= 1),
+  value REAL NOT NULL,
+  PRIMARY KEY (product_id, kind, direction, i, j),
+  FOREIGN KEY (product_id, kind, direction) REFERENCES matrices(product_id, kind, direction) ON DELETE CASCADE,
+  FOREIGN KEY (product_id, i) REFERENCES parts(product_id, part_no) ON DELETE CASCADE,
+  FOREIGN KEY (product_id, j) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
+);
+CREATE TABLE subassemblies (
+  product_id INTEGER NOT NULL REFERENCES products(id) ON DELETE CASCADE,
+  sub_no INTEGER NOT NULL,
+  name TEXT NOT NULL,
+  PRIMARY KEY (product_id, sub_no)
+);
+CREATE TABLE subassembly_parts (
+  product_id INTEGER NOT NULL,
+  sub_no INTEGER NOT NULL,
+  rank INTEGER NOT NULL,
+  part_no INTEGER NOT NULL,
+  PRIMARY KEY (product_id, sub_no, part_no),
+  FOREIGN KEY (product_id, sub_no) REFERENCES subassemblies(product_id, sub_no) ON DELETE CASCADE,
+  FOREIGN KEY (product_id, part_no) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
+);
+CREATE INDEX part_tools_by_resource ON part_tools(resource_id);
+)sql",
+    // 1 -> 2: saved plans.
+    R"sql(
+CREATE TABLE plans (
+  id INTEGER PRIMARY KEY,
+  product_id INTEGER NOT NULL REFERENCES products(id) ON DELETE CASCADE,
+  created TEXT NOT NULL,
+  algorithm TEXT NOT NULL,
+  objective TEXT NOT NULL,
+  seed INTEGER NOT NULL,
+  options TEXT NOT NULL CHECK (json_valid(options)),
+  sequence TEXT NOT NULL CHECK (json_valid(sequence)),
+  value REAL NOT NULL,
+  status TEXT NOT NULL,
+  metrics TEXT NOT NULL CHECK (json_valid(metrics)),
+  seconds REAL NOT NULL,
+  program TEXT NOT NULL DEFAULT ''
+);
+CREATE INDEX plans_by_product ON plans(product_id);
+)sql",
+};
+
+std::string now_utc() {
+    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buffer;
+}
+
+int pragma_int(Database& db, const std::string& pragma) {
+    Statement s = db.prepare("PRAGMA " + pragma);
+    return s.step() ? static_cast<int>(s.integer(0)) : 0;
+}
+
+const char* matrix_kind_of_interference = "interference";
+
+}  // namespace
+
+void ProductStore::init(const std::string& path, int version) {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0)
+        throw DatabaseError(fmt::format("{}: already exists; `db init` creates a new database and never overwrites a file", path));
+    Database db(path, Database::Mode::Create);
+    // WAL: a planner reading the database never blocks an import, nor the other way round.
+    db.exec("PRAGMA journal_mode = WAL");
+    db.exec(fmt::format("PRAGMA application_id = {}", store_application_id));
+    Transaction t(db);
+    for (int v = 0; v < version && v < static_cast<int>(migrations.size()); ++v) db.exec(migrations[static_cast<std::size_t>(v)]);
+    db.exec(fmt::format("PRAGMA user_version = {}", version));
+    t.commit();
+}
+
+ProductStore::ProductStore(const std::string& path, bool writable)
+    : db_([&]() -> const std::string& {
+          std::error_code ec;
+          if (!std::filesystem::exists(path, ec))
+              throw DatabaseError(fmt::format("{}: no such database (create it with `asmplan db init {}`)", path, path));
+          return path;
+      }(),
+          writable ? Database::Mode::ReadWrite : Database::Mode::ReadOnly) {
+    // Identify the file before changing anything in it.
+    const int app = pragma_int(db_, "application_id");
+    if (app != store_application_id)
+        throw DatabaseError(fmt::format("{}: is an SQLite database but not an asmplan database (application id {:#x})", path, app));
+    const int version = pragma_int(db_, "user_version");
+    if (version > store_schema_version)
+        throw DatabaseError(fmt::format("{}: schema version {} was written by a newer asmplan; this build reads up to "
+                                        "version {}",
+                                        path, version, store_schema_version));
+    Statement check = db_.prepare("PRAGMA quick_check");
+    if (!check.step() || check.text(0) != "ok")
+        throw DatabaseError(fmt::format("{}: the database file is damaged: {}", path, check.text(0)));
+    db_.exec("PRAGMA foreign_keys = ON");
+    if (version < store_schema_version) {
+        if (!writable)
+            throw DatabaseError(fmt::format("{}: schema version {} is older than {}; open it with a writing command "
+                                            "(e.g. `asmplan db list`) to migrate it",
+                                            path, version, store_schema_version));
+        migrate();
+    }
+}
+
+void ProductStore::migrate() {
+    Transaction t(db_);
+    const int version = pragma_int(db_, "user_version");
+    for (std::size_t v = static_cast<std::size_t>(version); v < migrations.size(); ++v) db_.exec(migrations[v]);
+    db_.exec(fmt::format("PRAGMA user_version = {}", migrations.size()));
+    t.commit();
+}
+
+int ProductStore::schema_version() { return pragma_int(db_, "user_version"); }
+
+bool ProductStore::has_product(const std::string& name) {
+    Statement s = db_.prepare("SELECT 1 FROM products WHERE name = ?");
+    s.bind(1, name);
+    return s.step();
+}
+
+std::int64_t ProductStore::product_id(const std::string& name) {
+    Statement s = db_.prepare("SELECT id FROM products WHERE name = ?");
+    s.bind(1, name);
+    if (!s.step()) {
+        std::string names;
+        for (const auto& p : list_products()) names += (names.empty() ? "" : ", ") + p.name;
+        throw DatabaseError(fmt::format("{}: no product named '{}' (products: {})", db_.path(), name,
+                                        names.empty() ? "none" : names));
+    }
+    return s.integer(0);
+}
+
+void ProductStore::import_product(const Product& product, const ImportOptions& options) {
+    require_valid(product);
+    Transaction t(db_);
+    int rows = 0;
+    auto wrote = [&] {
+        ++rows;
+        if (options.after_row) options.after_row(rows);
+    };
+    if (has_product(product.name)) {
+        if (!options.replace)
+            throw DatabaseError(fmt::format("{}: a product named '{}' already exists (use --replace to overwrite it)",
+                                            db_.path(), product.name));
+        Statement del = db_.prepare("DELETE FROM products WHERE name = ?");
+        del.bind(1, product.name).run();
+    }
+    Statement ins = db_.prepare("INSERT INTO products (name, description, provenance) VALUES (?, ?, ?)");
+    ins.bind(1, product.name).bind(2, product.description).bind(3, product.provenance.dump()).run();
+    wrote();
+    const std::int64_t pid = db_.last_insert_id();
+    Statement part = db_.prepare(
+        "INSERT INTO parts (product_id, part_no, name, type, count, base, operation, mass, shape, length, breadth, "
+        "height, diameter, fastener_type, specification, head_type, head_size_1, head_size_2) VALUES "
+        "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    Statement dir = db_.prepare("INSERT INTO part_directions (product_id, part_no, rank, direction) VALUES (?, ?, ?, ?)");
+    Statement find_tool = db_.prepare("SELECT id FROM resources WHERE name = ?");
+    Statement add_tool = db_.prepare("INSERT INTO resources (name, kind) VALUES (?, 'tool')");
+    Statement tool = db_.prepare("INSERT INTO part_tools (product_id, part_no, rank, resource_id) VALUES (?, ?, ?, ?)");
+    for (std::size_t k = 0; k < product.parts.size(); ++k) {
+        const Part& p = product.parts[k];
+        const PartAttributes& a = p.attributes;
+        part.bind(1, pid).bind(2, p.id).bind(3, p.name).bind(4, std::string(to_string(p.type))).bind(5, p.count)
+            .bind(6, p.base ? 1 : 0).bind(7, p.operation).bind(8, a.mass).bind(9, a.shape).bind(10, a.length)
+            .bind(11, a.breadth).bind(12, a.height).bind(13, a.diameter).bind(14, a.fastener_type)
+            .bind(15, a.specification).bind(16, a.head_type).bind(17, a.head_size_1).bind(18, a.head_size_2);
+        part.run();
+        wrote();
+        for (std::size_t d = 0; d < p.directions.size(); ++d) {
+            dir.bind(1, pid).bind(2, p.id).bind(3, static_cast<int>(d)).bind(4, std::string(to_string(p.directions[d]))).run();
+            wrote();
+        }
+        for (std::size_t r = 0; r < p.tools.size(); ++r) {
+            find_tool.bind(1, p.tools[r]);
+            std::int64_t rid = 0;
+            if (find_tool.step()) {
+                rid = find_tool.integer(0);
+                find_tool.reset();
+            } else {
+                find_tool.reset();
+                if (!options.add_tools)
+                    throw DatabaseError(fmt::format("{}: parts[{}].tools[{}]: unknown tool reference '{}': no such "
+                                                    "resource in the database (import a catalogue with `asmplan db "
+                                                    "import-resources`, or pass --add-tools)",
+                                                    db_.path(), k, r, p.tools[r]));
+                add_tool.bind(1, p.tools[r]).run();
+                rid = db_.last_insert_id();
+            }
+            tool.bind(1, pid).bind(2, p.id).bind(3, static_cast<int>(r)).bind(4, rid).run();
+            wrote();
+        }
+    }
+    Statement matrix = db_.prepare("INSERT INTO matrices (product_id, kind, direction) VALUES (?, ?, ?)");
+    Statement rel = db_.prepare("INSERT INTO relations (product_id, kind, direction, i, j, value) VALUES (?, ?, ?, ?, ?, ?)");
+    auto put = [&](const char* kind, const std::string& direction, const auto& m) {
+        matrix.bind(1, pid).bind(2, kind).bind(3, direction).run();
+        for (std::size_t i = 0; i < m.size(); ++i)
+            for (std::size_t j = 0; j < m[i].size(); ++j)
+                if (m[i][j] != 0) {
+                    rel.bind(1, pid).bind(2, kind).bind(3, direction).bind(4, static_cast<int>(i + 1))
+                        .bind(5, static_cast<int>(j + 1)).bind(6, static_cast<double>(m[i][j])).run();
+                    wrote();
+                }
+    };
+    put("precedence", "", product.precedence);
+    put("stability", "", product.stability);
+    if (!product.contact.empty()) put("contact", "", product.contact);
+    for (const auto& [d, m] : product.interference) put(matrix_kind_of_interference, std::string(to_string(d)), m);
+    if (product.transition_cost) put("transition", "", *product.transition_cost);
+    Statement sub = db_.prepare("INSERT INTO subassemblies (product_id, sub_no, name) VALUES (?, ?, ?)");
+    Statement member = db_.prepare("INSERT INTO subassembly_parts (product_id, sub_no, rank, part_no) VALUES (?, ?, ?, ?)");
+    for (std::size_t s = 0; s < product.subassemblies.size(); ++s) {
+        sub.bind(1, pid).bind(2, static_cast<int>(s + 1)).bind(3, product.subassemblies[s].name).run();
+        for (std::size_t k = 0; k < product.subassemblies[s].parts.size(); ++k) {
+            member.bind(1, pid).bind(2, static_cast<int>(s + 1)).bind(3, static_cast<int>(k))
+                .bind(4, product.subassemblies[s].parts[k]).run();
+            wrote();
+        }
+    }
+    t.commit();
+}
+
+Product ProductStore::load_product(const std::string& name) {
+    const std::int64_t pid = product_id(name);
+    Product p;
+    p.source = fmt::format("{} (product '{}')", db_.path(), name);
+    {
+        Statement s = db_.prepare("SELECT name, description, provenance FROM products WHERE id = ?");
+        s.bind(1, pid);
+        s.step();
+        p.name = s.text(0);
+        p.description = s.text(1);
+        p.provenance = nlohmann::json::parse(s.text(2));
+    }
+    {
+        Statement s = db_.prepare(
+            "SELECT part_no, name, type, count, base, operation, mass, shape, length, breadth, height, diameter, "
+            "fastener_type, specification, head_type, head_size_1, head_size_2 FROM parts WHERE product_id = ? ORDER "
+            "BY part_no");
+        s.bind(1, pid);
+        while (s.step()) {
+            Part part;
+            part.id = static_cast<int>(s.integer(0));
+            part.name = s.text(1);
+            part.type = s.text(2) == "fastener" ? PartType::Fastener : PartType::Functional;
+            part.count = static_cast<int>(s.integer(3));
+            part.base = s.integer(4) != 0;
+            part.operation = s.text(5);
+            PartAttributes& a = part.attributes;
+            a.mass = s.optional_real(6);
+            a.shape = s.optional_text(7);
+            a.length = s.optional_real(8);
+            a.breadth = s.optional_real(9);
+            a.height = s.optional_real(10);
+            a.diameter = s.optional_real(11);
+            a.fastener_type = s.optional_text(12);
+            a.specification = s.optional_text(13);
+            a.head_type = s.optional_text(14);
+            a.head_size_1 = s.optional_real(15);
+            a.head_size_2 = s.optional_real(16);
+            p.parts.push_back(std::move(part));
+        }
+    }
+    const auto n = p.parts.size();
+    auto part_at = [&](std::int64_t no) -> Part& {
+        if (no < 1 || static_cast<std::size_t>(no) > n)
+            throw DatabaseError(fmt::format("{}: part {} referenced but not defined", p.source, no));
+        return p.parts[static_cast<std::size_t>(no - 1)];
+    };
+    {
+        Statement s = db_.prepare("SELECT part_no, direction FROM part_directions WHERE product_id = ? ORDER BY part_no, rank");
+        s.bind(1, pid);
+        while (s.step()) part_at(s.integer(0)).directions.push_back(*parse_direction(s.text(1)));
+    }
+    {
+        Statement s = db_.prepare(
+            "SELECT t.part_no, r.name FROM part_tools t JOIN resources r ON r.id = t.resource_id WHERE t.product_id = ? "
+            "ORDER BY t.part_no, t.rank");
+        s.bind(1, pid);
+        while (s.step()) part_at(s.integer(0)).tools.push_back(s.text(1));
+    }
+    std::map<std::pair<std::string, std::string>, RealMatrix> matrices;
+    {
+        Statement s = db_.prepare("SELECT kind, direction FROM matrices WHERE product_id = ?");
+        s.bind(1, pid);
+        while (s.step()) matrices[{s.text(0), s.text(1)}] = RealMatrix(n, std::vector<double>(n, 0.0));
+        Statement r = db_.prepare("SELECT kind, direction, i, j, value FROM relations WHERE product_id = ?");
+        r.bind(1, pid);
+        while (r.step()) {
+            auto& m = matrices.at({r.text(0), r.text(1)});
+            const auto i = r.integer(2), j = r.integer(3);
+            part_at(i);
+            part_at(j);
+            m[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(j - 1)] = r.real(4);
+        }
+    }
+    auto to_int = [](const RealMatrix& m) {
+        IntMatrix out(m.size());
+        for (std::size_t i = 0; i < m.size(); ++i)
+            for (double v : m[i]) out[i].push_back(static_cast<int>(v));
+        return out;
+    };
+    for (const auto& [key, m] : matrices) {
+        const auto& [kind, direction] = key;
+        if (kind == "precedence") p.precedence = to_int(m);
+        else if (kind == "stability") p.stability = to_int(m);
+        else if (kind == "contact") p.contact = to_int(m);
+        else if (kind == "interference") p.interference[*parse_direction(direction)] = to_int(m);
+        else if (kind == "transition") p.transition_cost = m;
+    }
+    if (p.precedence.empty()) p.precedence.assign(n, std::vector<int>(n, 0));
+    if (p.stability.empty()) p.stability.assign(n, std::vector<int>(n, 0));
+    {
+        Statement s = db_.prepare("SELECT sub_no, name FROM subassemblies WHERE product_id = ? ORDER BY sub_no");
+        s.bind(1, pid);
+        Statement m = db_.prepare("SELECT part_no FROM subassembly_parts WHERE product_id = ? AND sub_no = ? ORDER BY rank");
+        while (s.step()) {
+            Subassembly sub;
+            sub.name = s.text(1);
+            m.bind(1, pid).bind(2, s.integer(0));
+            while (m.step()) sub.parts.push_back(static_cast<int>(m.integer(0)));
+            m.reset();
+            p.subassemblies.push_back(std::move(sub));
+        }
+    }
+    require_valid(p);
+    return p;
+}
+
+std::vector<ProductSummary> ProductStore::list_products() {
+    std::vector<ProductSummary> out;
+    Statement s = db_.prepare(
+        "SELECT p.name, p.description, (SELECT count(*) FROM parts WHERE product_id = p.id), "
+        "(SELECT count(*) FROM plans WHERE product_id = p.id) FROM products p ORDER BY p.name");
+    while (s.step())
+        out.push_back({s.text(0), s.text(1), static_cast<int>(s.integer(2)), static_cast<int>(s.integer(3))});
+    return out;
+}
+
+void ProductStore::import_resources(const ResourceCatalogue& catalogue, bool replace) {
+    Transaction t(db_);
+    Statement find = db_.prepare("SELECT id FROM resources WHERE name = ?");
+    Statement ins = db_.prepare(
+        "INSERT INTO resources (name, kind, type, max_opening, gripping_force, fingers, tip_type, shape, size_1, "
+        "size_2, actuation, assembly_type, preference) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    Statement upd = db_.prepare(
+        "UPDATE resources SET kind = ?2, type = ?3, max_opening = ?4, gripping_force = ?5, fingers = ?6, tip_type = "
+        "?7, shape = ?8, size_1 = ?9, size_2 = ?10, actuation = ?11, assembly_type = ?12, preference = ?13 WHERE name "
+        "= ?1");
+    for (const Resource& r : catalogue.resources) {
+        find.bind(1, r.name);
+        const bool exists = find.step();
+        find.reset();
+        if (exists && !replace)
+            throw DatabaseError(fmt::format("{}: resource '{}' already exists (use --replace to update it)", db_.path(), r.name));
+        Statement& s = exists ? upd : ins;
+        s.bind(1, r.name).bind(2, std::string(to_string(r.kind))).bind(3, r.type).bind(4, r.max_opening)
+            .bind(5, r.gripping_force).bind(6, r.fingers).bind(7, r.tip_type).bind(8, r.shape).bind(9, r.size_1)
+            .bind(10, r.size_2).bind(11, r.actuation).bind(12, r.assembly_type).bind(13, r.preference);
+        s.run();
+    }
+    t.commit();
+}
+
+ResourceCatalogue ProductStore::load_resources() {
+    ResourceCatalogue c;
+    c.source = db_.path();
+    Statement s = db_.prepare(
+        "SELECT name, kind, type, max_opening, gripping_force, fingers, tip_type, shape, size_1, size_2, actuation, "
+        "assembly_type, preference FROM resources ORDER BY id");
+    while (s.step()) {
+        Resource r;
+        r.name = s.text(0);
+        r.kind = s.text(1) == "gripper" ? ResourceKind::Gripper : ResourceKind::Tool;
+        r.type = s.text(2);
+        r.max_opening = s.optional_real(3);
+        r.gripping_force = s.optional_real(4);
+        if (!s.is_null(5)) r.fingers = static_cast<int>(s.integer(5));
+        r.tip_type = s.optional_text(6);
+        r.shape = s.optional_text(7);
+        r.size_1 = s.optional_real(8);
+        r.size_2 = s.optional_real(9);
+        r.actuation = s.optional_text(10);
+        r.assembly_type = s.optional_text(11);
+        if (!s.is_null(12)) r.preference = static_cast<int>(s.integer(12));
+        c.resources.push_back(std::move(r));
+    }
+    return c;
+}
+
+void ProductStore::set_part_tools(const std::string& product, const std::vector<std::vector<std::string>>& tools) {
+    const std::int64_t pid = product_id(product);
+    Transaction t(db_);
+    Statement del = db_.prepare("DELETE FROM part_tools WHERE product_id = ?");
+    del.bind(1, pid).run();
+    Statement find = db_.prepare("SELECT id FROM resources WHERE name = ?");
+    Statement ins = db_.prepare("INSERT INTO part_tools (product_id, part_no, rank, resource_id) VALUES (?, ?, ?, ?)");
+    for (std::size_t k = 0; k < tools.size(); ++k)
+        for (std::size_t r = 0; r < tools[k].size(); ++r) {
+            find.bind(1, tools[k][r]);
+            if (!find.step())
+                throw DatabaseError(fmt::format("{}: unknown tool reference '{}' for part {}", db_.path(), tools[k][r], k + 1));
+            const std::int64_t rid = find.integer(0);
+            find.reset();
+            ins.bind(1, pid).bind(2, static_cast<int>(k + 1)).bind(3, static_cast<int>(r)).bind(4, rid).run();
+        }
+    t.commit();
+}
+
+std::int64_t ProductStore::save_plan(const SavedPlan& plan) {
+    const std::int64_t pid = product_id(plan.product);
+    Transaction t(db_);
+    Statement s = db_.prepare(
+        "INSERT INTO plans (product_id, created, algorithm, objective, seed, options, sequence, value, status, metrics, "
+        "seconds, program) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    s.bind(1, pid).bind(2, plan.created.empty() ? now_utc() : plan.created).bind(3, plan.algorithm)
+        .bind(4, plan.objective).bind(5, static_cast<std::int64_t>(plan.seed)).bind(6, plan.options.dump())
+        .bind(7, nlohmann::json(plan.sequence).dump()).bind(8, plan.value).bind(9, plan.status)
+        .bind(10, plan.metrics.dump()).bind(11, plan.seconds).bind(12, plan.program);
+    s.run();
+    const std::int64_t id = db_.last_insert_id();
+    t.commit();
+    return id;
+}
+
+std::vector<SavedPlan> ProductStore::list_plans(const std::string& product) {
+    const std::int64_t pid = product_id(product);
+    std::vector<SavedPlan> out;
+    Statement s = db_.prepare(
+        "SELECT id, created, algorithm, objective, seed, options, sequence, value, status, metrics, seconds, program "
+        "FROM plans WHERE product_id = ? ORDER BY id");
+    s.bind(1, pid);
+    while (s.step()) {
+        SavedPlan p;
+        p.id = s.integer(0);
+        p.product = product;
+        p.created = s.text(1);
+        p.algorithm = s.text(2);
+        p.objective = s.text(3);
+        p.seed = static_cast<std::uint64_t>(s.integer(4));
+        p.options = nlohmann::json::parse(s.text(5));
+        p.sequence = nlohmann::json::parse(s.text(6)).get<std::vector<int>>();
+        p.value = s.real(7);
+        p.status = s.text(8);
+        p.metrics = nlohmann::json::parse(s.text(9));
+        p.seconds = s.real(10);
+        p.program = s.text(11);
+        out.push_back(std::move(p));
+    }
+    return out;
+}
+
+}  // namespace asmplan

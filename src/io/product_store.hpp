@@ -1,0 +1,82 @@
+// The SQLite product and resource database, the planner's system of record (docs/database.md).
+//
+// One file, no server. Every multi-row change is one transaction, so a failed import leaves the
+// database as it was; WAL mode lets a planner read while another process imports.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/sqlite.hpp"
+#include "model/product.hpp"
+#include "model/resource.hpp"
+
+namespace asmplan {
+
+inline constexpr int store_schema_version = 2;
+inline constexpr int store_application_id = 0x41534D50;  // "ASMP"
+
+struct ProductSummary {
+    std::string name;
+    std::string description;
+    int parts = 0;
+    int plans = 0;
+};
+
+struct SavedPlan {
+    std::int64_t id = 0;
+    std::string product;
+    std::string created;  // ISO 8601, UTC
+    std::string algorithm;
+    std::string objective;
+    std::uint64_t seed = 0;
+    nlohmann::json options = nlohmann::json::object();
+    std::vector<int> sequence;  // 1-based ids
+    double value = 0;
+    std::string status;
+    nlohmann::json metrics = nlohmann::json::object();
+    double seconds = 0;
+    std::string program;  // robot program text, when one was written
+};
+
+struct ImportOptions {
+    bool replace = false;    // replace a product of the same name
+    bool add_tools = false;  // register unknown tool names as bare resources
+    // Test hook, called after every row written with the count so far: lets a test fail or
+    // kill an import halfway and prove that nothing of it remains.
+    std::function<void(int)> after_row;
+};
+
+class ProductStore {
+public:
+    // Creates the file with the current schema (or an older one, for migration tests); refuses
+    // a file that exists and is not empty.
+    static void init(const std::string& path, int version = store_schema_version);
+    // Opens an existing asmplan database (migrating an older schema forward when writable).
+    ProductStore(const std::string& path, bool writable);
+
+    void import_product(const Product& product, const ImportOptions& options = {});
+    void import_resources(const ResourceCatalogue& catalogue, bool replace = false);
+    Product load_product(const std::string& name);
+    std::vector<ProductSummary> list_products();
+    ResourceCatalogue load_resources();
+    bool has_product(const std::string& name);
+    // Replaces the tool candidates of every part (resource names must exist), in one transaction.
+    void set_part_tools(const std::string& product, const std::vector<std::vector<std::string>>& tools);
+
+    std::int64_t save_plan(const SavedPlan& plan);
+    std::vector<SavedPlan> list_plans(const std::string& product);
+
+    int schema_version();
+    Database& database() { return db_; }
+
+private:
+    std::int64_t product_id(const std::string& name);
+    void migrate();
+    Database db_;
+};
+
+}  // namespace asmplan

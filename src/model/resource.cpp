@@ -1,0 +1,7 @@
+#include "model/resource.hpp"
+
+namespace asmplan {
+
+std::string_view to_string(ResourceKind k) { return k == ResourceKind::Gripper ? "gripper" : "tool"; }
+
+}  // namespace asmplan
