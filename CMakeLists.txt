@@ -16,6 +16,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_library(CLIPS_LIBRARY NAMES clips REQUIRED)
+find_path(CLIPS_INCLUDE_DIR clips/clips.h REQUIRED)
 
 add_library(asmplan_lib STATIC
   src/model/direction.cpp
@@ -48,13 +50,21 @@ add_library(asmplan_lib STATIC
   src/solvers/harmony_search.cpp
   src/report/table.cpp
   src/experiments/compare.cpp
+  src/kbs/clips_engine.cpp
+  src/kbs/resource_selection.cpp
   src/cli/cli.cpp
 )
 add_library(asmplan::asmplan ALIAS asmplan_lib)
 target_include_directories(asmplan_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(asmplan_lib PUBLIC cxx_std_20)
 target_compile_options(asmplan_lib PUBLIC -Wall -Wextra -Wpedantic -Werror)
-target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads SQLite::SQLite3)
+target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads SQLite::SQLite3
+                                          ${CLIPS_LIBRARY} m)
+target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})
+# The knowledge (rules/*.clp) and the bundled data are read at run time from the source tree
+# unless ASMPLAN_RULES_DIR / ASMPLAN_DATA_DIR say otherwise.
+target_compile_definitions(asmplan_lib PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"
+                                               ASMPLAN_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_executable(asmplan apps/asmplan/main.cpp)
 target_link_libraries(asmplan PRIVATE asmplan::asmplan)

@@ -12,6 +12,7 @@ add_executable(asmplan_tests
   solvers/success_rate_test.cpp
   solvers/operators_test.cpp
   cli/cli_test.cpp
+  kbs/resource_selection_test.cpp
 )
 target_link_libraries(asmplan_tests PRIVATE asmplan::asmplan GTest::gtest GTest::gtest_main)
 target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")

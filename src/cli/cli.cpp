@@ -9,6 +9,7 @@
 #include "cli/progress.hpp"
 #include "constraints/feasibility.hpp"
 #include "experiments/compare.hpp"
+#include "kbs/resource_selection.hpp"
 #include "io/product_json.hpp"
 #include "io/product_store.hpp"
 #include "io/resource_json.hpp"
@@ -179,6 +180,105 @@ int cmd_eval(const ProductSource& path, const std::string& sequence_text, const 
     return exit_ok;
 }
 
+struct SelectArgs {
+    ProductSource source;
+    std::string catalogue, rules, write;
+    double mu = 0.3;
+    bool write_db = false, allow_unassigned = false, json = false;
+};
+
+ResourceCatalogue catalogue_for(const ProductSource& source, const std::string& catalogue) {
+    if (!catalogue.empty()) return read_catalogue_file(catalogue);
+    if (!source.db.empty()) {
+        ProductStore store(source.db, true);
+        ResourceCatalogue c = store.load_resources();
+        // Bare resources (names only, from --add-tools) carry nothing the rules can match.
+        std::erase_if(c.resources, [](const Resource& r) { return r.type.empty(); });
+        if (!c.resources.empty()) return c;
+    }
+    return read_catalogue_file(default_data_dir() + "/resources/catalogue.json");
+}
+
+// Runs the rules; returns the product with the selected tools, or throws NoPlan when a part has
+// no resource and that is not allowed.
+struct NoPlan : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+Product select_tools_for(const Product& product, const ResourceCatalogue& catalogue, const std::string& rules, double mu,
+                         bool allow_unassigned, SelectionResult* out = nullptr) {
+    SelectionOptions options;
+    options.rules_path = rules;
+    options.mu = mu;
+    const SelectionResult selection = select_resources(product, catalogue, options);
+    if (out) *out = selection;
+    if (!selection.all_assigned() && !allow_unassigned)
+        throw NoPlan(fmt::format("{}: resource selection failed (use --allow-unassigned to plan anyway):\n{}", product.source,
+                                 selection.unassigned_report()));
+    return apply_selection(product, selection);
+}
+
+int cmd_select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
+    const Product product = read_source(a.source);
+    const ResourceCatalogue catalogue = catalogue_for(a.source, a.catalogue);
+    SelectionResult selection;
+    Product selected;
+    try {
+        selected = select_tools_for(product, catalogue, a.rules, a.mu, a.allow_unassigned, &selection);
+    } catch (const NoPlan&) {
+        selected = apply_selection(product, selection);
+    }
+    if (a.json) {
+        json parts = json::array();
+        for (const auto& sel : selection.parts) {
+            json candidates = json::array();
+            for (const auto& c : sel.candidates)
+                candidates.push_back({{"resource", c.resource}, {"rule", c.rule}, {"preference", c.preference}});
+            parts.push_back({{"part", sel.part},
+                             {"name", sel.name},
+                             {"chosen", sel.candidates.empty() ? json(nullptr) : json(sel.candidates.front().resource)},
+                             {"candidates", candidates},
+                             {"rejections", sel.rejections}});
+        }
+        out << json{{"product", product.name}, {"catalogue", catalogue.source}, {"all_assigned", selection.all_assigned()},
+                    {"parts", parts}}
+                   .dump(2)
+            << "\n";
+    } else {
+        TextTable t({"part", "name", "chosen", "rule", "other candidates"});
+        for (const auto& sel : selection.parts) {
+            std::vector<std::string> others;
+            for (std::size_t k = 1; k < sel.candidates.size(); ++k) others.push_back(sel.candidates[k].resource);
+            t.add({std::to_string(sel.part), sel.name, sel.candidates.empty() ? "NONE" : sel.candidates.front().resource,
+                   sel.candidates.empty() ? "-" : sel.candidates.front().rule, fmt::format("{}", fmt::join(others, ", "))});
+        }
+        out << fmt::format("product '{}', catalogue {}\n\n", product.name, catalogue.source) << t.render();
+    }
+    if (!selection.all_assigned()) {
+        err << "asmplan: " << selection.unassigned_report();
+        if (!a.allow_unassigned) return exit_no_plan;
+    }
+    if (!a.write.empty()) {
+        write_product_file(a.write, selected);
+        out << fmt::format("wrote {}\n", a.write);
+    }
+    if (a.write_db) {
+        if (a.source.db.empty()) throw UsageError("--write-db needs --db FILE --product NAME");
+        ProductStore store(a.source.db, true);
+        // The chosen resources must exist in the database with their attributes.
+        ResourceCatalogue used;
+        for (const auto& sel : selection.parts)
+            for (const auto& c : sel.candidates)
+                if (const Resource* r = catalogue.find(c.resource); r && !used.find(r->name)) used.resources.push_back(*r);
+        store.import_resources(used, true);
+        std::vector<std::vector<std::string>> tools;
+        for (const Part& p : selected.parts) tools.push_back(p.tools);
+        store.set_part_tools(a.source.name, tools);
+        out << fmt::format("updated the tools of '{}' in {}\n", a.source.name, a.source.db);
+    }
+    return exit_ok;
+}
+
 struct SolveArgs {
     ProductSource source;
     std::string algo = "exact", objective = "lakshman", preset;
@@ -189,6 +289,8 @@ struct SolveArgs {
     double seconds = 0;
     std::uint64_t evaluations = 0, iterations = 0;
     bool json = false, history = false, save = false;
+    bool select_tools = false, allow_unassigned = false;
+    std::string catalogue, rules;
 };
 
 // Progress for one solve: the best so far, with a bar when the budget is known.
@@ -224,7 +326,12 @@ SolverOptions solver_options(const SolveArgs& a) {
 
 int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
-    const auto loaded = load(a.source);
+    auto loaded = load(a.source);
+    if (a.select_tools) {
+        loaded->product = select_tools_for(loaded->product, catalogue_for(a.source, a.catalogue), a.rules, 0.3,
+                                           a.allow_unassigned);
+        loaded->problem = compile_problem(loaded->product);
+    }
     const Problem& pb = loaded->problem;
     const Objective objective = make_objective(a.objective, pb);
     StopCondition stop;
@@ -489,6 +596,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     auto* solve = app.add_subcommand("solve", "Find the best sequence with an algorithm");
     add_product_options(solve, solve_args.source);
     solve->add_flag("--save", solve_args.save, "save the plan in the database given by --db");
+    solve->add_flag("--select-tools", solve_args.select_tools, "choose grippers and tools with the CLIPS rules first");
+    solve->add_option("--catalogue", solve_args.catalogue, "resource catalogue for --select-tools");
+    solve->add_option("--rules", solve_args.rules, "rule file for --select-tools (default rules/resource-selection.clp)");
+    solve->add_flag("--allow-unassigned", solve_args.allow_unassigned, "plan even if a part has no fitting resource");
     solve->add_option("--algo,-a", solve_args.algo, "algorithm id (see `asmplan algorithms`)")->capture_default_str();
     solve->add_option("--objective,-o", solve_args.objective, "objective spec NAME[:key=value,...]")
         ->capture_default_str();
@@ -523,6 +634,19 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     compare->add_flag("--history", compare_args.history, "include convergence histories in --json output");
     compare->add_flag("--json", compare_args.json, "machine-readable output with every run");
     compare->footer("Example: asmplan compare data/products/punching_machine.json --algos cs,ihs,ga --runs 30 --threads 2");
+
+    SelectArgs select_args;
+    auto* select = app.add_subcommand("select-tools", "Choose a gripper or tool for every part with the CLIPS rules");
+    add_product_options(select, select_args.source);
+    select->add_option("--catalogue", select_args.catalogue,
+                       "resource catalogue JSON (default: the database's resources, else data/resources/catalogue.json)");
+    select->add_option("--rules", select_args.rules, "rule file (default rules/resource-selection.clp)");
+    select->add_option("--mu", select_args.mu, "friction coefficient in m*g/(2*mu)")->capture_default_str()->check(CLI::PositiveNumber);
+    select->add_option("--write", select_args.write, "write the product with the selected tools to this JSON file");
+    select->add_flag("--write-db", select_args.write_db, "store the selected tools in the database given by --db");
+    select->add_flag("--allow-unassigned", select_args.allow_unassigned, "exit 0 even if a part has no fitting resource");
+    select->add_flag("--json", select_args.json, "machine-readable output");
+    select->footer("Example: asmplan select-tools data/products/punching_machine.json --catalogue data/resources/catalogue.json");
 
     DbArgs db_args;
     auto* db = app.add_subcommand("db", "The product and resource database (SQLite)");
@@ -579,6 +703,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         if (check->parsed()) return cmd_check(source, json_out, out);
         if (eval->parsed()) return cmd_eval(source, sequence, objectives, json_out, out);
         if (db->parsed()) return cmd_db(db_args, db, out);
+        if (select->parsed()) return cmd_select(select_args, out, err);
         if (solve->parsed()) return cmd_solve(solve_args, out, err, terminal && !quiet);
         if (compare->parsed()) return cmd_compare(compare_args, out, err, terminal && !quiet);
         if (algorithms->parsed()) return cmd_algorithms(json_out, out);
@@ -586,6 +711,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     } catch (const InputError& e) {
         err << "asmplan: " << e.what() << "\n";
         return exit_bad_input;
+    } catch (const NoPlan& e) {
+        err << "asmplan: " << e.what();
+        return exit_no_plan;
     }
     return exit_bad_input;
 }
