@@ -52,6 +52,14 @@ add_library(asmplan_lib STATIC
   src/experiments/compare.cpp
   src/kbs/clips_engine.cpp
   src/kbs/resource_selection.cpp
+  src/taskplan/workcell.cpp
+  src/taskplan/task_plan.cpp
+  src/taskplan/motion.cpp
+  src/taskplan/cycle_time.cpp
+  src/robot/program_writer.cpp
+  src/robot/inform_writer.cpp
+  src/robot/urscript_writer.cpp
+  src/robot/jbi_reader.cpp
   src/cli/cli.cpp
 )
 add_library(asmplan::asmplan ALIAS asmplan_lib)

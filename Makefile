@@ -12,8 +12,7 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
-	$(BUILD)/asmplan db list $(BUILD)/asmplan.db
-	$(BUILD)/asmplan solve --db $(BUILD)/asmplan.db --product punching_machine --algo exact --objective lakshman --list 3
+	$(BUILD)/asmplan plan --db $(BUILD)/asmplan.db --product punching_machine --select-tools --out $(BUILD)/demo
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -13,6 +13,8 @@ add_executable(asmplan_tests
   solvers/operators_test.cpp
   cli/cli_test.cpp
   kbs/resource_selection_test.cpp
+  taskplan/task_plan_test.cpp
+  robot/program_test.cpp
 )
 target_link_libraries(asmplan_tests PRIVATE asmplan::asmplan GTest::gtest GTest::gtest_main)
 target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -4,12 +4,21 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <chrono>
+#include <ctime>
+#include <filesystem>
 #include <sstream>
 
 #include "cli/progress.hpp"
 #include "constraints/feasibility.hpp"
 #include "experiments/compare.hpp"
 #include "kbs/resource_selection.hpp"
+#include "robot/jbi_reader.hpp"
+#include "robot/program_writer.hpp"
+#include "taskplan/cycle_time.hpp"
+#include "taskplan/motion.hpp"
+#include "taskplan/task_plan.hpp"
+#include "taskplan/workcell.hpp"
 #include "io/product_json.hpp"
 #include "io/product_store.hpp"
 #include "io/resource_json.hpp"
@@ -513,6 +522,181 @@ int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out) {
     return exit_ok;
 }
 
+struct ProgramArgs {
+    ProductSource source;
+    std::string sequence, plan_file, workcell, dialect = "inform", out_dir, check, date, rules;
+    bool json = false;
+};
+
+Workcell workcell_for(const Product& product, const std::string& path) {
+    if (!path.empty()) return read_workcell_file(path);
+    const std::string bundled = default_data_dir() + "/workcells/" + product.name + ".json";
+    if (!std::filesystem::exists(bundled))
+        throw UsageError(fmt::format("no workcell for product '{}': pass --workcell FILE (docs/workcell.md)", product.name));
+    return read_workcell_file(bundled);
+}
+
+std::vector<int> sequence_argument(const std::string& sequence, const std::string& plan_file) {
+    if (!sequence.empty() && !plan_file.empty()) throw UsageError("give --sequence or --plan, not both");
+    if (!sequence.empty()) return parse_sequence(sequence);
+    if (plan_file.empty()) throw UsageError("no sequence: pass --sequence 1,2,... or --plan FILE (the JSON of `solve --json`)");
+    const json doc = parse_json_text(read_text_file(plan_file), plan_file);
+    if (!doc.is_object() || !doc.contains("sequence") || !doc["sequence"].is_array())
+        throw ValidationError(fmt::format("{}: sequence: required array of part ids is missing", plan_file));
+    std::vector<int> ids;
+    for (const auto& v : doc["sequence"]) {
+        if (!v.is_number_integer()) throw ValidationError(fmt::format("{}: sequence: {} is not a part id", plan_file, v.dump()));
+        ids.push_back(v.get<int>());
+    }
+    return ids;
+}
+
+std::string now_for_jobs() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    localtime_r(&t, &tm);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y/%m/%d %H:%M", &tm);
+    return buffer;
+}
+
+// Everything after the sequence: task plan, motions, program files, cycle time.
+struct Pipeline {
+    TaskPlan tasks;
+    MotionProgram motions;
+    std::vector<ProgramFile> files;
+    CycleTime cycle;
+};
+
+Pipeline run_pipeline(const Problem& pb, const std::vector<int>& seq, const Workcell& cell, const std::string& dialect,
+                      const std::string& date, const std::string& rules) {
+    Pipeline p;
+    const Metrics m = evaluate(pb, seq, true);
+    if (!m.feasible) throw ValidationError(fmt::format("{}: the sequence is not feasible ({} violations)", pb.product->source, m.violations));
+    p.tasks = plan_tasks(pb, seq, m, cell, rules);
+    p.motions = build_motions(p.tasks, cell);
+    p.files = make_program_writer(dialect)->write(p.motions, cell, date.empty() ? now_for_jobs() : date);
+    p.cycle = estimate_cycle_time(p.motions, cell);
+    return p;
+}
+
+void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw IoError(fmt::format("{}: cannot create the directory: {}", dir, ec.message()));
+    for (const auto& f : files) {
+        write_text_file_atomic((std::filesystem::path(dir) / f.name).string(), f.content);
+        out << fmt::format("wrote {}\n", (std::filesystem::path(dir) / f.name).string());
+    }
+}
+
+int cmd_taskplan(const ProgramArgs& a, std::ostream& out) {
+    const auto loaded = load(a.source);
+    const Problem& pb = loaded->problem;
+    const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence, a.plan_file));
+    const Workcell cell = workcell_for(loaded->product, a.workcell);
+    const Metrics m = evaluate(pb, seq, true);
+    if (!m.feasible) throw ValidationError(fmt::format("{}: the sequence is not feasible ({} violations)", loaded->product.source, m.violations));
+    const TaskPlan plan = plan_tasks(pb, seq, m, cell, a.rules);
+    if (!a.out_dir.empty()) write_text_file_atomic(a.out_dir, task_plan_to_json(plan).dump(2) + "\n");
+    if (a.json) out << task_plan_to_json(plan).dump(2) << "\n";
+    else
+        out << fmt::format("product '{}', sequence {}: {} tasks, {} tool changes, {} reorientations\n\n", plan.product,
+                           join_ids(seq), plan.tasks.size(), plan.count("tool-change"),
+                           plan.count("reorient-fixture") + plan.count("reorient-wrist"))
+            << task_plan_table(plan);
+    return exit_ok;
+}
+
+int cmd_program(const ProgramArgs& a, std::ostream& out) {
+    if (!a.check.empty()) {
+        const JbiJob job = read_jbi_file(a.check);
+        out << fmt::format("{}: ok: job {}, {} robot and {} station positions, {} instructions, calls {}\n", a.check, job.name,
+                           job.robot_positions, job.station_positions, job.instructions.size(), fmt::join(job.calls, ","));
+        return exit_ok;
+    }
+    const auto loaded = load(a.source);
+    const Problem& pb = loaded->problem;
+    const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence, a.plan_file));
+    const Workcell cell = workcell_for(loaded->product, a.workcell);
+    const Pipeline p = run_pipeline(pb, seq, cell, a.dialect, a.date, a.rules);
+    if (a.out_dir.empty()) throw UsageError("--out DIR is required to write the program");
+    write_files(a.out_dir, p.files, out);
+    if (a.json) out << cycle_time_to_json(p.cycle).dump(2) << "\n";
+    else out << cycle_time_report(p.cycle);
+    return exit_ok;
+}
+
+struct PlanArgs {
+    ProductSource source;
+    std::string algo = "exact", objective = "lakshman", workcell, dialect = "inform", out_dir, catalogue, date;
+    std::uint64_t seed = 1;
+    bool select_tools = false, allow_unassigned = false, json = false, save = false;
+};
+
+int cmd_plan(const PlanArgs& a, std::ostream& out) {
+    if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
+    auto loaded = load(a.source);
+    std::string tools_note = "tools as given in the product";
+    if (a.select_tools) {
+        loaded->product = select_tools_for(loaded->product, catalogue_for(a.source, a.catalogue), "", 0.3, a.allow_unassigned);
+        loaded->problem = compile_problem(loaded->product);
+        tools_note = "tools selected by rules/resource-selection.clp";
+    }
+    const Problem& pb = loaded->problem;
+    const Objective objective = make_objective(a.objective, pb);
+    SolverOptions options;
+    options.seed = a.seed;
+    const SolveResult r = run_solver(a.algo, pb, objective, StopCondition{}, options);
+    if (r.best.empty() || !r.metrics.feasible) {
+        out << "no feasible sequence found\n";
+        return exit_no_plan;
+    }
+    const Workcell cell = workcell_for(loaded->product, a.workcell);
+    const Pipeline p = run_pipeline(pb, r.best, cell, a.dialect, a.date, "");
+    if (!a.out_dir.empty()) {
+        std::ostringstream silent;
+        write_files(a.out_dir, p.files, a.json ? silent : out);
+        write_text_file_atomic((std::filesystem::path(a.out_dir) / "taskplan.json").string(), task_plan_to_json(p.tasks).dump(2) + "\n");
+    }
+    if (a.save) {
+        ProductStore store(a.source.db, true);
+        SavedPlan plan;
+        plan.product = a.source.name;
+        plan.algorithm = a.algo;
+        plan.objective = objective.spec;
+        plan.seed = r.seed;
+        plan.options = {{"select_tools", a.select_tools}, {"dialect", a.dialect}, {"cycle_time_s", p.cycle.total}};
+        plan.sequence = ids_from_sequence(r.best);
+        plan.value = r.value;
+        plan.status = std::string(to_string(r.status));
+        plan.metrics = metrics_to_json(pb, r.metrics);
+        plan.seconds = r.seconds;
+        plan.program = p.files.front().content;
+        store.save_plan(plan);
+    }
+    if (a.json) {
+        json j = result_to_json(pb, objective, a.algo, r, false);
+        j["tasks"] = task_plan_to_json(p.tasks)["tasks"];
+        j["cycle_time"] = cycle_time_to_json(p.cycle);
+        json files = json::array();
+        for (const auto& f : p.files) files.push_back(f.name);
+        j["program_files"] = files;
+        j["dialect"] = a.dialect;
+        out << j.dump(2) << "\n";
+        return exit_ok;
+    }
+    out << fmt::format("product '{}' ({} parts), {}\n", loaded->product.name, pb.n, tools_note);
+    out << fmt::format("sequence ({}, {}, {}): {}\n", a.algo, objective.spec, to_string(r.status), join_ids(r.best));
+    out << fmt::format("  direction changes {}, tool changes {}, stability index {}\n", r.metrics.direction_changes,
+                       r.metrics.tool_changes, r.metrics.stability_index);
+    out << fmt::format("task plan: {} tasks, {} tool changes, {} fixture reorientations\n", p.tasks.tasks.size(),
+                       p.tasks.count("tool-change"), p.tasks.count("reorient-fixture") + p.tasks.count("reorient-wrist"));
+    out << fmt::format("robot program ({}): {} file(s), main job {}\n", a.dialect, p.files.size(), p.files.front().name);
+    out << cycle_time_report(p.cycle);
+    return exit_ok;
+}
+
 int cmd_algorithms(bool as_json, std::ostream& out) {
     json list = json::array();
     std::string text;
@@ -648,6 +832,48 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     select->add_flag("--json", select_args.json, "machine-readable output");
     select->footer("Example: asmplan select-tools data/products/punching_machine.json --catalogue data/resources/catalogue.json");
 
+    ProgramArgs taskplan_args;
+    auto* taskplan = app.add_subcommand("taskplan", "The task-level plan of a sequence (rules/task-planning.clp)");
+    add_product_options(taskplan, taskplan_args.source);
+    taskplan->add_option("--sequence,-s", taskplan_args.sequence, "comma-separated part ids");
+    taskplan->add_option("--plan", taskplan_args.plan_file, "a JSON file with a sequence (e.g. from solve --json)");
+    taskplan->add_option("--workcell", taskplan_args.workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
+    taskplan->add_option("--rules", taskplan_args.rules, "task-planning rule file");
+    taskplan->add_option("--out", taskplan_args.out_dir, "write the task plan JSON to this file");
+    taskplan->add_flag("--json", taskplan_args.json, "machine-readable output");
+    taskplan->footer("Example: asmplan taskplan data/products/fourteen_component.json --sequence 1,2,3,4,5,6,7,8,9,10,11,12,13,14");
+
+    ProgramArgs program_args;
+    auto* program = app.add_subcommand("program", "Write the robot program of a sequence, or check a .JBI job");
+    add_product_options(program, program_args.source);
+    program->add_option("--sequence,-s", program_args.sequence, "comma-separated part ids");
+    program->add_option("--plan", program_args.plan_file, "a JSON file with a sequence (e.g. from solve --json)");
+    program->add_option("--workcell", program_args.workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
+    program->add_option("--dialect", program_args.dialect, "inform or urscript")->capture_default_str();
+    program->add_option("--out", program_args.out_dir, "directory for the program files");
+    program->add_option("--date", program_args.date, "the ///DATE to write (default: now)");
+    program->add_option("--rules", program_args.rules, "task-planning rule file");
+    program->add_option("--check", program_args.check, "validate an INFORM .JBI file instead");
+    program->add_flag("--json", program_args.json, "machine-readable cycle time");
+    program->footer("Example: asmplan program data/products/punching_machine.json --plan plan.json --dialect inform --out jobs/");
+
+    PlanArgs plan_args;
+    auto* plan = app.add_subcommand("plan", "The whole pipeline: tools, sequence, task plan, robot program, cycle time");
+    add_product_options(plan, plan_args.source);
+    plan->add_option("--algo,-a", plan_args.algo, "sequencing algorithm")->capture_default_str();
+    plan->add_option("--objective,-o", plan_args.objective, "objective spec")->capture_default_str();
+    plan->add_option("--seed", plan_args.seed, "random seed")->capture_default_str();
+    plan->add_flag("--select-tools", plan_args.select_tools, "choose grippers and tools with the CLIPS rules first");
+    plan->add_option("--catalogue", plan_args.catalogue, "resource catalogue for --select-tools");
+    plan->add_flag("--allow-unassigned", plan_args.allow_unassigned, "plan even if a part has no fitting resource");
+    plan->add_option("--workcell", plan_args.workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
+    plan->add_option("--dialect", plan_args.dialect, "inform or urscript")->capture_default_str();
+    plan->add_option("--out", plan_args.out_dir, "directory for the program files and taskplan.json");
+    plan->add_option("--date", plan_args.date, "the ///DATE to write (default: now)");
+    plan->add_flag("--save", plan_args.save, "save the plan (with its program) in the database given by --db");
+    plan->add_flag("--json", plan_args.json, "machine-readable output");
+    plan->footer("Example: asmplan plan --db build/asmplan.db --product punching_machine --select-tools --out jobs/");
+
     DbArgs db_args;
     auto* db = app.add_subcommand("db", "The product and resource database (SQLite)");
     db->require_subcommand(1);
@@ -704,6 +930,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         if (eval->parsed()) return cmd_eval(source, sequence, objectives, json_out, out);
         if (db->parsed()) return cmd_db(db_args, db, out);
         if (select->parsed()) return cmd_select(select_args, out, err);
+        if (taskplan->parsed()) return cmd_taskplan(taskplan_args, out);
+        if (program->parsed()) return cmd_program(program_args, out);
+        if (plan->parsed()) return cmd_plan(plan_args, out);
         if (solve->parsed()) return cmd_solve(solve_args, out, err, terminal && !quiet);
         if (compare->parsed()) return cmd_compare(compare_args, out, err, terminal && !quiet);
         if (algorithms->parsed()) return cmd_algorithms(json_out, out);

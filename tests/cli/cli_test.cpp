@@ -171,6 +171,44 @@ TEST(Cli, SolveWithAHeuristic) {
     EXPECT_TRUE(j["metrics"]["feasible"].get<bool>());
 }
 
+TEST(Cli, PlanProgramAndTaskplan) {
+    TempDir dir;
+    const std::string out_dir = dir.write("x", "") + "_jobs";
+    CliRun r = run({"plan", testing::product_path("punching_machine"), "--select-tools", "--out", out_dir, "--json"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "optimal");
+    EXPECT_GT(j["cycle_time"]["total_seconds"].get<double>(), 0);
+    EXPECT_EQ(j["program_files"][0], "PUNCHING.JBI");
+    r = run({"program", "--check", out_dir + "/PUNCHING.JBI"});
+    EXPECT_EQ(r.code, exit_ok) << r.err;
+    EXPECT_NE(r.out.find("ok: job PUNCHING"), std::string::npos);
+    // A plan file from `solve --json` drives `program`.
+    const std::string plan = dir.write("plan.json", run({"solve", testing::product_path("motor_drive"), "--json"}).out);
+    r = run({"program", testing::product_path("motor_drive"), "--plan", plan, "--dialect", "urscript", "--out", out_dir});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    EXPECT_NE(r.out.find("asmplan_motor.script"), std::string::npos);
+    EXPECT_NE(r.out.find("cycle time:"), std::string::npos);
+    r = run({"taskplan", testing::product_path("motor_drive"), "--sequence", "1,5,3,2,11,7,8,4,9,12,6,10", "--json"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    j = nlohmann::json::parse(r.out);
+    int changes = 0;
+    for (const auto& t : j["tasks"]) changes += t["type"] == "tool-change";
+    EXPECT_EQ(changes, 8);  // the GA sequence of seeds/003 has 8 tool changes
+    // Bad input: an infeasible sequence, an unknown dialect, a broken job.
+    r = run({"program", testing::product_path("motor_drive"), "--sequence", "12,11,10,9,8,7,6,5,4,3,2,1", "--out", out_dir});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("the sequence is not feasible"), std::string::npos) << r.err;
+    r = run({"program", testing::product_path("motor_drive"), "--plan", plan, "--dialect", "krl", "--out", out_dir});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("unknown dialect 'krl' (dialects: inform, urscript)"), std::string::npos) << r.err;
+    const std::string broken = dir.write("B.JBI", "/JOB\r\n//NAME B\r\n");
+    r = run({"program", "--check", broken});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("B.JBI:3: expected '//POS'"), std::string::npos) << r.err;
+    std::filesystem::remove_all(out_dir);
+}
+
 TEST(Cli, HelpOnSubcommands) {
     const CliRun r = run({"solve", "--help"});
     EXPECT_EQ(r.code, exit_ok);

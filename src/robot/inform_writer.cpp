@@ -1,0 +1,128 @@
+// The INFORM writer: Yaskawa Motoman job files (.JBI), after seeds/000 Figure 9.
+//
+// The main job holds one Cartesian position variable per move, numbered C00000, C00001, ...
+// without gaps (///POSTYPE ROBOT, ///RECTAN), MOVJ with VJ= (% of joint speed) and MOVL with V=
+// (mm/s), CALL JOB: for the gripper, fixture, tool-changer and fastening routines (each written
+// as its own job of DOUT and TIMER instructions), TIMER for fastening dwells, and the comments
+// of Figure 9. A rotating fixture is a second control group (///GROUP2 ST1) whose two axes have
+// their own position variables EC00000, ... (in pulses, 100 per degree, an assumed scale).
+// Lines end with CR LF, as the controller expects. The structure is checked by the reader of
+// robot/jbi_reader.hpp; it could not be checked on a controller or in MotoSim here.
+#include "robot/inform_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+
+#include "model/errors.hpp"
+
+namespace asmplan {
+
+namespace {
+
+class Job {
+public:
+    void line(const std::string& text) { text_ += text + "\r\n"; }
+    std::string text() const { return text_; }
+
+private:
+    std::string text_;
+};
+
+std::string header_instructions(const std::string& date, bool station) {
+    std::string s = fmt::format("//INST\r\n///DATE {}\r\n///ATTR SC,RW\r\n///GROUP1 RB1\r\n", date);
+    if (station) s += "///GROUP2 ST1\r\n";
+    return s;
+}
+
+// A sub-job: pulse or set one output, wait.
+std::string routine_job(const std::string& name, const std::string& date, const std::vector<std::string>& body) {
+    Job j;
+    j.line("/JOB");
+    j.line("//NAME " + name);
+    j.line("//POS");
+    j.line("///NPOS 0,0,0,0,0,0");
+    std::string out = j.text() + header_instructions(date, false);
+    Job b;
+    b.line("NOP");
+    for (const auto& l : body) b.line(l);
+    b.line("END");
+    return out + b.text();
+}
+
+std::string timer(double s) { return fmt::format("TIMER T={:.2f}", std::clamp(s, 0.01, 655.35)); }
+
+}  // namespace
+
+std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const Workcell& cell, const std::string& date) const {
+    const std::string name = job_name_for(program.name);
+    if (!valid_job_name(name))
+        throw ValidationError(fmt::format("job name '{}' is not a valid INFORM job name (A-Z, 0-9, _, at most 8)", name));
+    std::vector<std::string> positions, stations, body;
+    std::set<std::string> called;
+    for (const Motion& m : program.motions) {
+        switch (m.kind) {
+            case Motion::Kind::Comment: body.push_back("'" + m.text); break;
+            case Motion::Kind::MoveJoint:
+            case Motion::Kind::MoveLinear: {
+                const std::string var = fmt::format("C{:05d}", positions.size());
+                positions.push_back(fmt::format("{}={:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f}", var, m.target.x, m.target.y,
+                                                m.target.z, m.target.rx, m.target.ry, m.target.rz));
+                body.push_back(m.kind == Motion::Kind::MoveJoint ? fmt::format("MOVJ {} VJ={:.2f}", var, m.speed)
+                                                                 : fmt::format("MOVL {} V={:.1f}", var, m.speed));
+                break;
+            }
+            case Motion::Kind::Call:
+                body.push_back(std::string("CALL JOB:") + m.text);
+                called.insert(m.text);
+                break;
+            case Motion::Kind::Timer: body.push_back(timer(m.seconds)); break;
+            case Motion::Kind::Station: {
+                const std::string var = fmt::format("EC{:05d}", stations.size());
+                stations.push_back(fmt::format("{}={},{}", var, std::lround(m.tilt * 100), std::lround(m.roll * 100)));
+                body.push_back(fmt::format("MOVJ {} VJ={:.2f}", var, m.speed));
+                break;
+            }
+        }
+    }
+    const bool station = program.rotating_fixture && !stations.empty();
+    Job main;
+    main.line("/JOB");
+    main.line("//NAME " + name);
+    main.line("//POS");
+    main.line(fmt::format("///NPOS {},0,{},0,0,0", positions.size(), stations.size()));
+    main.line("///TOOL 0");
+    main.line("///POSTYPE ROBOT");
+    main.line("///RECTAN");
+    main.line("///RCONF 0,0,0,0,0,0,0,0");
+    for (const auto& p : positions) main.line(p);
+    if (!stations.empty()) {
+        main.line("///POSTYPE PULSE");
+        main.line("///PULSE");
+        for (const auto& p : stations) main.line(p);
+    }
+    std::string text = main.text() + header_instructions(date, station);
+    Job instructions;
+    instructions.line("NOP");
+    for (const auto& l : body) instructions.line(l);
+    instructions.line("END");
+    text += instructions.text();
+
+    std::vector<ProgramFile> files{{name + ".JBI", text}};
+    auto out = [&](int signal, bool on) { return fmt::format("DOUT OT#({}) {}", signal, on ? "ON" : "OFF"); };
+    const std::map<std::string, std::vector<std::string>> routines{
+        {routine::init, {out(cell.gripper_open_signal, false), out(cell.gripper_close_signal, false)}},
+        {routine::open_gripper, {out(cell.gripper_close_signal, false), out(cell.gripper_open_signal, true), timer(cell.gripper_s)}},
+        {routine::close_gripper, {out(cell.gripper_open_signal, false), out(cell.gripper_close_signal, true), timer(cell.gripper_s)}},
+        {routine::open_fixture, {out(cell.fixture_close_signal, false), out(cell.fixture_open_signal, true), timer(cell.fixture_s)}},
+        {routine::close_fixture, {out(cell.fixture_open_signal, false), out(cell.fixture_close_signal, true), timer(cell.fixture_s)}},
+        {routine::pick_tool, {out(cell.tool_lock_signal, true), timer(cell.tool_lock_s)}},
+        {routine::release_tool, {out(cell.tool_lock_signal, false), timer(cell.tool_lock_s)}},
+        {routine::fasten, {out(cell.tool_lock_signal + 1, true), timer(cell.screw_s), out(cell.tool_lock_signal + 1, false)}},
+        {routine::rivet, {out(cell.tool_lock_signal + 2, true), timer(cell.rivet_s), out(cell.tool_lock_signal + 2, false)}},
+    };
+    for (const auto& job : called) files.push_back({job + ".JBI", routine_job(job, date, routines.at(job))});
+    return files;
+}
+
+}  // namespace asmplan

@@ -1,0 +1,184 @@
+#include "robot/jbi_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <regex>
+#include <set>
+
+#include "io/file.hpp"
+#include "model/errors.hpp"
+#include "robot/program_writer.hpp"
+
+namespace asmplan {
+
+std::vector<std::string> JbiJob::operations() const {
+    std::vector<std::string> out;
+    for (const auto& i : instructions)
+        if (i.op != "'") out.push_back(i.text);
+    return out;
+}
+
+namespace {
+
+class Checker {
+public:
+    Checker(const std::string& text, std::string source) : source_(std::move(source)) {
+        std::size_t start = 0;
+        int line = 1;
+        while (start < text.size()) {
+            const std::size_t end = text.find('\n', start);
+            if (end == std::string::npos) fail(line, "the last line does not end with CR LF");
+            if (end == start || text[end - 1] != '\r') fail(line, "line does not end with CR LF");
+            lines_.push_back(text.substr(start, end - 1 - start));
+            start = end + 1;
+            ++line;
+        }
+        if (lines_.empty()) fail(1, "empty file");
+    }
+
+    [[noreturn]] void fail(int line, const std::string& message) const {
+        throw ValidationError(fmt::format("{}:{}: {}", source_, line, message));
+    }
+
+    bool done() const { return pos_ >= lines_.size(); }
+    int line() const { return static_cast<int>(pos_) + 1; }
+    const std::string& peek() const {
+        static const std::string end_of_file = "<end of file>";
+        return done() ? end_of_file : lines_[pos_];
+    }
+    std::string take() { return lines_[pos_++]; }
+
+    std::string expect_prefix(const std::string& prefix) {
+        if (done() || peek().rfind(prefix, 0) != 0)
+            fail(line(), fmt::format("expected '{}', found '{}'", prefix, peek()));
+        return take().substr(prefix.size());
+    }
+
+private:
+    std::string source_;
+    std::vector<std::string> lines_;
+    std::size_t pos_ = 0;
+};
+
+double number_after(Checker& c, int line, const std::string& text, const std::string& key) {
+    const auto at = text.find(key);
+    if (at == std::string::npos) return -1;
+    try {
+        return std::stod(text.substr(at + key.size()));
+    } catch (const std::exception&) {
+        c.fail(line, fmt::format("'{}' is not followed by a number", key));
+    }
+}
+
+void check_range(Checker& c, int line, double v, const std::string& key, double low, double high) {
+    if (v < low - 1e-9 || v > high + 1e-9) c.fail(line, fmt::format("{}{} is out of range [{}, {}]", key, v, low, high));
+}
+
+// Reads "PREFIXnnnnn=..." lines, checking that they are numbered 0, 1, ... without gaps.
+int positions(Checker& c, const std::string& prefix, std::set<std::string>& defined) {
+    int count = 0;
+    const std::regex pattern(prefix + "([0-9]{5})=(.+)");
+    std::smatch m;
+    while (!c.done() && std::regex_match(c.peek(), m, pattern)) {
+        if (std::stoi(m[1]) != count)
+            c.fail(c.line(), fmt::format("position {}{} where {}{:05d} was expected (numbered without gaps)", prefix, m[1].str(),
+                                         prefix, count));
+        defined.insert(prefix + m[1].str());
+        c.take();
+        ++count;
+    }
+    return count;
+}
+
+}  // namespace
+
+JbiJob read_jbi(const std::string& text, const std::string& source) {
+    Checker c(text, source);
+    JbiJob job;
+    c.expect_prefix("/JOB");
+    job.name = c.expect_prefix("//NAME ");
+    if (!valid_job_name(job.name)) c.fail(2, fmt::format("job name '{}' is not A-Z, 0-9, _ of at most 8 characters", job.name));
+    c.expect_prefix("//POS");
+    const int npos_line = c.line();
+    const std::string npos = c.expect_prefix("///NPOS ");
+    std::smatch m;
+    if (!std::regex_match(npos, m, std::regex("([0-9]+),([0-9]+),([0-9]+),([0-9]+),([0-9]+),([0-9]+)")))
+        c.fail(npos_line, "///NPOS needs six counts C,BC,EC,P,BP,EX");
+    const int declared_c = std::stoi(m[1]), declared_ec = std::stoi(m[3]);
+    if (std::stoi(m[2]) || std::stoi(m[4]) || std::stoi(m[5]) || std::stoi(m[6]))
+        c.fail(npos_line, "only robot (C) and station (EC) positions are supported");
+    std::set<std::string> defined;
+    if (c.peek().rfind("///TOOL", 0) == 0) {
+        c.take();
+        c.expect_prefix("///POSTYPE ROBOT");
+        c.expect_prefix("///RECTAN");
+        c.expect_prefix("///RCONF ");
+        job.robot_positions = positions(c, "C", defined);
+    }
+    if (c.peek() == "///POSTYPE PULSE") {
+        c.take();
+        c.expect_prefix("///PULSE");
+        job.station_positions = positions(c, "EC", defined);
+    }
+    if (job.robot_positions != declared_c)
+        c.fail(npos_line, fmt::format("///NPOS declares {} C positions; {} are present", declared_c, job.robot_positions));
+    if (job.station_positions != declared_ec)
+        c.fail(npos_line, fmt::format("///NPOS declares {} EC positions; {} are present", declared_ec, job.station_positions));
+    c.expect_prefix("//INST");
+    c.expect_prefix("///DATE ");
+    c.expect_prefix("///ATTR ");
+    c.expect_prefix("///GROUP1 ");
+    if (c.peek().rfind("///GROUP2 ", 0) == 0) {
+        c.take();
+        job.station_group = true;
+    }
+    if (job.station_positions && !job.station_group) c.fail(c.line(), "station positions without ///GROUP2");
+    if (c.peek() != "NOP") c.fail(c.line(), fmt::format("expected NOP, found '{}'", c.peek()));
+    bool ended = false;
+    const std::regex reference("\\b(E?C[0-9]{5})\\b");
+    while (!c.done()) {
+        const int line = c.line();
+        const std::string text_line = c.take();
+        JbiInstruction ins{line, text_line, ""};
+        if (!text_line.empty() && text_line[0] == '\'') {
+            ins.op = "'";
+        } else {
+            ins.op = text_line.substr(0, text_line.find(' '));
+            for (auto it = std::sregex_iterator(text_line.begin(), text_line.end(), reference); it != std::sregex_iterator(); ++it)
+                if (!defined.count((*it)[1].str())) c.fail(line, fmt::format("position {} is not defined", (*it)[1].str()));
+            if (ins.op == "MOVJ") {
+                const double vj = number_after(c, line, text_line, "VJ=");
+                if (vj < 0) c.fail(line, "MOVJ needs VJ=");
+                check_range(c, line, vj, "VJ=", 0.01, 100.0);
+            } else if (ins.op == "MOVL") {
+                const double v = number_after(c, line, text_line, " V=");
+                if (v < 0) c.fail(line, "MOVL needs V=");
+                check_range(c, line, v, "V=", 0.1, 9999.9);
+            } else if (ins.op == "TIMER") {
+                const double t = number_after(c, line, text_line, "T=");
+                if (t < 0) c.fail(line, "TIMER needs T=");
+                check_range(c, line, t, "T=", 0.01, 655.35);
+            } else if (ins.op == "CALL") {
+                if (text_line.rfind("CALL JOB:", 0) != 0) c.fail(line, "CALL needs JOB:NAME");
+                const std::string target = text_line.substr(9, text_line.find(' ', 9) == std::string::npos ? std::string::npos : text_line.find(' ', 9) - 9);
+                if (!valid_job_name(target)) c.fail(line, fmt::format("called job name '{}' is not valid", target));
+                job.calls.push_back(target);
+            } else if (ins.op == "END") {
+                ended = true;
+            } else if (ins.op != "NOP" && ins.op != "DOUT" && ins.op != "WAIT") {
+                c.fail(line, fmt::format("unknown instruction '{}'", ins.op));
+            }
+            const double pl = number_after(c, line, text_line, "PL=");
+            if (pl >= 0) check_range(c, line, pl, "PL=", 0, 8);
+        }
+        job.instructions.push_back(ins);
+        if (ended) break;
+    }
+    if (!ended) c.fail(c.line(), "the job has no END");
+    if (!c.done()) c.fail(c.line(), "text after END");
+    return job;
+}
+
+JbiJob read_jbi_file(const std::string& path) { return read_jbi(read_text_file(path), path); }
+
+}  // namespace asmplan

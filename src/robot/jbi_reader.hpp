@@ -1,0 +1,39 @@
+// A reader of INFORM jobs that validates their structure: used by the tests and by
+// `asmplan program --check FILE`.
+//
+// Checked: CR LF line ends; section order /JOB, //NAME, //POS, ///NPOS, [///TOOL, ///POSTYPE,
+// ///RECTAN, ///RCONF, positions, ///POSTYPE PULSE, ///PULSE, station positions], //INST,
+// ///DATE, ///ATTR, ///GROUP1 [, ///GROUP2], NOP, instructions, END; the job name (A-Z, 0-9,
+// _, at most 8); NPOS counts against the positions present; position numbers from 00000
+// without gaps; every referenced position defined; value ranges VJ 0.01-100.00,
+// V 0.1-9999.9, PL 0-8, TIMER T 0.01-655.35; CALL JOB: names valid.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace asmplan {
+
+struct JbiInstruction {
+    int line = 0;
+    std::string text;
+    std::string op;  // MOVJ, MOVL, CALL, TIMER, DOUT, ', NOP, END, ...
+};
+
+struct JbiJob {
+    std::string name;
+    int robot_positions = 0;    // C
+    int station_positions = 0;  // EC
+    bool station_group = false;  // ///GROUP2
+    std::vector<JbiInstruction> instructions;  // NOP .. END
+    std::vector<std::string> calls;            // CALL JOB: targets, in order
+
+    // The instructions without comments, for structure checks.
+    std::vector<std::string> operations() const;
+};
+
+// Throws ValidationError "SOURCE:LINE: problem" at the first problem found.
+JbiJob read_jbi(const std::string& text, const std::string& source);
+JbiJob read_jbi_file(const std::string& path);
+
+}  // namespace asmplan

@@ -1,0 +1,51 @@
+#include "robot/program_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <regex>
+
+#include "model/errors.hpp"
+#include "robot/inform_writer.hpp"
+#include "robot/urscript_writer.hpp"
+
+namespace asmplan {
+
+const std::vector<DialectInfo>& program_dialects() {
+    static const std::vector<DialectInfo> table{
+        {"inform", "Yaskawa Motoman INFORM (.JBI jobs)", [] { return std::unique_ptr<ProgramWriter>(new InformWriter); }},
+        {"urscript", "Universal Robots URScript (.script)", [] { return std::unique_ptr<ProgramWriter>(new UrScriptWriter); }},
+    };
+    return table;
+}
+
+std::unique_ptr<ProgramWriter> make_program_writer(const std::string& dialect) {
+    std::string ids;
+    for (const auto& d : program_dialects()) {
+        if (d.id == dialect) return d.factory();
+        ids += (ids.empty() ? "" : ", ") + d.id;
+    }
+    throw UsageError(fmt::format("unknown dialect '{}' (dialects: {})", dialect, ids));
+}
+
+bool valid_job_name(const std::string& name) { return std::regex_match(name, std::regex("[A-Z0-9_]{1,8}")); }
+
+std::string job_name_for(const std::string& product) {
+    std::string name;
+    for (char c : product) {
+        if (c == '_' || c == '-' || c == ' ') {
+            if (name.size() >= 4) break;  // a long enough first word: "punching_machine" -> PUNCHING
+            name += '_';
+            continue;
+        }
+        if (std::isalnum(static_cast<unsigned char>(c))) name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    if (name.size() > 8) name.resize(8);
+    while (!name.empty() && name.back() == '_') name.pop_back();
+    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) {
+        name.insert(name.begin(), 'J');
+        if (name.size() > 8) name.resize(8);
+    }
+    return name;
+}
+
+}  // namespace asmplan

@@ -1,0 +1,40 @@
+// Robot program writers: one interface, a registry of dialects (INFORM for Yaskawa Motoman,
+// URScript for Universal Robots). Each writes the same motion program.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "taskplan/motion.hpp"
+
+namespace asmplan {
+
+struct ProgramFile {
+    std::string name;     // file name, e.g. PUNCHING.JBI
+    std::string content;  // exact bytes (INFORM: CRLF line ends)
+};
+
+class ProgramWriter {
+public:
+    virtual ~ProgramWriter() = default;
+    virtual std::vector<ProgramFile> write(const MotionProgram& program, const Workcell& cell,
+                                           const std::string& date) const = 0;
+};
+
+struct DialectInfo {
+    std::string id;
+    std::string description;
+    std::unique_ptr<ProgramWriter> (*factory)();
+};
+
+const std::vector<DialectInfo>& program_dialects();
+// Throws UsageError listing the dialects.
+std::unique_ptr<ProgramWriter> make_program_writer(const std::string& dialect);
+
+// An INFORM job name: upper case letters, digits and '_', at most 8 characters.
+bool valid_job_name(const std::string& name);
+// The main job name for a product: "punching_machine" -> "PUNCHING".
+std::string job_name_for(const std::string& product);
+
+}  // namespace asmplan

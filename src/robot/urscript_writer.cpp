@@ -1,0 +1,101 @@
+// The URScript writer: the same motion program as a Universal Robots script.
+//
+// Poses become p[x, y, z, rx, ry, rz] in metres and a rotation vector (converted from the
+// fixed-angle rx, ry, rz of the workcell); movej takes the joint speed as a share of pi rad/s,
+// movel the TCP speed in m/s. The routines are local functions setting the same digital
+// outputs as the INFORM sub-jobs; the positioner is driven through two output float registers.
+#include "robot/urscript_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace asmplan {
+
+namespace {
+
+// Fixed XYZ angles (degrees) to a rotation vector (radians).
+std::array<double, 3> rotation_vector(double rx, double ry, double rz) {
+    const double d = std::numbers::pi / 180;
+    const double a = rx * d, b = ry * d, c = rz * d;
+    // R = Rz(c) Ry(b) Rx(a)
+    const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
+    const double r00 = cc * cb, r01 = cc * sb * sa - sc * ca, r02 = cc * sb * ca + sc * sa;
+    const double r10 = sc * cb, r11 = sc * sb * sa + cc * ca, r12 = sc * sb * ca - cc * sa;
+    const double r20 = -sb, r21 = cb * sa, r22 = cb * ca;
+    const double cos_angle = std::clamp((r00 + r11 + r22 - 1) / 2, -1.0, 1.0);
+    const double angle = std::acos(cos_angle);
+    if (angle < 1e-9) return {0, 0, 0};
+    if (std::numbers::pi - angle < 1e-6) {
+        // Near 180 degrees: the axis from the diagonal.
+        const double x = std::sqrt(std::max(0.0, (r00 + 1) / 2)), y = std::sqrt(std::max(0.0, (r11 + 1) / 2)),
+                     z = std::sqrt(std::max(0.0, (r22 + 1) / 2));
+        const double sy = r01 + r10 >= 0 ? 1 : -1, sz = r02 + r20 >= 0 ? 1 : -1;
+        return {angle * x, angle * y * (x > 0 ? sy : 1), angle * z * (x > 0 ? sz : 1)};
+    }
+    const double k = angle / (2 * std::sin(angle));
+    return {k * (r21 - r12), k * (r02 - r20), k * (r10 - r01)};
+}
+
+std::string pose(const Pose& p) {
+    const auto r = rotation_vector(p.rx, p.ry, p.rz);
+    return fmt::format("p[{:.6f}, {:.6f}, {:.6f}, {:.6f}, {:.6f}, {:.6f}]", p.x / 1000, p.y / 1000, p.z / 1000, r[0], r[1], r[2]);
+}
+
+std::string function_name(const std::string& routine) {
+    std::string s;
+    for (char c : routine) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+}  // namespace
+
+std::vector<ProgramFile> UrScriptWriter::write(const MotionProgram& program, const Workcell& cell, const std::string& date) const {
+    const std::string name = "asmplan_" + function_name(job_name_for(program.name));
+    std::string s = fmt::format("# {} written by asmplan on {}\ndef {}():\n", program.name, date, name);
+    auto pulse = [&](const char* fn, int on, int off, double seconds) {
+        s += fmt::format("  def {}():\n    set_standard_digital_out({}, False)\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n",
+                         fn, off, on, seconds);
+    };
+    pulse("opengrp", cell.gripper_open_signal, cell.gripper_close_signal, cell.gripper_s);
+    pulse("closegrp", cell.gripper_close_signal, cell.gripper_open_signal, cell.gripper_s);
+    pulse("openfix", cell.fixture_open_signal, cell.fixture_close_signal, cell.fixture_s);
+    pulse("closefix", cell.fixture_close_signal, cell.fixture_open_signal, cell.fixture_s);
+    s += fmt::format("  def init():\n    set_standard_digital_out({}, False)\n    set_standard_digital_out({}, False)\n  end\n",
+                     cell.gripper_open_signal, cell.gripper_close_signal);
+    s += fmt::format("  def toolpick():\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n", cell.tool_lock_signal, cell.tool_lock_s);
+    s += fmt::format("  def toolrel():\n    set_standard_digital_out({}, False)\n    sleep({:.2f})\n  end\n", cell.tool_lock_signal, cell.tool_lock_s);
+    s += fmt::format("  def fasten():\n    set_standard_digital_out({0}, True)\n    sleep({1:.2f})\n    set_standard_digital_out({0}, False)\n  end\n",
+                     cell.tool_lock_signal + 1, cell.screw_s);
+    s += fmt::format("  def rivet():\n    set_standard_digital_out({0}, True)\n    sleep({1:.2f})\n    set_standard_digital_out({0}, False)\n  end\n",
+                     cell.tool_lock_signal + 2, cell.rivet_s);
+    s += "  def turn_fixture(tilt, roll, seconds):\n    write_output_float_register(0, tilt)\n"
+         "    write_output_float_register(1, roll)\n    sleep(seconds)\n  end\n";
+    double tilt = 0, roll = 0;
+    for (const Motion& m : program.motions) {
+        switch (m.kind) {
+            case Motion::Kind::Comment: s += "  # " + m.text + "\n"; break;
+            case Motion::Kind::MoveJoint:
+                s += fmt::format("  movej({}, a=1.4, v={:.4f})\n", pose(m.target), std::numbers::pi * m.speed / 100);
+                break;
+            case Motion::Kind::MoveLinear:
+                s += fmt::format("  movel({}, a={:.3f}, v={:.4f})\n", pose(m.target), cell.robot.tcp_accel_mm_s2 / 1000, m.speed / 1000);
+                break;
+            case Motion::Kind::Call: s += "  " + function_name(m.text) + "()\n"; break;
+            case Motion::Kind::Timer: s += fmt::format("  sleep({:.2f})\n", m.seconds); break;
+            case Motion::Kind::Station: {
+                const double angle = std::max(std::fabs(m.tilt - tilt), std::fabs(m.roll - roll));
+                s += fmt::format("  turn_fixture({:.1f}, {:.1f}, {:.2f})\n", m.tilt, m.roll,
+                                 angle / (cell.positioner_speed_deg_s * m.speed / 100));
+                tilt = m.tilt;
+                roll = m.roll;
+                break;
+            }
+        }
+    }
+    s += "end\n" + name + "()\n";
+    return {{name + ".script", s}};
+}
+
+}  // namespace asmplan

@@ -1,0 +1,125 @@
+#include "taskplan/cycle_time.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "report/table.hpp"
+
+namespace asmplan {
+
+double trapezoid_time(double d, double v, double a) {
+    d = std::fabs(d);
+    if (d == 0) return 0;
+    if (d >= v * v / a) return d / v + v / a;
+    return 2 * std::sqrt(d / a);
+}
+
+std::array<double, 6> joint_angles(const RobotModel& robot, const Pose& p) {
+    constexpr double deg = 180 / std::numbers::pi;
+    const double l1 = robot.upper_arm_mm, l2 = robot.forearm_mm;
+    const double r = std::hypot(p.x, p.y);
+    const double h = p.z - robot.base_height_mm;
+    // Points out of reach are clamped to the nearest reachable distance.
+    const double reach = std::clamp(std::hypot(r, h), std::fabs(l1 - l2) + 1e-6, l1 + l2 - 1e-6);
+    const double c3 = std::clamp((reach * reach - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0);
+    const double q3 = std::acos(c3);
+    const double q2 = std::atan2(h, r) + std::atan2(l2 * std::sin(q3), l1 + l2 * std::cos(q3));
+    return {std::atan2(p.y, p.x) * deg, q2 * deg, q3 * deg, p.rx, p.ry, p.rz};
+}
+
+namespace {
+
+double wrap(double a) {
+    while (a > 180) a -= 360;
+    while (a < -180) a += 360;
+    return a;
+}
+
+std::string kind_of(const Motion& m) {
+    if (m.task == "tool-change" || m.task == "mount-tool") return "tool change";
+    if (m.task == "reorient-fixture" || m.task == "reorient-wrist") return "reorientation";
+    if (m.kind == Motion::Kind::Timer || m.task == "fasten" || m.task == "rivet" || m.task == "press") return "fastening";
+    if (m.kind == Motion::Kind::Call && (m.text == std::string(routine::open_fixture) || m.text == std::string(routine::close_fixture)))
+        return "fixture";
+    if (m.kind == Motion::Kind::Call) return "gripper";
+    return "motion";
+}
+
+}  // namespace
+
+CycleTime estimate_cycle_time(const MotionProgram& program, const Workcell& cell) {
+    CycleTime c;
+    Pose at = cell.safe_point;
+    double tilt = 0, roll = 0;
+    const RobotModel& robot = cell.robot;
+    for (const Motion& m : program.motions) {
+        double t = 0;
+        switch (m.kind) {
+            case Motion::Kind::Comment: break;
+            case Motion::Kind::MoveLinear: {
+                const double d = std::sqrt((m.target.x - at.x) * (m.target.x - at.x) + (m.target.y - at.y) * (m.target.y - at.y) +
+                                           (m.target.z - at.z) * (m.target.z - at.z));
+                t = trapezoid_time(d, std::min(m.speed, robot.tcp_speed_mm_s), robot.tcp_accel_mm_s2);
+                at = m.target;
+                break;
+            }
+            case Motion::Kind::MoveJoint: {
+                const auto from = joint_angles(robot, at), to = joint_angles(robot, m.target);
+                for (std::size_t k = 0; k < 6; ++k)
+                    t = std::max(t, trapezoid_time(wrap(to[k] - from[k]), robot.joint_speed_deg_s[k] * m.speed / 100,
+                                                   robot.joint_accel_deg_s2[k]));
+                at = m.target;
+                break;
+            }
+            case Motion::Kind::Call:
+                if (m.text == std::string(routine::open_gripper) || m.text == std::string(routine::close_gripper)) t = cell.gripper_s;
+                else if (m.text == std::string(routine::open_fixture) || m.text == std::string(routine::close_fixture)) t = cell.fixture_s;
+                else if (m.text == std::string(routine::pick_tool) || m.text == std::string(routine::release_tool)) t = cell.tool_lock_s;
+                else if (m.text == std::string(routine::fasten)) t = cell.screw_s;
+                else if (m.text == std::string(routine::rivet)) t = cell.rivet_s;
+                break;
+            case Motion::Kind::Timer: t = m.seconds; break;
+            case Motion::Kind::Station: {
+                const double angle = std::max(std::fabs(m.tilt - tilt), std::fabs(m.roll - roll));
+                const double v = cell.positioner_speed_deg_s * m.speed / 100;
+                t = trapezoid_time(angle, v, 4 * v);  // the positioner reaches its speed in 1/4 s
+                tilt = m.tilt;
+                roll = m.roll;
+                break;
+            }
+        }
+        c.per_motion.push_back(t);
+        c.per_step[m.step] += t;
+        c.per_kind[kind_of(m)] += t;
+        c.total += t;
+    }
+    for (const auto& [step, seconds] : c.per_step) c.dominant_steps.push_back(step);
+    std::stable_sort(c.dominant_steps.begin(), c.dominant_steps.end(),
+                     [&](int a, int b) { return c.per_step.at(a) > c.per_step.at(b); });
+    return c;
+}
+
+nlohmann::json cycle_time_to_json(const CycleTime& c) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const auto& [step, seconds] : c.per_step) steps.push_back({{"step", step}, {"seconds", seconds}});
+    return {{"total_seconds", c.total}, {"per_step", steps}, {"per_kind", c.per_kind}, {"dominant_steps", c.dominant_steps}};
+}
+
+std::string cycle_time_report(const CycleTime& c, std::size_t top) {
+    TextTable kinds({"time in", "seconds", "share"});
+    for (const auto& [kind, seconds] : c.per_kind)
+        kinds.add({kind, fmt::format("{:.2f}", seconds), fmt::format("{:.0f}%", c.total > 0 ? 100 * seconds / c.total : 0)});
+    std::string out = fmt::format("cycle time: {:.2f} s\n\n", c.total) + kinds.render();
+    out += "\nlongest steps:";
+    for (std::size_t k = 0; k < std::min(top, c.dominant_steps.size()); ++k) {
+        const int s = c.dominant_steps[k];
+        out += fmt::format(" {} ({:.2f} s){}", s == 0 ? std::string("set-up") : "step " + std::to_string(s), c.per_step.at(s),
+                           k + 1 < std::min(top, c.dominant_steps.size()) ? "," : "");
+    }
+    return out + "\n";
+}
+
+}  // namespace asmplan

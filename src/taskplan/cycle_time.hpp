@@ -1,0 +1,39 @@
+// Cycle-time estimate of a motion program on a workcell.
+//
+// Each move follows a trapezoidal speed profile: t = d/v + v/a when it reaches the speed v
+// (d >= v^2/a), else t = 2 sqrt(d/a). Linear moves use the TCP distance at the programmed speed
+// (capped by the robot's TCP limit); joint moves use the slowest axis of a simple kinematic
+// model (base rotation, a two-link arm in the vertical plane, the wrist angles as the pose's
+// rx, ry, rz) at VJ% of each axis limit. Calls and timers add the workcell's actuation, tool
+// locking and fastening times; the positioner turns both axes at once at its speed.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "taskplan/motion.hpp"
+
+namespace asmplan {
+
+double trapezoid_time(double distance, double speed, double acceleration);
+
+// The joint angles (degrees) of the simple kinematic model at a pose.
+std::array<double, 6> joint_angles(const RobotModel& robot, const Pose& p);
+
+struct CycleTime {
+    double total = 0;
+    std::vector<double> per_motion;           // aligned with MotionProgram::motions
+    std::map<int, double> per_step;           // step -> seconds (0: set-up)
+    std::map<std::string, double> per_kind;   // motion, gripper, fixture, tool change, fastening, reorientation
+    std::vector<int> dominant_steps;          // the steps, longest first
+};
+
+CycleTime estimate_cycle_time(const MotionProgram& program, const Workcell& cell);
+nlohmann::json cycle_time_to_json(const CycleTime& c);
+std::string cycle_time_report(const CycleTime& c, std::size_t top = 3);
+
+}  // namespace asmplan

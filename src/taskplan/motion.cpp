@@ -1,0 +1,177 @@
+#include "taskplan/motion.hpp"
+
+#include <fmt/format.h>
+
+#include "model/direction.hpp"
+#include "model/errors.hpp"
+
+namespace asmplan {
+
+void station_angles(const std::string& d, double& tilt, double& roll) {
+    tilt = roll = 0;
+    if (d == "+z") tilt = 180;
+    else if (d == "+x") tilt = 90;
+    else if (d == "-x") tilt = -90;
+    else if (d == "+y") roll = -90;
+    else if (d == "-y") roll = 90;
+}
+
+namespace {
+
+Pose above(Pose p, double height) {
+    p.z += height;
+    return p;
+}
+
+// The point `distance` before `p` when moving along direction d (the part travels along d).
+Pose before_along(Pose p, const std::string& d, double distance) {
+    const auto dir = parse_direction(d);
+    if (!dir) return above(p, distance);
+    switch (*dir) {
+        case Direction::PlusX: p.x -= distance; break;
+        case Direction::MinusX: p.x += distance; break;
+        case Direction::PlusY: p.y -= distance; break;
+        case Direction::MinusY: p.y += distance; break;
+        case Direction::PlusZ: p.z -= distance; break;
+        case Direction::MinusZ: p.z += distance; break;
+    }
+    return p;
+}
+
+class Builder {
+public:
+    Builder(const TaskPlan& plan, const Workcell& cell) : plan_(plan), cell_(cell) {
+        program_.name = plan.product;
+        program_.rotating_fixture = cell.rotating_fixture;
+    }
+
+    MotionProgram build() {
+        for (const Task& t : plan_.tasks) task(t);
+        return std::move(program_);
+    }
+
+private:
+    void add(Motion m) {
+        m.step = step_;
+        m.task = task_;
+        program_.motions.push_back(std::move(m));
+    }
+    void comment(const std::string& text) { add({Motion::Kind::Comment, 0, "", text, {}, 0, 0, 0, 0}); }
+    void joint(const Pose& p) { add({Motion::Kind::MoveJoint, 0, "", "", p, cell_.vj_percent, 0, 0, 0}); }
+    void linear(const Pose& p, double v) { add({Motion::Kind::MoveLinear, 0, "", "", p, v, 0, 0, 0}); }
+    void call(const char* job) { add({Motion::Kind::Call, 0, "", job, {}, 0, 0, 0, 0}); }
+    void timer(double s) { add({Motion::Kind::Timer, 0, "", "", {}, 0, s, 0, 0}); }
+
+    const Pose& slot(int part) const {
+        const auto it = cell_.rack.find(part);
+        if (it == cell_.rack.end())
+            throw ValidationError(fmt::format("{}: rack: no storage slot for part {}", cell_.source, part));
+        return it->second;
+    }
+    const Pose& tool_slot(const std::string& tool) const {
+        const auto it = cell_.tool_slots.find(tool);
+        if (it == cell_.tool_slots.end())
+            throw ValidationError(fmt::format("{}: tool_changer.slots: no slot for tool '{}'", cell_.source, tool));
+        return it->second;
+    }
+    // Where the part meets the fixture, and where its straight approach starts. On a rotating
+    // fixture the positioner presents every direction upwards, so the robot always comes down.
+    std::string approach_direction(const Task& t) const { return cell_.rotating_fixture ? "-z" : t.direction; }
+
+    void task(const Task& t) {
+        step_ = t.step;
+        task_ = t.type;
+        const double v = cell_.v_insert_mm_s;
+        const Pose& fixture = cell_.fixture;
+        if (t.type == "mount-tool") {
+            comment(fmt::format("Mount tool '{}' from the tool changer", t.tool));
+            const Pose& s = tool_slot(t.tool);
+            joint(above(s, cell_.approach_mm));
+            linear(s, v);
+            call(routine::pick_tool);
+            linear(above(s, cell_.approach_mm), v);
+        } else if (t.type == "tool-change") {
+            comment(fmt::format("Tool change: return '{}', take '{}'", t.from, t.tool));
+            const Pose& old_slot = tool_slot(t.from);
+            const Pose& new_slot = tool_slot(t.tool);
+            joint(above(old_slot, cell_.approach_mm));
+            linear(old_slot, v);
+            call(routine::release_tool);
+            linear(above(old_slot, cell_.approach_mm), v);
+            joint(above(new_slot, cell_.approach_mm));
+            linear(new_slot, v);
+            call(routine::pick_tool);
+            linear(above(new_slot, cell_.approach_mm), v);
+        } else if (t.type == "reorient-fixture") {
+            comment(fmt::format("Reorient the fixture from {} to {}", t.from, t.direction));
+            Motion m{Motion::Kind::Station, 0, "", "", {}, cell_.vj_percent, 0, 0, 0};
+            station_angles(t.direction, m.tilt, m.roll);
+            add(m);
+        } else if (t.type == "reorient-wrist") {
+            comment(fmt::format("Reorient the wrist from {} to {}", t.from, t.direction));
+        } else if (t.type == "init") {
+            comment(fmt::format("initialize model of component {}", t.part));
+            call(routine::init);
+        } else if (t.type == "move-safe") {
+            comment("Move Robot's TCP to a safe intermediate point");
+            joint(cell_.safe_point);
+        } else if (t.type == "move-above") {
+            comment(fmt::format("Move Robot's TCP above the component {}", t.part));
+            joint(above(slot(t.part), cell_.approach_mm));
+        } else if (t.type == "open-gripper") {
+            comment("Open the robot gripper by function 'OPEN_GRIPPER'");
+            call(routine::open_gripper);
+        } else if (t.type == "approach") {
+            comment(fmt::format("Move TCP linearly towards component {}", t.part));
+            linear(slot(t.part), cell_.v_mm_s);
+        } else if (t.type == "close-gripper") {
+            comment("Close robot gripper by function 'CLOSE_GRIPPER'");
+            call(routine::close_gripper);
+        } else if (t.type == "lift") {
+            comment(fmt::format("Move Robot's TCP above the component {}", t.part));
+            linear(above(slot(t.part), cell_.approach_mm), cell_.v_mm_s);
+        } else if (t.type == "move-above-fixture") {
+            comment("Move Robot's TCP above the fixture");
+            joint(before_along(fixture, approach_direction(t), cell_.approach_mm));
+        } else if (t.type == "open-fixture") {
+            comment("Open assembly fixture");
+            call(routine::open_fixture);
+        } else if (t.type == "place") {
+            linear(fixture, cell_.v_mm_s);
+        } else if (t.type == "close-fixture") {
+            comment("Close assembly fixture");
+            call(routine::close_fixture);
+        } else if (t.type == "insert") {
+            comment(fmt::format("Insert component {} linearly along {}", t.part, t.direction));
+            linear(fixture, v);
+        } else if (t.type == "fasten") {
+            comment(fmt::format("Fasten component {} ({} times)", t.part, t.repeat));
+            for (int k = 0; k < t.repeat; ++k) call(routine::fasten);  // its job dwells screw_s
+        } else if (t.type == "rivet") {
+            comment(fmt::format("Set rivet component {} ({} times)", t.part, t.repeat));
+            for (int k = 0; k < t.repeat; ++k) call(routine::rivet);  // its job dwells rivet_s
+        } else if (t.type == "press") {
+            comment(fmt::format("Press component {} home", t.part));
+            timer(cell_.press_s);
+        } else if (t.type == "release") {
+            call(routine::open_gripper);
+        } else if (t.type == "retreat") {
+            comment("Move Robot's TCP above the fixture");
+            linear(before_along(fixture, approach_direction(t), cell_.approach_mm), cell_.v_mm_s);
+        } else {
+            throw ValidationError(fmt::format("task {}: unknown task type '{}' from the task-planning rules", t.n, t.type));
+        }
+    }
+
+    const TaskPlan& plan_;
+    const Workcell& cell_;
+    MotionProgram program_;
+    int step_ = 0;
+    std::string task_;
+};
+
+}  // namespace
+
+MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell) { return Builder(plan, cell).build(); }
+
+}  // namespace asmplan

@@ -1,0 +1,51 @@
+// The motion program: the task plan made concrete for a workcell (points, speeds, calls, dwells).
+// Every program writer and the cycle-time estimate read this one representation, so a cycle
+// time does not depend on the dialect it is written in.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "taskplan/task_plan.hpp"
+#include "taskplan/workcell.hpp"
+
+namespace asmplan {
+
+struct Motion {
+    enum class Kind { Comment, MoveJoint, MoveLinear, Call, Timer, Station };
+    Kind kind = Kind::Comment;
+    int step = 0;          // the sequence step it belongs to (0: set-up)
+    std::string task;      // the task type it comes from
+    std::string text;      // comment text, or the called routine
+    Pose target;           // MoveJoint / MoveLinear
+    double speed = 0;      // MoveJoint: % of joint limits; MoveLinear: mm/s
+    double seconds = 0;    // Timer
+    double tilt = 0, roll = 0;  // Station: the fixture's two positioner axes, degrees
+};
+
+// The routines a program calls (one sub-job each in INFORM).
+namespace routine {
+inline constexpr const char* init = "INIT";
+inline constexpr const char* open_gripper = "OPENGRP";
+inline constexpr const char* close_gripper = "CLOSEGRP";
+inline constexpr const char* open_fixture = "OPENFIX";
+inline constexpr const char* close_fixture = "CLOSEFIX";
+inline constexpr const char* pick_tool = "TOOLPICK";
+inline constexpr const char* release_tool = "TOOLREL";
+inline constexpr const char* fasten = "FASTEN";
+inline constexpr const char* rivet = "RIVET";
+}  // namespace routine
+
+struct MotionProgram {
+    std::string name;  // the product
+    bool rotating_fixture = false;
+    std::vector<Motion> motions;
+};
+
+// The positioner angles that present assembly direction d upwards: tilt about y, roll about x.
+void station_angles(const std::string& direction, double& tilt, double& roll);
+
+// Throws ValidationError naming the missing rack slot or tool slot.
+MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell);
+
+}  // namespace asmplan

@@ -1,0 +1,162 @@
+#include "taskplan/workcell.hpp"
+
+#include <fmt/format.h>
+
+#include "io/file.hpp"
+#include "io/product_json.hpp"
+#include "model/errors.hpp"
+
+namespace asmplan {
+
+using nlohmann::json;
+
+namespace {
+
+class CellReader {
+public:
+    explicit CellReader(std::string source) : source_(std::move(source)) {}
+    [[noreturn]] void fail(const std::string& field, const std::string& message) const {
+        throw ValidationError(fmt::format("{}: {}: {}", source_, field, message));
+    }
+    double number(const json& obj, const std::string& key, const std::string& path, double fallback, double low, double high) const {
+        if (!obj.contains(key)) return fallback;
+        const json& v = obj[key];
+        if (!v.is_number()) fail(path + key, fmt::format("expected a number, got {}", v.dump()));
+        const double x = v.get<double>();
+        if (x < low || x > high) fail(path + key, fmt::format("{} is out of range [{}, {}]", x, low, high));
+        return x;
+    }
+    int integer(const json& obj, const std::string& key, const std::string& path, int fallback) const {
+        if (!obj.contains(key)) return fallback;
+        if (!obj[key].is_number_integer() || obj[key].get<int>() < 1 || obj[key].get<int>() > 4096)
+            fail(path + key, fmt::format("expected a signal number 1..4096, got {}", obj[key].dump()));
+        return obj[key].get<int>();
+    }
+    Pose pose(const json& v, const std::string& path) const {
+        if (!v.is_array() || v.size() != 6)
+            fail(path, fmt::format("expected a pose [x, y, z, rx, ry, rz], got {}", v.dump()));
+        for (const auto& x : v)
+            if (!x.is_number()) fail(path, fmt::format("expected numbers, got {}", v.dump()));
+        return {v[0], v[1], v[2], v[3], v[4], v[5]};
+    }
+    const json& object(const json& obj, const std::string& key, const std::string& path) const {
+        static const json empty = json::object();
+        if (!obj.contains(key)) return empty;
+        if (!obj[key].is_object()) fail(path + key, "expected an object");
+        return obj[key];
+    }
+
+private:
+    std::string source_;
+};
+
+json pose_json(const Pose& p) { return json::array({p.x, p.y, p.z, p.rx, p.ry, p.rz}); }
+
+}  // namespace
+
+Workcell parse_workcell(const std::string& text, const std::string& source) {
+    const json doc = parse_json_text(text, source);
+    CellReader r(source);
+    if (!doc.is_object()) r.fail("(top level)", "expected an object");
+    for (const auto& [key, v] : doc.items()) {
+        static const std::vector<std::string> allowed{"format", "version", "name", "robot", "speeds", "safe_point", "fixture",
+                                                      "gripper", "tool_changer", "rack", "process", "provenance"};
+        if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) r.fail(key, "unknown field");
+    }
+    if (doc.contains("format") && doc["format"] != "asmplan-workcell") r.fail("format", "expected 'asmplan-workcell'");
+    Workcell c;
+    c.source = source;
+    c.name = doc.value("name", std::string("workcell"));
+    const json& robot = r.object(doc, "robot", "");
+    if (robot.contains("model")) c.robot.model = robot["model"].get<std::string>();
+    for (const char* key : {"joint_speed_deg_s", "joint_accel_deg_s2"}) {
+        if (!robot.contains(key)) continue;
+        const json& v = robot[key];
+        if (!v.is_array() || v.size() != 6) r.fail(std::string("robot.") + key, "expected six positive numbers");
+        auto& target = std::string(key) == "joint_speed_deg_s" ? c.robot.joint_speed_deg_s : c.robot.joint_accel_deg_s2;
+        for (std::size_t k = 0; k < 6; ++k) {
+            if (!v[k].is_number() || v[k].get<double>() <= 0) r.fail(fmt::format("robot.{}[{}]", key, k), "must be a positive number");
+            target[k] = v[k];
+        }
+    }
+    c.robot.tcp_speed_mm_s = r.number(robot, "tcp_speed_mm_s", "robot.", c.robot.tcp_speed_mm_s, 1, 1e5);
+    c.robot.tcp_accel_mm_s2 = r.number(robot, "tcp_accel_mm_s2", "robot.", c.robot.tcp_accel_mm_s2, 1, 1e7);
+    c.robot.base_height_mm = r.number(robot, "base_height_mm", "robot.", c.robot.base_height_mm, 0, 1e4);
+    c.robot.upper_arm_mm = r.number(robot, "upper_arm_mm", "robot.", c.robot.upper_arm_mm, 1, 1e4);
+    c.robot.forearm_mm = r.number(robot, "forearm_mm", "robot.", c.robot.forearm_mm, 1, 1e4);
+    const json& speeds = r.object(doc, "speeds", "");
+    c.vj_percent = r.number(speeds, "vj_percent", "speeds.", c.vj_percent, 0.01, 100);
+    c.v_mm_s = r.number(speeds, "v_mm_s", "speeds.", c.v_mm_s, 0.1, 9999.9);
+    c.v_insert_mm_s = r.number(speeds, "v_insert_mm_s", "speeds.", c.v_insert_mm_s, 0.1, 9999.9);
+    c.approach_mm = r.number(speeds, "approach_mm", "speeds.", c.approach_mm, 1, 2000);
+    if (doc.contains("safe_point")) c.safe_point = r.pose(doc["safe_point"], "safe_point");
+    const json& fixture = r.object(doc, "fixture", "");
+    if (fixture.contains("pose")) c.fixture = r.pose(fixture["pose"], "fixture.pose");
+    if (fixture.contains("rotating")) {
+        if (!fixture["rotating"].is_boolean()) r.fail("fixture.rotating", "expected true or false");
+        c.rotating_fixture = fixture["rotating"];
+    }
+    c.positioner_speed_deg_s = r.number(fixture, "positioner_speed_deg_s", "fixture.", c.positioner_speed_deg_s, 1, 1000);
+    c.fixture_open_signal = r.integer(fixture, "open_signal", "fixture.", c.fixture_open_signal);
+    c.fixture_close_signal = r.integer(fixture, "close_signal", "fixture.", c.fixture_close_signal);
+    c.fixture_s = r.number(fixture, "actuation_s", "fixture.", c.fixture_s, 0, 60);
+    const json& gripper = r.object(doc, "gripper", "");
+    c.gripper_open_signal = r.integer(gripper, "open_signal", "gripper.", c.gripper_open_signal);
+    c.gripper_close_signal = r.integer(gripper, "close_signal", "gripper.", c.gripper_close_signal);
+    c.gripper_s = r.number(gripper, "actuation_s", "gripper.", c.gripper_s, 0, 60);
+    const json& changer = r.object(doc, "tool_changer", "");
+    c.tool_lock_signal = r.integer(changer, "lock_signal", "tool_changer.", c.tool_lock_signal);
+    c.tool_lock_s = r.number(changer, "lock_s", "tool_changer.", c.tool_lock_s, 0, 60);
+    for (const auto& [tool, pose] : r.object(changer, "slots", "tool_changer.").items())
+        c.tool_slots[tool] = r.pose(pose, "tool_changer.slots." + tool);
+    for (const auto& [part, pose] : r.object(doc, "rack", "").items()) {
+        int id = 0;
+        try {
+            id = std::stoi(part);
+        } catch (const std::exception&) {
+            r.fail("rack." + part, "keys are part ids (1, 2, ...)");
+        }
+        c.rack[id] = r.pose(pose, "rack." + part);
+    }
+    const json& process = r.object(doc, "process", "");
+    c.screw_s = r.number(process, "screw_s", "process.", c.screw_s, 0, 655.35);
+    c.rivet_s = r.number(process, "rivet_s", "process.", c.rivet_s, 0, 655.35);
+    c.press_s = r.number(process, "press_s", "process.", c.press_s, 0, 655.35);
+    return c;
+}
+
+Workcell read_workcell_file(const std::string& path) { return parse_workcell(read_text_file(path), path); }
+
+json workcell_to_json(const Workcell& c) {
+    json j;
+    j["format"] = "asmplan-workcell";
+    j["version"] = 1;
+    j["name"] = c.name;
+    j["robot"] = {{"model", c.robot.model},
+                  {"joint_speed_deg_s", c.robot.joint_speed_deg_s},
+                  {"joint_accel_deg_s2", c.robot.joint_accel_deg_s2},
+                  {"tcp_speed_mm_s", c.robot.tcp_speed_mm_s},
+                  {"tcp_accel_mm_s2", c.robot.tcp_accel_mm_s2},
+                  {"base_height_mm", c.robot.base_height_mm},
+                  {"upper_arm_mm", c.robot.upper_arm_mm},
+                  {"forearm_mm", c.robot.forearm_mm}};
+    j["speeds"] = {{"vj_percent", c.vj_percent}, {"v_mm_s", c.v_mm_s}, {"v_insert_mm_s", c.v_insert_mm_s}, {"approach_mm", c.approach_mm}};
+    j["safe_point"] = pose_json(c.safe_point);
+    j["fixture"] = {{"pose", pose_json(c.fixture)},
+                    {"rotating", c.rotating_fixture},
+                    {"positioner_speed_deg_s", c.positioner_speed_deg_s},
+                    {"open_signal", c.fixture_open_signal},
+                    {"close_signal", c.fixture_close_signal},
+                    {"actuation_s", c.fixture_s}};
+    j["gripper"] = {{"open_signal", c.gripper_open_signal}, {"close_signal", c.gripper_close_signal}, {"actuation_s", c.gripper_s}};
+    json slots = json::object();
+    for (const auto& [t, p] : c.tool_slots) slots[t] = pose_json(p);
+    j["tool_changer"] = {{"lock_signal", c.tool_lock_signal}, {"lock_s", c.tool_lock_s}, {"slots", slots}};
+    json rack = json::object();
+    for (const auto& [id, p] : c.rack) rack[std::to_string(id)] = pose_json(p);
+    j["rack"] = rack;
+    j["process"] = {{"screw_s", c.screw_s}, {"rivet_s", c.rivet_s}, {"press_s", c.press_s}};
+    return j;
+}
+
+}  // namespace asmplan

@@ -1,0 +1,59 @@
+// The robotic workcell (docs/workcell.md): robot limits, fixture, storage rack, tool changer,
+// heights, speeds, I/O signals and process times. Everything the task planner, the program
+// writers and the cycle-time estimate need about the cell, and nothing about the product.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace asmplan {
+
+// x, y, z in mm; rx, ry, rz in degrees (fixed XYZ angles), in the robot base frame.
+struct Pose {
+    double x = 0, y = 0, z = 0, rx = 180, ry = 0, rz = 0;
+};
+
+struct RobotModel {
+    std::string model = "MOTOMAN MH5";
+    std::array<double, 6> joint_speed_deg_s{270, 280, 300, 450, 450, 720};
+    std::array<double, 6> joint_accel_deg_s2{900, 900, 1000, 1500, 1500, 2400};
+    double tcp_speed_mm_s = 1500;
+    double tcp_accel_mm_s2 = 5000;
+    double base_height_mm = 330;
+    double upper_arm_mm = 300;  // shoulder to elbow
+    double forearm_mm = 340;    // elbow to wrist centre
+};
+
+struct Workcell {
+    std::string name;
+    std::string source;
+    RobotModel robot;
+    double vj_percent = 50;       // MOVJ speed, % of the joint limits
+    double v_mm_s = 93;           // MOVL speed between points (Figure 9: V=93)
+    double v_insert_mm_s = 40;    // MOVL speed of approach, insertion and retreat
+    double approach_mm = 80;      // height above a rack slot / distance before the fixture
+    Pose safe_point{350, 0, 450, 180, 0, 0};
+    Pose fixture{450, -250, 150, 180, 0, 0};
+    bool rotating_fixture = true;
+    double positioner_speed_deg_s = 90;
+    int gripper_open_signal = 1, gripper_close_signal = 2;
+    int fixture_open_signal = 3, fixture_close_signal = 4;
+    int tool_lock_signal = 5;
+    double gripper_s = 0.3;       // open or close
+    double fixture_s = 0.5;       // open or close
+    double tool_lock_s = 1.0;     // lock or unlock at the changer
+    double screw_s = 2.5;         // per screw or bolt
+    double rivet_s = 1.5;         // per rivet
+    double press_s = 1.0;
+    std::map<int, Pose> rack;                 // part id -> its storage slot
+    std::map<std::string, Pose> tool_slots;   // tool name -> its changer slot
+};
+
+Workcell parse_workcell(const std::string& text, const std::string& source);
+Workcell read_workcell_file(const std::string& path);
+nlohmann::json workcell_to_json(const Workcell& cell);
+
+}  // namespace asmplan

@@ -1,0 +1,190 @@
+// Robot programs: the INFORM jobs follow seeds/000 Figure 9 and pass the reader; the reader
+// rejects hand-broken jobs; the URScript dialect writes the same motions.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "io/product_json.hpp"
+#include "robot/jbi_reader.hpp"
+#include "robot/program_writer.hpp"
+#include "solvers/operators.hpp"
+#include "solvers/registry.hpp"
+#include "taskplan/cycle_time.hpp"
+#include "taskplan/task_plan.hpp"
+#include "../support/paths.hpp"
+
+namespace asmplan {
+namespace {
+
+struct Program {
+    Product product;
+    Problem pb;
+    Workcell cell;
+    MotionProgram motions;
+    std::vector<ProgramFile> files;
+    Program(const std::string& name, const std::vector<int>* sequence = nullptr, bool rotating = true,
+            const std::string& dialect = "inform")
+        : product(read_product_file(testing::product_path(name))) {
+        pb = compile_problem(product);
+        cell = read_workcell_file(std::string(ASMPLAN_DATA_DIR) + "/workcells/" + name + ".json");
+        cell.rotating_fixture = rotating;
+        std::vector<int> seq;
+        if (sequence) seq = *sequence;
+        else seq = run_solver("exact", pb, make_objective(name == "fourteen_component" ? "mishra-deb" : "lakshman", pb),
+                              StopCondition{}, SolverOptions{}).best;
+        const TaskPlan plan = plan_tasks(pb, seq, evaluate(pb, seq, true), cell);
+        motions = build_motions(plan, cell);
+        files = make_program_writer(dialect)->write(motions, cell, "2026/12/12 08:00");
+    }
+};
+
+TEST(Inform, TheFirstPartFollowsFigure9) {
+    const Program p("fourteen_component");
+    const JbiJob job = read_jbi(p.files.front().content, p.files.front().name);
+    EXPECT_EQ(job.name, "FOURTEEN");
+    const std::vector<std::string> ops = job.operations();
+    const auto init = std::find(ops.begin(), ops.end(), "CALL JOB:INIT");
+    ASSERT_NE(init, ops.end());
+    // Figure 9: init, safe point, above part, open gripper, linear approach, close, lift,
+    // above fixture, open fixture, place, close fixture, release, retreat.
+    const std::vector<std::string> figure9{"CALL JOB:INIT", "MOVJ", "MOVJ", "CALL JOB:OPENGRP", "MOVL", "CALL JOB:CLOSEGRP",
+                                           "MOVL", "MOVJ", "CALL JOB:OPENFIX", "MOVL", "CALL JOB:CLOSEFIX", "CALL JOB:OPENGRP",
+                                           "MOVL"};
+    ASSERT_GE(static_cast<std::size_t>(ops.end() - init), figure9.size());
+    for (std::size_t k = 0; k < figure9.size(); ++k)
+        EXPECT_EQ((init + static_cast<long>(k))->rfind(figure9[k], 0), 0u) << "instruction " << k << ": " << *(init + static_cast<long>(k));
+    // Speeds as in Figure 9; the tool mounted before the first part used C00000-C00002.
+    EXPECT_EQ(init[1], "MOVJ C00003 VJ=50.00");
+    EXPECT_NE(init[4].find("V=93.0"), std::string::npos);
+    // The comments of Figure 9 are there.
+    const std::string& text = p.files.front().content;
+    EXPECT_NE(text.find("'initialize model of component 1\r\n"), std::string::npos);
+    EXPECT_NE(text.find("'Move Robot's TCP to a safe intermediate point\r\n"), std::string::npos);
+    EXPECT_NE(text.find("'Open assembly fixture\r\n"), std::string::npos);
+}
+
+TEST(Inform, TheReaderAcceptsEveryGeneratedJob) {
+    for (const std::string name : {"motor_drive", "punching_machine", "fourteen_component", "eccentric_milling", "wall_rack"})
+        for (const bool rotating : {true, false}) {
+            const Program p(name, nullptr, rotating);
+            std::set<std::string> written;
+            for (const auto& f : p.files) {
+                const JbiJob job = read_jbi(f.content, f.name);
+                EXPECT_EQ(job.name + ".JBI", f.name);
+                written.insert(job.name);
+            }
+            // Every called job is written, and the main job's NPOS matches its moves.
+            const JbiJob main = read_jbi(p.files.front().content, "main");
+            for (const auto& c : main.calls) EXPECT_TRUE(written.count(c)) << c;
+            int moves = 0, stations = 0;
+            for (const auto& m : p.motions.motions) {
+                moves += m.kind == Motion::Kind::MoveJoint || m.kind == Motion::Kind::MoveLinear;
+                stations += m.kind == Motion::Kind::Station;
+            }
+            EXPECT_EQ(main.robot_positions, moves);
+            EXPECT_EQ(main.station_positions, stations);
+            EXPECT_EQ(main.station_group, rotating && stations > 0);
+        }
+}
+
+TEST(Inform, ToolChangesInTheJobMatchTheSequence) {
+    const Program p("punching_machine");
+    const JbiJob main = read_jbi(p.files.front().content, "main");
+    const auto releases = std::count(main.calls.begin(), main.calls.end(), "TOOLREL");
+    const auto picks = std::count(main.calls.begin(), main.calls.end(), "TOOLPICK");
+    EXPECT_EQ(releases, 6);  // the optimum's 6 tool changes
+    EXPECT_EQ(picks, 7);     // and the first tool
+    EXPECT_EQ(main.station_positions, 3);  // its 3 direction changes
+}
+
+// Breaks one thing in a generated job and expects the reader's message.
+void expect_rejected(std::string text, const std::function<void(std::string&)>& edit, const std::string& fragment) {
+    edit(text);
+    try {
+        read_jbi(text, "broken.JBI");
+        FAIL() << "accepted a job that should fail with: " << fragment;
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+}
+
+TEST(Inform, TheReaderRejectsHandBrokenJobs) {
+    const Program p("motor_drive");
+    const std::string good = p.files.front().content;
+    ASSERT_NO_THROW(read_jbi(good, "good"));
+    expect_rejected(good, [](std::string& t) { t = std::regex_replace(t, std::regex("///NPOS ([0-9]+),"), "///NPOS 999,"); },
+                    "///NPOS declares 999 C positions");
+    expect_rejected(good, [](std::string& t) {
+        const auto at = t.find("MOVJ C0000");
+        t.replace(at, 10, "MOVJ C0999");
+    }, "is not defined");
+    expect_rejected(good, [](std::string& t) {
+        const auto at = t.find("C00007=");
+        const auto end = t.find("\r\n", at);
+        t.erase(at, end - at + 2);
+    }, "C00008 where C00007 was expected");
+    expect_rejected(good, [](std::string& t) { t = std::regex_replace(t, std::regex("VJ=50.00"), "VJ=150.00", std::regex_constants::format_first_only); },
+                    "VJ=150 is out of range [0.01, 100]");
+    expect_rejected(good, [](std::string& t) { t.erase(t.rfind("END\r\n")); }, "the job has no END");
+    expect_rejected(good, [](std::string& t) { t = std::regex_replace(t, std::regex("\r\n"), "\n"); }, "does not end with CR LF");
+    expect_rejected(good, [](std::string& t) { t.replace(t.find("//NAME MOTOR"), 12, "//NAME MOTORDRIVE1"); }, "job name 'MOTORDRIVE1'");
+    expect_rejected(good, [](std::string& t) {
+        const auto at = t.find("NOP\r\n");
+        t.insert(at + 5, "TIMER T=700.00\r\n");
+    }, "T=700 is out of range");
+    expect_rejected(good, [](std::string& t) {
+        const auto at = t.find("NOP\r\n");
+        t.insert(at + 5, "MOVL C00000 V=93.0 PL=9\r\n");
+    }, "PL=9 is out of range [0, 8]");
+}
+
+TEST(JobNames, ProductNamesBecomeValidJobNames) {
+    EXPECT_EQ(job_name_for("punching_machine"), "PUNCHING");
+    EXPECT_EQ(job_name_for("fourteen_component"), "FOURTEEN");
+    EXPECT_EQ(job_name_for("wall_rack"), "WALL");
+    // Words are kept until one of 4 or more letters has been taken, then cut to 8.
+    EXPECT_EQ(job_name_for("a_b_c_defghijk"), "A_B_C");
+    EXPECT_EQ(job_name_for("3d printer"), "J3D_PRIN");  // a job name cannot start with a digit
+    EXPECT_TRUE(valid_job_name("OPENGRP"));
+    EXPECT_FALSE(valid_job_name("OPEN_GRIPPER"));  // 12 characters: over the limit
+    EXPECT_FALSE(valid_job_name("opengrp"));
+}
+
+TEST(UrScript, TheSecondDialectWritesTheSameMotions) {
+    const Program p("punching_machine", nullptr, true, "urscript");
+    ASSERT_EQ(p.files.size(), 1u);
+    const std::string& s = p.files.front().content;
+    EXPECT_EQ(s.rfind("# punching_machine", 0), 0u);
+    std::size_t movej = 0, movel = 0, turns = 0;
+    for (std::size_t at = s.find("  movej("); at != std::string::npos; at = s.find("  movej(", at + 1)) ++movej;
+    for (std::size_t at = s.find("  movel("); at != std::string::npos; at = s.find("  movel(", at + 1)) ++movel;
+    for (std::size_t at = s.find("  turn_fixture("); at != std::string::npos; at = s.find("  turn_fixture(", at + 1)) ++turns;
+    std::size_t joints = 0, lines = 0, stations = 0;
+    for (const auto& m : p.motions.motions) {
+        joints += m.kind == Motion::Kind::MoveJoint;
+        lines += m.kind == Motion::Kind::MoveLinear;
+        stations += m.kind == Motion::Kind::Station;
+    }
+    EXPECT_EQ(movej, joints);
+    EXPECT_EQ(movel, lines);
+    EXPECT_EQ(turns, stations);
+    // def ... end balance, and the program calls itself at the end.
+    std::size_t defs = 0, ends = 0;
+    std::istringstream in(s);
+    for (std::string line; std::getline(in, line);) {
+        const auto text = line.substr(line.find_first_not_of(' ') == std::string::npos ? 0 : line.find_first_not_of(' '));
+        defs += text.rfind("def ", 0) == 0;
+        ends += text == "end";
+    }
+    EXPECT_EQ(defs, ends);
+    EXPECT_NE(s.find("\nasmplan_punching()\n"), std::string::npos);
+    // A pose down the z axis (rx = 180) is the rotation vector (pi, 0, 0).
+    EXPECT_NE(s.find("3.141593, 0.000000, 0.000000]"), std::string::npos);
+    EXPECT_THROW(make_program_writer("krl"), std::exception);
+}
+
+}  // namespace
+}  // namespace asmplan
