@@ -49,6 +49,8 @@ add_library(asmplan_lib STATIC
   src/solvers/particle_swarm.cpp
   src/solvers/harmony_search.cpp
   src/report/table.cpp
+  src/report/precedence_graph.cpp
+  src/report/html_report.cpp
   src/experiments/compare.cpp
   src/kbs/clips_engine.cpp
   src/kbs/resource_selection.cpp
@@ -66,6 +68,11 @@ add_library(asmplan::asmplan ALIAS asmplan_lib)
 target_include_directories(asmplan_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(asmplan_lib PUBLIC cxx_std_20)
 target_compile_options(asmplan_lib PUBLIC -Wall -Wextra -Wpedantic -Werror)
+# GCC 12 reports -Wrestrict false positives inside std::string's operator+ at -O2 and above
+# (GCC bug 105651, fixed in GCC 13); every other warning stays an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(asmplan_lib PUBLIC -Wno-restrict)
+endif()
 target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads SQLite::SQLite3
                                           ${CLIPS_LIBRARY} m)
 target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})

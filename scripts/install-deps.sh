@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages asmplan needs, only those that are missing.
+# Installs the Debian packages asmplan needs, only those that are missing. graphviz draws
+# `asmplan graph --format svg` when present; chromium runs the report tests headless.
 set -euo pipefail
-packages=(g++ cmake make libfmt-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev libclips-dev libgtest-dev libgmock-dev libbenchmark-dev)
+packages=(g++ cmake make libfmt-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev libclips-dev libgtest-dev libgmock-dev libbenchmark-dev
+          graphviz chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -12,6 +12,8 @@ add_executable(asmplan_tests
   solvers/success_rate_test.cpp
   solvers/operators_test.cpp
   cli/cli_test.cpp
+  cli/golden_test.cpp
+  report/report_test.cpp
   kbs/resource_selection_test.cpp
   taskplan/task_plan_test.cpp
   robot/program_test.cpp

@@ -7,7 +7,9 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <cstdlib>
 #include <sstream>
+#include <unistd.h>
 
 #include "cli/progress.hpp"
 #include "constraints/feasibility.hpp"
@@ -26,6 +28,8 @@
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
 #include "model/validation.hpp"
+#include "report/html_report.hpp"
+#include "report/precedence_graph.hpp"
 #include "report/table.hpp"
 #include "solvers/registry.hpp"
 
@@ -697,6 +701,92 @@ int cmd_plan(const PlanArgs& a, std::ostream& out) {
     return exit_ok;
 }
 
+struct ReportArgs {
+    ProductSource source;
+    std::string plan_file, compare_file, objective, workcell, out_file, format = "svg", kind = "precedence", layout = "auto";
+};
+
+int cmd_report(const ReportArgs& a, std::ostream& out) {
+    if (a.out_file.empty()) throw UsageError("--out FILE is required");
+    const auto loaded = load(a.source);
+    const Problem& pb = loaded->problem;
+    ReportInput in;
+    in.product = &loaded->product;
+    in.problem = &pb;
+    std::string spec = a.objective;
+    if (!a.compare_file.empty()) {
+        in.comparison = parse_json_text(read_text_file(a.compare_file), a.compare_file);
+        if (!in.comparison->contains("summaries") || !in.comparison->contains("runs"))
+            throw ValidationError(fmt::format("{}: not the output of `asmplan compare --json` (summaries, runs missing)", a.compare_file));
+        if (spec.empty() && (*in.comparison)["objective"].contains("spec")) spec = (*in.comparison)["objective"]["spec"];
+    }
+    if (!a.plan_file.empty()) {
+        in.sequence = sequence_from_ids(pb, sequence_argument("", a.plan_file));
+        const json plan = parse_json_text(read_text_file(a.plan_file), a.plan_file);
+        if (spec.empty() && plan.contains("objective") && plan["objective"].is_object() && plan["objective"].contains("spec"))
+            spec = plan["objective"]["spec"];
+    }
+    if (spec.empty()) spec = "lakshman";
+    in.objective = make_objective(spec, pb);
+    if (!in.sequence && !in.comparison) {
+        const SolveResult r = run_solver("exact", pb, *in.objective, StopCondition{}, SolverOptions{});
+        if (!r.best.empty()) in.sequence = r.best;
+    }
+    try {
+        in.workcell = workcell_for(loaded->product, a.workcell);
+    } catch (const UsageError&) {
+        // No layout for this product: the report leaves out the task plan and cycle time.
+    }
+    write_text_file_atomic(a.out_file, html_report(in));
+    out << fmt::format("wrote {}\n", a.out_file);
+    return exit_ok;
+}
+
+bool graphviz_available() { return std::system("command -v dot >/dev/null 2>&1") == 0; }
+
+std::string run_graphviz(const std::string& dot) {
+    const auto dir = std::filesystem::temp_directory_path();
+    const std::string in = (dir / fmt::format("asmplan_{}.dot", ::getpid())).string();
+    const std::string svg = in + ".svg";
+    write_text_file_atomic(in, dot);
+    const int rc = std::system(fmt::format("dot -Tsvg '{}' -o '{}' 2>/dev/null", in, svg).c_str());
+    std::string text;
+    if (rc == 0) text = read_text_file(svg);
+    std::filesystem::remove(in);
+    std::filesystem::remove(svg);
+    if (rc != 0) throw IoError("graphviz `dot` failed on the generated graph");
+    return text;
+}
+
+int cmd_graph(const ReportArgs& a, std::ostream& out) {
+    const auto loaded = load(a.source);
+    GraphKind kind;
+    if (a.kind == "precedence") kind = GraphKind::Precedence;
+    else if (a.kind == "liaison") kind = GraphKind::Liaison;
+    else throw UsageError(fmt::format("--kind '{}' must be precedence or liaison", a.kind));
+    if (kind == GraphKind::Liaison && loaded->product.contact.empty())
+        throw ValidationError(fmt::format("{}: contact: the product has no contact (liaison) matrix", loaded->product.source));
+    std::string text;
+    if (a.format == "dot") {
+        text = graph_dot(loaded->product, loaded->problem, kind);
+    } else if (a.format == "svg") {
+        const bool use_dot = a.layout == "graphviz" || (a.layout == "auto" && graphviz_available());
+        if (a.layout == "graphviz" && !graphviz_available()) throw UsageError("--layout graphviz: `dot` is not installed (Debian package graphviz)");
+        if (a.layout != "auto" && a.layout != "graphviz" && a.layout != "builtin")
+            throw UsageError(fmt::format("--layout '{}' must be auto, graphviz or builtin", a.layout));
+        text = use_dot ? run_graphviz(graph_dot(loaded->product, loaded->problem, kind))
+                       : graph_svg(loaded->product, loaded->problem, kind);
+    } else {
+        throw UsageError(fmt::format("--format '{}' must be dot or svg", a.format));
+    }
+    if (a.out_file.empty()) out << text;
+    else {
+        write_text_file_atomic(a.out_file, text);
+        out << fmt::format("wrote {}\n", a.out_file);
+    }
+    return exit_ok;
+}
+
 int cmd_algorithms(bool as_json, std::ostream& out) {
     json list = json::array();
     std::string text;
@@ -874,41 +964,69 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     plan->add_flag("--json", plan_args.json, "machine-readable output");
     plan->footer("Example: asmplan plan --db build/asmplan.db --product punching_machine --select-tools --out jobs/");
 
+    ReportArgs report_args;
+    auto* report = app.add_subcommand("report", "A self-contained HTML report: product, graph, plan, cycle time, comparison");
+    add_product_options(report, report_args.source);
+    report->add_option("--plan", report_args.plan_file, "a JSON file with a sequence (solve --json or plan --json)");
+    report->add_option("--compare", report_args.compare_file, "the JSON of `compare --json --history`");
+    report->add_option("--objective,-o", report_args.objective, "objective spec (default: the plan's or comparison's)");
+    report->add_option("--workcell", report_args.workcell, "workcell JSON for the task plan and cycle time");
+    report->add_option("--out", report_args.out_file, "the HTML file to write")->required();
+    report->footer("Example: asmplan report data/products/punching_machine.json --plan plan.json --out report.html");
+
+    ReportArgs graph_args;
+    auto* graph = app.add_subcommand("graph", "The precedence or liaison graph as Graphviz DOT or SVG");
+    add_product_options(graph, graph_args.source);
+    graph->add_option("--format", graph_args.format, "dot or svg")->capture_default_str();
+    graph->add_option("--kind", graph_args.kind, "precedence or liaison")->capture_default_str();
+    graph->add_option("--layout", graph_args.layout, "svg layout: auto (Graphviz if installed), graphviz or builtin")->capture_default_str();
+    graph->add_option("--out", graph_args.out_file, "file to write (default: stdout)");
+    graph->footer("Example: asmplan graph data/products/motor_drive.json --format svg --out motor.svg");
+
     DbArgs db_args;
     auto* db = app.add_subcommand("db", "The product and resource database (SQLite)");
     db->require_subcommand(1);
     db->footer("Example: asmplan db init plant.db && asmplan db import plant.db data/products/motor_drive.json --add-tools");
     auto* db_init = db->add_subcommand("init", "Create a new database");
+    db_init->footer("Example: asmplan db init plant.db");
     db_init->add_option("FILE", db_args.file, "database file")->required();
     auto* db_import = db->add_subcommand("import", "Import a product JSON file (one transaction)");
+    db_import->footer("Example: asmplan db import plant.db data/products/motor_drive.json --add-tools");
     db_import->add_option("FILE", db_args.file, "database file")->required();
     db_import->add_option("PRODUCT", db_args.input, "product JSON file")->required();
     db_import->add_flag("--replace", db_args.replace, "replace a product of the same name");
     db_import->add_flag("--add-tools", db_args.add_tools, "register unknown tool names as bare resources");
     auto* db_resources = db->add_subcommand("import-resources", "Import a resource catalogue (grippers and tools)");
+    db_resources->footer("Example: asmplan db import-resources plant.db data/resources/catalogue.json");
     db_resources->add_option("FILE", db_args.file, "database file")->required();
     db_resources->add_option("CATALOGUE", db_args.input, "resource catalogue JSON file")->required();
     db_resources->add_flag("--replace", db_args.replace, "update resources of the same name");
     auto* db_export = db->add_subcommand("export", "Write a product as JSON (stdout, or --out)");
+    db_export->footer("Example: asmplan db export plant.db motor_drive --out motor_drive.json");
     db_export->add_option("FILE", db_args.file, "database file")->required();
     db_export->add_option("NAME", db_args.name, "product name")->required();
     db_export->add_option("--out", db_args.out, "output file (written atomically)");
     auto* db_list = db->add_subcommand("list", "List the products");
+    db_list->footer("Example: asmplan db list build/asmplan.db");
     db_list->add_option("FILE", db_args.file, "database file")->required();
     db_list->add_flag("--json", db_args.json, "machine-readable output");
     auto* db_show = db->add_subcommand("show", "Show one product's parts, tools and directions");
+    db_show->footer("Example: asmplan db show build/asmplan.db punching_machine");
     db_show->add_option("FILE", db_args.file, "database file")->required();
     db_show->add_option("NAME", db_args.name, "product name")->required();
     db_show->add_flag("--json", db_args.json, "machine-readable output");
     auto* db_plans = db->add_subcommand("plans", "List and compare the saved plans of a product");
+    db_plans->footer("Example: asmplan db plans build/asmplan.db punching_machine");
     db_plans->add_option("FILE", db_args.file, "database file")->required();
     db_plans->add_option("NAME", db_args.name, "product name")->required();
     db_plans->add_flag("--json", db_args.json, "machine-readable output");
 
     auto* algorithms = app.add_subcommand("algorithms", "List the algorithms, their parameters and papers");
     algorithms->add_flag("--json", json_out, "machine-readable output");
+    algorithms->footer("Example: asmplan algorithms --json");
     auto* objectives_cmd = app.add_subcommand("objectives", "List the objective presets and their parameters");
     objectives_cmd->add_flag("--json", json_out, "machine-readable output");
+    objectives_cmd->footer("Example: asmplan objectives");
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
@@ -933,6 +1051,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         if (taskplan->parsed()) return cmd_taskplan(taskplan_args, out);
         if (program->parsed()) return cmd_program(program_args, out);
         if (plan->parsed()) return cmd_plan(plan_args, out);
+        if (report->parsed()) return cmd_report(report_args, out);
+        if (graph->parsed()) return cmd_graph(graph_args, out);
         if (solve->parsed()) return cmd_solve(solve_args, out, err, terminal && !quiet);
         if (compare->parsed()) return cmd_compare(compare_args, out, err, terminal && !quiet);
         if (algorithms->parsed()) return cmd_algorithms(json_out, out);
