@@ -107,10 +107,7 @@ SolveResult CuckooSearch::solve(const Problem& pb, const Objective& obj, const S
     std::vector<std::vector<int>> nests;
     std::vector<double> costs;
     // seeds/000 starts from a random population, feasible or not.
-    for (int k = 0; k < int_param(params, "nests") && !tracker.should_stop(); ++k) {
-        nests.push_back(feasible_space ? ops::random_feasible(pb, rng) : ops::random_permutation(pb.n, rng));
-        costs.push_back(tracker.evaluate(nests.back()));
-    }
+    ops::initial_population(pb, tracker, rng, int_param(params, "nests"), feasible_space, nests, costs);
     return cuckoo_search_from(pb, params, rng, tracker, std::move(nests), std::move(costs));
 }
 

@@ -45,10 +45,7 @@ SolveResult GeneticAlgorithm::solve(const Problem& pb, const Objective& obj, con
     // Preamble: the initial population.
     std::vector<std::vector<int>> pop;
     std::vector<double> cost;
-    for (int k = 0; k < size && !tracker.should_stop(); ++k) {
-        pop.push_back(feasible_space ? ops::random_feasible(pb, rng) : ops::random_permutation(pb.n, rng));
-        cost.push_back(tracker.evaluate(pop.back()));
-    }
+    ops::initial_population(pb, tracker, rng, size, feasible_space, pop, cost);
     auto select = [&]() -> const std::vector<int>& {
         int best = member(rng);
         for (int t = 1; t < tournament; ++t) {

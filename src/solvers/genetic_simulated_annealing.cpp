@@ -80,10 +80,7 @@ SolveResult GeneticSimulatedAnnealing::solve(const Problem& pb, const Objective&
 
     std::vector<std::vector<int>> pop;
     std::vector<double> cost;
-    for (int k = 0; k < size && !tracker.should_stop(); ++k) {
-        pop.push_back(feasible_space ? ops::random_feasible(pb, rng) : ops::random_permutation(pb.n, rng));
-        cost.push_back(tracker.evaluate(pop.back()));
-    }
+    ops::initial_population(pb, tracker, rng, size, feasible_space, pop, cost);
     double temperature = param(params, "initial_temperature");
     if (temperature <= 0 && !pop.empty())
         temperature = annealing::adaptive_temperature(pb, tracker, pop.front(), cost.front(), rng, 20);

@@ -215,6 +215,14 @@ void random_feasible_move(const Problem& pb, std::vector<int>& seq, Rng& rng) {
     }
 }
 
+void initial_population(const Problem& pb, RunTracker& tracker, Rng& rng, int size, bool feasible_space,
+                        std::vector<std::vector<int>>& population, std::vector<double>& costs) {
+    for (int k = 0; k < size && !tracker.should_stop(); ++k) {
+        population.push_back(feasible_space ? random_feasible(pb, rng) : random_permutation(pb.n, rng));
+        costs.push_back(tracker.evaluate(population.back()));
+    }
+}
+
 std::vector<int> cut_crossfill(const std::vector<int>& mom, const std::vector<int>& dad, int cut) {
     std::vector<int> child(mom.begin(), mom.begin() + cut);
     std::vector<char> in(mom.size(), 0);

@@ -54,6 +54,12 @@ void reverse_subsequence(std::vector<int>& seq, int a, int b);
 // Never returns the same feasible sequence unless no part can move at all.
 void random_feasible_move(const Problem& pb, std::vector<int>& seq, Rng& rng);
 
+// The initial population of the population-based solvers: `size` random feasible sequences
+// (feasible_space) or random permutations (the papers' configurations), each evaluated.
+// Stops early when the tracker says stop.
+void initial_population(const Problem& pb, RunTracker& tracker, Rng& rng, int size, bool feasible_space,
+                        std::vector<std::vector<int>>& population, std::vector<double>& costs);
+
 // Cut-and-crossfill (pyevolve G1DListCrossoverCutCrossfill, used by seeds/003): the child keeps
 // mom[0..cut) and fills the rest with dad's parts in dad's order.
 //   mom 1 2 3 4 5, dad 5 4 3 2 1, cut 2 -> 1 2 5 4 3

@@ -61,10 +61,7 @@ SolveResult ParticleSwarm::solve(const Problem& pb, const Objective& obj, const 
     std::vector<double> cost, pbest_cost;
     std::vector<Swaps> v(static_cast<std::size_t>(size));
     std::vector<std::vector<double>> v_real(static_cast<std::size_t>(size), std::vector<double>(static_cast<std::size_t>(pb.n), 0.0));
-    for (int k = 0; k < size && !tracker.should_stop(); ++k) {
-        x.push_back(paper ? ops::random_permutation(pb.n, rng) : ops::random_feasible(pb, rng));
-        cost.push_back(tracker.evaluate(x.back()));
-    }
+    ops::initial_population(pb, tracker, rng, size, !paper, x, cost);
     pbest = x;
     pbest_cost = cost;
     auto gbest_index = [&] {
