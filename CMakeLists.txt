@@ -62,6 +62,11 @@ add_library(asmplan_lib STATIC
   src/robot/inform_writer.cpp
   src/robot/urscript_writer.cpp
   src/robot/jbi_reader.cpp
+  src/cli/common.cpp
+  src/cli/product_commands.cpp
+  src/cli/solve_commands.cpp
+  src/cli/db_commands.cpp
+  src/cli/robot_commands.cpp
   src/cli/cli.cpp
 )
 add_library(asmplan::asmplan ALIAS asmplan_lib)

@@ -1,0 +1,82 @@
+// What the commands share: where a product comes from, loading and validating it, sequences
+// from the command line, the pipeline after the sequence.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cli/cli.hpp"
+#include "constraints/problem.hpp"
+#include "kbs/resource_selection.hpp"
+#include "model/product.hpp"
+#include "model/resource.hpp"
+#include "objective/metrics.hpp"
+#include "robot/program_writer.hpp"
+#include "taskplan/cycle_time.hpp"
+#include "taskplan/motion.hpp"
+#include "taskplan/task_plan.hpp"
+#include "taskplan/workcell.hpp"
+
+namespace asmplan::cli {
+
+// Where a product comes from: a JSON file, or a database and a product name.
+struct ProductSource {
+    std::string path;
+    std::string db;
+    std::string name;
+};
+
+// A loaded product and its compiled problem; the problem points into the product.
+struct Loaded {
+    Product product;
+    Problem problem;
+};
+
+// No plan can be made (exit code 1): e.g. a part that no resource fits.
+struct NoPlan : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Everything after the sequence: task plan, motions, program files, cycle time.
+struct Pipeline {
+    TaskPlan tasks;
+    MotionProgram motions;
+    std::vector<ProgramFile> files;
+    CycleTime cycle;
+};
+
+void add_product_options(CLI::App* cmd, ProductSource& source);
+
+Product read_source(const ProductSource& source);
+
+std::unique_ptr<Loaded> load(const ProductSource& source);
+
+std::vector<int> parse_sequence(const std::string& text);
+
+std::string join_ids(const std::vector<int>& seq);
+std::string metrics_table(const Problem& pb, const Metrics& m);
+
+ResourceCatalogue catalogue_for(const ProductSource& source, const std::string& catalogue);
+
+// Runs the rules; returns the product with the selected tools, or throws NoPlan when a part has
+// no resource and that is not allowed.
+Product select_tools_for(const Product& product, const ResourceCatalogue& catalogue, const std::string& rules, double mu,
+                         bool allow_unassigned, SelectionResult* out = nullptr);
+
+Workcell workcell_for(const Product& product, const std::string& path);
+
+std::vector<int> sequence_argument(const std::string& sequence, const std::string& plan_file);
+
+std::string now_for_jobs();
+
+Pipeline run_pipeline(const Problem& pb, const std::vector<int>& seq, const Workcell& cell, const std::string& dialect,
+                      const std::string& date, const std::string& rules);
+
+void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out);
+
+}  // namespace asmplan::cli
