@@ -96,12 +96,18 @@ set(ASMPLAN_DB_COMMANDS COMMAND ${CMAKE_COMMAND} -E rm -f ${ASMPLAN_DB}.tmp ${AS
     COMMAND asmplan db init ${ASMPLAN_DB}.tmp)
 foreach(product ${ASMPLAN_PRODUCTS})
   list(APPEND ASMPLAN_DB_COMMANDS COMMAND asmplan --quiet db import ${ASMPLAN_DB}.tmp ${product} --add-tools)
+  get_filename_component(stem ${product} NAME_WE)
+  set(cell ${CMAKE_CURRENT_SOURCE_DIR}/data/workcells/${stem}.json)
+  if(EXISTS ${cell})
+    list(APPEND ASMPLAN_DB_COMMANDS COMMAND asmplan --quiet db import-workcell ${ASMPLAN_DB}.tmp ${stem} ${cell})
+    list(APPEND ASMPLAN_DB_INPUTS ${cell})
+  endif()
 endforeach()
 add_custom_command(OUTPUT ${ASMPLAN_DB}
   ${ASMPLAN_DB_COMMANDS}
   COMMAND ${CMAKE_COMMAND} -E rm -f ${ASMPLAN_DB}-wal ${ASMPLAN_DB}-shm
   COMMAND ${CMAKE_COMMAND} -E rename ${ASMPLAN_DB}.tmp ${ASMPLAN_DB}
-  DEPENDS asmplan ${ASMPLAN_PRODUCTS}
+  DEPENDS asmplan ${ASMPLAN_PRODUCTS} ${ASMPLAN_DB_INPUTS}
   COMMENT "Building the bundled product database ${ASMPLAN_DB}")
 add_custom_target(bundled_db ALL DEPENDS ${ASMPLAN_DB})
 

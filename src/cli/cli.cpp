@@ -198,6 +198,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     db_resources->add_option("FILE", db_args.file, "database file")->required();
     db_resources->add_option("CATALOGUE", db_args.input, "resource catalogue JSON file")->required();
     db_resources->add_flag("--replace", db_args.replace, "update resources of the same name");
+    auto* db_workcell = db->add_subcommand("import-workcell", "Store the workcell layout a product is planned in");
+    db_workcell->add_option("FILE", db_args.file, "database file")->required();
+    db_workcell->add_option("NAME", db_args.name, "product name")->required();
+    db_workcell->add_option("WORKCELL", db_args.input, "workcell JSON file")->required();
+    db_workcell->footer("Example: asmplan db import-workcell plant.db punching_machine data/workcells/punching_machine.json");
     auto* db_export = db->add_subcommand("export", "Write a product as JSON (stdout, or --out)");
     db_export->footer("Example: asmplan db export plant.db motor_drive --out motor_drive.json");
     db_export->add_option("FILE", db_args.file, "database file")->required();

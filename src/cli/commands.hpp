@@ -45,7 +45,7 @@ struct CompareArgs {
 };
 
 struct DbArgs {
-    std::string file, input, name, out;
+    std::string file, input, name, out;  // input: a JSON file to import
     bool replace = false, add_tools = false, json = false;
 };
 

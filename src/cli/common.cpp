@@ -133,8 +133,12 @@ Product select_tools_for(const Product& product, const ResourceCatalogue& catalo
     return apply_selection(product, selection);
 }
 
-Workcell workcell_for(const Product& product, const std::string& path) {
+Workcell workcell_for(const Product& product, const std::string& path, const ProductSource& source) {
     if (!path.empty()) return read_workcell_file(path);
+    if (!source.db.empty()) {
+        ProductStore store(source.db, true);
+        if (auto cell = store.load_workcell(source.name)) return *cell;
+    }
     const std::string bundled = default_data_dir() + "/workcells/" + product.name + ".json";
     if (!std::filesystem::exists(bundled))
         throw UsageError(fmt::format("no workcell for product '{}': pass --workcell FILE (docs/workcell.md)", product.name));

@@ -68,7 +68,9 @@ ResourceCatalogue catalogue_for(const ProductSource& source, const std::string& 
 Product select_tools_for(const Product& product, const ResourceCatalogue& catalogue, const std::string& rules, double mu,
                          bool allow_unassigned, SelectionResult* out = nullptr);
 
-Workcell workcell_for(const Product& product, const std::string& path);
+// The workcell: --workcell FILE, else the database's layout for the product, else
+// data/workcells/PRODUCT.json.
+Workcell workcell_for(const Product& product, const std::string& path, const ProductSource& source = {});
 
 std::vector<int> sequence_argument(const std::string& sequence, const std::string& plan_file);
 

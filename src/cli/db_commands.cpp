@@ -117,6 +117,10 @@ int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out) {
         options.add_tools = a.add_tools;
         store.import_product(product, options);
         out << fmt::format("{}: imported '{}' ({} parts)\n", a.file, product.name, product.size());
+    } else if (which == "import-workcell") {
+        const Workcell cell = read_workcell_file(a.input);
+        store.save_workcell(a.name, cell);
+        out << fmt::format("{}: workcell '{}' stored for '{}'\n", a.file, cell.name, a.name);
     } else if (which == "import-resources") {
         const ResourceCatalogue c = read_catalogue_file(a.input);
         store.import_resources(c, a.replace);

@@ -155,7 +155,7 @@ int cmd_report(const ReportArgs& a, std::ostream& out) {
         if (!r.best.empty()) in.sequence = r.best;
     }
     try {
-        in.workcell = workcell_for(loaded->product, a.workcell);
+        in.workcell = workcell_for(loaded->product, a.workcell, a.source);
     } catch (const UsageError&) {
         // No layout for this product: the report leaves out the task plan and cycle time.
     }

@@ -42,7 +42,7 @@ int cmd_taskplan(const ProgramArgs& a, std::ostream& out) {
     const auto loaded = load(a.source);
     const Problem& pb = loaded->problem;
     const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence, a.plan_file));
-    const Workcell cell = workcell_for(loaded->product, a.workcell);
+    const Workcell cell = workcell_for(loaded->product, a.workcell, a.source);
     const Metrics m = evaluate(pb, seq, true);
     if (!m.feasible) throw ValidationError(fmt::format("{}: the sequence is not feasible ({} violations)", loaded->product.source, m.violations));
     const TaskPlan plan = plan_tasks(pb, seq, m, cell, a.rules);
@@ -66,7 +66,7 @@ int cmd_program(const ProgramArgs& a, std::ostream& out) {
     const auto loaded = load(a.source);
     const Problem& pb = loaded->problem;
     const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence, a.plan_file));
-    const Workcell cell = workcell_for(loaded->product, a.workcell);
+    const Workcell cell = workcell_for(loaded->product, a.workcell, a.source);
     const Pipeline p = run_pipeline(pb, seq, cell, a.dialect, a.date, a.rules);
     if (a.out_dir.empty()) throw UsageError("--out DIR is required to write the program");
     write_files(a.out_dir, p.files, out);
@@ -93,7 +93,7 @@ int cmd_plan(const PlanArgs& a, std::ostream& out) {
         out << "no feasible sequence found\n";
         return exit_no_plan;
     }
-    const Workcell cell = workcell_for(loaded->product, a.workcell);
+    const Workcell cell = workcell_for(loaded->product, a.workcell, a.source);
     const Pipeline p = run_pipeline(pb, r.best, cell, a.dialect, a.date, "");
     if (!a.out_dir.empty()) {
         std::ostringstream silent;

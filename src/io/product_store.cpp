@@ -132,6 +132,14 @@ CREATE TABLE plans (
 );
 CREATE INDEX plans_by_product ON plans(product_id);
 )sql",
+    // 2 -> 3: workcell layouts.
+    R"sql(
+CREATE TABLE workcells (
+  product_id INTEGER PRIMARY KEY REFERENCES products(id) ON DELETE CASCADE,
+  name TEXT NOT NULL,
+  layout TEXT NOT NULL CHECK (json_valid(layout))
+);
+)sql",
 };
 
 std::string now_utc() {
@@ -499,6 +507,22 @@ void ProductStore::set_part_tools(const std::string& product, const std::vector<
             ins.bind(1, pid).bind(2, static_cast<int>(k + 1)).bind(3, static_cast<int>(r)).bind(4, rid).run();
         }
     t.commit();
+}
+
+void ProductStore::save_workcell(const std::string& product, const Workcell& cell) {
+    const std::int64_t pid = product_id(product);
+    Transaction t(db_);
+    Statement s = db_.prepare("INSERT OR REPLACE INTO workcells (product_id, name, layout) VALUES (?, ?, ?)");
+    s.bind(1, pid).bind(2, cell.name).bind(3, workcell_to_json(cell).dump()).run();
+    t.commit();
+}
+
+std::optional<Workcell> ProductStore::load_workcell(const std::string& product) {
+    const std::int64_t pid = product_id(product);
+    Statement s = db_.prepare("SELECT layout FROM workcells WHERE product_id = ?");
+    s.bind(1, pid);
+    if (!s.step()) return std::nullopt;
+    return parse_workcell(s.text(0), fmt::format("{} (workcell of '{}')", db_.path(), product));
 }
 
 std::int64_t ProductStore::save_plan(const SavedPlan& plan) {

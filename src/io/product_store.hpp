@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,10 +14,11 @@
 #include "io/sqlite.hpp"
 #include "model/product.hpp"
 #include "model/resource.hpp"
+#include "taskplan/workcell.hpp"
 
 namespace asmplan {
 
-inline constexpr int store_schema_version = 2;
+inline constexpr int store_schema_version = 3;
 inline constexpr int store_application_id = 0x41534D50;  // "ASMP"
 
 struct ProductSummary {
@@ -66,6 +68,10 @@ public:
     bool has_product(const std::string& name);
     // Replaces the tool candidates of every part (resource names must exist), in one transaction.
     void set_part_tools(const std::string& product, const std::vector<std::vector<std::string>>& tools);
+
+    // The workcell layout a product is planned in (one per product; replaced on save).
+    void save_workcell(const std::string& product, const Workcell& cell);
+    std::optional<Workcell> load_workcell(const std::string& product);
 
     std::int64_t save_plan(const SavedPlan& plan);
     std::vector<SavedPlan> list_plans(const std::string& product);

@@ -43,7 +43,7 @@ TEST(Golden, HelpOfEverySubcommand) {
         EXPECT_NE(help.find("Example: asmplan"), std::string::npos) << cmd << " has no example";
         compare_golden("help/" + cmd + ".txt", help);
     }
-    for (const std::string sub : {"init", "import", "import-resources", "export", "list", "show", "plans"}) {
+    for (const std::string sub : {"init", "import", "import-resources", "import-workcell", "export", "list", "show", "plans"}) {
         const std::string help = run({"db", sub, "--help"});
         EXPECT_NE(help.find("Example: asmplan db"), std::string::npos) << "db " << sub;
         compare_golden("help/db-" + sub + ".txt", help);

@@ -283,13 +283,43 @@ TEST_F(StoreTest, ResourcesImportAndReferences) {
     EXPECT_EQ(resource_to_json(back.resources[0]), resource_to_json(r));
 }
 
+TEST_F(StoreTest, WorkcellsAreStoredAndUsedForPlanning) {
+    ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
+    ASSERT_EQ(cli({"db", "import", db_, testing::product_path("motor_drive"), "--add-tools"}), exit_ok);
+    const std::string bundled = std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json";
+    Workcell slow = read_workcell_file(bundled);
+    slow.name = "slow cell";
+    slow.tool_lock_s = 5.0;  // slower tool changes: a longer cycle
+    {
+        ProductStore store(db_, true);
+        EXPECT_FALSE(store.load_workcell("motor_drive"));
+        store.save_workcell("motor_drive", slow);
+        EXPECT_EQ(workcell_to_json(*store.load_workcell("motor_drive")), workcell_to_json(slow));
+    }
+    auto cycle = [&](const std::vector<std::string>& args) {
+        std::string out;
+        EXPECT_EQ(cli(args, nullptr, &out), exit_ok);
+        return nlohmann::json::parse(out)["cycle_time"]["total_seconds"].get<double>();
+    };
+    const double from_db = cycle({"plan", "--db", db_, "--product", "motor_drive", "--json"});
+    const double from_file = cycle({"plan", testing::product_path("motor_drive"), "--json"});
+    // 8 tool changes and the first mount lock and unlock: (8 * 2 + 1) * (5.0 - 1.0) s more.
+    EXPECT_NEAR(from_db - from_file, 17 * 4.0, 1e-6);
+    ASSERT_EQ(cli({"db", "import-workcell", db_, "motor_drive", bundled}), exit_ok);
+    EXPECT_NEAR(cycle({"plan", "--db", db_, "--product", "motor_drive", "--json"}), from_file, 1e-6);
+}
+
 TEST_F(StoreTest, TheBundledDatabaseWasBuiltFromDataProducts) {
     const std::string built = std::string(ASMPLAN_BINARY_DIR) + "/asmplan.db";
     ASSERT_TRUE(fs::exists(built)) << built;
     fs::copy_file(built, db_);
     ProductStore store(db_, true);
-    for (const auto& name : bundled)
+    for (const auto& name : bundled) {
         EXPECT_EQ(product_to_json(store.load_product(name)), product_to_json(read_product_file(testing::product_path(name))));
+        ASSERT_TRUE(store.load_workcell(name)) << name;
+        EXPECT_EQ(workcell_to_json(*store.load_workcell(name)),
+                  workcell_to_json(read_workcell_file(std::string(ASMPLAN_DATA_DIR) + "/workcells/" + name + ".json")));
+    }
 }
 
 }  // namespace
