@@ -71,6 +71,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     solve->add_option("--catalogue", solve_args.catalogue, "resource catalogue for --select-tools");
     solve->add_option("--rules", solve_args.rules, "rule file for --select-tools (default rules/resource-selection.clp)");
     solve->add_flag("--allow-unassigned", solve_args.allow_unassigned, "plan even if a part has no fitting resource");
+    solve->add_option("--mu", solve_args.mu, "friction coefficient for --select-tools")->capture_default_str()->check(CLI::PositiveNumber);
     solve->add_option("--algo,-a", solve_args.algo, "algorithm id (see `asmplan algorithms`)")->capture_default_str();
     solve->add_option("--objective,-o", solve_args.objective, "objective spec NAME[:key=value,...]")
         ->capture_default_str();
@@ -153,6 +154,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     plan->add_flag("--select-tools", plan_args.select_tools, "choose grippers and tools with the CLIPS rules first");
     plan->add_option("--catalogue", plan_args.catalogue, "resource catalogue for --select-tools");
     plan->add_flag("--allow-unassigned", plan_args.allow_unassigned, "plan even if a part has no fitting resource");
+    plan->add_option("--mu", plan_args.mu, "friction coefficient for --select-tools")->capture_default_str()->check(CLI::PositiveNumber);
     plan->add_option("--workcell", plan_args.workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
     plan->add_option("--dialect", plan_args.dialect, "inform or urscript")->capture_default_str();
     plan->add_option("--out", plan_args.out_dir, "directory for the program files and taskplan.json");

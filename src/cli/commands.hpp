@@ -30,6 +30,7 @@ struct SolveArgs {
     std::uint64_t evaluations = 0, iterations = 0;
     bool json = false, history = false, save = false;
     bool select_tools = false, allow_unassigned = false;
+    double mu = 0.3;
     std::string catalogue, rules;
 };
 
@@ -60,6 +61,7 @@ struct PlanArgs {
     std::string algo = "exact", objective = "lakshman", workcell, dialect = "inform", out_dir, catalogue, date;
     std::uint64_t seed = 1;
     bool select_tools = false, allow_unassigned = false, json = false, save = false;
+    double mu = 0.3;
 };
 
 struct ReportArgs {

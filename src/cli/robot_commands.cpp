@@ -80,7 +80,7 @@ int cmd_plan(const PlanArgs& a, std::ostream& out) {
     auto loaded = load(a.source);
     std::string tools_note = "tools as given in the product";
     if (a.select_tools) {
-        loaded->product = select_tools_for(loaded->product, catalogue_for(a.source, a.catalogue), "", 0.3, a.allow_unassigned);
+        loaded->product = select_tools_for(loaded->product, catalogue_for(a.source, a.catalogue), "", a.mu, a.allow_unassigned);
         loaded->problem = compile_problem(loaded->product);
         tools_note = "tools selected by rules/resource-selection.clp";
     }

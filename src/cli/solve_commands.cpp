@@ -77,7 +77,7 @@ int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool sho
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
     auto loaded = load(a.source);
     if (a.select_tools) {
-        loaded->product = select_tools_for(loaded->product, catalogue_for(a.source, a.catalogue), a.rules, 0.3,
+        loaded->product = select_tools_for(loaded->product, catalogue_for(a.source, a.catalogue), a.rules, a.mu,
                                            a.allow_unassigned);
         loaded->problem = compile_problem(loaded->product);
     }
