@@ -46,6 +46,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
     bool json_out = false;
     bool quiet = false;
+    const CLI::Validator seed_check(
+        [](std::string& text) {
+            return !text.empty() && text[0] == '-' ? std::string("a seed is a non-negative integer; got " + text) : std::string();
+        },
+        "SEED");
     app.add_flag("--quiet,-q", quiet, "no progress output");
 
     auto* check = app.add_subcommand("check", "Validate a product file and report what it holds");
@@ -77,7 +82,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         ->capture_default_str();
     solve->add_option("--param,-p", solve_args.params, "algorithm parameter key=value (repeatable)");
     solve->add_option("--preset", solve_args.preset, "named parameter preset, e.g. paper");
-    solve->add_option("--seed", solve_args.seed, "random seed")->capture_default_str();
+    solve->add_option("--seed", solve_args.seed, "random seed")->capture_default_str()->check(seed_check);
     solve->add_option("--threads", solve_args.threads, "worker threads")->check(CLI::Range(1, 256));
     solve->add_option("--list", solve_args.list, "exact: list up to N optimal sequences")->check(CLI::Range(0, 1000000));
     solve->add_option("--time-limit", solve_args.seconds, "stop after this many seconds (0: none)")
@@ -95,7 +100,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     compare->add_option("--objective,-o", compare_args.objective, "objective spec NAME[:key=value,...]")
         ->capture_default_str();
     compare->add_option("--runs", compare_args.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));
-    compare->add_option("--seed", compare_args.seed, "seed of run 0; run r uses seed + r")->capture_default_str();
+    compare->add_option("--seed", compare_args.seed, "seed of run 0->check(seed_check); run r uses seed + r")->capture_default_str();
     compare->add_option("--threads", compare_args.threads, "worker threads (results do not depend on it)")
         ->check(CLI::Range(1, 256));
     compare->add_option("--param,-p", compare_args.params, "key=value for every algorithm that has it, or algo.key=value");
@@ -150,7 +155,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     add_product_options(plan, plan_args.source);
     plan->add_option("--algo,-a", plan_args.algo, "sequencing algorithm")->capture_default_str();
     plan->add_option("--objective,-o", plan_args.objective, "objective spec")->capture_default_str();
-    plan->add_option("--seed", plan_args.seed, "random seed")->capture_default_str();
+    plan->add_option("--seed", plan_args.seed, "random seed")->capture_default_str()->check(seed_check);
     plan->add_flag("--select-tools", plan_args.select_tools, "choose grippers and tools with the CLIPS rules first");
     plan->add_option("--catalogue", plan_args.catalogue, "resource catalogue for --select-tools");
     plan->add_flag("--allow-unassigned", plan_args.allow_unassigned, "plan even if a part has no fitting resource");

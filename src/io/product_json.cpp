@@ -75,7 +75,10 @@ public:
     int int_field(const json& v, const std::string& path) const {
         if (!v.is_number_integer())
             fail(path, fmt::format("expected an integer, got {} {}", kind(v), v.dump()));
-        return v.get<int>();
+        const auto wide = v.get<long long>();
+        if (v.is_number_unsigned() ? v.get<unsigned long long>() > 1000000000ULL : (wide < -1000000000LL || wide > 1000000000LL))
+            fail(path, fmt::format("integer {} is out of range", v.dump()));
+        return static_cast<int>(wide);
     }
 
     bool bool_field(const json& v, const std::string& path) const {

@@ -76,6 +76,7 @@ TEST(Validation, ValuesOutOfRange) {
     expect_error(three(R"(, "base": true)"), {"parts", "2 parts are marked base"});
     expect_error(three(R"(, "type": "gadget")"), {"parts[2].type", "unknown part type 'gadget'"});
     expect_error(three(R"(, "count": "two")"), {"parts[2].count", "expected an integer"});
+    expect_error(three(R"(, "count": 99999999999)"), {"parts[2].count", "integer 99999999999 is out of range"});
 }
 
 TEST(Validation, UnknownFieldsAreRefused) {
