@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <set>
 
 #include "io/file.hpp"
@@ -63,11 +64,13 @@ ResourceCatalogue parse_catalogue(const std::string& text, const std::string& so
         number("max_opening", r.max_opening);
         number("gripping_force", r.gripping_force);
         if (v.contains("fingers")) {
-            if (!v["fingers"].is_number_integer() || v["fingers"].get<int>() < 1) fail(path + ".fingers", "expected a positive integer");
+            if (!v["fingers"].is_number_integer() || v["fingers"].get<long long>() < 1 || v["fingers"].get<long long>() > 10)
+                fail(path + ".fingers", fmt::format("expected 1 to 10 fingers, got {}", v["fingers"].dump()));
             r.fingers = v["fingers"].get<int>();
         }
         if (v.contains("preference")) {
-            if (!v["preference"].is_number_integer()) fail(path + ".preference", "expected an integer");
+            if (!v["preference"].is_number_integer() || std::llabs(v["preference"].get<long long>()) > 1000000)
+                fail(path + ".preference", fmt::format("expected an integer within +-1000000, got {}", v["preference"].dump()));
             r.preference = v["preference"].get<int>();
         }
         text_field("tip_type", r.tip_type);
