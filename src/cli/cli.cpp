@@ -100,7 +100,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     compare->add_option("--objective,-o", compare_args.objective, "objective spec NAME[:key=value,...]")
         ->capture_default_str();
     compare->add_option("--runs", compare_args.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));
-    compare->add_option("--seed", compare_args.seed, "seed of run 0->check(seed_check); run r uses seed + r")->capture_default_str();
+    compare->add_option("--seed", compare_args.seed, "seed of run 0; run r uses seed + r")->capture_default_str()->check(seed_check);
     compare->add_option("--threads", compare_args.threads, "worker threads (results do not depend on it)")
         ->check(CLI::Range(1, 256));
     compare->add_option("--param,-p", compare_args.params, "key=value for every algorithm that has it, or algo.key=value");
