@@ -191,4 +191,20 @@ void write_files(const std::string& dir, const std::vector<ProgramFile>& files, 
     }
 }
 
+SavedPlan saved_plan(const ProductSource& source, const Problem& pb, const Objective& objective, const std::string& algo,
+                     const SolveResult& r, nlohmann::json options) {
+    SavedPlan plan;
+    plan.product = source.name;
+    plan.algorithm = algo;
+    plan.objective = objective.spec;
+    plan.seed = r.seed;
+    plan.options = std::move(options);
+    plan.sequence = ids_from_sequence(r.best);
+    plan.value = r.value;
+    plan.status = std::string(to_string(r.status));
+    plan.metrics = metrics_to_json(pb, r.metrics);
+    plan.seconds = r.seconds;
+    return plan;
+}
+
 }  // namespace asmplan::cli

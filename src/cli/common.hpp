@@ -12,7 +12,9 @@
 
 #include "cli/cli.hpp"
 #include "constraints/problem.hpp"
+#include "io/product_store.hpp"
 #include "kbs/resource_selection.hpp"
+#include "solvers/solver.hpp"
 #include "model/product.hpp"
 #include "model/resource.hpp"
 #include "objective/metrics.hpp"
@@ -80,5 +82,9 @@ Pipeline run_pipeline(const Problem& pb, const std::vector<int>& seq, const Work
                       const std::string& date, const std::string& rules);
 
 void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out);
+
+// The record `--save` stores for a solver result.
+SavedPlan saved_plan(const ProductSource& source, const Problem& pb, const Objective& objective, const std::string& algo,
+                     const SolveResult& r, nlohmann::json options);
 
 }  // namespace asmplan::cli

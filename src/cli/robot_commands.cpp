@@ -102,17 +102,8 @@ int cmd_plan(const PlanArgs& a, std::ostream& out) {
     }
     if (a.save) {
         ProductStore store(a.source.db, true);
-        SavedPlan plan;
-        plan.product = a.source.name;
-        plan.algorithm = a.algo;
-        plan.objective = objective.spec;
-        plan.seed = r.seed;
-        plan.options = {{"select_tools", a.select_tools}, {"dialect", a.dialect}, {"cycle_time_s", p.cycle.total}};
-        plan.sequence = ids_from_sequence(r.best);
-        plan.value = r.value;
-        plan.status = std::string(to_string(r.status));
-        plan.metrics = metrics_to_json(pb, r.metrics);
-        plan.seconds = r.seconds;
+        SavedPlan plan = saved_plan(a.source, pb, objective, a.algo, r,
+                                    {{"select_tools", a.select_tools}, {"dialect", a.dialect}, {"cycle_time_s", p.cycle.total}});
         plan.program = p.files.front().content;
         store.save_plan(plan);
     }

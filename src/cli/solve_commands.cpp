@@ -94,18 +94,9 @@ int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool sho
     std::int64_t saved = 0;
     if (a.save && !r.best.empty()) {
         ProductStore store(a.source.db, true);
-        SavedPlan plan;
-        plan.product = a.source.name;
-        plan.algorithm = a.algo;
-        plan.objective = objective.spec;
-        plan.seed = r.seed;
-        plan.options = {{"preset", a.preset}, {"params", a.params}, {"time_limit", a.seconds},
-                        {"max_evaluations", a.evaluations}, {"max_iterations", a.iterations}};
-        plan.sequence = ids_from_sequence(r.best);
-        plan.value = r.value;
-        plan.status = std::string(to_string(r.status));
-        plan.metrics = metrics_to_json(pb, r.metrics);
-        plan.seconds = r.seconds;
+        const SavedPlan plan = saved_plan(a.source, pb, objective, a.algo, r,
+                                          {{"preset", a.preset}, {"params", a.params}, {"time_limit", a.seconds},
+                                           {"max_evaluations", a.evaluations}, {"max_iterations", a.iterations}});
         saved = store.save_plan(plan);
     }
     if (a.json) {
