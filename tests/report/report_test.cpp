@@ -47,7 +47,9 @@ protected:
         std::uintmax_t screenshot_bytes;
     };
     Browser open_in_chromium(const std::string& page) {
-        const std::string flags = "--headless --no-sandbox --disable-gpu --hide-scrollbars --enable-logging=stderr --v=0";
+        // A profile of its own, so the test needs no HOME and leaves nothing behind.
+        const std::string flags = "--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars "
+                                  "--enable-logging=stderr --v=0 --user-data-dir='" + path("profile") + "'";
         const std::string dom = path("dom.html"), log = path("chromium.log"), png = path("shot.png");
         const int code = std::system(("timeout 120 chromium " + flags + " --dump-dom 'file://" + page + "' > '" + dom + "' 2> '" + log + "'").c_str());
         std::system(("timeout 120 chromium " + flags + " --window-size=1280,2000 --screenshot='" + png + "' 'file://" + page + "' > /dev/null 2>&1").c_str());
