@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -37,6 +38,25 @@ json parse_json_text(const std::string& text, const std::string& source) {
 }
 
 namespace {
+
+// The part attributes, listed once for reading and writing.
+struct NumberAttribute {
+    const char* key;
+    std::optional<double> PartAttributes::*member;
+};
+struct TextAttribute {
+    const char* key;
+    std::optional<std::string> PartAttributes::*member;
+};
+const NumberAttribute attribute_numbers[] = {
+    {"mass", &PartAttributes::mass},         {"length", &PartAttributes::length},
+    {"breadth", &PartAttributes::breadth},   {"height", &PartAttributes::height},
+    {"diameter", &PartAttributes::diameter}, {"head_size_1", &PartAttributes::head_size_1},
+    {"head_size_2", &PartAttributes::head_size_2}};
+const TextAttribute attribute_texts[] = {{"shape", &PartAttributes::shape},
+                                         {"fastener_type", &PartAttributes::fastener_type},
+                                         {"specification", &PartAttributes::specification},
+                                         {"head_type", &PartAttributes::head_type}};
 
 class Reader {
 public:
@@ -150,30 +170,26 @@ public:
 
     PartAttributes attributes(const json& v, const std::string& path) const {
         if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
-        only_keys(v, path, {"mass", "shape", "length", "breadth", "height", "diameter", "fastener_type",
-                            "specification", "head_type", "head_size_1", "head_size_2"});
+        for (const auto& [key, value] : v.items()) {
+            const bool known = std::any_of(std::begin(attribute_numbers), std::end(attribute_numbers), [&](const auto& f) { return key == f.key; }) ||
+                               std::any_of(std::begin(attribute_texts), std::end(attribute_texts), [&](const auto& f) { return key == f.key; });
+            if (!known) {
+                std::string list;
+                for (const auto& f : attribute_numbers) list += std::string(list.empty() ? "" : ", ") + f.key;
+                for (const auto& f : attribute_texts) list += std::string(", ") + f.key;
+                fail(path + "." + key, fmt::format("unknown field (expected one of: {})", list));
+            }
+        }
         PartAttributes a;
-        auto number = [&](const char* key, std::optional<double>& out) {
-            if (!v.contains(key)) return;
-            const json& x = v[key];
-            if (!x.is_number()) fail(path + "." + key, fmt::format("expected a number, got {}", x.dump()));
-            if (x.get<double>() < 0) fail(path + "." + key, fmt::format("must be >= 0; got {}", x.dump()));
-            out = x.get<double>();
-        };
-        auto text = [&](const char* key, std::optional<std::string>& out) {
-            if (v.contains(key)) out = string_field(v[key], path + "." + key);
-        };
-        number("mass", a.mass);
-        text("shape", a.shape);
-        number("length", a.length);
-        number("breadth", a.breadth);
-        number("height", a.height);
-        number("diameter", a.diameter);
-        text("fastener_type", a.fastener_type);
-        text("specification", a.specification);
-        text("head_type", a.head_type);
-        number("head_size_1", a.head_size_1);
-        number("head_size_2", a.head_size_2);
+        for (const auto& f : attribute_numbers) {
+            if (!v.contains(f.key)) continue;
+            const json& x = v[f.key];
+            if (!x.is_number()) fail(path + "." + f.key, fmt::format("expected a number, got {}", x.dump()));
+            if (x.get<double>() < 0) fail(path + "." + f.key, fmt::format("must be >= 0; got {}", x.dump()));
+            a.*f.member = x.get<double>();
+        }
+        for (const auto& f : attribute_texts)
+            if (v.contains(f.key)) a.*f.member = string_field(v[f.key], path + "." + f.key);
         return a;
     }
 
@@ -264,20 +280,10 @@ Product read_product_file(const std::string& path) {
 
 json attributes_to_json(const PartAttributes& a) {
     json j = json::object();
-    auto put = [&](const char* key, const auto& value) {
-        if (value) j[key] = *value;
-    };
-    put("mass", a.mass);
-    put("shape", a.shape);
-    put("length", a.length);
-    put("breadth", a.breadth);
-    put("height", a.height);
-    put("diameter", a.diameter);
-    put("fastener_type", a.fastener_type);
-    put("specification", a.specification);
-    put("head_type", a.head_type);
-    put("head_size_1", a.head_size_1);
-    put("head_size_2", a.head_size_2);
+    for (const auto& f : attribute_numbers)
+        if (a.*f.member) j[f.key] = *(a.*f.member);
+    for (const auto& f : attribute_texts)
+        if (a.*f.member) j[f.key] = *(a.*f.member);
     return j;
 }
 

@@ -13,6 +13,28 @@ namespace asmplan {
 
 using nlohmann::json;
 
+namespace {
+
+// The optional attributes of a resource, listed once for reading and writing.
+struct NumberField {
+    const char* key;
+    std::optional<double> Resource::*member;
+};
+struct TextField {
+    const char* key;
+    std::optional<std::string> Resource::*member;
+};
+const NumberField number_fields[] = {{"max_opening", &Resource::max_opening},
+                                     {"gripping_force", &Resource::gripping_force},
+                                     {"size_1", &Resource::size_1},
+                                     {"size_2", &Resource::size_2}};
+const TextField text_fields[] = {{"tip_type", &Resource::tip_type},
+                                 {"shape", &Resource::shape},
+                                 {"actuation", &Resource::actuation},
+                                 {"assembly_type", &Resource::assembly_type}};
+
+}  // namespace
+
 ResourceCatalogue parse_catalogue(const std::string& text, const std::string& source) {
     const json doc = parse_json_text(text, source);
     auto fail = [&](const std::string& field, const std::string& message) {
@@ -48,21 +70,21 @@ ResourceCatalogue parse_catalogue(const std::string& text, const std::string& so
         if (kind == "gripper") r.kind = ResourceKind::Gripper;
         else if (kind == "tool") r.kind = ResourceKind::Tool;
         else fail(path + ".kind", fmt::format("'{}' is not gripper or tool", kind));
-        auto text_field = [&](const char* key, std::optional<std::string>& out) {
-            if (!v.contains(key)) return;
-            if (!v[key].is_string()) fail(path + "." + key, "expected a string");
-            out = v[key].get<std::string>();
-        };
-        auto number = [&](const char* key, std::optional<double>& out) {
-            if (!v.contains(key)) return;
-            if (!v[key].is_number() || v[key].get<double>() < 0) fail(path + "." + key, fmt::format("expected a number >= 0, got {}", v[key].dump()));
-            out = v[key].get<double>();
-        };
-        std::optional<std::string> type;
-        text_field("type", type);
-        r.type = type.value_or("");
-        number("max_opening", r.max_opening);
-        number("gripping_force", r.gripping_force);
+        if (v.contains("type")) {
+            if (!v["type"].is_string()) fail(path + ".type", "expected a string");
+            r.type = v["type"].get<std::string>();
+        }
+        for (const auto& f : number_fields) {
+            if (!v.contains(f.key)) continue;
+            const json& x = v[f.key];
+            if (!x.is_number() || x.get<double>() < 0) fail(path + "." + f.key, fmt::format("expected a number >= 0, got {}", x.dump()));
+            r.*f.member = x.get<double>();
+        }
+        for (const auto& f : text_fields) {
+            if (!v.contains(f.key)) continue;
+            if (!v[f.key].is_string()) fail(path + "." + f.key, "expected a string");
+            r.*f.member = v[f.key].get<std::string>();
+        }
         if (v.contains("fingers")) {
             if (!v["fingers"].is_number_integer() || v["fingers"].get<long long>() < 1 || v["fingers"].get<long long>() > 10)
                 fail(path + ".fingers", fmt::format("expected 1 to 10 fingers, got {}", v["fingers"].dump()));
@@ -73,12 +95,6 @@ ResourceCatalogue parse_catalogue(const std::string& text, const std::string& so
                 fail(path + ".preference", fmt::format("expected an integer within +-1000000, got {}", v["preference"].dump()));
             r.preference = v["preference"].get<int>();
         }
-        text_field("tip_type", r.tip_type);
-        text_field("shape", r.shape);
-        number("size_1", r.size_1);
-        number("size_2", r.size_2);
-        text_field("actuation", r.actuation);
-        text_field("assembly_type", r.assembly_type);
         c.resources.push_back(std::move(r));
     }
     return c;
@@ -91,19 +107,12 @@ json resource_to_json(const Resource& r) {
     j["name"] = r.name;
     j["kind"] = std::string(to_string(r.kind));
     if (!r.type.empty()) j["type"] = r.type;
-    auto put = [&](const char* key, const auto& value) {
-        if (value) j[key] = *value;
-    };
-    put("max_opening", r.max_opening);
-    put("gripping_force", r.gripping_force);
-    put("fingers", r.fingers);
-    put("tip_type", r.tip_type);
-    put("shape", r.shape);
-    put("size_1", r.size_1);
-    put("size_2", r.size_2);
-    put("actuation", r.actuation);
-    put("assembly_type", r.assembly_type);
-    put("preference", r.preference);
+    for (const auto& f : number_fields)
+        if (r.*f.member) j[f.key] = *(r.*f.member);
+    for (const auto& f : text_fields)
+        if (r.*f.member) j[f.key] = *(r.*f.member);
+    if (r.fingers) j["fingers"] = *r.fingers;
+    if (r.preference) j["preference"] = *r.preference;
     return j;
 }
 

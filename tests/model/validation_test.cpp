@@ -81,6 +81,8 @@ TEST(Validation, ValuesOutOfRange) {
 
 TEST(Validation, UnknownFieldsAreRefused) {
     expect_error(three(R"(, "colour": "red")"), {"parts[2].colour", "unknown field"});
+    expect_error(three(R"(, "attributes": {"colour": "red"})"), {"parts[2].attributes.colour", "unknown field"});
+    expect_error(three(R"(, "attributes": {"mass": -1})"), {"parts[2].attributes.mass", "must be >= 0"});
     expect_error(three("", "[[0,0,0],[1,0,0],[0,1,0]]", R"(, "precedance": [])"), {"precedance", "unknown field"});
 }
 
