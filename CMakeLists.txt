@@ -33,6 +33,9 @@ add_library(asmplan_lib STATIC
   src/io/product_store.cpp
   src/constraints/problem.cpp
   src/constraints/feasibility.cpp
+  src/constraints/relation_matrix.cpp
+  src/constraints/shell.cpp
+  src/constraints/subassembly_identification.cpp
   src/objective/metrics.cpp
   src/objective/objective.cpp
   src/solvers/solver.cpp

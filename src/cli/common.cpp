@@ -11,6 +11,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "constraints/shell.hpp"
+
 #include "cli/progress.hpp"
 #include "constraints/feasibility.hpp"
 #include "experiments/compare.hpp"
@@ -84,7 +86,12 @@ std::vector<int> parse_sequence(const std::string& text) {
 std::string join_ids(const std::vector<int>& seq) { return fmt::format("{}", fmt::join(ids_from_sequence(seq), ",")); }
 
 std::string metrics_table(const Problem& pb, const Metrics& m) {
-    TextTable t({"step", "part", "name", "direction", "tool", "operation", "changes", "feasible"});
+    const bool shell = pb.is_shell();
+    TextTable t(shell ? std::vector<std::string>{"step", "part", "name", "direction", "free", "changes", "feasible"}
+                      : std::vector<std::string>{"step", "part", "name", "direction", "tool", "operation", "changes",
+                                                 "feasible"});
+    std::vector<std::string> blocked;
+    PartMask assembled = 0;
     for (std::size_t k = 0; k < m.steps.size(); ++k) {
         const StepChoice& s = m.steps[k];
         std::vector<std::string> changes;
@@ -93,18 +100,31 @@ std::string metrics_table(const Problem& pb, const Metrics& m) {
         if (s.operation_change) changes.push_back("operation");
         std::string feasible = s.feasible ? "yes" : "no";
         if (s.missing_predecessors) feasible += fmt::format(" ({} missing)", s.missing_predecessors);
+        const int index = s.part - 1;
+        if (shell) {
+            if (!s.feasible) blocked.push_back(fmt::format("step {}: part {} {}", k + 1, s.part,
+                                                           explain_blocked(pb, index, assembled)));
+            assembled |= bit_of(index);
+            t.add({std::to_string(k + 1), std::to_string(s.part), pb.product->part(s.part).name,
+                   shell_direction_notation(pb, index, direction_bit(s.direction), k == 0),
+                   shell_direction_notation(pb, index, s.free_directions, k == 0),
+                   fmt::format("{}", fmt::join(changes, "+")), feasible});
+            continue;
+        }
         t.add({std::to_string(k + 1), std::to_string(s.part), pb.product->part(s.part).name,
                std::string(to_string(s.direction)),
                s.tool >= 0 ? pb.tool_names[static_cast<std::size_t>(s.tool)] : "-", pb.product->part(s.part).operation,
                fmt::format("{}", fmt::join(changes, "+")), feasible});
     }
     std::string out = t.render();
+    if (!blocked.empty()) out += fmt::format("\n{}\n", fmt::join(blocked, "\n"));
     out += fmt::format(
         "\ndirection changes {}, tool changes {}, operation changes {}, stability index {}, base first {}, "
         "violations {}, feasible prefix {}/{}, separations {}{}, {}\n",
         m.direction_changes, m.tool_changes, m.operation_changes, m.stability_index, m.base_first ? "yes" : "no",
         m.violations, m.feasible_prefix, m.n, m.separations, pb.has_transition ? fmt::format(", travel {:.4g}", m.travel) : "",
         m.feasible ? "feasible" : "INFEASIBLE");
+    if (shell) out += fmt::format("redirections D {}, separations G {} (seeds/002 eq. 5)\n", m.direction_changes, m.separations);
     return out;
 }
 

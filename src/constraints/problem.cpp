@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "constraints/shell.hpp"
+
 namespace asmplan {
 
 Problem compile_problem(const Product& product) {
@@ -60,9 +62,11 @@ Problem compile_problem(const Product& product) {
     }
     // A direction without a matrix is treated as free when other matrices exist: a file that
     // gives only some directions states that the others do not collide.
-    for (std::size_t s = 0; s < product.subassemblies.size(); ++s) {
+    pb.subassemblies = product.subassemblies;
+    if (product.shell) compile_shell(product, pb);
+    for (std::size_t s = 0; s < pb.subassemblies.size(); ++s) {
         PartMask mask = 0;
-        for (int id : product.subassemblies[s].parts) {
+        for (int id : pb.subassemblies[s].parts) {
             pb.subassembly_of[static_cast<std::size_t>(id - 1)] = static_cast<int>(s);
             mask |= bit_of(id - 1);
         }

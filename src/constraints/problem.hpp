@@ -20,6 +20,9 @@ namespace asmplan {
 
 using PartMask = std::uint64_t;
 
+// The role of a part in an enclosed-shell product (seeds/002 section 2).
+enum class ShellRole : std::uint8_t { Foundation, Axial, Radial };
+
 inline PartMask bit_of(int part_index) { return PartMask{1} << part_index; }
 inline int popcount(PartMask m) { return std::popcount(m); }
 
@@ -43,6 +46,15 @@ struct Problem {
     std::vector<int> subassembly_of;             // subassembly index of part i, or -1
     std::vector<PartMask> subassembly_mask;
     PartMask all = 0;
+    // The subassemblies in effect: the product's, or for a shell product without any, the ones
+    // identified from its contacts and interference (constraints/subassembly_identification).
+    std::vector<Subassembly> subassemblies;
+    bool subassemblies_identified = false;
+    // Enclosed-shell products only (constraints/shell.hpp); empty otherwise.
+    std::vector<ShellRole> shell_role;
+    RelationMatrix relation;  // as given, or built from the model
+
+    bool is_shell() const { return !shell_role.empty(); }
 
     // Directions of part i free of collision with the parts in `assembled`.
     std::uint8_t free_directions(int i, PartMask assembled) const {

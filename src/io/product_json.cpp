@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "constraints/relation_matrix.hpp"
 #include "io/csv.hpp"
 #include "io/file.hpp"
 #include "model/errors.hpp"
@@ -193,18 +194,98 @@ public:
         return a;
     }
 
+    ShellModel shell(const json& v, int n) const {
+        const std::string path = "shell";
+        if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
+        only_keys(v, path, {"foundation", "component_codes", "relation_matrix", "interference_y"});
+        ShellModel s;
+        if (v.contains("foundation")) {
+            s.foundation = int_field(v["foundation"], path + ".foundation");
+            if (s.foundation < 1 || s.foundation > n)
+                fail(path + ".foundation", fmt::format("part id {} does not exist (1..{})", s.foundation, n));
+        }
+        const json& codes = member(v, "component_codes", path);
+        if (!codes.is_array()) fail(path + ".component_codes", "expected an array with one integer per part");
+        for (std::size_t k = 0; k < codes.size(); ++k)
+            s.component_codes.push_back(int_field(codes[k], fmt::format("{}.component_codes[{}]", path, k)));
+        if (static_cast<int>(s.component_codes.size()) != n)
+            fail(path + ".component_codes",
+                 fmt::format("has {} entries; the product has {} parts", s.component_codes.size(), n));
+        const bool has_matrix = v.contains("relation_matrix"), has_a = v.contains("interference_y");
+        if (has_matrix == has_a)
+            fail(path, "give exactly one of 'relation_matrix' (Figure 4 cells) and 'interference_y' (a_ij)");
+        if (has_a) {
+            s.interference_y = matrix<int>(v["interference_y"], path + ".interference_y");
+            return s;
+        }
+        const json& rows = v["relation_matrix"];
+        const std::string mpath = path + ".relation_matrix";
+        if (!rows.is_array() || static_cast<int>(rows.size()) != n)
+            fail(mpath, fmt::format("expected {} rows of {} cells", n, n));
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            const std::string rpath = fmt::format("{}[{}]", mpath, i);
+            if (!rows[i].is_array() || static_cast<int>(rows[i].size()) != n)
+                fail(rpath, fmt::format("expected a row of {} cells, got {}", n,
+                                        rows[i].is_array() ? std::to_string(rows[i].size()) + " cells" : kind(rows[i])));
+            std::vector<RelationCell> row;
+            std::vector<int> a_row;
+            for (std::size_t j = 0; j < rows[i].size(); ++j) {
+                const std::string cpath = fmt::format("{}[{}]", rpath, j);
+                const auto cell = parse_relation_cell(string_field(rows[i][j], cpath));
+                if (!cell)
+                    fail(cpath, fmt::format("'{}' is not a cell 'a l n' with a 0/1, l -2/-1/1/2, n -1/0/1 "
+                                            "(as in seeds/002 Figure 4, e.g. \"0-2 0\" or \"1 2-1\")",
+                                            rows[i][j].get<std::string>()));
+                row.push_back(*cell);
+                a_row.push_back(cell->a);
+            }
+            s.relation_matrix.push_back(std::move(row));
+            s.interference_y.push_back(std::move(a_row));
+        }
+        return s;
+    }
+
+    SubassemblyKind subassembly_kind(const json& v, const std::string& path) const {
+        const std::string text = string_field(v, path);
+        if (text == "axial") return SubassemblyKind::Axial;
+        if (text == "radial") return SubassemblyKind::Radial;
+        fail(path, fmt::format("'{}' is not a subassembly kind (expected axial or radial)", text));
+    }
+
 private:
     std::string source_;
 };
 
 }  // namespace
 
+ShellModel shell_from_json(const json& doc, const std::string& source, int part_count) {
+    return Reader(source).shell(doc, part_count);
+}
+
+json shell_to_json(const ShellModel& shell) {
+    json j;
+    if (shell.foundation > 0) j["foundation"] = shell.foundation;
+    j["component_codes"] = shell.component_codes;
+    if (!shell.relation_matrix.empty()) {
+        json rows = json::array();
+        for (const auto& row : shell.relation_matrix) {
+            json cells = json::array();
+            for (const RelationCell& c : row) cells.push_back(format_relation_cell(c));
+            rows.push_back(cells);
+        }
+        j["relation_matrix"] = rows;
+    } else {
+        j["interference_y"] = shell.interference_y;
+    }
+    return j;
+}
+
 Product parse_product(const std::string& text, const std::string& source, const std::string& base_dir) {
     const json doc = parse_json_text(text, source);
     Reader r(source);
     if (!doc.is_object()) r.fail("(top level)", fmt::format("expected an object, got {}", doc.type_name()));
     r.only_keys(doc, "", {"format", "version", "name", "description", "parts", "precedence", "stability",
-                          "contact", "interference", "transition_cost", "subassemblies", "provenance"});
+                          "contact", "interference", "transition_cost", "subassemblies", "shell", "provenance"});
     if (doc.contains("format") && r.string_field(doc["format"], "format") != "asmplan-product")
         r.fail("format", fmt::format("is '{}'; expected 'asmplan-product'", doc["format"].get<std::string>()));
     if (doc.contains("version")) {
@@ -223,7 +304,10 @@ Product parse_product(const std::string& text, const std::string& source, const 
     for (std::size_t k = 0; k < parts.size(); ++k) p.parts.push_back(r.part(parts[k], fmt::format("parts[{}]", k)));
     const int n = p.size();
 
-    const json& precedence = r.member(doc, "precedence", "(top level)");
+    if (doc.contains("shell")) p.shell = r.shell(doc["shell"], n);
+    // A shell product's order comes from its relation matrix; a precedence matrix is optional.
+    const json zeros = json(std::vector<std::vector<int>>(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0)));
+    const json& precedence = p.shell && !doc.contains("precedence") ? zeros : r.member(doc, "precedence", "(top level)");
     if (precedence.is_string()) {
         // The papers' code keeps the precedence matrix in a CSV file beside the script.
         const std::filesystem::path csv = std::filesystem::path(base_dir) / precedence.get<std::string>();
@@ -255,7 +339,7 @@ Product parse_product(const std::string& text, const std::string& source, const 
         for (std::size_t s = 0; s < subs.size(); ++s) {
             const std::string path = fmt::format("subassemblies[{}]", s);
             if (!subs[s].is_object()) r.fail(path, "expected an object with name and parts");
-            r.only_keys(subs[s], path, {"name", "parts"});
+            r.only_keys(subs[s], path, {"name", "parts", "kind"});
             Subassembly sub;
             sub.name = subs[s].contains("name") ? r.string_field(subs[s]["name"], path + ".name")
                                                 : fmt::format("S{}", s + 1);
@@ -263,6 +347,7 @@ Product parse_product(const std::string& text, const std::string& source, const 
             if (!ids.is_array()) r.fail(path + ".parts", "expected an array of part ids");
             for (std::size_t k = 0; k < ids.size(); ++k)
                 sub.parts.push_back(r.int_field(ids[k], fmt::format("{}.parts[{}]", path, k)));
+            if (subs[s].contains("kind")) sub.kind = r.subassembly_kind(subs[s]["kind"], path + ".kind");
             p.subassemblies.push_back(std::move(sub));
         }
     }
@@ -321,9 +406,14 @@ json product_to_json(const Product& product) {
     if (product.transition_cost) doc["transition_cost"] = *product.transition_cost;
     if (!product.subassemblies.empty()) {
         json subs = json::array();
-        for (const auto& s : product.subassemblies) subs.push_back({{"name", s.name}, {"parts", s.parts}});
+        for (const auto& s : product.subassemblies) {
+            json js = {{"name", s.name}, {"parts", s.parts}};
+            if (s.kind != SubassemblyKind::Unspecified) js["kind"] = std::string(to_string(s.kind));
+            subs.push_back(js);
+        }
         doc["subassemblies"] = subs;
     }
+    if (product.shell) doc["shell"] = shell_to_json(*product.shell);
     if (!product.provenance.empty()) doc["provenance"] = product.provenance;
     return doc;
 }

@@ -21,6 +21,11 @@ nlohmann::json product_to_json(const Product& product);
 nlohmann::json attributes_to_json(const PartAttributes& attributes);
 void write_product_file(const std::string& path, const Product& product);
 
+// The "shell" section of an enclosed-shell product (docs/shell-products.md); the database
+// stores it as this JSON. Throws ValidationError naming `source` and the field.
+ShellModel shell_from_json(const nlohmann::json& doc, const std::string& source, int part_count);
+nlohmann::json shell_to_json(const ShellModel& shell);
+
 // Parses JSON text; a syntax error becomes ParseError "SOURCE:LINE:COLUMN: ...".
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 

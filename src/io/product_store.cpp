@@ -140,6 +140,14 @@ CREATE TABLE workcells (
   layout TEXT NOT NULL CHECK (json_valid(layout))
 );
 )sql",
+    // 3 -> 4: enclosed-shell products (seeds/002): the shell model and the subassembly kinds.
+    R"sql(
+CREATE TABLE shells (
+  product_id INTEGER PRIMARY KEY REFERENCES products(id) ON DELETE CASCADE,
+  model TEXT NOT NULL CHECK (json_valid(model))
+);
+ALTER TABLE subassemblies ADD COLUMN kind TEXT NOT NULL DEFAULT '' CHECK (kind IN ('', 'axial', 'radial'));
+)sql",
 };
 
 std::string now_utc() {
@@ -309,10 +317,18 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
     if (!product.contact.empty()) put("contact", "", product.contact);
     for (const auto& [d, m] : product.interference) put(matrix_kind_of_interference, std::string(to_string(d)), m);
     if (product.transition_cost) put("transition", "", *product.transition_cost);
-    Statement sub = db_.prepare("INSERT INTO subassemblies (product_id, sub_no, name) VALUES (?, ?, ?)");
+    if (product.shell) {
+        db_.prepare("INSERT INTO shells (product_id, model) VALUES (?, ?)")
+            .bind(1, pid)
+            .bind(2, shell_to_json(*product.shell).dump())
+            .run();
+        wrote();
+    }
+    Statement sub = db_.prepare("INSERT INTO subassemblies (product_id, sub_no, name, kind) VALUES (?, ?, ?, ?)");
     Statement member = db_.prepare("INSERT INTO subassembly_parts (product_id, sub_no, rank, part_no) VALUES (?, ?, ?, ?)");
     for (std::size_t s = 0; s < product.subassemblies.size(); ++s) {
-        sub.bind(1, pid).bind(2, static_cast<int>(s + 1)).bind(3, product.subassemblies[s].name).run();
+        sub.bind(1, pid).bind(2, static_cast<int>(s + 1)).bind(3, product.subassemblies[s].name)
+            .bind(4, std::string(to_string(product.subassemblies[s].kind))).run();
         for (std::size_t k = 0; k < product.subassemblies[s].parts.size(); ++k) {
             member.bind(1, pid).bind(2, static_cast<int>(s + 1)).bind(3, static_cast<int>(k))
                 .bind(4, product.subassemblies[s].parts[k]).run();
@@ -413,12 +429,18 @@ Product ProductStore::load_product(const std::string& name) {
     if (p.precedence.empty()) p.precedence.assign(n, std::vector<int>(n, 0));
     if (p.stability.empty()) p.stability.assign(n, std::vector<int>(n, 0));
     {
-        Statement s = db_.prepare("SELECT sub_no, name FROM subassemblies WHERE product_id = ? ORDER BY sub_no");
+        Statement shell = db_.prepare("SELECT model FROM shells WHERE product_id = ?");
+        shell.bind(1, pid);
+        if (shell.step()) p.shell = shell_from_json(nlohmann::json::parse(shell.text(0)), p.source, p.size());
+        Statement s = db_.prepare("SELECT sub_no, name, kind FROM subassemblies WHERE product_id = ? ORDER BY sub_no");
         s.bind(1, pid);
         Statement m = db_.prepare("SELECT part_no FROM subassembly_parts WHERE product_id = ? AND sub_no = ? ORDER BY rank");
         while (s.step()) {
             Subassembly sub;
             sub.name = s.text(1);
+            const std::string kind = s.text(2);
+            sub.kind = kind == "axial" ? SubassemblyKind::Axial : kind == "radial" ? SubassemblyKind::Radial
+                                                                                   : SubassemblyKind::Unspecified;
             m.bind(1, pid).bind(2, s.integer(0));
             while (m.step()) sub.parts.push_back(static_cast<int>(m.integer(0)));
             m.reset();

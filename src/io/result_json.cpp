@@ -1,5 +1,7 @@
 #include "io/result_json.hpp"
 
+#include "constraints/shell.hpp"
+
 namespace asmplan {
 
 using nlohmann::json;
@@ -23,7 +25,8 @@ json metrics_to_json(const Problem& pb, const Metrics& m) {
     j["travel"] = m.travel;
     j["feasible"] = m.feasible;
     json steps = json::array();
-    for (const auto& s : m.steps) {
+    for (std::size_t k = 0; k < m.steps.size(); ++k) {
+        const StepChoice& s = m.steps[k];
         json step;
         step["part"] = s.part;
         step["name"] = pb.product->part(s.part).name;
@@ -35,6 +38,11 @@ json metrics_to_json(const Problem& pb, const Metrics& m) {
         step["direction_change"] = s.direction_change;
         step["tool_change"] = s.tool_change;
         step["operation_change"] = s.operation_change;
+        if (pb.is_shell()) {
+            step["notation"] = shell_direction_notation(pb, s.part - 1, direction_bit(s.direction), k == 0);
+            step["free_notation"] = shell_direction_notation(pb, s.part - 1, s.free_directions, k == 0);
+            step["role"] = std::string(to_string(pb.shell_role[static_cast<std::size_t>(s.part - 1)]));
+        }
         steps.push_back(step);
     }
     j["steps"] = steps;

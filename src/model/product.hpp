@@ -54,9 +54,37 @@ struct Part {
     PartAttributes attributes;
 };
 
+// seeds/002 section 2: axial subassemblies go in along the shaft axis directly; radial ones
+// are moved radially inside the shell before they go in along the axis.
+enum class SubassemblyKind { Unspecified, Axial, Radial };
+
+std::string_view to_string(SubassemblyKind k);
+
 struct Subassembly {
     std::string name;
     std::vector<int> parts;  // 1-based part ids
+    SubassemblyKind kind = SubassemblyKind::Unspecified;
+};
+
+// One cell r_ij = (a_ij, l_ij, n_ij) of the assembly relation matrix of seeds/002 section 3.1.
+struct RelationCell {
+    int a = 0;  // 1: part i, moved along +Y, collides with part j
+    int l = 0;  // subassembly style of (i, j), Table 1: Sa-Sa -2, Sa-Sr -1, Sr-Sa 1, Sr-Sr 2
+    int n = 0;  // component codes: -1 code(i) < code(j), 1 greater, 0 equal
+    bool operator==(const RelationCell&) const = default;
+};
+
+using RelationMatrix = std::vector<std::vector<RelationCell>>;
+
+// A product whose parts go into an enclosed shell along one axis (seeds/002). Directions are
+// the two senses of the shaft axis, Y; the radial moves (written ±YRa) happen inside the shell.
+struct ShellModel {
+    int foundation = 0;                 // 1-based id of the shell (the foundation part)
+    std::vector<int> component_codes;   // per part; larger = farther from the assembly hole
+    // a_ij of every pair, either given directly or taken from the relation matrix.
+    IntMatrix interference_y;
+    // The relation matrix as given (Figure 4); empty when built from the model.
+    RelationMatrix relation_matrix;
 };
 
 struct Product {
@@ -70,6 +98,7 @@ struct Product {
     std::map<Direction, IntMatrix> interference;
     std::optional<RealMatrix> transition_cost;  // e.g. robot travel between part i and part j
     std::vector<Subassembly> subassemblies;     // preferred groupings (seeds/002)
+    std::optional<ShellModel> shell;            // set for enclosed-shell products (seeds/002)
     nlohmann::json provenance = nlohmann::json::object();
     std::string source;  // file the product was read from, for messages
 

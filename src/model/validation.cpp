@@ -97,6 +97,61 @@ std::vector<int> find_precedence_cycle(const IntMatrix& precedence) {
     return {};
 }
 
+namespace {
+
+// The enclosed-shell model (seeds/002): sizes and ranges here; whether a sequence exists is
+// decided on the compiled problem.
+void validate_shell(ValidationReport& report, const Product& product) {
+    const ShellModel& shell = *product.shell;
+    const int n = product.size();
+    if (!product.interference.empty())
+        report.error("interference", "a shell product states its interference in shell.interference_y or "
+                                     "shell.relation_matrix; per-direction matrices cannot be combined with it");
+    if (shell.foundation != 0 && (shell.foundation < 1 || shell.foundation > n))
+        report.error("shell.foundation", fmt::format("part id {} does not exist (1..{})", shell.foundation, n));
+    for (std::size_t k = 0; k < shell.component_codes.size(); ++k)
+        if (shell.component_codes[k] < 0)
+            report.error(fmt::format("shell.component_codes[{}]", k),
+                         fmt::format("must be >= 0; got {}", shell.component_codes[k]));
+    const std::string field = shell.relation_matrix.empty() ? "shell.interference_y" : "shell.relation_matrix";
+    if (!check_square(report, field, shell.interference_y, n, 0, 1)) return;
+    for (int i = 0; i < n; ++i)
+        if (shell.interference_y[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)] != 0)
+            report.warning(fmt::format("{}[{}][{}]", field, i, i),
+                           fmt::format("a_ii = 1 for part {}; equation 2 never reads the diagonal", i + 1));
+    for (const Part& p : product.parts)
+        for (std::size_t k = 0; k < p.directions.size(); ++k)
+            if (p.directions[k] != Direction::PlusY && p.directions[k] != Direction::MinusY)
+                report.error(fmt::format("parts[{}].directions[{}]", p.id - 1, k),
+                             fmt::format("a shell product goes in along Y only; '{}' is not +y or -y",
+                                         to_string(p.directions[k])));
+    std::vector<int> kind_of(static_cast<std::size_t>(n), -1);
+    for (std::size_t s = 0; s < product.subassemblies.size(); ++s) {
+        const Subassembly& sub = product.subassemblies[s];
+        if (sub.kind == SubassemblyKind::Unspecified)
+            report.error(fmt::format("subassemblies[{}].kind", s),
+                         "a shell product's subassemblies must say whether they are axial or radial");
+        for (int id : sub.parts)
+            if (id >= 1 && id <= n) {
+                kind_of[static_cast<std::size_t>(id - 1)] = static_cast<int>(sub.kind);
+                if (id == shell.foundation)
+                    report.error(fmt::format("subassemblies[{}].parts", s),
+                                 fmt::format("part {} is the foundation and cannot be in a subassembly", id));
+            }
+    }
+    if (!product.subassemblies.empty())
+        for (int i = 0; i < n; ++i)
+            if (kind_of[static_cast<std::size_t>(i)] < 0 && i + 1 != shell.foundation)
+                report.error("subassemblies",
+                             fmt::format("part {} is in no subassembly; give every part but the foundation one (or "
+                                         "give none, and asmplan identifies them)",
+                                         i + 1));
+    if (!product.subassemblies.empty() && shell.foundation == 0)
+        report.error("shell.foundation", "required when the subassemblies are given");
+}
+
+}  // namespace
+
 ValidationReport validate(const Product& product) {
     ValidationReport report;
     const int n = product.size();
@@ -185,6 +240,7 @@ ValidationReport validate(const Product& product) {
                 report.error(field, fmt::format("part {} belongs to two subassemblies", id));
         }
     }
+    if (product.shell) validate_shell(report, product);
     return report;
 }
 

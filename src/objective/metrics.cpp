@@ -75,6 +75,7 @@ Metrics evaluate(const Problem& pb, const std::vector<int>& seq, bool with_steps
             tool_runs.back() = tool_run;
             StepChoice& s = m.steps[k];
             s.part = p + 1;
+            s.free_directions = collision ? std::uint8_t{0} : dirs;
             s.feasible = step_feasible;
             s.missing_predecessors = missing;
             s.direction_change = dchange;

@@ -20,6 +20,7 @@ namespace asmplan {
 struct StepChoice {
     int part = 0;             // 1-based id
     Direction direction = Direction::PlusX;
+    std::uint8_t free_directions = 0;  // the collision-free directions at this step
     int tool = -1;            // index into Problem::tool_names, -1 when the part has no tool data
     bool feasible = true;     // precedence satisfied and a collision-free direction exists
     int missing_predecessors = 0;
