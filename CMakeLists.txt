@@ -49,6 +49,7 @@ add_library(asmplan_lib STATIC
   src/solvers/cuckoo_search.cpp
   src/solvers/improved_cuckoo_search.cpp
   src/solvers/ant_colony.cpp
+  src/solvers/shell_ant_colony.cpp
   src/solvers/particle_swarm.cpp
   src/solvers/harmony_search.cpp
   src/report/table.cpp
@@ -70,6 +71,7 @@ add_library(asmplan_lib STATIC
   src/cli/solve_commands.cpp
   src/cli/db_commands.cpp
   src/cli/robot_commands.cpp
+  src/cli/shell_commands.cpp
   src/cli/cli.cpp
 )
 add_library(asmplan::asmplan ALIAS asmplan_lib)

@@ -187,6 +187,19 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     graph->add_option("--out", graph_args.out_file, "file to write (default: stdout)");
     graph->footer("Example: asmplan graph data/products/motor_drive.json --format svg --out motor.svg");
 
+    auto* subassemblies = app.add_subcommand(
+        "subassemblies", "Identify the axial and radial subassemblies of an enclosed-shell product (seeds/002)");
+    add_product_options(subassemblies, source);
+    subassemblies->add_flag("--json", json_out, "machine-readable output");
+    subassemblies->footer("Example: asmplan subassemblies data/products/rocker_arm.json");
+
+    bool built_relations = false;
+    auto* relations = app.add_subcommand("relations", "The assembly relation matrix of an enclosed-shell product");
+    add_product_options(relations, source);
+    relations->add_flag("--built", built_relations, "show the matrix built from the model, not the given one");
+    relations->add_flag("--json", json_out, "machine-readable output");
+    relations->footer("Example: asmplan relations data/products/rocker_arm.json --built");
+
     DbArgs db_args;
     auto* db = app.add_subcommand("db", "The product and resource database (SQLite)");
     db->require_subcommand(1);
@@ -256,6 +269,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         if (check->parsed()) return cmd_check(source, json_out, out);
         if (eval->parsed()) return cmd_eval(source, sequence, objectives, json_out, out);
         if (db->parsed()) return cmd_db(db_args, db, out);
+        if (subassemblies->parsed()) return cmd_subassemblies(source, json_out, out);
+        if (relations->parsed()) return cmd_relations(source, built_relations, json_out, out);
         if (select->parsed()) return cmd_select(select_args, out, err);
         if (taskplan->parsed()) return cmd_taskplan(taskplan_args, out);
         if (program->parsed()) return cmd_program(program_args, out);

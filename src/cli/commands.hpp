@@ -83,5 +83,7 @@ int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out);
 int cmd_taskplan(const ProgramArgs& a, std::ostream& out);
 int cmd_program(const ProgramArgs& a, std::ostream& out);
 int cmd_plan(const PlanArgs& a, std::ostream& out);
+int cmd_subassemblies(const ProductSource& source, bool as_json, std::ostream& out);
+int cmd_relations(const ProductSource& source, bool built, bool as_json, std::ostream& out);
 
 }  // namespace asmplan::cli

@@ -14,6 +14,7 @@
 #include "solvers/improved_cuckoo_search.hpp"
 #include "solvers/particle_swarm.hpp"
 #include "solvers/random_search.hpp"
+#include "solvers/shell_ant_colony.hpp"
 #include "solvers/simulated_annealing.hpp"
 
 namespace asmplan {
@@ -116,6 +117,23 @@ const std::vector<SolverInfo>& solver_registry() {
                      {"eta_same", 1}, {"eta_changed", 0.2}, {"tools", 0}},
            "Wang et al. 2005 via seeds/003: eta 1 / 0.2 on direction changes, R = reorientations"}},
          [] { return std::make_unique<AntColony>(); }},
+        {"aco-shell", "Relation-matrix ant colony (enclosed shell)",
+         "eq. 3 transition with the relation guidance rc (eq. 4) and look-ahead d; ACS updates; S = w1 D + w2 G + 1",
+         "seeds/002 section 4", stochastic,
+         {{"ants", 10, 1, 1e6, true, "ants per iteration"},
+          {"iterations", 100, 0, 1e9, true, "iterations"},
+          {"alpha", 1, 0, 100, false, "weight of the pheromone tau"},
+          {"beta", 2, 0, 100, false, "weight of the relation guidance factor rc (eq. 4)"},
+          {"mu", 1, 0, 100, false, "weight of the assembly guidance factor d (0: ignore the look-ahead)"},
+          {"rho", 0.1, 0, 1, false, "global update rate along the best sequence"},
+          {"xi", 0.1, 0, 1, false, "local update rate towards tau0"},
+          {"tau0", 0.01, 1e-9, 1e9, false, "initial pheromone"},
+          {"q", 1, 0, 1e9, false, "deposit q / S of the global update"},
+          {"w1", 1, 0, 1e9, false, "weight of redirections D in the deposit's S (eq. 5)"},
+          {"w2", 1, 0, 1e9, false, "weight of separations G in the deposit's S (eq. 5)"}},
+         {{"paper", {{"ants", 10}, {"iterations", 100}},
+           "seeds/002 section 5: 10 ants, 100 iterations; its other parameters (Figure 6) are not in the text"}},
+         [] { return std::make_unique<ShellAntColony>(); }},
         {"pso", "Discrete particle swarm", "swap-sequence velocities towards personal and swarm bests",
          "seeds/003 'Particle swarm optimization' (made convergent)", stochastic,
          {{"particles", 20, 1, 1e6, true, "swarm size"},

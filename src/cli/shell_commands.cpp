@@ -1,0 +1,158 @@
+// subassemblies, relations: the enclosed-shell views of a product (seeds/002).
+#include "cli/commands.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <set>
+
+#include "constraints/relation_matrix.hpp"
+#include "constraints/shell.hpp"
+#include "constraints/subassembly_identification.hpp"
+#include "model/errors.hpp"
+#include "report/table.hpp"
+
+namespace asmplan::cli {
+
+using nlohmann::json;
+
+namespace {
+
+const ShellModel& require_shell(const Product& product, const std::string& command) {
+    if (!product.shell)
+        throw UsageError(fmt::format("{}: product '{}' has no shell model (the 'shell' section of "
+                                     "docs/shell-products.md); `{}` works on enclosed-shell products",
+                                     product.source, product.name, command));
+    return *product.shell;
+}
+
+std::string group_text(const Subassembly& s) { return fmt::format("{}({})", s.name, fmt::join(s.parts, ", ")); }
+
+json group_json(const Subassembly& s) {
+    return {{"name", s.name}, {"kind", std::string(to_string(s.kind))}, {"parts", s.parts}};
+}
+
+}  // namespace
+
+int cmd_subassemblies(const ProductSource& source, bool as_json, std::ostream& out) {
+    const Product product = read_source(source);
+    require_shell(product, "subassemblies");
+    const SubassemblyIdentification found = identify_subassemblies(product);
+    // Compare as sets of part sets: the names carry no meaning beyond order.
+    auto as_sets = [](const std::vector<Subassembly>& subs) {
+        std::set<std::pair<SubassemblyKind, std::vector<int>>> sets;
+        for (const auto& s : subs) {
+            std::vector<int> parts = s.parts;
+            std::sort(parts.begin(), parts.end());
+            sets.insert({s.kind, parts});
+        }
+        return sets;
+    };
+    const auto found_sets = as_sets(found.subassemblies);
+    const auto given_sets = as_sets(product.subassemblies);
+    std::vector<const Subassembly*> only_found, only_given;
+    for (const auto& s : found.subassemblies) {
+        std::vector<int> parts = s.parts;
+        std::sort(parts.begin(), parts.end());
+        if (!given_sets.count({s.kind, parts})) only_found.push_back(&s);
+    }
+    for (const auto& s : product.subassemblies) {
+        std::vector<int> parts = s.parts;
+        std::sort(parts.begin(), parts.end());
+        if (!found_sets.count({s.kind, parts})) only_given.push_back(&s);
+    }
+    if (as_json) {
+        json j;
+        j["product"] = product.name;
+        j["foundation"] = found.foundation;
+        j["foundation_rule"] = found.foundation_rule;
+        j["identified"] = json::array();
+        for (const auto& s : found.subassemblies) j["identified"].push_back(group_json(s));
+        if (!product.subassemblies.empty()) {
+            j["given"] = json::array();
+            for (const auto& s : product.subassemblies) j["given"].push_back(group_json(s));
+            j["only_identified"] = json::array();
+            for (const auto* s : only_found) j["only_identified"].push_back(group_json(*s));
+            j["only_given"] = json::array();
+            for (const auto* s : only_given) j["only_given"].push_back(group_json(*s));
+        }
+        out << j.dump(2) << "\n";
+        return exit_ok;
+    }
+    std::vector<std::string> axial, radial;
+    for (const auto& s : found.subassemblies)
+        (s.kind == SubassemblyKind::Radial ? radial : axial).push_back(group_text(s));
+    out << fmt::format("product '{}': foundation part {} ({}; {})\n", product.name, found.foundation,
+                       product.part(found.foundation).name, found.foundation_rule);
+    out << fmt::format("axial subassemblies:  {}\n", fmt::join(axial, ", "));
+    out << fmt::format("radial subassemblies: {}\n", fmt::join(radial, ", "));
+    if (product.subassemblies.empty()) {
+        out << "the product gives no subassemblies; planning uses these\n";
+        return exit_ok;
+    }
+    if (only_found.empty() && only_given.empty()) {
+        out << "the product's own list is the same; planning uses the product's list\n";
+        return exit_ok;
+    }
+    std::vector<std::string> a, b;
+    for (const auto* s : only_given) a.push_back(group_text(*s) + " " + std::string(to_string(s->kind)));
+    for (const auto* s : only_found) b.push_back(group_text(*s) + " " + std::string(to_string(s->kind)));
+    out << fmt::format("differences from the product's list (which planning uses):\n  only in the product: {}\n"
+                       "  only identified:     {}\n",
+                       fmt::join(a, ", "), fmt::join(b, ", "));
+    return exit_ok;
+}
+
+int cmd_relations(const ProductSource& source, bool built, bool as_json, std::ostream& out) {
+    const Product product = read_source(source);
+    const ShellModel& shell = require_shell(product, "relations");
+    Product for_building = product;
+    for_building.shell->relation_matrix.clear();
+    const Problem built_pb = compile_problem(for_building);
+    const RelationMatrix& from_model = built_pb.relation;
+    const bool given = !shell.relation_matrix.empty();
+    const RelationMatrix& shown = built || !given ? from_model : shell.relation_matrix;
+    std::vector<std::string> differences;
+    json diff_json = json::array();
+    if (given)
+        for (std::size_t i = 0; i < shown.size(); ++i)
+            for (std::size_t j = 0; j < shown.size(); ++j)
+                if (!(shell.relation_matrix[i][j] == from_model[i][j])) {
+                    differences.push_back(fmt::format("r({},{}) given \"{}\", model \"{}\"", i + 1, j + 1,
+                                                      format_relation_cell(shell.relation_matrix[i][j]),
+                                                      format_relation_cell(from_model[i][j])));
+                    diff_json.push_back({{"i", i + 1},
+                                         {"j", j + 1},
+                                         {"given", format_relation_cell(shell.relation_matrix[i][j])},
+                                         {"model", format_relation_cell(from_model[i][j])}});
+                }
+    if (as_json) {
+        json rows = json::array();
+        for (const auto& row : shown) {
+            json cells = json::array();
+            for (const auto& c : row) cells.push_back(format_relation_cell(c));
+            rows.push_back(cells);
+        }
+        out << json{{"product", product.name},
+                    {"matrix", built || !given ? "model" : "given"},
+                    {"relation_matrix", rows},
+                    {"differences", diff_json}}
+                   .dump(2)
+            << "\n";
+        return exit_ok;
+    }
+    out << fmt::format("product '{}': assembly relation matrix r_ij = a_ij l_ij n_ij ({})\n", product.name,
+                       built || !given ? "built from the interference, the subassemblies and the component codes"
+                                       : "as given");
+    out << format_relation_table(shown);
+    if (given) {
+        if (differences.empty()) out << "the given matrix equals the one built from the model\n";
+        else
+            out << fmt::format("{} cells of the given matrix differ from the model's:\n  {}\n", differences.size(),
+                               fmt::join(differences, "\n  "));
+    }
+    return exit_ok;
+}
+
+}  // namespace asmplan::cli

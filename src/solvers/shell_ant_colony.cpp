@@ -1,0 +1,144 @@
+// The relation-matrix ant colony of seeds/002 section 4 (Song, Song, Cheng 2014).
+//
+// An ant starts from the foundation and keeps a tabu list of the parts it has placed. Among the
+// parts it may place now (allow_k: precedence met and a side of the shell open by equation 2,
+// constraints/shell.hpp) it picks part j after part i with probability (equation 3)
+//   P_ij = tau_ij^alpha rc_ij^beta d_ij^mu / sum over allow_k of the same,
+// where rc_ij is the relation guidance factor of equation 4, read from (l_ij, n_ij) of the
+// assembly relation matrix, and d_ij = 1 when every part still to be placed can still go in
+// after j (has an open side against the assembly with j), 0 otherwise. Each step applies the
+// local update tau_ij <- (1 - xi) tau_ij + xi tau0; after each iteration the global update
+// tau_ij <- (1 - rho) tau_ij + rho q / S_best runs along the best-so-far sequence, with S the
+// evaluation of equation 5, S = w1 D + w2 G + 1 (D redirections, G subassembly separations).
+//
+// The paper cites its ref. [15] for the two update rules without printing them; these are the
+// rules of the ant colony system (Dorigo and Gambardella 1997) that reference follows. Its
+// parameters are in Figure 6, which the text does not contain: only 10 ants and 100
+// iterations are known (the `paper` preset); alpha, beta, mu, rho, xi and tau0 are asmplan's.
+// Departures: when every allowed part has probability 0 (rc = 0 or d = 0 throughout), the ant
+// chooses by pheromone alone among the allowed parts with d = 1, or all allowed parts if none,
+// instead of stopping; an ant at a dead end (no allowed part) is completed in index order and
+// scored as infeasible. Ants are ranked by the objective chosen on the command line (the
+// `song` preset is equation 5); the pheromone deposit always uses equation 5 with this
+// solver's w1 and w2. On a product without a shell model rc is 1 everywhere.
+//
+// Budget: `ants` evaluations per iteration.
+#include "solvers/shell_ant_colony.hpp"
+
+#include <cmath>
+
+#include "solvers/run_tracker.hpp"
+
+namespace asmplan {
+
+double relation_guidance(int l, int n) {
+    if (l == 2) return n >= 0 ? 1.0 : 0.8;
+    if (l == 1) return n >= 0 ? 0.8 : 0.0;
+    if (l == -2) return n == 0 ? 0.6 : n > 0 ? 0.4 : 0.2;
+    if (l == -1) return n < 0 ? 0.4 : 0.0;
+    return 0.0;
+}
+
+SolveResult ShellAntColony::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
+                                  const SolverOptions& options, const ParamValues& params, Observer* observer) const {
+    Rng rng(options.seed);
+    RunTracker tracker(pb, obj, stop, observer);
+    const int ants = std::max(1, int_param(params, "ants"));
+    const int iterations = int_param(params, "iterations");
+    const double alpha = param(params, "alpha"), beta = param(params, "beta"), mu = param(params, "mu");
+    const double rho = param(params, "rho"), xi = param(params, "xi"), tau0 = param(params, "tau0");
+    const double w1 = param(params, "w1"), w2 = param(params, "w2"), q = param(params, "q");
+    const int n = pb.n;
+    const auto un = static_cast<std::size_t>(n);
+    const int start = n;  // the row of the virtual start node
+    std::vector<double> tau((un + 1) * un, tau0);
+    auto edge = [&](int from, int to) -> double& { return tau[static_cast<std::size_t>(from) * un + static_cast<std::size_t>(to)]; };
+    // rc^beta for every pair, once.
+    std::vector<double> guidance((un + 1) * un, 1.0);
+    if (!pb.relation.empty())
+        for (std::size_t i = 0; i < un; ++i)
+            for (std::size_t j = 0; j < un; ++j)
+                guidance[i * un + j] = std::pow(relation_guidance(pb.relation[i][j].l, pb.relation[i][j].n), beta);
+    auto completable = [&](PartMask assembled) {
+        for (int r = 0; r < n; ++r)
+            if (!(assembled & bit_of(r)) && !pb.free_directions(r, assembled)) return false;
+        return true;
+    };
+    std::uniform_real_distribution<double> unit(0, 1);
+
+    std::vector<int> best_path;
+    double best_s = 0;
+    std::vector<double> last_costs;
+    struct Choice {
+        int part;
+        double weight;
+        bool lookahead;
+    };
+    std::vector<Choice> allowed;
+    for (int it = 0; it < iterations && !tracker.should_stop(); ++it) {
+        last_costs.clear();
+        for (int a = 0; a < ants && !tracker.should_stop(); ++a) {
+            std::vector<int> sequence;
+            PartMask assembled = 0;
+            int node = start;
+            while (static_cast<int>(sequence.size()) < n) {
+                allowed.clear();
+                double total = 0;
+                for (int j = 0; j < n; ++j) {
+                    if ((assembled & bit_of(j)) || !pb.insertion_directions(j, assembled)) continue;
+                    const bool d = completable(assembled | bit_of(j));
+                    double w = std::pow(edge(node, j), alpha) * (node == start ? 1.0 : guidance[static_cast<std::size_t>(node) * un + static_cast<std::size_t>(j)]);
+                    if (!d && mu > 0) w = 0;
+                    allowed.push_back({j, w, d});
+                    total += w;
+                }
+                if (allowed.empty()) break;
+                if (total <= 0) {
+                    bool any_lookahead = false;
+                    for (const Choice& c : allowed) any_lookahead = any_lookahead || c.lookahead;
+                    for (Choice& c : allowed) {
+                        c.weight = (c.lookahead || !any_lookahead) ? std::pow(edge(node, c.part), alpha) : 0.0;
+                        total += c.weight;
+                    }
+                }
+                double r = unit(rng) * total;
+                int chosen = allowed.back().part;
+                for (const Choice& c : allowed) {
+                    r -= c.weight;
+                    if (r <= 0 && c.weight > 0) {
+                        chosen = c.part;
+                        break;
+                    }
+                }
+                edge(node, chosen) = (1 - xi) * edge(node, chosen) + xi * tau0;
+                sequence.push_back(chosen);
+                assembled |= bit_of(chosen);
+                node = chosen;
+            }
+            const bool complete = static_cast<int>(sequence.size()) == n;
+            for (int p = 0; p < n && !complete; ++p)
+                if (!(assembled & bit_of(p))) sequence.push_back(p);
+            const Metrics m = tracker.evaluate_metrics(sequence);
+            last_costs.push_back(obj.cost(m));
+            if (m.feasible) {
+                const double s = w1 * m.direction_changes + w2 * m.separations + 1;
+                if (best_path.empty() || s < best_s) {
+                    best_s = s;
+                    best_path = sequence;
+                }
+            }
+        }
+        if (!best_path.empty()) {
+            int from = start;
+            for (int to : best_path) {
+                edge(from, to) = (1 - rho) * edge(from, to) + rho * q / best_s;
+                from = to;
+            }
+        }
+        tracker.next_iteration();
+    }
+    tracker.set_final_population(last_costs);
+    return tracker.finish();
+}
+
+}  // namespace asmplan
