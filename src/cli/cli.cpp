@@ -78,7 +78,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     solve->add_flag("--allow-unassigned", solve_args.allow_unassigned, "plan even if a part has no fitting resource");
     solve->add_option("--mu", solve_args.mu, "friction coefficient for --select-tools")->capture_default_str()->check(CLI::PositiveNumber);
     solve->add_option("--algo,-a", solve_args.algo, "algorithm id (see `asmplan algorithms`)")->capture_default_str();
-    solve->add_option("--objective,-o", solve_args.objective, "objective spec NAME[:key=value,...]")
+    solve->add_option("--objective,-o", solve_args.objective,
+                      "objective spec NAME[:key=value,...]; auto: song for a shell product, else lakshman")
         ->capture_default_str();
     solve->add_option("--param,-p", solve_args.params, "algorithm parameter key=value (repeatable)");
     solve->add_option("--preset", solve_args.preset, "named parameter preset, e.g. paper");
@@ -97,7 +98,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     auto* compare = app.add_subcommand("compare", "Run several algorithms many times: the table of seeds/000 Table 2");
     add_product_options(compare, compare_args.source);
     compare->add_option("--algos", compare_args.algos, "comma-separated algorithm ids")->capture_default_str();
-    compare->add_option("--objective,-o", compare_args.objective, "objective spec NAME[:key=value,...]")
+    compare->add_option("--objective,-o", compare_args.objective,
+                        "objective spec NAME[:key=value,...]; auto: song for a shell product, else lakshman")
         ->capture_default_str();
     compare->add_option("--runs", compare_args.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));
     compare->add_option("--seed", compare_args.seed, "seed of run 0; run r uses seed + r")->capture_default_str()->check(seed_check);
@@ -154,7 +156,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     auto* plan = app.add_subcommand("plan", "The whole pipeline: tools, sequence, task plan, robot program, cycle time");
     add_product_options(plan, plan_args.source);
     plan->add_option("--algo,-a", plan_args.algo, "sequencing algorithm")->capture_default_str();
-    plan->add_option("--objective,-o", plan_args.objective, "objective spec")->capture_default_str();
+    plan->add_option("--objective,-o", plan_args.objective, "objective spec; auto: song for a shell product, else lakshman")->capture_default_str();
     plan->add_option("--seed", plan_args.seed, "random seed")->capture_default_str()->check(seed_check);
     plan->add_flag("--select-tools", plan_args.select_tools, "choose grippers and tools with the CLIPS rules first");
     plan->add_option("--catalogue", plan_args.catalogue, "resource catalogue for --select-tools");

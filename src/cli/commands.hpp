@@ -21,7 +21,7 @@ struct SelectArgs {
 
 struct SolveArgs {
     ProductSource source;
-    std::string algo = "exact", objective = "lakshman", preset;
+    std::string algo = "exact", objective = "auto", preset;
     std::vector<std::string> params;
     std::uint64_t seed = 1;
     int threads = 1;
@@ -36,7 +36,7 @@ struct SolveArgs {
 
 struct CompareArgs {
     ProductSource source;
-    std::string algos = "cs,ihs,ga", objective = "lakshman", preset, sweep;
+    std::string algos = "cs,ihs,ga", objective = "auto", preset, sweep;
     std::vector<std::string> params;
     int runs = 30, threads = 1;
     std::uint64_t seed = 1;
@@ -58,7 +58,7 @@ struct ProgramArgs {
 
 struct PlanArgs {
     ProductSource source;
-    std::string algo = "exact", objective = "lakshman", workcell, dialect = "inform", out_dir, catalogue, date;
+    std::string algo = "exact", objective = "auto", workcell, dialect = "inform", out_dir, catalogue, date;
     std::uint64_t seed = 1;
     bool select_tools = false, allow_unassigned = false, json = false, save = false;
     double mu = 0.3;

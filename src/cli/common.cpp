@@ -83,6 +83,11 @@ std::vector<int> parse_sequence(const std::string& text) {
     return ids;
 }
 
+std::string objective_spec_for(const std::string& spec, const Problem& pb) {
+    if (spec != "auto") return spec;
+    return pb.is_shell() ? "song" : "lakshman";
+}
+
 std::string join_ids(const std::vector<int>& seq) { return fmt::format("{}", fmt::join(ids_from_sequence(seq), ",")); }
 
 std::string metrics_table(const Problem& pb, const Metrics& m) {

@@ -60,6 +60,9 @@ std::unique_ptr<Loaded> load(const ProductSource& source);
 
 std::vector<int> parse_sequence(const std::string& text);
 
+// "auto" is seeds/002's eq. 5 (`song`) for an enclosed-shell product and `lakshman` otherwise.
+std::string objective_spec_for(const std::string& spec, const Problem& pb);
+
 std::string join_ids(const std::vector<int>& seq);
 std::string metrics_table(const Problem& pb, const Metrics& m);
 

@@ -1,6 +1,8 @@
 // taskplan, program, plan: from a sequence to a robot program and its cycle time.
 #include "cli/commands.hpp"
 
+#include "constraints/shell.hpp"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -85,7 +87,7 @@ int cmd_plan(const PlanArgs& a, std::ostream& out) {
         tools_note = "tools selected by rules/resource-selection.clp";
     }
     const Problem& pb = loaded->problem;
-    const Objective objective = make_objective(a.objective, pb);
+    const Objective objective = make_objective(objective_spec_for(a.objective, pb), pb);
     SolverOptions options;
     options.seed = a.seed;
     const SolveResult r = run_solver(a.algo, pb, objective, StopCondition{}, options);
@@ -122,6 +124,16 @@ int cmd_plan(const PlanArgs& a, std::ostream& out) {
     out << fmt::format("sequence ({}, {}, {}): {}\n", a.algo, objective.spec, to_string(r.status), join_ids(r.best));
     out << fmt::format("  direction changes {}, tool changes {}, stability index {}\n", r.metrics.direction_changes,
                        r.metrics.tool_changes, r.metrics.stability_index);
+    if (pb.is_shell()) {
+        const Metrics m = evaluate(pb, r.best, true);
+        std::vector<std::string> steps;
+        for (std::size_t k = 0; k < m.steps.size(); ++k)
+            steps.push_back(fmt::format("{} {}", m.steps[k].part,
+                                        shell_direction_notation(pb, m.steps[k].part - 1,
+                                                                 direction_bit(m.steps[k].direction), k == 0)));
+        out << fmt::format("  directions (seeds/002): {}\n  redirections D {}, subassembly separations G {}\n",
+                           fmt::join(steps, ", "), m.direction_changes, m.separations);
+    }
     out << fmt::format("task plan: {} tasks, {} tool changes, {} fixture reorientations\n", p.tasks.tasks.size(),
                        p.tasks.count("tool-change"), p.tasks.count("reorient-fixture") + p.tasks.count("reorient-wrist"));
     out << fmt::format("robot program ({}): {} file(s), main job {}\n", a.dialect, p.files.size(), p.files.front().name);

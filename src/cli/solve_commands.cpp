@@ -82,7 +82,7 @@ int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool sho
         loaded->problem = compile_problem(loaded->product);
     }
     const Problem& pb = loaded->problem;
-    const Objective objective = make_objective(a.objective, pb);
+    const Objective objective = make_objective(objective_spec_for(a.objective, pb), pb);
     StopCondition stop;
     stop.max_seconds = a.seconds;
     stop.max_evaluations = a.evaluations;
@@ -130,7 +130,7 @@ int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool sho
 int cmd_compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
     const auto loaded = load(a.source);
     const Problem& pb = loaded->problem;
-    const Objective objective = make_objective(a.objective, pb);
+    const Objective objective = make_objective(objective_spec_for(a.objective, pb), pb);
     CompareConfig config;
     std::stringstream list(a.algos);
     std::string id;

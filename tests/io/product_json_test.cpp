@@ -14,7 +14,7 @@ namespace asmplan {
 namespace {
 
 const std::vector<std::string> bundled{"motor_drive", "punching_machine", "fourteen_component", "eccentric_milling",
-                                       "wall_rack"};
+                                       "wall_rack", "rocker_arm"};
 
 TEST(ProductJson, EveryBundledProductLoadsAndHasProvenance) {
     for (const auto& name : bundled) {
@@ -31,6 +31,7 @@ TEST(ProductJson, BundledSizesMatchThePapers) {
     EXPECT_EQ(read_product_file(testing::product_path("fourteen_component")).size(), 14);
     EXPECT_EQ(read_product_file(testing::product_path("eccentric_milling")).size(), 10);
     EXPECT_EQ(read_product_file(testing::product_path("wall_rack")).size(), 8);
+    EXPECT_EQ(read_product_file(testing::product_path("rocker_arm")).size(), 20);
 }
 
 TEST(ProductJson, FourteenComponentMarksItsDirectionsAsReconstructed) {

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> bundled{"motor_drive", "punching_machine", "fourteen_component", "eccentric_milling",
-                                       "wall_rack"};
+                                       "wall_rack", "rocker_arm"};
 
 class StoreTest : public ::testing::Test {
 protected:

@@ -1,5 +1,6 @@
 // Every solver of the registry: solves, solves again, stops when told, is deterministic per
 // seed whatever the thread count, returns only feasible sequences, and keeps an honest history.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include "io/product_json.hpp"
@@ -102,14 +103,19 @@ std::vector<std::string> all_ids() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, Conformance, ::testing::ValuesIn(all_ids()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& info) {
+                             // Test names allow letters, digits and '_' only ("aco-shell" -> "aco_shell").
+                             std::string name = info.param;
+                             std::replace(name.begin(), name.end(), '-', '_');
+                             return name;
+                         });
 
 TEST(Registry, UnknownIdsAndParametersAreErrorsNamingTheValidOnes) {
     try {
         find_solver("nope");
         FAIL();
     } catch (const std::exception& e) {
-        EXPECT_NE(std::string(e.what()).find("ga, sa, gsa, cs, ics, aco, pso, ihs, random"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("ga, sa, gsa, cs, ics, aco, aco-shell, pso, ihs, random"), std::string::npos) << e.what();
     }
     SolverOptions o;
     o.params["population"] = "1";
