@@ -3,6 +3,8 @@ include(GoogleTest)
 
 add_executable(asmplan_tests
   model/validation_test.cpp
+  constraints/shell_test.cpp
+  constraints/rocker_arm_test.cpp
   io/product_json_test.cpp
   io/product_store_test.cpp
   objective/metrics_test.cpp
@@ -11,6 +13,7 @@ add_executable(asmplan_tests
   solvers/conformance_test.cpp
   solvers/success_rate_test.cpp
   solvers/operators_test.cpp
+  solvers/shell_ant_colony_test.cpp
   cli/cli_test.cpp
   cli/golden_test.cpp
   report/report_test.cpp

@@ -15,7 +15,10 @@
 // rules of the ant colony system (Dorigo and Gambardella 1997) that reference follows. Its
 // parameters are in Figure 6, which the text does not contain: only 10 ants and 100
 // iterations are known (the `paper` preset); alpha, beta, mu, rho, xi and tau0 are asmplan's.
-// Departures: when every allowed part has probability 0 (rc = 0 or d = 0 throughout), the ant
+// Departures: the paper treats subassembly membership as a "priority condition" without saying
+// how; by default a part that would leave the last part's subassembly unfinished has its weight
+// multiplied by separation_factor (0.2), which `--preset paper` sets to 1 (equation 3 alone).
+// ACS's exploitation rule (q0) is available and off by default. When every allowed part has probability 0 (rc = 0 or d = 0 throughout), the ant
 // chooses by pheromone alone among the allowed parts with d = 1, or all allowed parts if none,
 // instead of stopping; an ant at a dead end (no allowed part) is completed in index order and
 // scored as infeasible. Ants are ranked by the objective chosen on the command line (the
@@ -47,7 +50,8 @@ SolveResult ShellAntColony::solve(const Problem& pb, const Objective& obj, const
     const int iterations = int_param(params, "iterations");
     const double alpha = param(params, "alpha"), beta = param(params, "beta"), mu = param(params, "mu");
     const double rho = param(params, "rho"), xi = param(params, "xi"), tau0 = param(params, "tau0");
-    const double w1 = param(params, "w1"), w2 = param(params, "w2"), q = param(params, "q");
+    const double w1 = param(params, "w1"), w2 = param(params, "w2"), q = param(params, "q"), q0 = param(params, "q0");
+    const double separation_factor = pb.subassembly_mask.empty() ? 1.0 : param(params, "separation_factor");
     const int n = pb.n;
     const auto un = static_cast<std::size_t>(n);
     const int start = n;  // the row of the virtual start node
@@ -89,6 +93,7 @@ SolveResult ShellAntColony::solve(const Problem& pb, const Objective& obj, const
                     const bool d = completable(assembled | bit_of(j));
                     double w = std::pow(edge(node, j), alpha) * (node == start ? 1.0 : guidance[static_cast<std::size_t>(node) * un + static_cast<std::size_t>(j)]);
                     if (!d && mu > 0) w = 0;
+                    if (node != start && pb.separation(node, j, assembled)) w *= separation_factor;
                     allowed.push_back({j, w, d});
                     total += w;
                 }
@@ -101,13 +106,23 @@ SolveResult ShellAntColony::solve(const Problem& pb, const Objective& obj, const
                         total += c.weight;
                     }
                 }
-                double r = unit(rng) * total;
                 int chosen = allowed.back().part;
-                for (const Choice& c : allowed) {
-                    r -= c.weight;
-                    if (r <= 0 && c.weight > 0) {
-                        chosen = c.part;
-                        break;
+                if (q0 > 0 && unit(rng) < q0) {
+                    // ACS exploitation: the best-weighted part (the first of equal ones).
+                    double top = -1;
+                    for (const Choice& c : allowed)
+                        if (c.weight > top) {
+                            top = c.weight;
+                            chosen = c.part;
+                        }
+                } else {
+                    double r = unit(rng) * total;
+                    for (const Choice& c : allowed) {
+                        r -= c.weight;
+                        if (r <= 0 && c.weight > 0) {
+                            chosen = c.part;
+                            break;
+                        }
                     }
                 }
                 edge(node, chosen) = (1 - xi) * edge(node, chosen) + xi * tau0;
