@@ -212,6 +212,57 @@ TEST(Cli, PlanProgramAndTaskplan) {
     std::filesystem::remove_all(out_dir);
 }
 
+TEST(Cli, SubassembliesOfTheRockerArm) {
+    const std::string rocker = testing::product_path("rocker_arm");
+    const CliRun r = run({"subassemblies", rocker});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("foundation part 20 (Shell"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("radial subassemblies: S_r1(8, 9, 10, 11, 12, 14), S_r2(15)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("only in the product: S_a2(2, 4) axial"), std::string::npos) << r.out;
+    const CliRun j = run({"subassemblies", rocker, "--json"});
+    ASSERT_EQ(j.code, 0);
+    const auto doc = nlohmann::json::parse(j.out);
+    EXPECT_EQ(doc["foundation"], 20);
+    EXPECT_EQ(doc["identified"].size(), 10u);
+    EXPECT_EQ(doc["only_given"].size(), 1u);
+    // A product without a shell model is a usage error naming the file.
+    const CliRun plain = run({"subassemblies", testing::product_path("motor_drive")});
+    EXPECT_EQ(plain.code, 2);
+    EXPECT_NE(plain.err.find("motor_drive.json: product 'motor_drive' has no shell model"), std::string::npos) << plain.err;
+    EXPECT_EQ(run({"relations", testing::product_path("motor_drive")}).code, 2);
+}
+
+TEST(Cli, RelationsPrintsFigureFourAndItsDifferencesFromTheModel) {
+    const std::string rocker = testing::product_path("rocker_arm");
+    const CliRun r = run({"relations", rocker});
+    ASSERT_EQ(r.code, 0) << r.err;
+    // Row 20 of Figure 4 as the paper prints it.
+    EXPECT_NE(r.out.find(" 20\t0 1 0\t0 1 0\t0 1 0\t0 1 0\t0 1-1\t0 1-1\t0 2-1\t1 2-1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("47 cells of the given matrix differ from the model's"), std::string::npos) << r.out;
+    const auto built = nlohmann::json::parse(run({"relations", rocker, "--built", "--json"}).out);
+    EXPECT_EQ(built["matrix"], "model");
+    EXPECT_EQ(built["relation_matrix"][6][7], "1-1 0");  // part 7 axial in the model: Sa-Sr, code 1 = 1
+}
+
+TEST(Cli, ShellProductsShowThePapersNotationAndDefaultToEquationFive) {
+    const std::string rocker = testing::product_path("rocker_arm");
+    const CliRun e = run({"eval", rocker, "--sequence", "20,15,10,9,8,14,11,12,6,5,13,7,4,2,1,3,19,17,16,18"});
+    ASSERT_EQ(e.code, 0) << e.err;
+    EXPECT_NE(e.out.find("Basic"), std::string::npos);
+    EXPECT_NE(e.out.find("±YRa"), std::string::npos);
+    EXPECT_NE(e.out.find("step 19: part 16 +Y closed by 17; -Y closed by 1, 3, 15"), std::string::npos) << e.out;
+    const auto solved = nlohmann::json::parse(run({"solve", rocker, "--json"}).out);
+    EXPECT_EQ(solved["objective"]["id"], "song");
+    EXPECT_EQ(solved["metrics"]["steps"][0]["notation"], "Basic");
+    EXPECT_EQ(solved["metrics"]["steps"][1]["role"], "radial");
+    TempDir dir;
+    const CliRun plan = run({"plan", rocker, "--out", dir.write("x", "") + "_jobs"});
+    ASSERT_EQ(plan.code, 0) << plan.err;
+    EXPECT_NE(plan.out.find("directions (seeds/002): 20 Basic"), std::string::npos) << plan.out;
+    EXPECT_NE(plan.out.find("redirections D 1, subassembly separations G 1"), std::string::npos) << plan.out;
+    EXPECT_NE(plan.out.find("1 fixture reorientations"), std::string::npos) << plan.out;
+}
+
 TEST(Cli, HelpOnSubcommands) {
     const CliRun r = run({"solve", "--help"});
     EXPECT_EQ(r.code, exit_ok);

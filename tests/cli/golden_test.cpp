@@ -81,6 +81,10 @@ TEST(Golden, JsonSchemas) {
     compare_golden("json/select-tools.keys", key_list(run({"select-tools", punching, "--json"})));
     compare_golden("json/taskplan.keys", key_list(run({"taskplan", punching, "--sequence", "1,3,4,10,9,6,7,8,5,16,15,2,13,14,12,11", "--json"})));
     compare_golden("json/plan.keys", key_list(run({"plan", punching, "--json"})));
+    const std::string rocker = testing::product_path("rocker_arm");
+    compare_golden("json/subassemblies.keys", key_list(run({"subassemblies", rocker, "--json"})));
+    compare_golden("json/relations.keys", key_list(run({"relations", rocker, "--json"})));
+    compare_golden("json/solve-shell.keys", key_list(run({"solve", rocker, "--json"})));
     compare_golden("json/algorithms.keys", key_list(run({"algorithms", "--json"})));
     compare_golden("json/objectives.keys", key_list(run({"objectives", "--json"})));
 }

@@ -266,6 +266,23 @@ TEST_F(StoreTest, OlderSchemasAreMigratedForward) {
     ASSERT_EQ(cli({"solve", "--db", db_, "--product", "motor_drive", "--save"}), exit_ok);
 }
 
+TEST_F(StoreTest, AVersion3DatabaseTakesShellProductsAfterMigration) {
+    // Version 3 had neither the shells table nor subassembly kinds.
+    ProductStore::init(db_, 3);
+    ASSERT_EQ(cli({"db", "import", db_, testing::product_path("motor_drive"), "--add-tools"}), exit_ok);
+    ASSERT_EQ(cli({"db", "import", db_, testing::product_path("rocker_arm")}), exit_ok);
+    ProductStore store(db_, true);
+    EXPECT_EQ(store.schema_version(), 4);
+    const Product back = store.load_product("rocker_arm");
+    ASSERT_TRUE(back.shell);
+    EXPECT_EQ(back.subassemblies.back().kind, SubassemblyKind::Radial);
+    EXPECT_EQ(product_to_json(back), product_to_json(read_product_file(testing::product_path("rocker_arm"))));
+    // A planner reading the stored product finds the same optimum as from the file.
+    std::string out;
+    ASSERT_EQ(cli({"solve", "--db", db_, "--product", "rocker_arm", "--json"}, nullptr, &out), exit_ok);
+    EXPECT_DOUBLE_EQ(nlohmann::json::parse(out)["value"].get<double>(), 3.0);
+}
+
 TEST_F(StoreTest, ResourcesImportAndReferences) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     ResourceCatalogue c;
