@@ -1,5 +1,7 @@
 #include "report/html_report.hpp"
 
+#include "constraints/shell.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -67,7 +69,8 @@ std::string timeline_svg(const Problem& pb, const Metrics& m) {
                            k + 1, s.part, xml_escape(pb.product->part(s.part).name), xml_escape(tool), to_string(s.direction), x,
                            top, w - 2, palette[tool_colour.at(s.tool) % palette.size()], x, top + 44, w - 2,
                            direction_colour(s.direction), x + w / 2 - 1, top + 21, s.part, x + w / 2 - 1, top + 65,
-                           to_string(s.direction));
+                           pb.is_shell() ? shell_direction_notation(pb, s.part - 1, direction_bit(s.direction), k == 0)
+                                         : std::string(to_string(s.direction)));
         if (k > 0 && s.tool_change)
             out += fmt::format("<line class=\"change-marker tool-change\" x1=\"{0:.1f}\" y1=\"{1:.0f}\" x2=\"{0:.1f}\" y2=\"{2:.0f}\" "
                                "stroke=\"#000\" stroke-width=\"3\"><title>tool change</title></line>\n",
@@ -162,8 +165,19 @@ std::string html_report(const ReportInput& in) {
     std::vector<std::vector<std::string>> parts;
     for (const Part& p : product.parts)
         parts.push_back({std::to_string(p.id), p.name, std::string(to_string(p.type)), std::to_string(p.count), p.base ? "yes" : "",
-                         fmt::format("{}", fmt::join(p.tools, ", ")), directions_of(p), p.operation});
+                         fmt::format("{}", fmt::join(p.tools, ", ")),
+                         pb.is_shell() ? fmt::format("±Y ({})", to_string(pb.shell_role[static_cast<std::size_t>(p.id - 1)]))
+                                       : directions_of(p),
+                         p.operation});
     body += "<h2>Parts</h2>\n" + table({"part", "name", "type", "count", "base", "tools", "directions", "operation"}, parts, "parts");
+    if (!pb.subassemblies.empty()) {
+        std::vector<std::vector<std::string>> subs;
+        for (const Subassembly& sub : pb.subassemblies)
+            subs.push_back({sub.name, std::string(to_string(sub.kind)), fmt::format("{}", fmt::join(sub.parts, ", "))});
+        body += std::string("<h2>Subassemblies</h2>\n") +
+                (pb.subassemblies_identified ? "<p>Identified by asmplan (seeds/002 section 2).</p>\n" : "") +
+                table({"subassembly", "kind", "parts"}, subs, "subassemblies");
+    }
     body += "<h2>Precedence graph</h2>\n<p>An arrow j &rarr; i: part j is assembled before part i (transitive arrows omitted).</p>\n" +
             graph_svg(product, pb, GraphKind::Precedence);
     if (in.sequence) {
@@ -175,6 +189,7 @@ std::string html_report(const ReportInput& in) {
             {"operation-type changes", std::to_string(m.operation_changes)}, {"stability index", std::to_string(m.stability_index)},
             {"base first", m.base_first ? "yes" : "no"}, {"violations", std::to_string(m.violations)},
             {"feasible prefix", fmt::format("{}/{}", m.feasible_prefix, m.n)}};
+        if (!pb.subassemblies.empty()) rows.push_back({"subassembly separations G", std::to_string(m.separations)});
         if (in.objective)
             rows.push_back({"objective " + in.objective->spec, fmt::format("{:.6f} ({})", in.objective->value(m), in.objective->formula)});
         body += "<h2>Metrics</h2>\n" + table({"metric", "value"}, rows, "metrics");
