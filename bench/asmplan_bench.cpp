@@ -61,12 +61,37 @@ void BM_Solver(benchmark::State& state, const std::string& algo) {
     state.SetItemsProcessed(static_cast<std::int64_t>(evaluations));
 }
 
+// One default aco-shell run (10 ants x 100 iterations) on the 20-part rocker arm (seeds/002).
+void BM_ShellAntColony(benchmark::State& state) {
+    const Product product = read_product_file(path_of("rocker_arm"));
+    const Problem pb = compile_problem(product);
+    const Objective o = make_objective("song", pb);
+    std::uint64_t seed = 1, evaluations = 0;
+    for (auto _ : state) {
+        SolverOptions options;
+        options.seed = seed++;
+        const SolveResult r = run_solver("aco-shell", pb, o, StopCondition{}, options);
+        evaluations += r.evaluations;
+        benchmark::DoNotOptimize(r.cost);
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(evaluations));
+}
+
+void BM_CompileShell(benchmark::State& state) {
+    const Product product = read_product_file(path_of("rocker_arm"));
+    for (auto _ : state) benchmark::DoNotOptimize(compile_problem(product).blockers[2][0]);
+}
+
+BENCHMARK(BM_ShellAntColony)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompileShell)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ExactSolve, rocker_arm, std::string("rocker_arm"), std::string("song"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, ga, std::string("ga"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, sa, std::string("sa"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, gsa, std::string("gsa"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, cs, std::string("cs"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, ics, std::string("ics"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, aco, std::string("aco"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Solver, aco_shell, std::string("aco-shell"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, pso, std::string("pso"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, ihs, std::string("ihs"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, random, std::string("random"))->Unit(benchmark::kMillisecond);
