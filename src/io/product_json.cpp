@@ -194,7 +194,8 @@ public:
         return a;
     }
 
-    ShellModel shell(const json& v, int n) const {
+    // `base_dir` resolves a relation matrix given as the name of a Figure 4 table file.
+    ShellModel shell(const json& v, int n, const std::string& base_dir = ".") const {
         const std::string path = "shell";
         if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
         only_keys(v, path, {"foundation", "component_codes", "relation_matrix", "interference_y"});
@@ -220,6 +221,19 @@ public:
         }
         const json& rows = v["relation_matrix"];
         const std::string mpath = path + ".relation_matrix";
+        if (rows.is_string()) {
+            // The paper's layout in a text file beside the product (docs/shell-products.md).
+            const std::string file = (std::filesystem::path(base_dir) / rows.get<std::string>()).string();
+            s.relation_matrix = parse_relation_table(read_text_file(file), file);
+            if (static_cast<int>(s.relation_matrix.size()) != n)
+                fail(mpath, fmt::format("{} holds {} rows; the product has {} parts", file, s.relation_matrix.size(), n));
+            for (const auto& row : s.relation_matrix) {
+                std::vector<int> a_row;
+                for (const RelationCell& c : row) a_row.push_back(c.a);
+                s.interference_y.push_back(std::move(a_row));
+            }
+            return s;
+        }
         if (!rows.is_array() || static_cast<int>(rows.size()) != n)
             fail(mpath, fmt::format("expected {} rows of {} cells", n, n));
         for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -304,7 +318,7 @@ Product parse_product(const std::string& text, const std::string& source, const 
     for (std::size_t k = 0; k < parts.size(); ++k) p.parts.push_back(r.part(parts[k], fmt::format("parts[{}]", k)));
     const int n = p.size();
 
-    if (doc.contains("shell")) p.shell = r.shell(doc["shell"], n);
+    if (doc.contains("shell")) p.shell = r.shell(doc["shell"], n, base_dir);
     // A shell product's order comes from its relation matrix; a precedence matrix is optional.
     const json zeros = json(std::vector<std::vector<int>>(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0)));
     const json& precedence = p.shell && !doc.contains("precedence") ? zeros : r.member(doc, "precedence", "(top level)");

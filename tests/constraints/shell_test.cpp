@@ -5,6 +5,10 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "constraints/relation_matrix.hpp"
 #include "constraints/subassembly_identification.hpp"
@@ -83,6 +87,28 @@ TEST(RelationMatrix, TheTableLayoutReadsBackAndBadCellsAreNamed) {
     } catch (const ParseError& e) {
         EXPECT_NE(std::string(e.what()).find("m.txt: row 1: cell 2 is missing"), std::string::npos) << e.what();
     }
+}
+
+TEST(RelationMatrix, AProductMayNameAFigureFourTableFile) {
+    const auto dir = std::filesystem::temp_directory_path() / ("asmplan_relation_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "figure4.txt") << "\t1\t2\t3\n1\t0 2 0\t1 2-1\t0 2 0\n2\t1-1 1\t0-2 0\t0-2 1\n3\t1-1 0\t0-2-1\t0-2 0\n";
+    const std::string product = (dir / "three.json").string();
+    std::ofstream(product) << R"({"parts": [{"id": 1}, {"id": 2}, {"id": 3}], "shell": {"foundation": 1,
+        "component_codes": [0, 1, 0], "relation_matrix": "figure4.txt"}})";
+    const Product p = read_product_file(product);
+    ASSERT_TRUE(p.shell);
+    EXPECT_EQ(p.shell->relation_matrix[1][0], (RelationCell{1, -1, 1}));
+    EXPECT_EQ(p.shell->interference_y, (IntMatrix{{0, 1, 0}, {1, 0, 0}, {1, 0, 0}}));
+    // A short row is named with its file.
+    std::ofstream(dir / "figure4.txt") << "\t1\t2\t3\n1\t0 2 0\t1 2-1\n2\t1-1 1\t0-2 0\t0-2 1\n3\t1-1 0\t0-2-1\t0-2 0\n";
+    try {
+        read_product_file(product);
+        FAIL();
+    } catch (const ParseError& e) {
+        EXPECT_NE(std::string(e.what()).find("figure4.txt: row 1: cell 3 is missing"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST(RelationGuidance, EquationFourForEveryPair) {
