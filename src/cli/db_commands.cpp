@@ -1,6 +1,8 @@
 // db and select-tools: the database and the knowledge-based resource selection.
 #include "cli/commands.hpp"
 
+#include "constraints/shell.hpp"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -148,14 +150,24 @@ int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out) {
         } else {
             out << fmt::format("product '{}': {}\n\n", p.name, p.description);
             TextTable t({"part", "name", "type", "count", "base", "tools", "directions", "operation"});
+            const Problem pb = compile_problem(p);
             for (const Part& part : p.parts) {
                 std::vector<std::string> dirs;
                 for (Direction d : part.directions) dirs.emplace_back(to_string(d));
+                std::string shown = dirs.empty() ? "any" : fmt::format("{}", fmt::join(dirs, " "));
+                if (pb.is_shell())
+                    shown = fmt::format("±Y ({})", to_string(pb.shell_role[static_cast<std::size_t>(part.id - 1)]));
                 t.add({std::to_string(part.id), part.name, std::string(to_string(part.type)), std::to_string(part.count),
-                       part.base ? "yes" : "", fmt::format("{}", fmt::join(part.tools, " | ")),
-                       dirs.empty() ? "any" : fmt::format("{}", fmt::join(dirs, " ")), part.operation});
+                       part.base ? "yes" : "", fmt::format("{}", fmt::join(part.tools, " | ")), shown, part.operation});
             }
             out << t.render();
+            if (!p.subassemblies.empty()) {
+                std::vector<std::string> subs;
+                for (const Subassembly& sub : p.subassemblies)
+                    subs.push_back(fmt::format("{}({}){}", sub.name, fmt::join(sub.parts, ","),
+                                               sub.kind == SubassemblyKind::Unspecified ? "" : " " + std::string(to_string(sub.kind))));
+                out << fmt::format("\nsubassemblies: {}\n", fmt::join(subs, ", "));
+            }
         }
     } else if (which == "plans") {
         const auto plans = store.list_plans(a.name);
