@@ -281,6 +281,9 @@ TEST_F(StoreTest, AVersion3DatabaseTakesShellProductsAfterMigration) {
     std::string out;
     ASSERT_EQ(cli({"solve", "--db", db_, "--product", "rocker_arm", "--json"}, nullptr, &out), exit_ok);
     EXPECT_DOUBLE_EQ(nlohmann::json::parse(out)["value"].get<double>(), 3.0);
+    ASSERT_EQ(cli({"db", "show", db_, "rocker_arm"}, nullptr, &out), exit_ok);
+    EXPECT_NE(out.find("S_r1(8,9,10,11,12,14) radial, S_r2(15) radial"), std::string::npos) << out;
+    EXPECT_NE(out.find("±Y (foundation)"), std::string::npos) << out;
 }
 
 TEST_F(StoreTest, ResourcesImportAndReferences) {
