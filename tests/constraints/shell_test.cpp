@@ -302,6 +302,18 @@ TEST(ShellValidation, BadShellSectionsAreNamed) {
         "interference_y": [[0, 1], [1, 0]]}, "subassemblies": [{"name": "S", "parts": [2], "kind": "round"}]})")
                   .find("'round' is not a subassembly kind"),
               std::string::npos);
+    EXPECT_NE(error_of(R"({"parts": [{"id": 1}, {"id": 2}, {"id": 3}], "shell": {"foundation": 1, "component_codes": [0, 1, 1],
+        "interference_y": [[0, 1, 0], [1, 0, 0], [0, 0, 0]]}, "subassemblies": [{"name": "S", "parts": [2], "kind": "radial"}]})")
+                  .find("part 3 is in no subassembly"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({)" + parts + R"(, "shell": {"component_codes": [0, 1],
+        "interference_y": [[0, 1], [1, 0]]}, "subassemblies": [{"name": "S", "parts": [2], "kind": "radial"}]})")
+                  .find("shell.foundation: required when the subassemblies are given"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({)" + parts + R"(, "precedence": [[0, 0], [0, 0]], "interference": {"+y": [[0, 0], [0, 0]]},
+        "shell": {"foundation": 1, "component_codes": [0, 1], "interference_y": [[0, 1], [1, 0]]}})")
+                  .find("per-direction matrices cannot be combined"),
+              std::string::npos);
     EXPECT_NE(error_of(R"({"parts": [{"id": 1, "name": "Shell"}, {"id": 2, "name": "Gear", "directions": ["+x"]}],
         "shell": {"foundation": 1, "component_codes": [0, 1], "interference_y": [[0, 1], [1, 0]]}})")
                   .find("parts[1].directions[0]: a shell product goes in along Y only"),
