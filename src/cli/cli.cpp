@@ -193,6 +193,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         "subassemblies", "Identify the axial and radial subassemblies of an enclosed-shell product (seeds/002)");
     add_product_options(subassemblies, source);
     subassemblies->add_flag("--json", json_out, "machine-readable output");
+    std::string write_identified;
+    subassemblies->add_option("--write", write_identified,
+                              "write the product with the identified subassemblies (replacing its own) to this JSON file");
     subassemblies->footer("Example: asmplan subassemblies data/products/rocker_arm.json");
 
     bool built_relations = false;
@@ -271,7 +274,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         if (check->parsed()) return cmd_check(source, json_out, out);
         if (eval->parsed()) return cmd_eval(source, sequence, objectives, json_out, out);
         if (db->parsed()) return cmd_db(db_args, db, out);
-        if (subassemblies->parsed()) return cmd_subassemblies(source, json_out, out);
+        if (subassemblies->parsed()) return cmd_subassemblies(source, json_out, write_identified, out);
         if (relations->parsed()) return cmd_relations(source, built_relations, json_out, out);
         if (select->parsed()) return cmd_select(select_args, out, err);
         if (taskplan->parsed()) return cmd_taskplan(taskplan_args, out);

@@ -83,7 +83,9 @@ int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out);
 int cmd_taskplan(const ProgramArgs& a, std::ostream& out);
 int cmd_program(const ProgramArgs& a, std::ostream& out);
 int cmd_plan(const PlanArgs& a, std::ostream& out);
-int cmd_subassemblies(const ProductSource& source, bool as_json, std::ostream& out);
+// write: when not empty, the product is written there with the identified subassemblies and
+// foundation in place of its own, so that planning uses them.
+int cmd_subassemblies(const ProductSource& source, bool as_json, const std::string& write, std::ostream& out);
 int cmd_relations(const ProductSource& source, bool built, bool as_json, std::ostream& out);
 
 }  // namespace asmplan::cli

@@ -10,6 +10,7 @@
 #include "constraints/relation_matrix.hpp"
 #include "constraints/shell.hpp"
 #include "constraints/subassembly_identification.hpp"
+#include "io/product_json.hpp"
 #include "model/errors.hpp"
 #include "report/table.hpp"
 
@@ -35,10 +36,19 @@ json group_json(const Subassembly& s) {
 
 }  // namespace
 
-int cmd_subassemblies(const ProductSource& source, bool as_json, std::ostream& out) {
+int cmd_subassemblies(const ProductSource& source, bool as_json, const std::string& write, std::ostream& out) {
     const Product product = read_source(source);
     require_shell(product, "subassemblies");
     const SubassemblyIdentification found = identify_subassemblies(product);
+    if (!write.empty()) {
+        Product identified = product;
+        identified.subassemblies = found.subassemblies;
+        identified.shell->foundation = found.foundation;
+        identified.provenance["subassemblies"] =
+            fmt::format("identified by `asmplan subassemblies` (seeds/002 section 2) from {}; foundation part {} ({})",
+                        product.source, found.foundation, found.foundation_rule);
+        write_product_file(write, identified);
+    }
     // Compare as sets of part sets: the names carry no meaning beyond order.
     auto as_sets = [](const std::vector<Subassembly>& subs) {
         std::set<std::pair<SubassemblyKind, std::vector<int>>> sets;
@@ -77,6 +87,7 @@ int cmd_subassemblies(const ProductSource& source, bool as_json, std::ostream& o
             j["only_given"] = json::array();
             for (const auto* s : only_given) j["only_given"].push_back(group_json(*s));
         }
+        if (!write.empty()) j["written"] = write;
         out << j.dump(2) << "\n";
         return exit_ok;
     }
@@ -87,6 +98,7 @@ int cmd_subassemblies(const ProductSource& source, bool as_json, std::ostream& o
                        product.part(found.foundation).name, found.foundation_rule);
     out << fmt::format("axial subassemblies:  {}\n", fmt::join(axial, ", "));
     out << fmt::format("radial subassemblies: {}\n", fmt::join(radial, ", "));
+    if (!write.empty()) out << fmt::format("wrote {}: the product with these subassemblies, for planning\n", write);
     if (product.subassemblies.empty()) {
         out << "the product gives no subassemblies; planning uses these\n";
         return exit_ok;

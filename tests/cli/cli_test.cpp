@@ -232,6 +232,29 @@ TEST(Cli, SubassembliesOfTheRockerArm) {
     EXPECT_EQ(run({"relations", testing::product_path("motor_drive")}).code, 2);
 }
 
+TEST(Cli, SubassembliesWriteGivesAProductThatPlansWithTheIdentifiedGroups) {
+    TempDir dir;
+    const std::string written = dir.write("identified.json", "");
+    const CliRun r = run({"subassemblies", testing::product_path("rocker_arm"), "--write", written});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("wrote " + written), std::string::npos) << r.out;
+    const CliRun again = run({"subassemblies", written});
+    ASSERT_EQ(again.code, 0) << again.err;
+    EXPECT_NE(again.out.find("the product's own list is the same"), std::string::npos) << again.out;
+    const auto doc = nlohmann::json::parse(std::ifstream(written));
+    EXPECT_EQ(doc["subassemblies"].size(), 10u);
+    EXPECT_EQ(doc["shell"]["foundation"], 20);
+    EXPECT_NE(doc["provenance"]["subassemblies"].get<std::string>().find("identified by `asmplan subassemblies`"),
+              std::string::npos);
+    // Splitting S_a2(2,4) only removes separations that could be counted, so the optimum of
+    // equation 5 cannot rise above the paper list's S = 3.
+    const auto solved = nlohmann::json::parse(run({"solve", written, "--algo", "exact", "--json"}).out);
+    EXPECT_EQ(solved["status"], "optimal");
+    EXPECT_LE(solved["value"].get<double>(), 3.0);
+    const CliRun nowhere = run({"subassemblies", testing::product_path("rocker_arm"), "--write", dir.write("x", "") + "/no/such.json"});
+    EXPECT_EQ(nowhere.code, 2) << nowhere.err;
+}
+
 TEST(Cli, RelationsPrintsFigureFourAndItsDifferencesFromTheModel) {
     const std::string rocker = testing::product_path("rocker_arm");
     const CliRun r = run({"relations", rocker});
