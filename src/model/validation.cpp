@@ -163,6 +163,7 @@ ValidationReport validate(const Product& product) {
 
     std::map<int, int> first_index_of_id;
     int bases = 0;
+    std::vector<int> toolless;
     for (int k = 0; k < n; ++k) {
         const Part& p = product.parts[static_cast<std::size_t>(k)];
         const std::string field = fmt::format("parts[{}]", k);
@@ -189,9 +190,21 @@ ValidationReport validate(const Product& product) {
                 report.error(fmt::format("{}.tools[{}]", field, t),
                              fmt::format("tool '{}' listed twice", p.tools[t]));
         }
-        if (p.tools.empty())
-            report.warning(field + ".tools",
-                           fmt::format("part {} has no candidate tool; it never causes a tool change", p.id));
+        if (p.tools.empty()) toolless.push_back(k);
+    }
+    // One warning for all tool-less parts: a product without tool data would otherwise bury the
+    // other warnings under one line per part.
+    if (toolless.size() == 1)
+        report.warning(fmt::format("parts[{}].tools", toolless[0]),
+                       fmt::format("part {} has no candidate tool; it never causes a tool change",
+                                   product.parts[static_cast<std::size_t>(toolless[0])].id));
+    else if (toolless.size() == product.parts.size())
+        report.warning("parts[].tools", "no part has a candidate tool; tool changes are always 0");
+    else if (!toolless.empty()) {
+        std::vector<int> ids;
+        for (int k : toolless) ids.push_back(product.parts[static_cast<std::size_t>(k)].id);
+        report.warning("parts[].tools", fmt::format("parts {} have no candidate tool; they never cause a tool change",
+                                                    fmt::join(ids, ", ")));
     }
     if (bases > 1) report.error("parts", fmt::format("{} parts are marked base; at most one may be", bases));
 

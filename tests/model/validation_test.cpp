@@ -45,6 +45,29 @@ TEST(Validation, WrongMatrixSizes) {
     expect_error(three("", "[[0,0,0],[1,0,0],[0,1,0]]", R"(, "stability": [[0,0],[0,0]])"), {"stability", "has 2 rows"});
 }
 
+std::vector<ValidationIssue> tool_warnings(const std::string& text) {
+    std::vector<ValidationIssue> found;
+    for (const auto& issue : validate(parse_product(text, "t.json")).issues)
+        if (issue.field.find("tools") != std::string::npos) found.push_back(issue);
+    return found;
+}
+
+TEST(Validation, PartsWithoutToolsGiveOneWarning) {
+    auto strip = [](std::string text, const std::string& tools) { return text.replace(text.find(tools), tools.size(), "[]"); };
+    const auto one = tool_warnings(strip(three(), R"(["B"])"));
+    ASSERT_EQ(one.size(), 1u);
+    EXPECT_EQ(one[0].severity, ValidationIssue::Severity::Warning);
+    EXPECT_EQ(one[0].field, "parts[1].tools");
+    EXPECT_EQ(one[0].message, "part 2 has no candidate tool; it never causes a tool change");
+    const auto two = tool_warnings(strip(strip(three(), R"(["B"])"), R"(["A"])"));
+    ASSERT_EQ(two.size(), 1u);
+    EXPECT_EQ(two[0].message, "parts 1, 2 have no candidate tool; they never cause a tool change");
+    const auto all = tool_warnings(strip(strip(strip(three(), R"(["B"])"), R"(["A"])"), R"(["A"])"));
+    ASSERT_EQ(all.size(), 1u);
+    EXPECT_EQ(all[0].message, "no part has a candidate tool; tool changes are always 0");
+    EXPECT_TRUE(tool_warnings(three()).empty());
+}
+
 TEST(Validation, UnknownDirectionLabel) {
     const std::string bad = R"({"parts": [{"id": 1, "directions": ["-z", "up"]}], "precedence": [[0]]})";
     expect_error(bad, {"parts[0].directions[1]", "unknown direction label 'up'", "+x -x +y -y +z -z"});
