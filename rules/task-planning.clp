@@ -5,7 +5,9 @@
 ;;; another one, reorient the fixture when the assembly direction changes, then pick the part
 ;;; from its rack slot and insert it on the fixture, fasten it when it is a fastener (once per
 ;;; item of a set), release and retreat. The base part is clamped by the fixture (Figure 9:
-;;; open fixture, place, close fixture).
+;;; open fixture, place, close fixture). A radial part of an enclosed shell (seeds/002 section
+;;; 3.2, direction ±YRa) comes in along X through the shell's side onto the axis, then along Y, and
+;;; leaves the same way.
 ;;;
 ;;; The planner asserts one plan-step fact per step (tool and direction already chosen by the
 ;;; sequence evaluation), a cell fact, and (cursor (step 1) (phase start)); the rules walk the
@@ -21,7 +23,8 @@
    (slot tool (type STRING))
    (slot direction (type SYMBOL))
    (slot operation (type SYMBOL))
-   (slot count (type INTEGER) (default 1)))
+   (slot count (type INTEGER) (default 1))
+   (slot via (type SYMBOL) (default none)))
 
 (deftemplate MAIN::cell
    (slot rotating-fixture (type SYMBOL) (allowed-symbols yes no))
@@ -44,6 +47,7 @@
    (slot tool (type STRING) (default ""))
    (slot from (type STRING) (default ""))
    (slot direction (type SYMBOL) (default none))
+   (slot via (type SYMBOL) (default none))
    (slot repeat (type INTEGER) (default 1)))
 
 (defglobal MAIN ?*tasks* = 0)
@@ -52,6 +56,11 @@
    (bind ?*tasks* (+ ?*tasks* 1))
    (assert (task (n ?*tasks*) (step ?step) (type ?type) (part ?part) (target ?target) (tool ?tool)
                  (from ?from) (direction ?direction) (repeat ?repeat))))
+
+(deffunction MAIN::emit-via (?step ?type ?part ?direction ?via)
+   (bind ?*tasks* (+ ?*tasks* 1))
+   (assert (task (n ?*tasks*) (step ?step) (type ?type) (part ?part) (target "fixture") (direction ?direction)
+                 (via ?via))))
 
 (deffunction MAIN::advance (?cursor ?step ?phase)
    (retract ?cursor)
@@ -165,10 +174,20 @@
 (defrule MAIN::insert-part
    "Every other part goes in linearly along its assembly direction."
    ?c <- (cursor (step ?k) (phase place))
-   (plan-step (index ?k) (part ?p) (base no) (direction ?d))
+   (plan-step (index ?k) (part ?p) (base no) (direction ?d) (via none))
    =>
    (emit ?k move-above-fixture ?p "fixture" "" "" ?d 1)
    (emit ?k insert ?p "fixture" "" "" ?d 1)
+   (advance ?c ?k fasten))
+
+(defrule MAIN::insert-radially
+   "A radial part goes to the shell's side, moves along ?x onto the axis, then along its direction."
+   ?c <- (cursor (step ?k) (phase place))
+   (plan-step (index ?k) (part ?p) (base no) (direction ?d) (via ?x&~none))
+   =>
+   (emit-via ?k move-to-side ?p ?d ?x)
+   (emit-via ?k enter-radially ?p ?d ?x)
+   (emit-via ?k insert ?p ?d ?x)
    (advance ?c ?k fasten))
 
 (defrule MAIN::fasten-screw
@@ -205,10 +224,20 @@
 
 (defrule MAIN::release-and-retreat
    ?c <- (cursor (step ?k) (phase release))
-   (plan-step (index ?k) (part ?p) (direction ?d))
+   (plan-step (index ?k) (part ?p) (direction ?d) (via none))
    =>
    (emit ?k release ?p "" "" "" none 1)
    (emit ?k retreat ?p "fixture" "" "" ?d 1)
+   (advance ?c (+ ?k 1) start))
+
+(defrule MAIN::release-and-leave-radially
+   "The gripper leaves a radial part the way the part came in: back along the axis, then out the side."
+   ?c <- (cursor (step ?k) (phase release))
+   (plan-step (index ?k) (part ?p) (direction ?d) (via ?x&~none))
+   =>
+   (emit ?k release ?p "" "" "" none 1)
+   (emit-via ?k retreat ?p ?d ?x)
+   (emit-via ?k leave-radially ?p ?d ?x)
    (advance ?c (+ ?k 1) start))
 
 (defrule MAIN::finish

@@ -198,8 +198,16 @@ public:
     ShellModel shell(const json& v, int n, const std::string& base_dir = ".") const {
         const std::string path = "shell";
         if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
-        only_keys(v, path, {"foundation", "component_codes", "relation_matrix", "interference_y"});
+        only_keys(v, path, {"foundation", "component_codes", "relation_matrix", "interference_y", "radial_direction"});
         ShellModel s;
+        if (v.contains("radial_direction")) {
+            const std::string text = string_field(v["radial_direction"], path + ".radial_direction");
+            const auto d = parse_direction(text);
+            if (!d || (*d != Direction::PlusX && *d != Direction::MinusX))
+                fail(path + ".radial_direction",
+                     fmt::format("'{}' is not +x or -x (the direction radial parts move in before they move along Y)", text));
+            s.radial_direction = *d;
+        }
         if (v.contains("foundation")) {
             s.foundation = int_field(v["foundation"], path + ".foundation");
             if (s.foundation < 1 || s.foundation > n)
@@ -280,6 +288,7 @@ json shell_to_json(const ShellModel& shell) {
     json j;
     if (shell.foundation > 0) j["foundation"] = shell.foundation;
     j["component_codes"] = shell.component_codes;
+    if (shell.radial_direction != Direction::PlusX) j["radial_direction"] = std::string(to_string(shell.radial_direction));
     if (!shell.relation_matrix.empty()) {
         json rows = json::array();
         for (const auto& row : shell.relation_matrix) {

@@ -85,6 +85,10 @@ struct ShellModel {
     IntMatrix interference_y;
     // The relation matrix as given (Figure 4); empty when built from the model.
     RelationMatrix relation_matrix;
+    // The direction a radial part moves in along X, through the shell's side, before it moves
+    // along Y: the paper's R_a combines ±Y with ±X but never says which sign, so the product
+    // says it (+x unless given).
+    Direction radial_direction = Direction::PlusX;
 };
 
 struct Product {

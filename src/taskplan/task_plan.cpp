@@ -43,18 +43,23 @@ TaskPlan plan_tasks(const Problem& pb, const std::vector<int>& sequence, const M
     engine.assert_fact("(robot-state)");
     engine.assert_fact("(cursor (step 1) (phase start))");
     for (std::size_t k = 0; k < sequence.size(); ++k) {
-        const Part& part = pb.product->parts[static_cast<std::size_t>(sequence[k])];
+        const auto index = static_cast<std::size_t>(sequence[k]);
+        const Part& part = pb.product->parts[index];
+        const bool radial = pb.is_shell() && pb.shell_role[index] == ShellRole::Radial;
         engine.assert_fact(fmt::format(
-            "(plan-step (index {}) (part {}) (name {}) (kind {}) (base {}) (tool {}) (direction {}) (operation {}) (count {}))",
+            "(plan-step (index {}) (part {}) (name {}) (kind {}) (base {}) (tool {}) (direction {}) (operation {}) (count {}) "
+            "(via {}))",
             k + 1, part.id, ClipsEngine::quote(part.name), part.type == PartType::Fastener ? "fastener" : "functional",
             part.base || k == 0 ? "yes" : "no", ClipsEngine::quote(tools[k]), to_string(m.steps[k].direction),
-            operation_symbol(part.operation), part.count));
+            operation_symbol(part.operation), part.count,
+            radial ? std::string(to_string(pb.product->shell->radial_direction)) : std::string("none")));
     }
     engine.run();
     TaskPlan plan;
     plan.product = pb.product->name;
     plan.sequence = ids_from_sequence(sequence);
-    for (const auto& f : engine.facts("task", {"n", "step", "type", "part", "target", "tool", "from", "direction", "repeat"})) {
+    for (const auto& f :
+         engine.facts("task", {"n", "step", "type", "part", "target", "tool", "from", "direction", "via", "repeat"})) {
         Task t;
         t.n = static_cast<int>(f.at("n").number);
         t.step = static_cast<int>(f.at("step").number);
@@ -64,6 +69,7 @@ TaskPlan plan_tasks(const Problem& pb, const std::vector<int>& sequence, const M
         t.tool = f.at("tool").text;
         t.from = f.at("from").text;
         t.direction = f.at("direction").text == "none" ? "" : f.at("direction").text;
+        t.via = f.at("via").text == "none" ? "" : f.at("via").text;
         t.repeat = static_cast<int>(f.at("repeat").number);
         plan.tasks.push_back(std::move(t));
     }
@@ -83,6 +89,7 @@ nlohmann::json task_plan_to_json(const TaskPlan& plan) {
         if (!t.tool.empty()) j["tool"] = t.tool;
         if (!t.from.empty()) j["from"] = t.from;
         if (!t.direction.empty()) j["direction"] = t.direction;
+        if (!t.via.empty()) j["via"] = t.via;
         if (t.repeat != 1) j["repeat"] = t.repeat;
         tasks.push_back(j);
     }
@@ -95,6 +102,8 @@ std::string task_plan_table(const TaskPlan& plan) {
         std::string detail;
         if (!task.tool.empty()) detail = task.from.empty() ? task.tool : task.from + " -> " + task.tool;
         else if (task.type.rfind("reorient", 0) == 0) detail = task.from + " -> " + task.direction;
+        else if (task.type == "move-to-side") detail = "to enter along " + task.via;
+        else if (task.type == "enter-radially" || task.type == "leave-radially") detail = "along " + task.via;
         else if (!task.direction.empty()) detail = "along " + task.direction;
         if (task.repeat > 1) detail += fmt::format(" x{}", task.repeat);
         t.add({std::to_string(task.n), std::to_string(task.step), task.type, task.part ? std::to_string(task.part) : "",

@@ -21,6 +21,7 @@ struct Task {
     std::string tool;       // the tool a mount or change puts on
     std::string from;       // the tool taken off, or the previous direction
     std::string direction;  // assembly direction, for motions along it
+    std::string via;        // a radial part's move along X before its direction (seeds/002 ±YRa)
     int repeat = 1;         // fastening count (a bolt set of 4: 4)
 };
 

@@ -318,6 +318,23 @@ TEST(ShellValidation, BadShellSectionsAreNamed) {
         "shell": {"foundation": 1, "component_codes": [0, 1], "interference_y": [[0, 1], [1, 0]]}})")
                   .find("parts[1].directions[0]: a shell product goes in along Y only"),
               std::string::npos);
+    EXPECT_NE(error_of(R"({)" + parts + R"(, "shell": {"foundation": 1, "component_codes": [0, 1],
+        "interference_y": [[0, 1], [1, 0]], "radial_direction": "+y"}})")
+                  .find("bad.json: shell.radial_direction: '+y' is not +x or -x"),
+              std::string::npos);
+}
+
+TEST(ShellModel, TheRadialDirectionIsReadAndWrittenBack) {
+    const std::string text = R"({"parts": [{"id": 1, "name": "Shell"}, {"id": 2, "name": "Gear"}],
+        "shell": {"foundation": 1, "component_codes": [0, 1], "interference_y": [[0, 1], [1, 0]], "radial_direction": "X-"}})";
+    const Product product = parse_product(text, "t.json");
+    EXPECT_EQ(product.shell->radial_direction, Direction::MinusX);
+    EXPECT_EQ(product_to_json(product)["shell"]["radial_direction"], "-x");
+    // Not given: +x, and not written, so that existing files read back unchanged.
+    const Product plain = parse_product(R"({"parts": [{"id": 1}, {"id": 2}],
+        "shell": {"foundation": 1, "component_codes": [0, 1], "interference_y": [[0, 1], [1, 0]]}})", "t.json");
+    EXPECT_EQ(plain.shell->radial_direction, Direction::PlusX);
+    EXPECT_FALSE(product_to_json(plain)["shell"].contains("radial_direction"));
 }
 
 }  // namespace

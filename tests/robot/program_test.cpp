@@ -33,7 +33,10 @@ struct Program {
         cell.rotating_fixture = rotating;
         std::vector<int> seq;
         if (sequence) seq = *sequence;
-        else seq = run_solver("exact", pb, make_objective(name == "fourteen_component" ? "mishra-deb" : "lakshman", pb),
+        else seq = run_solver("exact", pb, make_objective(name == "fourteen_component" ? "mishra-deb"
+                                                    : name == "rocker_arm"       ? "song"
+                                                                                 : "lakshman",
+                                                    pb),
                               StopCondition{}, SolverOptions{}).best;
         const TaskPlan plan = plan_tasks(pb, seq, evaluate(pb, seq, true), cell);
         motions = build_motions(plan, cell);
@@ -67,7 +70,8 @@ TEST(Inform, TheFirstPartFollowsFigure9) {
 }
 
 TEST(Inform, TheReaderAcceptsEveryGeneratedJob) {
-    for (const std::string name : {"motor_drive", "punching_machine", "fourteen_component", "eccentric_milling", "wall_rack"})
+    for (const std::string name :
+         {"motor_drive", "punching_machine", "fourteen_component", "eccentric_milling", "wall_rack", "rocker_arm"})
         for (const bool rotating : {true, false}) {
             const Program p(name, nullptr, rotating);
             std::set<std::string> written;

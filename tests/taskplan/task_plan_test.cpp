@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -28,7 +29,8 @@ struct Fixture {
     }
 };
 
-const std::vector<std::string> bundled{"motor_drive", "punching_machine", "fourteen_component", "eccentric_milling", "wall_rack"};
+const std::vector<std::string> bundled{"motor_drive",       "punching_machine", "fourteen_component",
+                                       "eccentric_milling", "wall_rack",        "rocker_arm"};
 
 TEST(TaskPlan, ToolChangesAndReorientationsExactlyWhereTheSequenceChanges) {
     for (const auto& name : bundled) {
@@ -72,6 +74,92 @@ TEST(TaskPlan, FastenersAreFastenedOncePerItem) {
     EXPECT_EQ(plan.count("fasten"), 5);  // screws 1-3 and the two bolt sets
     EXPECT_EQ(plan.count("press"), 2);   // the bearings
     EXPECT_EQ(plan.count("open-fixture"), 1);  // only the base is clamped
+}
+
+// The tasks of one step, in order.
+std::vector<std::string> step_tasks(const TaskPlan& plan, int step) {
+    std::vector<std::string> types;
+    for (const Task& t : plan.tasks)
+        if (t.step == step) types.push_back(t.type);
+    return types;
+}
+
+TEST(TaskPlan, RadialPartsOfAShellComeInThroughTheSideThenAlongTheAxis) {
+    Fixture f("rocker_arm");
+    // The optimum's order: shell, gear 15, the axial stack 16-18, then the radial gear train.
+    const std::vector<int> seq =
+        sequence_from_ids(f.pb, {20, 15, 16, 19, 17, 18, 14, 12, 9, 8, 11, 10, 4, 5, 13, 6, 7, 2, 3, 1});
+    const Metrics m = evaluate(f.pb, seq, true);
+    ASSERT_TRUE(m.feasible);
+    const TaskPlan plan = plan_tasks(f.pb, seq, m, f.cell);
+    const std::vector<std::string> radial_place{"move-to-side", "enter-radially", "insert", "release", "retreat",
+                                                "leave-radially"};
+    const std::vector<std::string> axial_place{"move-above-fixture", "insert", "release", "retreat"};
+    auto tail = [](std::vector<std::string> v, std::size_t n) { return std::vector<std::string>(v.end() - static_cast<long>(n), v.end()); };
+    int radial_steps = 0;
+    for (std::size_t k = 1; k < seq.size(); ++k) {
+        const int step = static_cast<int>(k + 1);
+        auto types = step_tasks(plan, step);
+        // A step may open with a reorientation or a tool change and end with a press; the
+        // placing tasks are what is checked.
+        types.erase(std::remove_if(types.begin(), types.end(), [](const std::string& t) {
+                        return t == "press" || t == "fasten" || t == "reorient-fixture" || t == "move-safe";
+                    }), types.end());
+        if (f.pb.shell_role[static_cast<std::size_t>(seq[k])] == ShellRole::Radial) {
+            ++radial_steps;
+            EXPECT_EQ(tail(types, radial_place.size()), radial_place) << "step " << step;
+        } else {
+            EXPECT_EQ(tail(types, axial_place.size()), axial_place) << "step " << step;
+        }
+    }
+    EXPECT_EQ(radial_steps, 7);  // S_r1(8, 9, 10, 11, 12, 14) and S_r2(15)
+    for (const Task& t : plan.tasks) {
+        if (t.type == "enter-radially") {
+            EXPECT_EQ(t.via, "+x");
+        }
+    }
+}
+
+TEST(Motion, ARadialPathIsBesideTheAxisOnAxisThenSeated) {
+    Fixture f("rocker_arm");
+    const std::vector<int> seq =
+        sequence_from_ids(f.pb, {20, 15, 16, 19, 17, 18, 14, 12, 9, 8, 11, 10, 4, 5, 13, 6, 7, 2, 3, 1});
+    for (const bool rotating : {true, false}) {
+        for (const Direction entry : {Direction::PlusX, Direction::MinusX}) {
+            Product product = f.product;
+            product.shell->radial_direction = entry;
+            const Problem pb = compile_problem(product);
+            Workcell cell = f.cell;
+            cell.rotating_fixture = rotating;
+            const Metrics m = evaluate(pb, seq, true);
+            const MotionProgram program = build_motions(plan_tasks(pb, seq, m, cell), cell);
+            // Step 2 is gear 15, +YRa: along +y; the positioner presents it from above (-z).
+            std::vector<Pose> path;
+            for (const Motion& motion : program.motions) {
+                const bool moves = motion.kind == Motion::Kind::MoveJoint || motion.kind == Motion::Kind::MoveLinear;
+                if (moves && motion.step == 2 &&
+                    (motion.task == "move-to-side" || motion.task == "enter-radially" || motion.task == "insert" ||
+                     motion.task == "leave-radially"))
+                    path.push_back(motion.target);
+            }
+            ASSERT_EQ(path.size(), 4u);
+            const Pose& seat = cell.fixture;
+            const double d = cell.approach_mm, sign = entry == Direction::PlusX ? 1 : -1;
+            // On the axis, d before the seat: above it on a positioner, at y - d without one.
+            const Pose axis{seat.x, rotating ? seat.y : seat.y - d, rotating ? seat.z + d : seat.z, 0, 0, 0};
+            EXPECT_DOUBLE_EQ(path[0].x, axis.x - sign * d);  // beside the opening: enters moving along entry
+            EXPECT_DOUBLE_EQ(path[0].y, axis.y);
+            EXPECT_DOUBLE_EQ(path[0].z, axis.z);
+            EXPECT_DOUBLE_EQ(path[1].x, axis.x);
+            EXPECT_DOUBLE_EQ(path[1].y, axis.y);
+            EXPECT_DOUBLE_EQ(path[1].z, axis.z);
+            EXPECT_DOUBLE_EQ(path[2].x, seat.x);
+            EXPECT_DOUBLE_EQ(path[2].y, seat.y);
+            EXPECT_DOUBLE_EQ(path[2].z, seat.z);
+            EXPECT_DOUBLE_EQ(path[3].x, path[0].x);  // out the way it came
+            EXPECT_DOUBLE_EQ(path[3].z, path[0].z);
+        }
+    }
 }
 
 TEST(CycleTime, TrapezoidProfilesByHand) {
