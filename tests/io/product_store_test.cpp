@@ -286,6 +286,15 @@ TEST_F(StoreTest, AVersion3DatabaseTakesShellProductsAfterMigration) {
     EXPECT_NE(out.find("±Y (foundation)"), std::string::npos) << out;
 }
 
+TEST_F(StoreTest, AShellsRadialDirectionIsStored) {
+    ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
+    Product product = read_product_file(testing::product_path("rocker_arm"));
+    product.shell->radial_direction = Direction::MinusX;
+    ProductStore store(db_, true);
+    store.import_product(product);
+    EXPECT_EQ(store.load_product("rocker_arm").shell->radial_direction, Direction::MinusX);
+}
+
 TEST_F(StoreTest, ResourcesImportAndReferences) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     ResourceCatalogue c;
