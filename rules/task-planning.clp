@@ -52,15 +52,17 @@
 
 (defglobal MAIN ?*tasks* = 0)
 
-(deffunction MAIN::emit (?step ?type ?part ?target ?tool ?from ?direction ?repeat)
+(deffunction MAIN::emit-task (?step ?type ?part ?target ?tool ?from ?direction ?via ?repeat)
    (bind ?*tasks* (+ ?*tasks* 1))
    (assert (task (n ?*tasks*) (step ?step) (type ?type) (part ?part) (target ?target) (tool ?tool)
-                 (from ?from) (direction ?direction) (repeat ?repeat))))
+                 (from ?from) (direction ?direction) (via ?via) (repeat ?repeat))))
 
+(deffunction MAIN::emit (?step ?type ?part ?target ?tool ?from ?direction ?repeat)
+   (emit-task ?step ?type ?part ?target ?tool ?from ?direction none ?repeat))
+
+;; A motion at the fixture of a radial part, which also moves along ?via.
 (deffunction MAIN::emit-via (?step ?type ?part ?direction ?via)
-   (bind ?*tasks* (+ ?*tasks* 1))
-   (assert (task (n ?*tasks*) (step ?step) (type ?type) (part ?part) (target "fixture") (direction ?direction)
-                 (via ?via))))
+   (emit-task ?step ?type ?part "fixture" "" "" ?direction ?via 1))
 
 (deffunction MAIN::advance (?cursor ?step ?phase)
    (retract ?cursor)

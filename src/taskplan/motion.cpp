@@ -77,12 +77,14 @@ private:
     // Where the part meets the fixture, and where its straight approach starts. On a rotating
     // fixture the positioner presents every direction upwards, so the robot always comes down.
     std::string approach_direction(const Task& t) const { return cell_.rotating_fixture ? "-z" : t.direction; }
-    // A radial part's path: on the axis, approach_mm before its seat, and approach_mm beside
-    // that point on the side it enters from. The positioner turns a shell product about x only
-    // (its directions are ±y), so the radial direction is the same in the fixture's frame and
-    // the robot's.
-    Pose on_axis(const Task& t) const { return before_along(cell_.fixture, approach_direction(t), cell_.approach_mm); }
-    Pose beside_axis(const Task& t) const { return before_along(on_axis(t), t.via, cell_.approach_mm); }
+    Pose approach_start(const Task& t) const {
+        return before_along(cell_.fixture, approach_direction(t), cell_.approach_mm);
+    }
+    // A radial part comes onto the approach line (the shell's axis) from approach_mm beside it,
+    // on the side it enters from. The positioner turns a shell product about x only (its
+    // directions are ±y), so the radial direction is the same in the fixture's frame and the
+    // robot's.
+    Pose beside_axis(const Task& t) const { return before_along(approach_start(t), t.via, cell_.approach_mm); }
 
     void task(const Task& t) {
         step_ = t.step;
@@ -138,13 +140,13 @@ private:
             linear(above(slot(t.part), cell_.approach_mm), cell_.v_mm_s);
         } else if (t.type == "move-above-fixture") {
             comment("Move Robot's TCP above the fixture");
-            joint(before_along(fixture, approach_direction(t), cell_.approach_mm));
+            joint(approach_start(t));
         } else if (t.type == "move-to-side") {
             comment(fmt::format("Move component {} beside the shell's opening, to enter along {}", t.part, t.via));
             joint(beside_axis(t));
         } else if (t.type == "enter-radially") {
             comment(fmt::format("Move component {} radially along {} onto the axis", t.part, t.via));
-            linear(on_axis(t), v);
+            linear(approach_start(t), v);
         } else if (t.type == "leave-radially") {
             comment(fmt::format("Leave the shell radially, back along {}", t.via));
             linear(beside_axis(t), cell_.v_mm_s);
@@ -172,7 +174,7 @@ private:
             call(routine::open_gripper);
         } else if (t.type == "retreat") {
             comment("Move Robot's TCP above the fixture");
-            linear(before_along(fixture, approach_direction(t), cell_.approach_mm), cell_.v_mm_s);
+            linear(approach_start(t), cell_.v_mm_s);
         } else {
             throw ValidationError(fmt::format("task {}: unknown task type '{}' from the task-planning rules", t.n, t.type));
         }
