@@ -16,21 +16,19 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
+include(GNUInstallDirs)
 find_library(CLIPS_LIBRARY NAMES clips REQUIRED)
 find_path(CLIPS_INCLUDE_DIR clips/clips.h REQUIRED)
 
+# The library, folder by folder from the ground up; a folder includes only folders listed
+# before it (docs/design.md, "Layers"; checked by tests/architecture/layers.cmake).
 add_library(asmplan_lib STATIC
+  src/util/text_table.cpp
+  src/util/data_paths.cpp
   src/model/direction.cpp
   src/model/product.cpp
   src/model/validation.cpp
   src/model/resource.cpp
-  src/io/file.cpp
-  src/io/csv.cpp
-  src/io/product_json.cpp
-  src/io/result_json.cpp
-  src/io/resource_json.cpp
-  src/io/sqlite.cpp
-  src/io/product_store.cpp
   src/constraints/problem.cpp
   src/constraints/feasibility.cpp
   src/constraints/relation_matrix.cpp
@@ -52,13 +50,16 @@ add_library(asmplan_lib STATIC
   src/solvers/shell_ant_colony.cpp
   src/solvers/particle_swarm.cpp
   src/solvers/harmony_search.cpp
-  src/report/table.cpp
-  src/report/precedence_graph.cpp
-  src/report/html_report.cpp
-  src/experiments/compare.cpp
+  src/io/file.cpp
+  src/io/csv.cpp
+  src/io/product_json.cpp
+  src/io/result_json.cpp
+  src/io/resource_json.cpp
+  src/io/workcell_json.cpp
+  src/io/sqlite.cpp
+  src/io/product_store.cpp
   src/kbs/clips_engine.cpp
   src/kbs/resource_selection.cpp
-  src/taskplan/workcell.cpp
   src/taskplan/task_plan.cpp
   src/taskplan/motion.cpp
   src/taskplan/cycle_time.cpp
@@ -66,6 +67,34 @@ add_library(asmplan_lib STATIC
   src/robot/inform_writer.cpp
   src/robot/urscript_writer.cpp
   src/robot/jbi_reader.cpp
+  src/report/precedence_graph.cpp
+  src/report/html_report.cpp
+  src/experiments/compare.cpp
+  src/planning/sources.cpp
+  src/planning/planner.cpp
+  src/planning/report.cpp
+)
+add_library(asmplan::asmplan ALIAS asmplan_lib)
+set_target_properties(asmplan_lib PROPERTIES OUTPUT_NAME asmplan POSITION_INDEPENDENT_CODE ON EXPORT_NAME asmplan)
+target_include_directories(asmplan_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/asmplan>)
+target_compile_features(asmplan_lib PUBLIC cxx_std_20)
+target_compile_options(asmplan_lib PRIVATE -Wall -Wextra -Wpedantic -Werror)
+# GCC 12 reports -Wrestrict false positives inside std::string's operator+ at -O2 and above
+# (GCC bug 105651, fixed in GCC 13); every other warning stays an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(asmplan_lib PRIVATE -Wno-restrict)
+endif()
+target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads SQLite::SQLite3
+                                  PRIVATE ${CLIPS_LIBRARY} ${CMAKE_DL_LIBS} m)
+target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})
+# The knowledge (rules/*.clp) and the bundled data are found at run time: the environment,
+# share/asmplan beside the installed program, or this source tree (src/util/data_paths.hpp).
+target_compile_definitions(asmplan_lib PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"
+                                               ASMPLAN_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The command line on top of the library: each src/cli/*_commands.cpp registers its subcommands.
+add_library(asmplan_cli STATIC
   src/cli/common.cpp
   src/cli/product_commands.cpp
   src/cli/solve_commands.cpp
@@ -73,26 +102,20 @@ add_library(asmplan_lib STATIC
   src/cli/robot_commands.cpp
   src/cli/shell_commands.cpp
   src/cli/cli.cpp
+  src/cli/cli_docs.cpp
 )
-add_library(asmplan::asmplan ALIAS asmplan_lib)
-target_include_directories(asmplan_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(asmplan_lib PUBLIC cxx_std_20)
-target_compile_options(asmplan_lib PUBLIC -Wall -Wextra -Wpedantic -Werror)
-# GCC 12 reports -Wrestrict false positives inside std::string's operator+ at -O2 and above
-# (GCC bug 105651, fixed in GCC 13); every other warning stays an error.
+target_link_libraries(asmplan_cli PUBLIC asmplan_lib CLI11::CLI11)
+target_compile_options(asmplan_cli PRIVATE -Wall -Wextra -Wpedantic -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(asmplan_lib PUBLIC -Wno-restrict)
+  target_compile_options(asmplan_cli PRIVATE -Wno-restrict)
 endif()
-target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads SQLite::SQLite3
-                                          ${CLIPS_LIBRARY} m)
-target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})
-# The knowledge (rules/*.clp) and the bundled data are read at run time from the source tree
-# unless ASMPLAN_RULES_DIR / ASMPLAN_DATA_DIR say otherwise.
-target_compile_definitions(asmplan_lib PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"
-                                               ASMPLAN_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(asmplan_cli PRIVATE ASMPLAN_VERSION="${PROJECT_VERSION}")
+add_executable(asmplan_docs apps/asmplan_docs/main.cpp)
+target_link_libraries(asmplan_docs PRIVATE asmplan_cli)
 
 add_executable(asmplan apps/asmplan/main.cpp)
-target_link_libraries(asmplan PRIVATE asmplan::asmplan)
+target_link_libraries(asmplan PRIVATE asmplan_cli)
+target_compile_options(asmplan PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
 # The bundled case studies as a ready database: build/asmplan.db.
 file(GLOB ASMPLAN_PRODUCTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/products/*.json)

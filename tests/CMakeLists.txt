@@ -21,7 +21,7 @@ add_executable(asmplan_tests
   taskplan/task_plan_test.cpp
   robot/program_test.cpp
 )
-target_link_libraries(asmplan_tests PRIVATE asmplan::asmplan GTest::gtest GTest::gtest_main)
+target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtest_main)
 target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(asmplan_tests bundled_db)
 gtest_discover_tests(asmplan_tests DISCOVERY_TIMEOUT 60)

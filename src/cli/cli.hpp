@@ -6,6 +6,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace asmplan {
 
 inline constexpr int exit_ok = 0;
@@ -14,5 +18,16 @@ inline constexpr int exit_bad_input = 2;
 
 // `terminal`: stderr is a terminal, so progress may be drawn there.
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal = false);
+
+// "asmplan VERSION" and where the rules and data are found.
+std::string version_text();
+
+namespace cli {
+class CommandTable;
+struct Context;
+}  // namespace cli
+
+// The whole command-line definition, for run_cli and for the man page and completion writers.
+void build_cli(CLI::App& app, cli::CommandTable& table, cli::Context& context);
 
 }  // namespace asmplan

@@ -1,43 +1,35 @@
 #include "cli/common.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <chrono>
-#include <ctime>
 #include <filesystem>
-#include <cstdlib>
 #include <sstream>
-#include <unistd.h>
 
 #include "constraints/shell.hpp"
-
-#include "cli/progress.hpp"
-#include "constraints/feasibility.hpp"
-#include "experiments/compare.hpp"
-#include "kbs/resource_selection.hpp"
-#include "robot/jbi_reader.hpp"
-#include "robot/program_writer.hpp"
-#include "taskplan/cycle_time.hpp"
-#include "taskplan/motion.hpp"
-#include "taskplan/task_plan.hpp"
-#include "taskplan/workcell.hpp"
-#include "io/product_json.hpp"
-#include "io/product_store.hpp"
-#include "io/resource_json.hpp"
 #include "io/file.hpp"
+#include "io/product_json.hpp"
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
-#include "model/validation.hpp"
-#include "report/html_report.hpp"
-#include "report/precedence_graph.hpp"
-#include "report/table.hpp"
-#include "solvers/registry.hpp"
+#include "util/text_table.hpp"
 
 namespace asmplan::cli {
 
 using nlohmann::json;
+
+const std::function<int()>* CommandTable::parsed(const CLI::App& app) const {
+    const std::function<int()>* found = nullptr;
+    const CLI::App* level = &app;
+    while (level) {
+        const CLI::App* next = nullptr;
+        for (const CLI::App* sub : level->get_subcommands()) {
+            if (const auto it = actions_.find(sub); it != actions_.end()) found = &it->second;
+            next = sub;
+        }
+        level = next;
+    }
+    return found;
+}
 
 void add_product_options(CLI::App* cmd, ProductSource& source) {
     cmd->add_option("PRODUCT", source.path, "product JSON file (or use --db and --product)");
@@ -45,27 +37,36 @@ void add_product_options(CLI::App* cmd, ProductSource& source) {
     cmd->add_option("--product", source.name, "product name in the database given by --db");
 }
 
-Product read_source(const ProductSource& source) {
-    const bool from_db = !source.db.empty() || !source.name.empty();
-    if (from_db && !source.path.empty())
-        throw UsageError("give either a PRODUCT file or --db FILE --product NAME, not both");
-    if (from_db) {
-        if (source.db.empty() || source.name.empty()) throw UsageError("--db and --product go together");
-        ProductStore store(source.db, true);
-        return store.load_product(source.name);
-    }
-    if (source.path.empty()) throw UsageError("no product given: pass a PRODUCT file, or --db FILE --product NAME");
-    return read_product_file(source.path);
+void add_tool_options(CLI::App* cmd, ToolArgs& tools, bool with_rules) {
+    cmd->add_flag("--select-tools", tools.select, "choose grippers and tools with the CLIPS rules first");
+    cmd->add_option("--catalogue", tools.catalogue, "resource catalogue for --select-tools");
+    if (with_rules) cmd->add_option("--rules", tools.rules, "rule file for --select-tools (default rules/resource-selection.clp)");
+    cmd->add_flag("--allow-unassigned", tools.allow_unassigned, "plan even if a part has no fitting resource");
+    cmd->add_option("--mu", tools.mu, "friction coefficient for --select-tools")->capture_default_str()->check(CLI::PositiveNumber);
 }
 
-std::unique_ptr<Loaded> load(const ProductSource& source) {
-    auto l = std::make_unique<Loaded>();
-    l->product = read_source(source);
-    l->problem = compile_problem(l->product);
-    const FeasibilityReport feasible = find_feasible_sequence(l->problem);
-    if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", l->product.source, feasible.reason));
-    return l;
+void add_sequence_options(CLI::App* cmd, SequenceArgs& sequence) {
+    cmd->add_option("--sequence,-s", sequence.sequence, "comma-separated part ids");
+    cmd->add_option("--plan", sequence.plan_file, "a JSON file with a sequence (e.g. from solve --json)");
 }
+
+void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& out_help) {
+    cmd->add_option("--workcell", output.workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
+    cmd->add_option("--dialect", output.dialect, "inform or urscript")->capture_default_str();
+    cmd->add_option("--out", output.out_dir, out_help);
+    cmd->add_option("--date", output.date, "the ///DATE to write (default: now)");
+}
+
+const CLI::Validator& seed_validator() {
+    static const CLI::Validator check(
+        [](std::string& text) {
+            return !text.empty() && text[0] == '-' ? std::string("a seed is a non-negative integer; got " + text) : std::string();
+        },
+        "SEED");
+    return check;
+}
+
+CheckedProduct load(const ProductSource& source) { return check_product(read_product(source)); }
 
 std::vector<int> parse_sequence(const std::string& text) {
     std::vector<int> ids;
@@ -83,9 +84,20 @@ std::vector<int> parse_sequence(const std::string& text) {
     return ids;
 }
 
-std::string objective_spec_for(const std::string& spec, const Problem& pb) {
-    if (spec != "auto") return spec;
-    return pb.is_shell() ? "song" : "lakshman";
+std::vector<int> sequence_argument(const SequenceArgs& args) {
+    if (!args.sequence.empty() && !args.plan_file.empty()) throw UsageError("give --sequence or --plan, not both");
+    if (!args.sequence.empty()) return parse_sequence(args.sequence);
+    if (args.plan_file.empty())
+        throw UsageError("no sequence: pass --sequence 1,2,... or --plan FILE (the JSON of `solve --json`)");
+    const json doc = parse_json_text(read_text_file(args.plan_file), args.plan_file);
+    if (!doc.is_object() || !doc.contains("sequence") || !doc["sequence"].is_array())
+        throw ValidationError(fmt::format("{}: sequence: required array of part ids is missing", args.plan_file));
+    std::vector<int> ids;
+    for (const auto& v : doc["sequence"]) {
+        if (!v.is_number_integer()) throw ValidationError(fmt::format("{}: sequence: {} is not a part id", args.plan_file, v.dump()));
+        ids.push_back(v.get<int>());
+    }
+    return ids;
 }
 
 std::string join_ids(const std::vector<int>& seq) { return fmt::format("{}", fmt::join(ids_from_sequence(seq), ",")); }
@@ -133,79 +145,6 @@ std::string metrics_table(const Problem& pb, const Metrics& m) {
     return out;
 }
 
-ResourceCatalogue catalogue_for(const ProductSource& source, const std::string& catalogue) {
-    if (!catalogue.empty()) return read_catalogue_file(catalogue);
-    if (!source.db.empty()) {
-        ProductStore store(source.db, true);
-        ResourceCatalogue c = store.load_resources();
-        // Bare resources (names only, from --add-tools) carry nothing the rules can match.
-        std::erase_if(c.resources, [](const Resource& r) { return r.type.empty(); });
-        if (!c.resources.empty()) return c;
-    }
-    return read_catalogue_file(default_data_dir() + "/resources/catalogue.json");
-}
-
-Product select_tools_for(const Product& product, const ResourceCatalogue& catalogue, const std::string& rules, double mu,
-                         bool allow_unassigned, SelectionResult* out) {
-    SelectionOptions options;
-    options.rules_path = rules;
-    options.mu = mu;
-    const SelectionResult selection = select_resources(product, catalogue, options);
-    if (out) *out = selection;
-    if (!selection.all_assigned() && !allow_unassigned)
-        throw NoPlan(fmt::format("{}: resource selection failed (use --allow-unassigned to plan anyway):\n{}", product.source,
-                                 selection.unassigned_report()));
-    return apply_selection(product, selection);
-}
-
-Workcell workcell_for(const Product& product, const std::string& path, const ProductSource& source) {
-    if (!path.empty()) return read_workcell_file(path);
-    if (!source.db.empty()) {
-        ProductStore store(source.db, true);
-        if (auto cell = store.load_workcell(source.name)) return *cell;
-    }
-    const std::string bundled = default_data_dir() + "/workcells/" + product.name + ".json";
-    if (!std::filesystem::exists(bundled))
-        throw UsageError(fmt::format("no workcell for product '{}': pass --workcell FILE (docs/workcell.md)", product.name));
-    return read_workcell_file(bundled);
-}
-
-std::vector<int> sequence_argument(const std::string& sequence, const std::string& plan_file) {
-    if (!sequence.empty() && !plan_file.empty()) throw UsageError("give --sequence or --plan, not both");
-    if (!sequence.empty()) return parse_sequence(sequence);
-    if (plan_file.empty()) throw UsageError("no sequence: pass --sequence 1,2,... or --plan FILE (the JSON of `solve --json`)");
-    const json doc = parse_json_text(read_text_file(plan_file), plan_file);
-    if (!doc.is_object() || !doc.contains("sequence") || !doc["sequence"].is_array())
-        throw ValidationError(fmt::format("{}: sequence: required array of part ids is missing", plan_file));
-    std::vector<int> ids;
-    for (const auto& v : doc["sequence"]) {
-        if (!v.is_number_integer()) throw ValidationError(fmt::format("{}: sequence: {} is not a part id", plan_file, v.dump()));
-        ids.push_back(v.get<int>());
-    }
-    return ids;
-}
-
-std::string now_for_jobs() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    localtime_r(&t, &tm);
-    char buffer[32];
-    std::strftime(buffer, sizeof buffer, "%Y/%m/%d %H:%M", &tm);
-    return buffer;
-}
-
-Pipeline run_pipeline(const Problem& pb, const std::vector<int>& seq, const Workcell& cell, const std::string& dialect,
-                      const std::string& date, const std::string& rules) {
-    Pipeline p;
-    const Metrics m = evaluate(pb, seq, true);
-    if (!m.feasible) throw ValidationError(fmt::format("{}: the sequence is not feasible ({} violations)", pb.product->source, m.violations));
-    p.tasks = plan_tasks(pb, seq, m, cell, rules);
-    p.motions = build_motions(p.tasks, cell);
-    p.files = make_program_writer(dialect)->write(p.motions, cell, date.empty() ? now_for_jobs() : date);
-    p.cycle = estimate_cycle_time(p.motions, cell);
-    return p;
-}
-
 void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
@@ -216,12 +155,12 @@ void write_files(const std::string& dir, const std::vector<ProgramFile>& files, 
     }
 }
 
-SavedPlan saved_plan(const ProductSource& source, const Problem& pb, const Objective& objective, const std::string& algo,
-                     const SolveResult& r, nlohmann::json options) {
+SavedPlan saved_plan(const ProductSource& source, const Problem& pb, const SolveOutcome& outcome, nlohmann::json options) {
+    const SolveResult& r = outcome.result;
     SavedPlan plan;
     plan.product = source.name;
-    plan.algorithm = algo;
-    plan.objective = objective.spec;
+    plan.algorithm = outcome.algorithm;
+    plan.objective = outcome.objective.spec;
     plan.seed = r.seed;
     plan.options = std::move(options);
     plan.sequence = ids_from_sequence(r.best);

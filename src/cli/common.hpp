@@ -1,93 +1,102 @@
-// What the commands share: where a product comes from, loading and validating it, sequences
-// from the command line, the pipeline after the sequence.
+// What the commands share: the command table, the option groups several subcommands declare,
+// sequences from the command line, and the text tables of the results.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
-#include <memory>
+#include <cstdint>
+#include <functional>
+#include <map>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/cli.hpp"
-#include "constraints/problem.hpp"
 #include "io/product_store.hpp"
-#include "kbs/resource_selection.hpp"
-#include "solvers/solver.hpp"
-#include "model/product.hpp"
-#include "model/resource.hpp"
-#include "objective/metrics.hpp"
-#include "robot/program_writer.hpp"
-#include "taskplan/cycle_time.hpp"
-#include "taskplan/motion.hpp"
-#include "taskplan/task_plan.hpp"
-#include "taskplan/workcell.hpp"
+#include "planning/planner.hpp"
+#include "planning/sources.hpp"
 
 namespace asmplan::cli {
 
-// Where a product comes from: a JSON file, or a database and a product name.
-struct ProductSource {
-    std::string path;
-    std::string db;
-    std::string name;
+// The streams and global options every command sees.
+struct Context {
+    std::ostream& out;
+    std::ostream& err;
+    bool terminal = false;
+    bool quiet = false;
+    bool show_progress() const { return terminal && !quiet; }
 };
 
-// A loaded product and its compiled problem; the problem points into the product.
-struct Loaded {
-    Product product;
-    Problem problem;
+// Each subcommand's action, run by run_cli inside its one catch.
+class CommandTable {
+public:
+    void add(const CLI::App* command, std::function<int()> action) { actions_[command] = std::move(action); }
+    // The action of the deepest parsed subcommand, or nullptr.
+    const std::function<int()>* parsed(const CLI::App& app) const;
+
+private:
+    std::map<const CLI::App*, std::function<int()>> actions_;
 };
 
-// No plan can be made (exit code 1): e.g. a part that no resource fits.
-struct NoPlan : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-// Everything after the sequence: task plan, motions, program files, cycle time.
-struct Pipeline {
-    TaskPlan tasks;
-    MotionProgram motions;
-    std::vector<ProgramFile> files;
-    CycleTime cycle;
-};
-
+// The shared option groups.
 void add_product_options(CLI::App* cmd, ProductSource& source);
 
-Product read_source(const ProductSource& source);
+struct ToolArgs {
+    bool select = false, allow_unassigned = false;
+    std::string catalogue, rules;
+    double mu = 0.3;
+    ToolSelectionRequest request() const { return {rules, mu, allow_unassigned}; }
+};
+// --select-tools, --catalogue, [--rules], --allow-unassigned, --mu (solve and plan).
+void add_tool_options(CLI::App* cmd, ToolArgs& tools, bool with_rules);
 
-std::unique_ptr<Loaded> load(const ProductSource& source);
+struct SequenceArgs {
+    std::string sequence, plan_file;
+};
+// --sequence, --plan (taskplan, program).
+void add_sequence_options(CLI::App* cmd, SequenceArgs& sequence);
+
+struct OutputArgs {
+    std::string workcell, dialect = "inform", out_dir, date;
+};
+// --workcell, --dialect, --out, --date (program, plan).
+void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& out_help);
+
+const CLI::Validator& seed_validator();
+
+// A product read, compiled and shown to have a feasible sequence.
+CheckedProduct load(const ProductSource& source);
 
 std::vector<int> parse_sequence(const std::string& text);
-
-// "auto" is seeds/002's eq. 5 (`song`) for an enclosed-shell product and `lakshman` otherwise.
-std::string objective_spec_for(const std::string& spec, const Problem& pb);
+// --sequence or the "sequence" of a --plan JSON file (part ids, 1-based).
+std::vector<int> sequence_argument(const SequenceArgs& args);
 
 std::string join_ids(const std::vector<int>& seq);
 std::string metrics_table(const Problem& pb, const Metrics& m);
 
-ResourceCatalogue catalogue_for(const ProductSource& source, const std::string& catalogue);
-
-// Runs the rules; returns the product with the selected tools, or throws NoPlan when a part has
-// no resource and that is not allowed.
-Product select_tools_for(const Product& product, const ResourceCatalogue& catalogue, const std::string& rules, double mu,
-                         bool allow_unassigned, SelectionResult* out = nullptr);
-
-// The workcell: --workcell FILE, else the database's layout for the product, else
-// data/workcells/PRODUCT.json.
-Workcell workcell_for(const Product& product, const std::string& path, const ProductSource& source = {});
-
-std::vector<int> sequence_argument(const std::string& sequence, const std::string& plan_file);
-
-std::string now_for_jobs();
-
-Pipeline run_pipeline(const Problem& pb, const std::vector<int>& seq, const Workcell& cell, const std::string& dialect,
-                      const std::string& date, const std::string& rules);
-
+// Writes each file into `dir` and says so on `out`.
 void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out);
 
 // The record `--save` stores for a solver result.
-SavedPlan saved_plan(const ProductSource& source, const Problem& pb, const Objective& objective, const std::string& algo,
-                     const SolveResult& r, nlohmann::json options);
+SavedPlan saved_plan(const ProductSource& source, const Problem& pb, const SolveOutcome& outcome, nlohmann::json options);
+
+// The subcommands, each registered by the file of its area, in the order of `asmplan --help`.
+void add_check_command(CLI::App& app, CommandTable& table, Context& context);        // product_commands.cpp
+void add_eval_command(CLI::App& app, CommandTable& table, Context& context);         // product_commands.cpp
+void add_solve_command(CLI::App& app, CommandTable& table, Context& context);        // solve_commands.cpp
+void add_compare_command(CLI::App& app, CommandTable& table, Context& context);      // solve_commands.cpp
+void add_select_tools_command(CLI::App& app, CommandTable& table, Context& context); // db_commands.cpp
+void add_taskplan_command(CLI::App& app, CommandTable& table, Context& context);     // robot_commands.cpp
+void add_program_command(CLI::App& app, CommandTable& table, Context& context);      // robot_commands.cpp
+void add_plan_command(CLI::App& app, CommandTable& table, Context& context);         // robot_commands.cpp
+void add_report_command(CLI::App& app, CommandTable& table, Context& context);       // product_commands.cpp
+void add_graph_command(CLI::App& app, CommandTable& table, Context& context);        // product_commands.cpp
+void add_subassemblies_command(CLI::App& app, CommandTable& table, Context& context);  // shell_commands.cpp
+void add_relations_command(CLI::App& app, CommandTable& table, Context& context);    // shell_commands.cpp
+void add_db_command(CLI::App& app, CommandTable& table, Context& context);           // db_commands.cpp
+void add_algorithms_command(CLI::App& app, CommandTable& table, Context& context);   // solve_commands.cpp
+void add_objectives_command(CLI::App& app, CommandTable& table, Context& context);   // solve_commands.cpp
 
 }  // namespace asmplan::cli

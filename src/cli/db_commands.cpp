@@ -1,55 +1,46 @@
-// db and select-tools: the database and the knowledge-based resource selection.
-#include "cli/commands.hpp"
+// select-tools and db: the resource rules and the product database.
+#include "cli/common.hpp"
 
-#include "constraints/shell.hpp"
-
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <chrono>
-#include <ctime>
-#include <filesystem>
-#include <cstdlib>
-#include <sstream>
-#include <unistd.h>
+#include <memory>
 
-#include "cli/progress.hpp"
 #include "constraints/feasibility.hpp"
-#include "experiments/compare.hpp"
-#include "kbs/resource_selection.hpp"
-#include "robot/jbi_reader.hpp"
-#include "robot/program_writer.hpp"
-#include "taskplan/cycle_time.hpp"
-#include "taskplan/motion.hpp"
-#include "taskplan/task_plan.hpp"
-#include "taskplan/workcell.hpp"
+#include "constraints/shell.hpp"
+#include "io/file.hpp"
 #include "io/product_json.hpp"
 #include "io/product_store.hpp"
 #include "io/resource_json.hpp"
-#include "io/file.hpp"
-#include "io/result_json.hpp"
+#include "io/workcell_json.hpp"
 #include "model/errors.hpp"
-#include "model/validation.hpp"
-#include "report/html_report.hpp"
-#include "report/precedence_graph.hpp"
-#include "report/table.hpp"
-#include "solvers/registry.hpp"
+#include "util/text_table.hpp"
 
 namespace asmplan::cli {
 
 using nlohmann::json;
 
-int cmd_select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
-    const Product product = read_source(a.source);
-    const ResourceCatalogue catalogue = catalogue_for(a.source, a.catalogue);
-    SelectionResult selection;
-    Product selected;
-    try {
-        selected = select_tools_for(product, catalogue, a.rules, a.mu, a.allow_unassigned, &selection);
-    } catch (const NoPlan&) {
-        selected = apply_selection(product, selection);
-    }
+namespace {
+
+struct SelectArgs {
+    ProductSource source;
+    std::string catalogue, rules, write;
+    double mu = 0.3;
+    bool write_db = false, allow_unassigned = false, json = false;
+};
+
+struct DbArgs {
+    std::string file, input, name, out;  // input: a JSON file to import
+    bool replace = false, add_tools = false, json = false;
+};
+
+int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
+    const Product product = read_product(a.source);
+    const ResourceCatalogue catalogue = find_catalogue(a.source, a.catalogue);
+    // Unassigned parts are reported below, with the table; the exit code follows from them.
+    const ToolSelection chosen = select_tools(product, catalogue, {a.rules, a.mu, true});
+    const SelectionResult& selection = chosen.selection;
+    const Product& selected = chosen.product;
     if (a.json) {
         json parts = json::array();
         for (const auto& sel : selection.parts) {
@@ -101,8 +92,7 @@ int cmd_select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
     return exit_ok;
 }
 
-int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out) {
-    const std::string which = db->get_subcommands().front()->get_name();
+int db(const DbArgs& a, const std::string& which, std::ostream& out) {
     if (which == "init") {
         ProductStore::init(a.file);
         out << fmt::format("{}: created (schema version {})\n", a.file, store_schema_version);
@@ -110,10 +100,7 @@ int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out) {
     }
     ProductStore store(a.file, true);
     if (which == "import") {
-        Product product = read_product_file(a.input);
-        const Problem pb = compile_problem(product);
-        const FeasibilityReport feasible = find_feasible_sequence(pb);
-        if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", a.input, feasible.reason));
+        const Product product = check_product(read_product_file(a.input)).product;
         ImportOptions options;
         options.replace = a.replace;
         options.add_tools = a.add_tools;
@@ -188,6 +175,70 @@ int cmd_db(const DbArgs& a, CLI::App* db, std::ostream& out) {
         }
     }
     return exit_ok;
+}
+
+}  // namespace
+
+void add_select_tools_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<SelectArgs>();
+    auto* cmd = app.add_subcommand("select-tools", "Choose a gripper or tool for every part with the CLIPS rules");
+    add_product_options(cmd, a->source);
+    cmd->add_option("--catalogue", a->catalogue,
+                    "resource catalogue JSON (default: the database's resources, else data/resources/catalogue.json)");
+    cmd->add_option("--rules", a->rules, "rule file (default rules/resource-selection.clp)");
+    cmd->add_option("--mu", a->mu, "friction coefficient in m*g/(2*mu)")->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--write", a->write, "write the product with the selected tools to this JSON file");
+    cmd->add_flag("--write-db", a->write_db, "store the selected tools in the database given by --db");
+    cmd->add_flag("--allow-unassigned", a->allow_unassigned, "exit 0 even if a part has no fitting resource");
+    cmd->add_flag("--json", a->json, "machine-readable output");
+    cmd->footer("Example: asmplan select-tools data/products/punching_machine.json --catalogue data/resources/catalogue.json");
+    table.add(cmd, [a, &context] { return select(*a, context.out, context.err); });
+}
+
+void add_db_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<DbArgs>();
+    auto* cmd = app.add_subcommand("db", "The product and resource database (SQLite)");
+    cmd->require_subcommand(1);
+    cmd->footer("Example: asmplan db init plant.db && asmplan db import plant.db data/products/motor_drive.json --add-tools");
+    auto add = [&](const std::string& name, const std::string& help, const std::string& example) {
+        auto* sub = cmd->add_subcommand(name, help);
+        sub->footer("Example: " + example);
+        table.add(sub, [a, name, &context] { return db(*a, name, context.out); });
+        return sub;
+    };
+    auto* init = add("init", "Create a new database", "asmplan db init plant.db");
+    init->add_option("FILE", a->file, "database file")->required();
+    auto* import = add("import", "Import a product JSON file (one transaction)",
+                       "asmplan db import plant.db data/products/motor_drive.json --add-tools");
+    import->add_option("FILE", a->file, "database file")->required();
+    import->add_option("PRODUCT", a->input, "product JSON file")->required();
+    import->add_flag("--replace", a->replace, "replace a product of the same name");
+    import->add_flag("--add-tools", a->add_tools, "register unknown tool names as bare resources");
+    auto* resources = add("import-resources", "Import a resource catalogue (grippers and tools)",
+                          "asmplan db import-resources plant.db data/resources/catalogue.json");
+    resources->add_option("FILE", a->file, "database file")->required();
+    resources->add_option("CATALOGUE", a->input, "resource catalogue JSON file")->required();
+    resources->add_flag("--replace", a->replace, "update resources of the same name");
+    auto* workcell = add("import-workcell", "Store the workcell layout a product is planned in",
+                         "asmplan db import-workcell plant.db punching_machine data/workcells/punching_machine.json");
+    workcell->add_option("FILE", a->file, "database file")->required();
+    workcell->add_option("NAME", a->name, "product name")->required();
+    workcell->add_option("WORKCELL", a->input, "workcell JSON file")->required();
+    auto* exported = add("export", "Write a product as JSON (stdout, or --out)", "asmplan db export plant.db motor_drive --out motor_drive.json");
+    exported->add_option("FILE", a->file, "database file")->required();
+    exported->add_option("NAME", a->name, "product name")->required();
+    exported->add_option("--out", a->out, "output file (written atomically)");
+    auto* list = add("list", "List the products", "asmplan db list build/asmplan.db");
+    list->add_option("FILE", a->file, "database file")->required();
+    list->add_flag("--json", a->json, "machine-readable output");
+    auto* show = add("show", "Show one product's parts, tools and directions", "asmplan db show build/asmplan.db punching_machine");
+    show->add_option("FILE", a->file, "database file")->required();
+    show->add_option("NAME", a->name, "product name")->required();
+    show->add_flag("--json", a->json, "machine-readable output");
+    auto* plans = add("plans", "List and compare the saved plans of a product", "asmplan db plans build/asmplan.db punching_machine");
+    plans->add_option("FILE", a->file, "database file")->required();
+    plans->add_option("NAME", a->name, "product name")->required();
+    plans->add_flag("--json", a->json, "machine-readable output");
 }
 
 }  // namespace asmplan::cli

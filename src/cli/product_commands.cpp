@@ -1,38 +1,23 @@
 // check, eval, report, graph: the commands that look at a product.
-#include "cli/commands.hpp"
+#include "cli/common.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <chrono>
-#include <ctime>
-#include <filesystem>
 #include <cstdlib>
-#include <sstream>
+#include <filesystem>
+#include <memory>
 #include <unistd.h>
 
-#include "cli/progress.hpp"
 #include "constraints/feasibility.hpp"
-#include "experiments/compare.hpp"
-#include "kbs/resource_selection.hpp"
-#include "robot/jbi_reader.hpp"
-#include "robot/program_writer.hpp"
-#include "taskplan/cycle_time.hpp"
-#include "taskplan/motion.hpp"
-#include "taskplan/task_plan.hpp"
-#include "taskplan/workcell.hpp"
-#include "io/product_json.hpp"
-#include "io/product_store.hpp"
-#include "io/resource_json.hpp"
 #include "io/file.hpp"
+#include "io/product_json.hpp"
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
 #include "model/validation.hpp"
-#include "report/html_report.hpp"
+#include "planning/report.hpp"
 #include "report/precedence_graph.hpp"
-#include "report/table.hpp"
-#include "solvers/registry.hpp"
+#include "util/text_table.hpp"
 
 namespace asmplan::cli {
 
@@ -56,10 +41,13 @@ std::string run_graphviz(const std::string& dot) {
     return text;
 }
 
-}  // namespace
+struct ReportArgs {
+    ProductSource source;
+    std::string plan_file, compare_file, objective, workcell, out_file, format = "svg", kind = "precedence", layout = "auto";
+};
 
-int cmd_check(const ProductSource& source, bool as_json, std::ostream& out) {
-    Product product = read_source(source);
+int check(const ProductSource& source, bool as_json, std::ostream& out) {
+    Product product = read_product(source);
     const std::string path = product.source;
     const ValidationReport report = validate(product);
     const Problem pb = compile_problem(product);
@@ -96,10 +84,10 @@ int cmd_check(const ProductSource& source, bool as_json, std::ostream& out) {
     return feasible.witness ? exit_ok : exit_bad_input;
 }
 
-int cmd_eval(const ProductSource& path, const std::string& sequence_text, const std::vector<std::string>& objectives,
-             bool as_json, std::ostream& out) {
-    const auto loaded = load(path);
-    const Problem& pb = loaded->problem;
+int eval(const ProductSource& path, const std::string& sequence_text, const std::vector<std::string>& objectives,
+         bool as_json, std::ostream& out) {
+    const CheckedProduct loaded = load(path);
+    const Problem& pb = loaded.problem;
     const std::vector<int> seq = sequence_from_ids(pb, parse_sequence(sequence_text));
     const Metrics m = evaluate(pb, seq, true);
     std::vector<std::string> specs = objectives;
@@ -116,72 +104,61 @@ int cmd_eval(const ProductSource& path, const std::string& sequence_text, const 
     }
     if (as_json) {
         json j;
-        j["product"] = loaded->product.name;
+        j["product"] = loaded.product.name;
         j["sequence"] = ids_from_sequence(seq);
         j["metrics"] = metrics_to_json(pb, m);
         j["objectives"] = values;
         out << j.dump(2) << "\n";
     } else {
-        out << fmt::format("product '{}', sequence {}\n\n", loaded->product.name, join_ids(seq));
+        out << fmt::format("product '{}', sequence {}\n\n", loaded.product.name, join_ids(seq));
         out << metrics_table(pb, m) << "\n" << t.render();
     }
     return exit_ok;
 }
 
-int cmd_report(const ReportArgs& a, std::ostream& out) {
+int report(const ReportArgs& a, std::ostream& out) {
     if (a.out_file.empty()) throw UsageError("--out FILE is required");
-    const auto loaded = load(a.source);
-    const Problem& pb = loaded->problem;
-    ReportInput in;
-    in.product = &loaded->product;
-    in.problem = &pb;
-    std::string spec = a.objective;
+    const CheckedProduct loaded = load(a.source);
+    const Problem& pb = loaded.problem;
+    ReportRequest request;
     if (!a.compare_file.empty()) {
-        in.comparison = parse_json_text(read_text_file(a.compare_file), a.compare_file);
-        if (!in.comparison->contains("summaries") || !in.comparison->contains("runs"))
+        request.comparison = parse_json_text(read_text_file(a.compare_file), a.compare_file);
+        if (!request.comparison->contains("summaries") || !request.comparison->contains("runs"))
             throw ValidationError(fmt::format("{}: not the output of `asmplan compare --json` (summaries, runs missing)", a.compare_file));
-        if (spec.empty() && (*in.comparison)["objective"].contains("spec")) spec = (*in.comparison)["objective"]["spec"];
+        if ((*request.comparison)["objective"].contains("spec")) request.objective = (*request.comparison)["objective"]["spec"];
     }
     if (!a.plan_file.empty()) {
-        in.sequence = sequence_from_ids(pb, sequence_argument("", a.plan_file));
+        request.sequence = sequence_from_ids(pb, sequence_argument({"", a.plan_file}));
         const json plan = parse_json_text(read_text_file(a.plan_file), a.plan_file);
-        if (spec.empty() && plan.contains("objective") && plan["objective"].is_object() && plan["objective"].contains("spec"))
-            spec = plan["objective"]["spec"];
+        if (request.objective.empty() && plan.contains("objective") && plan["objective"].is_object() && plan["objective"].contains("spec"))
+            request.objective = plan["objective"]["spec"];
     }
-    if (spec.empty()) spec = "lakshman";
-    in.objective = make_objective(spec, pb);
-    if (!in.sequence && !in.comparison) {
-        const SolveResult r = run_solver("exact", pb, *in.objective, StopCondition{}, SolverOptions{});
-        if (!r.best.empty()) in.sequence = r.best;
-    }
-    try {
-        in.workcell = workcell_for(loaded->product, a.workcell, a.source);
-    } catch (const UsageError&) {
-        // No layout for this product: the report leaves out the task plan and cycle time.
-    }
-    write_text_file_atomic(a.out_file, html_report(in));
+    if (!a.objective.empty()) request.objective = a.objective;
+    // No layout for this product: the report leaves out the task plan and cycle time.
+    request.workcell = find_workcell(loaded.product, a.workcell, a.source);
+    write_text_file_atomic(a.out_file, report_html(pb, request));
     out << fmt::format("wrote {}\n", a.out_file);
     return exit_ok;
 }
 
-int cmd_graph(const ReportArgs& a, std::ostream& out) {
-    const auto loaded = load(a.source);
+int graph(const ReportArgs& a, std::ostream& out) {
+    const CheckedProduct loaded = load(a.source);
     GraphKind kind;
     if (a.kind == "precedence") kind = GraphKind::Precedence;
     else if (a.kind == "liaison") kind = GraphKind::Liaison;
     else throw UsageError(fmt::format("--kind '{}' must be precedence or liaison", a.kind));
-    if (kind == GraphKind::Liaison && loaded->product.contact.empty())
-        throw ValidationError(fmt::format("{}: contact: the product has no contact (liaison) matrix", loaded->product.source));
+    if (kind == GraphKind::Liaison && loaded.product.contact.empty())
+        throw ValidationError(fmt::format("{}: contact: the product has no contact (liaison) matrix", loaded.product.source));
     std::string text;
     if (a.format == "dot") {
-        text = graph_dot(loaded->product, loaded->problem, kind);
+        text = graph_dot(loaded.product, loaded.problem, kind);
     } else if (a.format == "svg") {
         const bool use_dot = a.layout == "graphviz" || (a.layout == "auto" && graphviz_available());
         if (a.layout == "graphviz" && !graphviz_available()) throw UsageError("--layout graphviz: `dot` is not installed (Debian package graphviz)");
         if (a.layout != "auto" && a.layout != "graphviz" && a.layout != "builtin")
             throw UsageError(fmt::format("--layout '{}' must be auto, graphviz or builtin", a.layout));
-        text = use_dot ? run_graphviz(graph_dot(loaded->product, loaded->problem, kind))
-                       : graph_svg(loaded->product, loaded->problem, kind);
+        text = use_dot ? run_graphviz(graph_dot(loaded.product, loaded.problem, kind))
+                       : graph_svg(loaded.product, loaded.problem, kind);
     } else {
         throw UsageError(fmt::format("--format '{}' must be dot or svg", a.format));
     }
@@ -191,6 +168,60 @@ int cmd_graph(const ReportArgs& a, std::ostream& out) {
         out << fmt::format("wrote {}\n", a.out_file);
     }
     return exit_ok;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto source = std::make_shared<ProductSource>();
+    auto json_out = std::make_shared<bool>(false);
+    auto* cmd = app.add_subcommand("check", "Validate a product file and report what it holds");
+    add_product_options(cmd, *source);
+    cmd->add_flag("--json", *json_out, "machine-readable output");
+    cmd->footer("Example: asmplan check data/products/motor_drive.json");
+    table.add(cmd, [source, json_out, &context] { return check(*source, *json_out, context.out); });
+}
+
+void add_eval_command(CLI::App& app, CommandTable& table, Context& context) {
+    struct Args {
+        ProductSource source;
+        std::string sequence;
+        std::vector<std::string> objectives;
+        bool json = false;
+    };
+    auto a = std::make_shared<Args>();
+    auto* cmd = app.add_subcommand("eval", "Evaluate one sequence: counts, choices, every objective");
+    add_product_options(cmd, a->source);
+    cmd->add_option("--sequence,-s", a->sequence, "comma-separated part ids, e.g. 1,2,3")->required();
+    cmd->add_option("--objective,-o", a->objectives, "objective spec (repeatable; default: all presets)");
+    cmd->add_flag("--json", a->json, "machine-readable output");
+    cmd->footer("Example: asmplan eval data/products/motor_drive.json --sequence 1,5,3,2,11,7,8,4,9,12,6,10");
+    table.add(cmd, [a, &context] { return eval(a->source, a->sequence, a->objectives, a->json, context.out); });
+}
+
+void add_report_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<ReportArgs>();
+    auto* cmd = app.add_subcommand("report", "A self-contained HTML report: product, graph, plan, cycle time, comparison");
+    add_product_options(cmd, a->source);
+    cmd->add_option("--plan", a->plan_file, "a JSON file with a sequence (solve --json or plan --json)");
+    cmd->add_option("--compare", a->compare_file, "the JSON of `compare --json --history`");
+    cmd->add_option("--objective,-o", a->objective, "objective spec (default: the plan's or comparison's)");
+    cmd->add_option("--workcell", a->workcell, "workcell JSON for the task plan and cycle time");
+    cmd->add_option("--out", a->out_file, "the HTML file to write")->required();
+    cmd->footer("Example: asmplan report data/products/punching_machine.json --plan plan.json --out report.html");
+    table.add(cmd, [a, &context] { return report(*a, context.out); });
+}
+
+void add_graph_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<ReportArgs>();
+    auto* cmd = app.add_subcommand("graph", "The precedence or liaison graph as Graphviz DOT or SVG");
+    add_product_options(cmd, a->source);
+    cmd->add_option("--format", a->format, "dot or svg")->capture_default_str();
+    cmd->add_option("--kind", a->kind, "precedence or liaison")->capture_default_str();
+    cmd->add_option("--layout", a->layout, "svg layout: auto (Graphviz if installed), graphviz or builtin")->capture_default_str();
+    cmd->add_option("--out", a->out_file, "file to write (default: stdout)");
+    cmd->footer("Example: asmplan graph data/products/motor_drive.json --format svg --out motor.svg");
+    table.add(cmd, [a, &context] { return graph(*a, context.out); });
 }
 
 }  // namespace asmplan::cli

@@ -1,54 +1,57 @@
 // taskplan, program, plan: from a sequence to a robot program and its cycle time.
-#include "cli/commands.hpp"
+#include "cli/common.hpp"
 
-#include "constraints/shell.hpp"
-
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <chrono>
-#include <ctime>
 #include <filesystem>
-#include <cstdlib>
+#include <memory>
 #include <sstream>
-#include <unistd.h>
 
-#include "cli/progress.hpp"
-#include "constraints/feasibility.hpp"
-#include "experiments/compare.hpp"
-#include "kbs/resource_selection.hpp"
-#include "robot/jbi_reader.hpp"
-#include "robot/program_writer.hpp"
-#include "taskplan/cycle_time.hpp"
-#include "taskplan/motion.hpp"
-#include "taskplan/task_plan.hpp"
-#include "taskplan/workcell.hpp"
-#include "io/product_json.hpp"
-#include "io/product_store.hpp"
-#include "io/resource_json.hpp"
+#include "constraints/shell.hpp"
 #include "io/file.hpp"
+#include "io/product_store.hpp"
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
-#include "model/validation.hpp"
-#include "report/html_report.hpp"
-#include "report/precedence_graph.hpp"
-#include "report/table.hpp"
-#include "solvers/registry.hpp"
+#include "robot/jbi_reader.hpp"
 
 namespace asmplan::cli {
 
 using nlohmann::json;
 
-int cmd_taskplan(const ProgramArgs& a, std::ostream& out) {
-    const auto loaded = load(a.source);
-    const Problem& pb = loaded->problem;
-    const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence, a.plan_file));
-    const Workcell cell = workcell_for(loaded->product, a.workcell, a.source);
-    const Metrics m = evaluate(pb, seq, true);
-    if (!m.feasible) throw ValidationError(fmt::format("{}: the sequence is not feasible ({} violations)", loaded->product.source, m.violations));
-    const TaskPlan plan = plan_tasks(pb, seq, m, cell, a.rules);
-    if (!a.out_dir.empty()) write_text_file_atomic(a.out_dir, task_plan_to_json(plan).dump(2) + "\n");
+namespace {
+
+struct TaskplanArgs {
+    ProductSource source;
+    SequenceArgs sequence;
+    std::string workcell, rules, out_file;
+    bool json = false;
+};
+
+struct ProgramArgs {
+    ProductSource source;
+    SequenceArgs sequence;
+    OutputArgs output;
+    std::string rules, check;
+    bool json = false;
+};
+
+struct PlanArgs {
+    ProductSource source;
+    std::string algo = "exact", objective = "auto";
+    std::uint64_t seed = 1;
+    ToolArgs tools;
+    OutputArgs output;
+    bool json = false, save = false;
+};
+
+int taskplan(const TaskplanArgs& a, std::ostream& out) {
+    const CheckedProduct loaded = load(a.source);
+    const Problem& pb = loaded.problem;
+    const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence));
+    const Workcell cell = require_workcell(loaded.product, a.workcell, a.source);
+    const TaskPlan plan = plan_sequence_tasks(pb, seq, cell, a.rules);
+    if (!a.out_file.empty()) write_text_file_atomic(a.out_file, task_plan_to_json(plan).dump(2) + "\n");
     if (a.json) out << task_plan_to_json(plan).dump(2) << "\n";
     else
         out << fmt::format("product '{}', sequence {}: {} tasks, {} tool changes, {} reorientations\n\n", plan.product,
@@ -58,87 +61,134 @@ int cmd_taskplan(const ProgramArgs& a, std::ostream& out) {
     return exit_ok;
 }
 
-int cmd_program(const ProgramArgs& a, std::ostream& out) {
+int program(const ProgramArgs& a, std::ostream& out) {
     if (!a.check.empty()) {
         const JbiJob job = read_jbi_file(a.check);
         out << fmt::format("{}: ok: job {}, {} robot and {} station positions, {} instructions, calls {}\n", a.check, job.name,
                            job.robot_positions, job.station_positions, job.instructions.size(), fmt::join(job.calls, ","));
         return exit_ok;
     }
-    const auto loaded = load(a.source);
-    const Problem& pb = loaded->problem;
-    const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence, a.plan_file));
-    const Workcell cell = workcell_for(loaded->product, a.workcell, a.source);
-    const Pipeline p = run_pipeline(pb, seq, cell, a.dialect, a.date, a.rules);
-    if (a.out_dir.empty()) throw UsageError("--out DIR is required to write the program");
-    write_files(a.out_dir, p.files, out);
-    if (a.json) out << cycle_time_to_json(p.cycle).dump(2) << "\n";
-    else out << cycle_time_report(p.cycle);
+    const CheckedProduct loaded = load(a.source);
+    const Problem& pb = loaded.problem;
+    const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence));
+    ProgramRequest request{require_workcell(loaded.product, a.output.workcell, a.source), a.output.dialect, a.output.date, a.rules};
+    const Execution e = execute_sequence(pb, seq, request);
+    if (a.output.out_dir.empty()) throw UsageError("--out DIR is required to write the program");
+    write_files(a.output.out_dir, e.files, out);
+    if (a.json) out << cycle_time_to_json(e.cycle).dump(2) << "\n";
+    else out << cycle_time_report(e.cycle);
     return exit_ok;
 }
 
-int cmd_plan(const PlanArgs& a, std::ostream& out) {
+int plan(const PlanArgs& a, std::ostream& out) {
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
-    auto loaded = load(a.source);
-    std::string tools_note = "tools as given in the product";
-    if (a.select_tools) {
-        loaded->product = select_tools_for(loaded->product, catalogue_for(a.source, a.catalogue), "", a.mu, a.allow_unassigned);
-        loaded->problem = compile_problem(loaded->product);
-        tools_note = "tools selected by rules/resource-selection.clp";
+    const CheckedProduct loaded = load(a.source);
+    PlanRequest request;
+    if (a.tools.select) {
+        request.catalogue = find_catalogue(a.source, a.tools.catalogue);
+        request.tools = a.tools.request();
     }
-    const Problem& pb = loaded->problem;
-    const Objective objective = make_objective(objective_spec_for(a.objective, pb), pb);
-    SolverOptions options;
-    options.seed = a.seed;
-    const SolveResult r = run_solver(a.algo, pb, objective, StopCondition{}, options);
-    if (r.best.empty() || !r.metrics.feasible) {
-        out << "no feasible sequence found\n";
+    request.solve.algorithm = a.algo;
+    request.solve.objective = a.objective;
+    request.solve.options.seed = a.seed;
+    // The workcell is looked up before the search, so a missing one fails fast.
+    request.program = {require_workcell(loaded.product, a.output.workcell, a.source), a.output.dialect, a.output.date, ""};
+    PlanResult p;
+    try {
+        p = asmplan::plan(loaded.product, request);
+    } catch (const NoFeasibleSequence& e) {
+        out << e.what();
         return exit_no_plan;
     }
-    const Workcell cell = workcell_for(loaded->product, a.workcell, a.source);
-    const Pipeline p = run_pipeline(pb, r.best, cell, a.dialect, a.date, "");
-    if (!a.out_dir.empty()) {
+    const Problem& pb = p.problem;
+    const SolveResult& r = p.solve.result;
+    const Execution& e = p.execution;
+    if (!a.output.out_dir.empty()) {
         std::ostringstream silent;
-        write_files(a.out_dir, p.files, a.json ? silent : out);
-        write_text_file_atomic((std::filesystem::path(a.out_dir) / "taskplan.json").string(), task_plan_to_json(p.tasks).dump(2) + "\n");
+        write_files(a.output.out_dir, e.files, a.json ? silent : out);
+        write_text_file_atomic((std::filesystem::path(a.output.out_dir) / "taskplan.json").string(),
+                               task_plan_to_json(e.tasks).dump(2) + "\n");
     }
     if (a.save) {
         ProductStore store(a.source.db, true);
-        SavedPlan plan = saved_plan(a.source, pb, objective, a.algo, r,
-                                    {{"select_tools", a.select_tools}, {"dialect", a.dialect}, {"cycle_time_s", p.cycle.total}});
-        plan.program = p.files.front().content;
-        store.save_plan(plan);
+        SavedPlan saved = saved_plan(a.source, pb, p.solve,
+                                     {{"select_tools", a.tools.select}, {"dialect", a.output.dialect}, {"cycle_time_s", e.cycle.total}});
+        saved.program = e.files.front().content;
+        store.save_plan(saved);
     }
     if (a.json) {
-        json j = result_to_json(pb, objective, a.algo, r, false);
-        j["tasks"] = task_plan_to_json(p.tasks)["tasks"];
-        j["cycle_time"] = cycle_time_to_json(p.cycle);
+        json j = result_to_json(pb, p.solve.objective, a.algo, r, false);
+        j["tasks"] = task_plan_to_json(e.tasks)["tasks"];
+        j["cycle_time"] = cycle_time_to_json(e.cycle);
         json files = json::array();
-        for (const auto& f : p.files) files.push_back(f.name);
+        for (const auto& f : e.files) files.push_back(f.name);
         j["program_files"] = files;
-        j["dialect"] = a.dialect;
+        j["dialect"] = a.output.dialect;
         out << j.dump(2) << "\n";
         return exit_ok;
     }
-    out << fmt::format("product '{}' ({} parts), {}\n", loaded->product.name, pb.n, tools_note);
-    out << fmt::format("sequence ({}, {}, {}): {}\n", a.algo, objective.spec, to_string(r.status), join_ids(r.best));
+    out << fmt::format("product '{}' ({} parts), {}\n", p.product.name, pb.n,
+                       p.selection ? "tools selected by rules/resource-selection.clp" : "tools as given in the product");
+    out << fmt::format("sequence ({}, {}, {}): {}\n", a.algo, p.solve.objective.spec, to_string(r.status), join_ids(r.best));
     out << fmt::format("  direction changes {}, tool changes {}, stability index {}\n", r.metrics.direction_changes,
                        r.metrics.tool_changes, r.metrics.stability_index);
     if (pb.is_shell()) {
-        const Metrics m = evaluate(pb, r.best, true);
+        const Metrics& m = e.metrics;
         std::vector<std::string> steps;
         for (std::size_t k = 0; k < m.steps.size(); ++k)
             steps.push_back(fmt::format("{} {}", m.steps[k].part,
-                                        shell_direction_notation(pb, m.steps[k].part - 1,
-                                                                 direction_bit(m.steps[k].direction), k == 0)));
-        out << fmt::format("  directions (seeds/002): {}\n  redirections D {}, subassembly separations G {}\n",
-                           fmt::join(steps, ", "), m.direction_changes, m.separations);
+                                        shell_direction_notation(pb, m.steps[k].part - 1, direction_bit(m.steps[k].direction), k == 0)));
+        out << fmt::format("  directions (seeds/002): {}\n  redirections D {}, subassembly separations G {}\n", fmt::join(steps, ", "),
+                           m.direction_changes, m.separations);
     }
-    out << fmt::format("task plan: {} tasks, {} tool changes, {} fixture reorientations\n", p.tasks.tasks.size(),
-                       p.tasks.count("tool-change"), p.tasks.count("reorient-fixture") + p.tasks.count("reorient-wrist"));
-    out << fmt::format("robot program ({}): {} file(s), main job {}\n", a.dialect, p.files.size(), p.files.front().name);
-    out << cycle_time_report(p.cycle);
+    out << fmt::format("task plan: {} tasks, {} tool changes, {} fixture reorientations\n", e.tasks.tasks.size(),
+                       e.tasks.count("tool-change"), e.tasks.count("reorient-fixture") + e.tasks.count("reorient-wrist"));
+    out << fmt::format("robot program ({}): {} file(s), main job {}\n", a.output.dialect, e.files.size(), e.files.front().name);
+    out << cycle_time_report(e.cycle);
     return exit_ok;
+}
+
+}  // namespace
+
+void add_taskplan_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<TaskplanArgs>();
+    auto* cmd = app.add_subcommand("taskplan", "The task-level plan of a sequence (rules/task-planning.clp)");
+    add_product_options(cmd, a->source);
+    add_sequence_options(cmd, a->sequence);
+    cmd->add_option("--workcell", a->workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
+    cmd->add_option("--rules", a->rules, "task-planning rule file");
+    cmd->add_option("--out", a->out_file, "write the task plan JSON to this file");
+    cmd->add_flag("--json", a->json, "machine-readable output");
+    cmd->footer("Example: asmplan taskplan data/products/fourteen_component.json --sequence 1,2,3,4,5,6,7,8,9,10,11,12,13,14");
+    table.add(cmd, [a, &context] { return taskplan(*a, context.out); });
+}
+
+void add_program_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<ProgramArgs>();
+    auto* cmd = app.add_subcommand("program", "Write the robot program of a sequence, or check a .JBI job");
+    add_product_options(cmd, a->source);
+    add_sequence_options(cmd, a->sequence);
+    add_output_options(cmd, a->output, "directory for the program files");
+    cmd->add_option("--rules", a->rules, "task-planning rule file");
+    cmd->add_option("--check", a->check, "validate an INFORM .JBI file instead");
+    cmd->add_flag("--json", a->json, "machine-readable cycle time");
+    cmd->footer("Example: asmplan program data/products/punching_machine.json --plan plan.json --dialect inform --out jobs/");
+    table.add(cmd, [a, &context] { return program(*a, context.out); });
+}
+
+void add_plan_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<PlanArgs>();
+    auto* cmd = app.add_subcommand("plan", "The whole pipeline: tools, sequence, task plan, robot program, cycle time");
+    add_product_options(cmd, a->source);
+    cmd->add_option("--algo,-a", a->algo, "sequencing algorithm")->capture_default_str();
+    cmd->add_option("--objective,-o", a->objective, "objective spec; auto: song for a shell product, else lakshman")->capture_default_str();
+    cmd->add_option("--seed", a->seed, "random seed")->capture_default_str()->check(seed_validator());
+    add_tool_options(cmd, a->tools, false);
+    add_output_options(cmd, a->output, "directory for the program files and taskplan.json");
+    cmd->add_flag("--save", a->save, "save the plan (with its program) in the database given by --db");
+    cmd->add_flag("--json", a->json, "machine-readable output");
+    cmd->footer("Example: asmplan plan --db build/asmplan.db --product punching_machine --select-tools --out jobs/");
+    table.add(cmd, [a, &context] { return plan(*a, context.out); });
 }
 
 }  // namespace asmplan::cli

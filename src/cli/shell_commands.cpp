@@ -1,10 +1,11 @@
 // subassemblies, relations: the enclosed-shell views of a product (seeds/002).
-#include "cli/commands.hpp"
+#include "cli/common.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <memory>
 #include <set>
 
 #include "constraints/relation_matrix.hpp"
@@ -12,7 +13,7 @@
 #include "constraints/subassembly_identification.hpp"
 #include "io/product_json.hpp"
 #include "model/errors.hpp"
-#include "report/table.hpp"
+#include "util/text_table.hpp"
 
 namespace asmplan::cli {
 
@@ -34,10 +35,8 @@ json group_json(const Subassembly& s) {
     return {{"name", s.name}, {"kind", std::string(to_string(s.kind))}, {"parts", s.parts}};
 }
 
-}  // namespace
-
-int cmd_subassemblies(const ProductSource& source, bool as_json, const std::string& write, std::ostream& out) {
-    const Product product = read_source(source);
+int subassemblies(const ProductSource& source, bool as_json, const std::string& write, std::ostream& out) {
+    const Product product = read_product(source);
     require_shell(product, "subassemblies");
     const SubassemblyIdentification found = identify_subassemblies(product);
     if (!write.empty()) {
@@ -116,8 +115,8 @@ int cmd_subassemblies(const ProductSource& source, bool as_json, const std::stri
     return exit_ok;
 }
 
-int cmd_relations(const ProductSource& source, bool built, bool as_json, std::ostream& out) {
-    const Product product = read_source(source);
+int relations(const ProductSource& source, bool built, bool as_json, std::ostream& out) {
+    const Product product = read_product(source);
     const ShellModel& shell = require_shell(product, "relations");
     Product for_building = product;
     for_building.shell->relation_matrix.clear();
@@ -165,6 +164,38 @@ int cmd_relations(const ProductSource& source, bool built, bool as_json, std::os
                                fmt::join(differences, "\n  "));
     }
     return exit_ok;
+}
+
+}  // namespace
+
+void add_subassemblies_command(CLI::App& app, CommandTable& table, Context& context) {
+    struct Args {
+        ProductSource source;
+        bool json = false;
+        std::string write;
+    };
+    auto a = std::make_shared<Args>();
+    auto* cmd = app.add_subcommand("subassemblies",
+                                   "Identify the axial and radial subassemblies of an enclosed-shell product (seeds/002)");
+    add_product_options(cmd, a->source);
+    cmd->add_flag("--json", a->json, "machine-readable output");
+    cmd->add_option("--write", a->write, "write the product with the identified subassemblies (replacing its own) to this JSON file");
+    cmd->footer("Example: asmplan subassemblies data/products/rocker_arm.json");
+    table.add(cmd, [a, &context] { return subassemblies(a->source, a->json, a->write, context.out); });
+}
+
+void add_relations_command(CLI::App& app, CommandTable& table, Context& context) {
+    struct Args {
+        ProductSource source;
+        bool built = false, json = false;
+    };
+    auto a = std::make_shared<Args>();
+    auto* cmd = app.add_subcommand("relations", "The assembly relation matrix of an enclosed-shell product");
+    add_product_options(cmd, a->source);
+    cmd->add_flag("--built", a->built, "show the matrix built from the model, not the given one");
+    cmd->add_flag("--json", a->json, "machine-readable output");
+    cmd->footer("Example: asmplan relations data/products/rocker_arm.json --built");
+    table.add(cmd, [a, &context] { return relations(a->source, a->built, a->json, context.out); });
 }
 
 }  // namespace asmplan::cli

@@ -1,37 +1,15 @@
 // solve, compare, algorithms, objectives: the sequencing commands.
-#include "cli/commands.hpp"
+#include "cli/common.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <chrono>
-#include <ctime>
-#include <filesystem>
-#include <cstdlib>
+#include <memory>
 #include <sstream>
-#include <unistd.h>
 
 #include "cli/progress.hpp"
-#include "constraints/feasibility.hpp"
-#include "experiments/compare.hpp"
-#include "kbs/resource_selection.hpp"
-#include "robot/jbi_reader.hpp"
-#include "robot/program_writer.hpp"
-#include "taskplan/cycle_time.hpp"
-#include "taskplan/motion.hpp"
-#include "taskplan/task_plan.hpp"
-#include "taskplan/workcell.hpp"
-#include "io/product_json.hpp"
-#include "io/product_store.hpp"
-#include "io/resource_json.hpp"
-#include "io/file.hpp"
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
-#include "model/validation.hpp"
-#include "report/html_report.hpp"
-#include "report/precedence_graph.hpp"
-#include "report/table.hpp"
 #include "solvers/registry.hpp"
 
 namespace asmplan::cli {
@@ -57,10 +35,32 @@ private:
     const StopCondition& stop_;
 };
 
+struct SolveArgs {
+    ProductSource source;
+    ToolArgs tools;
+    std::string algo = "exact", objective = "auto", preset;
+    std::vector<std::string> params;
+    std::uint64_t seed = 1;
+    int list = 0;
+    double seconds = 0;
+    std::uint64_t evaluations = 0, iterations = 0;
+    bool json = false, history = false, save = false;
+};
+
+struct CompareArgs {
+    ProductSource source;
+    std::string algos = "cs,ihs,ga", objective = "auto", preset, sweep;
+    std::vector<std::string> params;
+    int runs = 30, threads = 1;
+    std::uint64_t seed = 1;
+    double seconds = 0;
+    std::uint64_t evaluations = 0;
+    bool json = false, history = false;
+};
+
 SolverOptions solver_options(const SolveArgs& a) {
     SolverOptions o;
     o.seed = a.seed;
-    o.threads = a.threads;
     o.preset = a.preset;
     o.max_solutions = a.list;
     for (const auto& kv : a.params) {
@@ -71,30 +71,32 @@ SolverOptions solver_options(const SolveArgs& a) {
     return o;
 }
 
-}  // namespace
-
-int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
+int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
-    auto loaded = load(a.source);
-    if (a.select_tools) {
-        loaded->product = select_tools_for(loaded->product, catalogue_for(a.source, a.catalogue), a.rules, a.mu,
-                                           a.allow_unassigned);
-        loaded->problem = compile_problem(loaded->product);
+    CheckedProduct loaded = load(a.source);
+    if (a.tools.select) {
+        loaded.product = select_tools(loaded.product, find_catalogue(a.source, a.tools.catalogue), a.tools.request()).product;
+        loaded.problem = compile_problem(loaded.product);
     }
-    const Problem& pb = loaded->problem;
-    const Objective objective = make_objective(objective_spec_for(a.objective, pb), pb);
-    StopCondition stop;
-    stop.max_seconds = a.seconds;
-    stop.max_evaluations = a.evaluations;
-    stop.max_iterations = a.iterations;
+    const Problem& pb = loaded.problem;
+    SolveRequest request;
+    request.algorithm = a.algo;
+    request.objective = a.objective;
+    request.options = solver_options(a);
+    request.stop.max_seconds = a.seconds;
+    request.stop.max_evaluations = a.evaluations;
+    request.stop.max_iterations = a.iterations;
     ProgressBar bar(err, show_progress && !a.json);
-    SolveProgress progress(bar, stop);
-    const SolveResult r = run_solver(a.algo, pb, objective, stop, solver_options(a), &progress);
+    SolveProgress progress(bar, request.stop);
+    request.observer = &progress;
+    const SolveOutcome outcome = asmplan::solve(pb, request);
+    const SolveResult& r = outcome.result;
+    const Objective& objective = outcome.objective;
     bar.finish();
     std::int64_t saved = 0;
     if (a.save && !r.best.empty()) {
         ProductStore store(a.source.db, true);
-        const SavedPlan plan = saved_plan(a.source, pb, objective, a.algo, r,
+        const SavedPlan plan = saved_plan(a.source, pb, outcome,
                                           {{"preset", a.preset}, {"params", a.params}, {"time_limit", a.seconds},
                                            {"max_evaluations", a.evaluations}, {"max_iterations", a.iterations}});
         saved = store.save_plan(plan);
@@ -102,7 +104,7 @@ int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool sho
     if (a.json) {
         out << result_to_json(pb, objective, a.algo, r, a.history).dump(2) << "\n";
     } else {
-        out << fmt::format("product '{}', algorithm {}, objective {} ({})\n", loaded->product.name, a.algo,
+        out << fmt::format("product '{}', algorithm {}, objective {} ({})\n", loaded.product.name, a.algo,
                            objective.spec, objective.formula);
         out << fmt::format("status: {}{}\n", to_string(r.status), r.message.empty() ? "" : " — " + r.message);
         if (!r.best.empty()) {
@@ -127,18 +129,15 @@ int cmd_solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool sho
     return r.best.empty() || !r.metrics.feasible ? exit_no_plan : exit_ok;
 }
 
-int cmd_compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
-    const auto loaded = load(a.source);
-    const Problem& pb = loaded->problem;
-    const Objective objective = make_objective(objective_spec_for(a.objective, pb), pb);
-    CompareConfig config;
+int compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
+    const CheckedProduct loaded = load(a.source);
+    const Problem& pb = loaded.problem;
+    CompareRequest request;
+    request.objective = a.objective;
+    CompareConfig& config = request.config;
     std::stringstream list(a.algos);
     std::string id;
-    while (std::getline(list, id, ',')) {
-        find_solver(id);
-        config.algorithms.push_back(id);
-    }
-    if (config.algorithms.empty()) throw UsageError("--algos: no algorithm given");
+    while (std::getline(list, id, ',')) config.algorithms.push_back(id);
     config.runs = a.runs;
     config.base_seed = a.seed;
     config.threads = a.threads;
@@ -147,22 +146,25 @@ int cmd_compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool
     config.stop.max_seconds = a.seconds;
     config.stop.max_evaluations = a.evaluations;
     ProgressBar bar(err, show_progress && !a.json);
-    auto progress = [&](int done, int total, double best) {
+    request.progress = [&](int done, int total, double best) {
         bar.update(static_cast<double>(done) / total, fmt::format("{:.6g} ({}/{} runs)", best, done, total));
     };
     if (!a.sweep.empty()) {
-        const auto rows = run_sweep(pb, objective, config, a.sweep, progress);
+        for (const auto& algo : config.algorithms) find_solver(algo);
+        if (config.algorithms.empty()) throw UsageError("--algos: no algorithm given");
+        const Objective objective = make_objective(resolve_objective_spec(a.objective, pb), pb);
+        const auto rows = run_sweep(pb, objective, config, a.sweep, request.progress);
         bar.finish();
         out << (a.json ? sweep_to_json(a.sweep, rows).dump(2) + "\n" : format_sweep(a.sweep, objective, rows));
         return exit_ok;
     }
-    const CompareReport report = run_comparison(pb, objective, config, progress);
+    const CompareOutcome outcome = asmplan::compare(pb, request);
     bar.finish();
-    out << (a.json ? comparison_to_json(pb, report, a.history).dump(2) + "\n" : format_comparison(report));
+    out << (a.json ? comparison_to_json(pb, outcome.report, a.history).dump(2) + "\n" : format_comparison(outcome.report));
     return exit_ok;
 }
 
-int cmd_algorithms(bool as_json, std::ostream& out) {
+int algorithms(bool as_json, std::ostream& out) {
     json list = json::array();
     std::string text;
     for (const auto& info : solver_registry()) {
@@ -198,7 +200,7 @@ int cmd_algorithms(bool as_json, std::ostream& out) {
     return exit_ok;
 }
 
-int cmd_objectives(bool as_json, std::ostream& out) {
+int objectives(bool as_json, std::ostream& out) {
     json list = json::array();
     std::string text;
     for (const auto& p : objective_presets()) {
@@ -212,6 +214,67 @@ int cmd_objectives(bool as_json, std::ostream& out) {
     }
     out << (as_json ? list.dump(2) + "\n" : text);
     return exit_ok;
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<SolveArgs>();
+    auto* cmd = app.add_subcommand("solve", "Find the best sequence with an algorithm");
+    add_product_options(cmd, a->source);
+    cmd->add_flag("--save", a->save, "save the plan in the database given by --db");
+    add_tool_options(cmd, a->tools, true);
+    cmd->add_option("--algo,-a", a->algo, "algorithm id (see `asmplan algorithms`)")->capture_default_str();
+    cmd->add_option("--objective,-o", a->objective, "objective spec NAME[:key=value,...]; auto: song for a shell product, else lakshman")
+        ->capture_default_str();
+    cmd->add_option("--param,-p", a->params, "algorithm parameter key=value (repeatable)");
+    cmd->add_option("--preset", a->preset, "named parameter preset, e.g. paper");
+    cmd->add_option("--seed", a->seed, "random seed")->capture_default_str()->check(seed_validator());
+    cmd->add_option("--list", a->list, "exact: list up to N optimal sequences")->check(CLI::Range(0, 1000000));
+    cmd->add_option("--time-limit", a->seconds, "stop after this many seconds (0: none)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--max-evaluations", a->evaluations, "stop after this many evaluations (0: none)");
+    cmd->add_option("--max-iterations", a->iterations, "stop after this many iterations (0: none)");
+    cmd->add_flag("--history", a->history, "include the convergence history in --json output");
+    cmd->add_flag("--json", a->json, "machine-readable output");
+    cmd->footer("Example: asmplan solve data/products/punching_machine.json --algo exact --objective lakshman --list 5");
+    table.add(cmd, [a, &context] { return solve(*a, context.out, context.err, context.show_progress()); });
+}
+
+void add_compare_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto a = std::make_shared<CompareArgs>();
+    auto* cmd = app.add_subcommand("compare", "Run several algorithms many times: the table of seeds/000 Table 2");
+    add_product_options(cmd, a->source);
+    cmd->add_option("--algos", a->algos, "comma-separated algorithm ids")->capture_default_str();
+    cmd->add_option("--objective,-o", a->objective, "objective spec NAME[:key=value,...]; auto: song for a shell product, else lakshman")
+        ->capture_default_str();
+    cmd->add_option("--runs", a->runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));
+    cmd->add_option("--seed", a->seed, "seed of run 0; run r uses seed + r")->capture_default_str()->check(seed_validator());
+    cmd->add_option("--threads", a->threads, "worker threads (results do not depend on it)")->check(CLI::Range(1, 256));
+    cmd->add_option("--param,-p", a->params, "key=value for every algorithm that has it, or algo.key=value");
+    cmd->add_option("--preset", a->preset, "preset for every algorithm that has it, e.g. paper");
+    cmd->add_option("--sweep", a->sweep, "key=v1,v2,...: a parameter sweep (seeds/000 Table 1)");
+    cmd->add_option("--time-limit", a->seconds, "per run, seconds (0: none)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--max-evaluations", a->evaluations, "per run (0: none)");
+    cmd->add_flag("--history", a->history, "include convergence histories in --json output");
+    cmd->add_flag("--json", a->json, "machine-readable output with every run");
+    cmd->footer("Example: asmplan compare data/products/punching_machine.json --algos cs,ihs,ga --runs 30 --threads 2");
+    table.add(cmd, [a, &context] { return compare(*a, context.out, context.err, context.show_progress()); });
+}
+
+void add_algorithms_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto json_out = std::make_shared<bool>(false);
+    auto* cmd = app.add_subcommand("algorithms", "List the algorithms, their parameters and papers");
+    cmd->add_flag("--json", *json_out, "machine-readable output");
+    cmd->footer("Example: asmplan algorithms --json");
+    table.add(cmd, [json_out, &context] { return algorithms(*json_out, context.out); });
+}
+
+void add_objectives_command(CLI::App& app, CommandTable& table, Context& context) {
+    auto json_out = std::make_shared<bool>(false);
+    auto* cmd = app.add_subcommand("objectives", "List the objective presets and their parameters");
+    cmd->add_flag("--json", *json_out, "machine-readable output");
+    cmd->footer("Example: asmplan objectives");
+    table.add(cmd, [json_out, &context] { return objectives(*json_out, context.out); });
 }
 
 }  // namespace asmplan::cli

@@ -9,7 +9,7 @@ namespace asmplan {
 
 Problem compile_problem(const Product& product) {
     Problem pb;
-    pb.product = &product;
+    pb.product = std::make_shared<const Product>(product);
     pb.n = product.size();
     const auto n = static_cast<std::size_t>(pb.n);
     pb.predecessors.assign(n, 0);

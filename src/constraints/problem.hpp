@@ -11,6 +11,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,9 @@ inline PartMask bit_of(int part_index) { return PartMask{1} << part_index; }
 inline int popcount(PartMask m) { return std::popcount(m); }
 
 struct Problem {
-    const Product* product = nullptr;
+    // The product it was compiled from, owned and immutable: a Problem is a value that stays
+    // valid when the Product it came from is changed or gone, and copies share it.
+    std::shared_ptr<const Product> product;
     int n = 0;
     std::vector<PartMask> predecessors;          // precedence: parts required before part i
     std::vector<std::uint8_t> direction_mask;    // candidate directions of part i

@@ -11,7 +11,7 @@
 
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
-#include "report/table.hpp"
+#include "util/text_table.hpp"
 
 namespace asmplan {
 
@@ -22,7 +22,6 @@ bool same_value(double a, double b) { return std::fabs(a - b) <= 1e-9 * (1 + std
 // The options of one algorithm: the shared preset (if it has one) and the parameters meant for it.
 SolverOptions options_for(const SolverInfo& info, const CompareConfig& config) {
     SolverOptions o;
-    o.threads = 1;
     if (!config.preset.empty())
         for (const auto& p : info.presets)
             if (p.name == config.preset) o.preset = config.preset;

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "io/product_json.hpp"
+#include "io/workcell_json.hpp"
 #include "model/validation.hpp"
 
 namespace asmplan {

@@ -14,7 +14,7 @@
 #include "io/sqlite.hpp"
 #include "model/product.hpp"
 #include "model/resource.hpp"
-#include "taskplan/workcell.hpp"
+#include "model/workcell.hpp"
 
 namespace asmplan {
 

@@ -8,18 +8,9 @@
 #include <map>
 
 #include "kbs/clips_engine.hpp"
+#include "util/data_paths.hpp"
 
 namespace asmplan {
-
-std::string default_rules_dir() {
-    if (const char* env = std::getenv("ASMPLAN_RULES_DIR")) return env;
-    return ASMPLAN_SOURCE_RULES_DIR;
-}
-
-std::string default_data_dir() {
-    if (const char* env = std::getenv("ASMPLAN_DATA_DIR")) return env;
-    return ASMPLAN_SOURCE_DATA_DIR;
-}
 
 bool SelectionResult::all_assigned() const {
     return std::all_of(parts.begin(), parts.end(), [](const PartSelection& p) { return !p.candidates.empty(); });

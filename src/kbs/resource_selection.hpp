@@ -44,9 +44,4 @@ SelectionResult select_resources(const Product& product, const ResourceCatalogue
 // parts keep their tools.
 Product apply_selection(const Product& product, const SelectionResult& selection);
 
-// Where the bundled knowledge and data live (the source tree, or ASMPLAN_RULES_DIR /
-// ASMPLAN_DATA_DIR from the environment).
-std::string default_rules_dir();
-std::string default_data_dir();
-
 }  // namespace asmplan

@@ -9,47 +9,6 @@
 
 namespace asmplan {
 
-const std::vector<ObjectivePreset>& objective_presets() {
-    static const std::vector<ObjectivePreset> presets{
-        {"mishra-deb", "seeds/000 eq. 3 (maximise)",
-         "FF = w1(n-1-n_d)/(n-1) + w2(n-1-n_t)/(n-1) + w3 B + w4 SI/(2n-2) + 1/(FV/n+1)",
-         {{"w1", 0.25, "weight of direction changes"},
-          {"w2", 0.25, "weight of tool changes"},
-          {"w3", 0.1, "weight of the base part coming first"},
-          {"w4", 0.4, "weight of the stability index"}}},
-        {"murali", "seeds/001 eq. 1-3 (minimise)",
-         "f = w n_d + (1-w) n_t, plus n*FV so that no infeasible sequence ranks before a feasible one",
-         {{"w", 0.5, "weight of direction changes (1 gives eq. 3: directions only)"}}},
-        {"lakshman", "seeds/003 GA fitness (minimise)",
-         "0.0005 (n_t + n_d) when feasible, else 0.01 FV (as in the paper's code)",
-         {}},
-        {"song", "seeds/002 eq. 5 (minimise)",
-         "S = w1 D + w2 G + 1 with D direction changes and G subassembly separations, plus n*FV",
-         {{"w1", 1.0, "weight of redirections D"}, {"w2", 1.0, "weight of separations G"}}},
-        {"shan", "seeds/004 eq. 1 (minimise)",
-         "E = (2.5 - N_p/N)^g (2N + k_t n_t + k_d n_d + k_l n_l), g = 1 if feasible else -1",
-         {{"k_t", 1.0, "weight of tool changes"},
-          {"k_d", 1.0, "weight of direction changes"},
-          {"k_l", 1.0, "weight of operation-type changes"}}},
-        {"weighted", "beyond the papers (minimise)",
-         "direction n_d + tool n_t + operation n_l - stability SI + base (1-B) + transition travel "
-         "+ separation G + violation FV",
-         {{"direction", 1.0, "per direction change"},
-          {"tool", 1.0, "per tool change"},
-          {"operation", 0.0, "per operation-type change"},
-          {"stability", 0.0, "per unit of stability index (subtracted)"},
-          {"base", 0.0, "when the base part is not first"},
-          {"transition", 0.0, "per unit of transition cost (robot travel)"},
-          {"separation", 0.0, "per subassembly separation"},
-          {"violation", 100.0, "per feasibility violation"}}},
-        {"lexicographic", "beyond the papers (minimise)",
-         "violations first, then the keys of order=KEY>KEY>... (default "
-         "direction_changes+tool_changes>-stability_index)",
-         {}},
-    };
-    return presets;
-}
-
 namespace {
 
 struct Spec {
@@ -117,9 +76,11 @@ int metric_count(const Metrics& m, const std::string& name) {
     return 0;
 }
 
-Objective make_lexicographic(const Spec& spec, const std::string& text, const Problem& pb) {
+Objective build_lexicographic(const ObjectiveArguments& a) {
+    const Problem& pb = a.problem;
+    const std::string& text = a.spec;
     std::string order = "direction_changes+tool_changes>-stability_index";
-    for (const auto& [key, value] : spec.values) {
+    for (const auto& [key, value] : a.text) {
         if (key != "order")
             throw UsageError(fmt::format("objective 'lexicographic' has no parameter '{}' (parameters: order)", key));
         order = value;
@@ -197,7 +158,140 @@ Objective make_lexicographic(const Spec& spec, const std::string& text, const Pr
     return o;
 }
 
+Objective build_mishra_deb(const ObjectiveArguments& a) {
+    const auto& v = a.values;
+    const double n = a.problem.n, n1 = std::max(1.0, n - 1);
+    const double w1 = v.at("w1"), w2 = v.at("w2"), w3 = v.at("w3"), w4 = v.at("w4");
+    Objective o;
+    o.sense = Sense::Maximize;
+    o.formula = fmt::format("FF = {}(n-1-n_d)/(n-1) + {}(n-1-n_t)/(n-1) + {} B + {} SI/(2n-2) + 1/(FV/n+1)", w1, w2, w3, w4);
+    o.value = [=](const Metrics& m) {
+        return w1 * (n1 - m.direction_changes) / n1 + w2 * (n1 - m.tool_changes) / n1 + w3 * m.base_first +
+               w4 * m.stability_index / (2 * n1) + 1.0 / (m.violations / n + 1.0);
+    };
+    o.weights.direction = w1 / n1;
+    o.weights.tool = w2 / n1;
+    o.weights.base_first = w3;
+    o.weights.stability = w4 / (2 * n1);
+    return o;
+}
+
+Objective build_murali(const ObjectiveArguments& a) {
+    const double w = a.values.at("w"), n = a.problem.n;
+    if (w > 1) throw UsageError(fmt::format("objective 'murali': w must lie in [0, 1]; got {}", w));
+    Objective o;
+    o.formula = fmt::format("f = {} n_d + {} n_t (+ n FV)", w, 1 - w);
+    o.value = [=](const Metrics& m) { return w * m.direction_changes + (1 - w) * m.tool_changes + n * m.violations; };
+    o.weights.direction = w;
+    o.weights.tool = 1 - w;
+    return o;
+}
+
+Objective build_lakshman(const ObjectiveArguments&) {
+    Objective o;
+    o.formula = "0.0005 (n_t + n_d) if feasible else 0.01 FV";
+    o.value = [](const Metrics& m) {
+        return m.feasible ? 0.0005 * (m.tool_changes + m.direction_changes) : 0.01 * m.violations;
+    };
+    o.weights.direction = o.weights.tool = 0.0005;
+    return o;
+}
+
+Objective build_song(const ObjectiveArguments& a) {
+    const double w1 = a.values.at("w1"), w2 = a.values.at("w2"), n = a.problem.n;
+    Objective o;
+    o.formula = fmt::format("S = {} D + {} G + 1 (+ n FV)", w1, w2);
+    o.value = [=](const Metrics& m) { return w1 * m.direction_changes + w2 * m.separations + 1 + n * m.violations; };
+    o.weights.direction = w1;
+    o.weights.separation = w2;
+    return o;
+}
+
+Objective build_shan(const ObjectiveArguments& a) {
+    const double kt = a.values.at("k_t"), kd = a.values.at("k_d"), kl = a.values.at("k_l"), n = a.problem.n;
+    Objective o;
+    o.formula = fmt::format("E = (2.5 - N_p/N)^g (2N + {} n_t + {} n_d + {} n_l)", kt, kd, kl);
+    o.value = [=](const Metrics& m) {
+        const double g = m.feasible ? 1.0 : -1.0;
+        return std::pow(2.5 - m.feasible_prefix / n, g) *
+               (2 * n + kt * m.tool_changes + kd * m.direction_changes + kl * m.operation_changes);
+    };
+    o.weights.tool = kt;
+    o.weights.direction = kd;
+    o.weights.operation = kl;
+    return o;
+}
+
+Objective build_weighted(const ObjectiveArguments& a) {
+    const auto& v = a.values;
+    LinearWeights lw;
+    lw.direction = v.at("direction");
+    lw.tool = v.at("tool");
+    lw.operation = v.at("operation");
+    lw.stability = v.at("stability");
+    lw.transition = v.at("transition");
+    lw.separation = v.at("separation");
+    const double base = v.at("base"), violation = v.at("violation");
+    lw.base_first = base;
+    Objective o;
+    o.formula = fmt::format("{} n_d + {} n_t + {} n_l - {} SI + {} (1-B) + {} travel + {} G + {} FV", lw.direction, lw.tool,
+                            lw.operation, lw.stability, base, lw.transition, lw.separation, violation);
+    o.weights = lw;
+    o.value = [=](const Metrics& m) { return lw.of(m) + base + violation * m.violations; };
+    return o;
+}
+
 }  // namespace
+
+const std::vector<ObjectivePreset>& objective_presets() {
+    static const std::vector<ObjectivePreset> presets{
+        {"mishra-deb", "seeds/000 eq. 3 (maximise)",
+         "FF = w1(n-1-n_d)/(n-1) + w2(n-1-n_t)/(n-1) + w3 B + w4 SI/(2n-2) + 1/(FV/n+1)",
+         {{"w1", 0.25, "weight of direction changes"},
+          {"w2", 0.25, "weight of tool changes"},
+          {"w3", 0.1, "weight of the base part coming first"},
+          {"w4", 0.4, "weight of the stability index"}},
+         build_mishra_deb},
+        {"murali", "seeds/001 eq. 1-3 (minimise)",
+         "f = w n_d + (1-w) n_t, plus n*FV so that no infeasible sequence ranks before a feasible one",
+         {{"w", 0.5, "weight of direction changes (1 gives eq. 3: directions only)"}},
+         build_murali},
+        {"lakshman", "seeds/003 GA fitness (minimise)",
+         "0.0005 (n_t + n_d) when feasible, else 0.01 FV (as in the paper's code)",
+         {},
+         build_lakshman},
+        {"song", "seeds/002 eq. 5 (minimise)",
+         "S = w1 D + w2 G + 1 with D direction changes and G subassembly separations, plus n*FV",
+         {{"w1", 1.0, "weight of redirections D"}, {"w2", 1.0, "weight of separations G"}},
+         build_song},
+        {"shan", "seeds/004 eq. 1 (minimise)",
+         "E = (2.5 - N_p/N)^g (2N + k_t n_t + k_d n_d + k_l n_l), g = 1 if feasible else -1",
+         {{"k_t", 1.0, "weight of tool changes"},
+          {"k_d", 1.0, "weight of direction changes"},
+          {"k_l", 1.0, "weight of operation-type changes"}},
+         build_shan},
+        {"weighted", "beyond the papers (minimise)",
+         "direction n_d + tool n_t + operation n_l - stability SI + base (1-B) + transition travel "
+         "+ separation G + violation FV",
+         {{"direction", 1.0, "per direction change"},
+          {"tool", 1.0, "per tool change"},
+          {"operation", 0.0, "per operation-type change"},
+          {"stability", 0.0, "per unit of stability index (subtracted)"},
+          {"base", 0.0, "when the base part is not first"},
+          {"transition", 0.0, "per unit of transition cost (robot travel)"},
+          {"separation", 0.0, "per subassembly separation"},
+          {"violation", 100.0, "per feasibility violation"}},
+         build_weighted},
+        {"lexicographic", "beyond the papers (minimise)",
+         "violations first, then the keys of order=KEY>KEY>... (default "
+         "direction_changes+tool_changes>-stability_index)",
+         {},
+         build_lexicographic,
+         false},
+    };
+    return presets;
+}
+
 
 Objective make_objective(const std::string& text, const Problem& pb) {
     const Spec spec = parse_spec(text);
@@ -209,73 +303,11 @@ Objective make_objective(const std::string& text, const Problem& pb) {
         for (const auto& p : objective_presets()) known += (known.empty() ? "" : ", ") + p.id;
         throw UsageError(fmt::format("unknown objective '{}' (objectives: {})", spec.name, known));
     }
-    if (preset->id == "lexicographic") return make_lexicographic(spec, text, pb);
-    const auto v = resolve(*preset, spec);
-    const double n = pb.n;
-    const double n1 = std::max(1.0, n - 1);
-    Objective o;
+    ObjectiveArguments args{*preset, text, preset->numeric_params ? resolve(*preset, spec) : std::map<std::string, double>{},
+                            spec.values, pb};
+    Objective o = preset->build(args);
     o.id = preset->id;
     o.spec = text;
-    if (o.id == "mishra-deb") {
-        const double w1 = v.at("w1"), w2 = v.at("w2"), w3 = v.at("w3"), w4 = v.at("w4");
-        o.sense = Sense::Maximize;
-        o.formula = fmt::format("FF = {}(n-1-n_d)/(n-1) + {}(n-1-n_t)/(n-1) + {} B + {} SI/(2n-2) + 1/(FV/n+1)", w1,
-                                w2, w3, w4);
-        o.value = [=](const Metrics& m) {
-            return w1 * (n1 - m.direction_changes) / n1 + w2 * (n1 - m.tool_changes) / n1 + w3 * m.base_first +
-                   w4 * m.stability_index / (2 * n1) + 1.0 / (m.violations / n + 1.0);
-        };
-        o.weights.direction = w1 / n1;
-        o.weights.tool = w2 / n1;
-        o.weights.base_first = w3;
-        o.weights.stability = w4 / (2 * n1);
-    } else if (o.id == "murali") {
-        const double w = v.at("w");
-        if (w > 1) throw UsageError(fmt::format("objective 'murali': w must lie in [0, 1]; got {}", w));
-        o.formula = fmt::format("f = {} n_d + {} n_t (+ n FV)", w, 1 - w);
-        o.value = [=](const Metrics& m) {
-            return w * m.direction_changes + (1 - w) * m.tool_changes + n * m.violations;
-        };
-        o.weights.direction = w;
-        o.weights.tool = 1 - w;
-    } else if (o.id == "lakshman") {
-        o.formula = "0.0005 (n_t + n_d) if feasible else 0.01 FV";
-        o.value = [](const Metrics& m) {
-            return m.feasible ? 0.0005 * (m.tool_changes + m.direction_changes) : 0.01 * m.violations;
-        };
-        o.weights.direction = o.weights.tool = 0.0005;
-    } else if (o.id == "song") {
-        const double w1 = v.at("w1"), w2 = v.at("w2");
-        o.formula = fmt::format("S = {} D + {} G + 1 (+ n FV)", w1, w2);
-        o.value = [=](const Metrics& m) { return w1 * m.direction_changes + w2 * m.separations + 1 + n * m.violations; };
-        o.weights.direction = w1;
-        o.weights.separation = w2;
-    } else if (o.id == "shan") {
-        const double kt = v.at("k_t"), kd = v.at("k_d"), kl = v.at("k_l");
-        o.formula = fmt::format("E = (2.5 - N_p/N)^g (2N + {} n_t + {} n_d + {} n_l)", kt, kd, kl);
-        o.value = [=](const Metrics& m) {
-            const double g = m.feasible ? 1.0 : -1.0;
-            return std::pow(2.5 - m.feasible_prefix / n, g) *
-                   (2 * n + kt * m.tool_changes + kd * m.direction_changes + kl * m.operation_changes);
-        };
-        o.weights.tool = kt;
-        o.weights.direction = kd;
-        o.weights.operation = kl;
-    } else {  // weighted
-        LinearWeights lw;
-        lw.direction = v.at("direction");
-        lw.tool = v.at("tool");
-        lw.operation = v.at("operation");
-        lw.stability = v.at("stability");
-        lw.transition = v.at("transition");
-        lw.separation = v.at("separation");
-        const double base = v.at("base"), violation = v.at("violation");
-        lw.base_first = base;
-        o.formula = fmt::format("{} n_d + {} n_t + {} n_l - {} SI + {} (1-B) + {} travel + {} G + {} FV", lw.direction,
-                                lw.tool, lw.operation, lw.stability, base, lw.transition, lw.separation, violation);
-        o.weights = lw;
-        o.value = [=](const Metrics& m) { return lw.of(m) + base + violation * m.violations; };
-    }
     return o;
 }
 

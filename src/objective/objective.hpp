@@ -48,11 +48,26 @@ struct ObjectiveParam {
     std::string meaning;
 };
 
+struct ObjectivePreset;
+
+// What a preset's builder receives: its numeric parameters resolved (defaults, then the user's
+// values, each checked), the raw text of each given value, and the problem.
+struct ObjectiveArguments {
+    const ObjectivePreset& preset;
+    std::string spec;
+    std::map<std::string, double> values;
+    std::map<std::string, std::string> text;
+    const Problem& problem;
+};
+
+// One row per objective: what `asmplan objectives` lists and how the objective is built.
 struct ObjectivePreset {
     std::string id;
-    std::string reference;  // the seed and equation it follows
+    std::string reference;  // the paper and equation it follows
     std::string description;
     std::vector<ObjectiveParam> params;
+    Objective (*build)(const ObjectiveArguments&) = nullptr;
+    bool numeric_params = true;  // false: the builder reads its own text parameters (lexicographic)
 };
 
 const std::vector<ObjectivePreset>& objective_presets();

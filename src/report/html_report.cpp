@@ -10,7 +10,6 @@
 
 #include "report/precedence_graph.hpp"
 #include "taskplan/cycle_time.hpp"
-#include "taskplan/motion.hpp"
 #include "taskplan/task_plan.hpp"
 
 namespace asmplan {
@@ -156,8 +155,8 @@ std::string convergence_svg(const json& cmp) {
 }
 
 std::string html_report(const ReportInput& in) {
-    const Product& product = *in.product;
     const Problem& pb = *in.problem;
+    const Product& product = *pb.product;
     std::string body;
     body += fmt::format("<h1>{}</h1>\n<p>{}</p>\n", xml_escape(product.name), xml_escape(product.description));
     if (product.provenance.contains("source"))
@@ -180,8 +179,8 @@ std::string html_report(const ReportInput& in) {
     }
     body += "<h2>Precedence graph</h2>\n<p>An arrow j &rarr; i: part j is assembled before part i (transitive arrows omitted).</p>\n" +
             graph_svg(product, pb, GraphKind::Precedence);
-    if (in.sequence) {
-        const Metrics m = evaluate(pb, *in.sequence, true);
+    if (in.sequence && in.metrics) {
+        const Metrics& m = *in.metrics;
         body += "<h2>Sequence</h2>\n<p class=\"sequence\">" + xml_escape(fmt::format("{}", fmt::join(ids_from_sequence(*in.sequence), ", "))) +
                 (m.feasible ? "" : " <strong>(infeasible)</strong>") + "</p>\n" + timeline_svg(pb, m);
         std::vector<std::vector<std::string>> rows{
@@ -193,9 +192,9 @@ std::string html_report(const ReportInput& in) {
         if (in.objective)
             rows.push_back({"objective " + in.objective->spec, fmt::format("{:.6f} ({})", in.objective->value(m), in.objective->formula)});
         body += "<h2>Metrics</h2>\n" + table({"metric", "value"}, rows, "metrics");
-        if (in.workcell && m.feasible) {
-            const TaskPlan plan = plan_tasks(pb, *in.sequence, m, *in.workcell);
-            const CycleTime c = estimate_cycle_time(build_motions(plan, *in.workcell), *in.workcell);
+        if (in.tasks && in.cycle && m.feasible) {
+            const TaskPlan& plan = *in.tasks;
+            const CycleTime& c = *in.cycle;
             std::vector<std::vector<std::string>> tasks;
             for (const Task& t : plan.tasks)
                 tasks.push_back({std::to_string(t.n), std::to_string(t.step), t.type, t.part ? std::to_string(t.part) : "", t.target,

@@ -11,16 +11,20 @@
 #include <nlohmann/json.hpp>
 
 #include "objective/objective.hpp"
-#include "taskplan/workcell.hpp"
+#include "taskplan/cycle_time.hpp"
+#include "taskplan/task_plan.hpp"
 
 namespace asmplan {
 
+// What the report shows, computed by the planning layer (planning/report.hpp): the report
+// formats and never evaluates or plans again.
 struct ReportInput {
-    const Product* product = nullptr;
-    const Problem* problem = nullptr;
+    const Problem* problem = nullptr;  // and its product
     std::optional<std::vector<int>> sequence;  // 0-based
+    std::optional<Metrics> metrics;            // of the sequence
     std::optional<Objective> objective;
-    std::optional<Workcell> workcell;
+    std::optional<TaskPlan> tasks;             // of a feasible sequence in a workcell
+    std::optional<CycleTime> cycle;
     std::optional<nlohmann::json> comparison;  // the JSON of `asmplan compare --json --history`
 };
 

@@ -100,8 +100,9 @@ SolveResult cuckoo_search_from(const Problem& pb, const ParamValues& params, Rng
 }
 
 SolveResult CuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                const SolverOptions& options, const ParamValues& params, Observer* observer) const {
-    Rng rng(options.seed);
+                                const SolverSettings& settings, Observer* observer) const {
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const bool feasible_space = param(params, "feasible_space") != 0;
     std::vector<std::vector<int>> nests;

@@ -7,7 +7,7 @@ namespace asmplan {
 
 class CuckooSearch final : public Solver {
 public:
-    SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverOptions&, const ParamValues&,
+    SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverSettings&,
                       Observer*) const override;
 };
 

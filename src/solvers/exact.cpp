@@ -223,9 +223,10 @@ std::optional<std::vector<int>> complete_greedily(const Problem& pb, const Linea
 }  // namespace
 
 SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, const StopCondition& stop,
-                               const SolverOptions& options, const ParamValues& params, Observer*) const {
+                               const SolverSettings& settings, Observer*) const {
+    const ParamValues& params = settings.params;
     SolveResult result;
-    result.seed = options.seed;
+    result.seed = settings.seed;
     const double max_states = params.count("max_states") ? params.at("max_states") : 2e7;
     Search search(pb, objective, stop, max_states);
     const bool complete = search.run();
@@ -248,7 +249,7 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
             result.message = find_feasible_sequence(pb).reason;
             summary.lower_bound = best;
         } else {
-            const std::size_t limit = static_cast<std::size_t>(std::max(1, options.max_solutions));
+            const std::size_t limit = static_cast<std::size_t>(std::max(1, settings.max_solutions));
             std::vector<int> suffix;
             // Visit end states in a fixed order so the listed optima do not depend on hashing.
             std::vector<const State*> ends;
@@ -260,7 +261,7 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
             });
             for (const State* s : ends) search.collect(pb.n, pb.all, *s, s->cost, suffix, summary.optimal_list, limit);
             result.best = summary.optimal_list.front();
-            if (options.max_solutions <= 0) summary.optimal_list.clear();
+            if (settings.max_solutions <= 0) summary.optimal_list.clear();
             summary.optimal_weighted_cost = best;
             summary.lower_bound = best;
             result.status = Status::Optimal;

@@ -8,7 +8,7 @@ namespace asmplan {
 class ExactSolver final : public Solver {
 public:
     SolveResult solve(const Problem& problem, const Objective& objective, const StopCondition& stop,
-                      const SolverOptions& options, const ParamValues& params, Observer* observer) const override;
+                      const SolverSettings& settings, Observer* observer) const override;
 };
 
 }  // namespace asmplan

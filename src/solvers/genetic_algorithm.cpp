@@ -30,8 +30,9 @@
 namespace asmplan {
 
 SolveResult GeneticAlgorithm::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                    const SolverOptions& options, const ParamValues& params, Observer* observer) const {
-    Rng rng(options.seed);
+                                    const SolverSettings& settings, Observer* observer) const {
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const int size = std::max(2, int_param(params, "population"));
     const int generations = int_param(params, "generations");

@@ -64,9 +64,10 @@ void feasible_subsequence_move(const Problem& pb, std::vector<int>& seq, Rng& rn
 }  // namespace
 
 SolveResult GeneticSimulatedAnnealing::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                             const SolverOptions& options, const ParamValues& params,
+                                             const SolverSettings& settings,
                                              Observer* observer) const {
-    Rng rng(options.seed);
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const int size = std::max(2, int_param(params, "population"));
     const int generations = int_param(params, "generations");

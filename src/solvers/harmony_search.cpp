@@ -26,8 +26,9 @@
 namespace asmplan {
 
 SolveResult HarmonySearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                 const SolverOptions& options, const ParamValues& params, Observer* observer) const {
-    Rng rng(options.seed);
+                                 const SolverSettings& settings, Observer* observer) const {
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const int hms = std::max(1, int_param(params, "hms"));
     const int iterations = int_param(params, "iterations");

@@ -19,9 +19,10 @@
 namespace asmplan {
 
 SolveResult ImprovedCuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                        const SolverOptions& options, const ParamValues& params,
+                                        const SolverSettings& settings,
                                         Observer* observer) const {
-    Rng rng(options.seed);
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     std::vector<std::vector<int>> nests;
     std::vector<double> costs;

@@ -47,8 +47,9 @@ Swaps swaps_to(std::vector<int> x, const std::vector<int>& target) {
 }  // namespace
 
 SolveResult ParticleSwarm::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                 const SolverOptions& options, const ParamValues& params, Observer* observer) const {
-    Rng rng(options.seed);
+                                 const SolverSettings& settings, Observer* observer) const {
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const int size = std::max(1, int_param(params, "particles"));
     const int iterations = int_param(params, "iterations");

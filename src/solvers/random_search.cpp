@@ -13,8 +13,9 @@
 namespace asmplan {
 
 SolveResult RandomSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                const SolverOptions& options, const ParamValues& params, Observer* observer) const {
-    Rng rng(options.seed);
+                                const SolverSettings& settings, Observer* observer) const {
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const auto samples = static_cast<std::uint64_t>(param(params, "samples"));
     double sum = 0;

@@ -3,7 +3,7 @@
 namespace asmplan {
 class RandomSearch final : public Solver {
 public:
-    SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverOptions&, const ParamValues&,
+    SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverSettings&,
                       Observer*) const override;
 };
 }  // namespace asmplan

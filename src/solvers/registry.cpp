@@ -180,6 +180,42 @@ const SolverInfo& find_solver(const std::string& id) {
     throw UsageError(fmt::format("unknown algorithm '{}' (algorithms: {})", id, ids));
 }
 
+namespace {
+
+const ParamSpec* find_param(const SolverInfo& info, const std::string& key) {
+    for (const auto& p : info.params)
+        if (p.name == key) return &p;
+    return nullptr;
+}
+
+std::string param_names(const SolverInfo& info) {
+    std::string names;
+    for (const auto& p : info.params) names += (names.empty() ? "" : ", ") + p.name;
+    return names.empty() ? "none" : names;
+}
+
+// The one check of a parameter value, for a preset's values as for --param.
+void check_param(const SolverInfo& info, const ParamSpec& spec, double v, const std::string& text) {
+    if (!std::isfinite(v)) throw UsageError(fmt::format("`{}.{}` must be a finite number; got {}", info.id, spec.name, text));
+    if (spec.integer && std::floor(v) != v)
+        throw UsageError(fmt::format("`{}.{}` must be an integer; got {}", info.id, spec.name, text));
+    if (!(v >= spec.min && v <= spec.max))
+        throw UsageError(fmt::format("`{}.{}` must lie in [{}, {}]; got {}", info.id, spec.name, spec.min, spec.max, text));
+}
+
+}  // namespace
+
+void validate_presets(const SolverInfo& info) {
+    for (const auto& preset : info.presets)
+        for (const auto& [key, v] : preset.values) {
+            const ParamSpec* spec = find_param(info, key);
+            if (!spec)
+                throw UsageError(fmt::format("algorithm '{}', preset '{}': no parameter '{}' (parameters: {})", info.id,
+                                             preset.name, key, param_names(info)));
+            check_param(info, *spec, v, fmt::format("{} (preset '{}')", v, preset.name));
+        }
+}
+
 ParamValues resolve_params(const SolverInfo& info, const SolverOptions& options) {
     ParamValues values;
     for (const auto& p : info.params) values[p.name] = p.default_value;
@@ -193,18 +229,13 @@ ParamValues resolve_params(const SolverInfo& info, const SolverOptions& options)
             throw UsageError(fmt::format("algorithm '{}' has no preset '{}' (presets: {})", info.id, options.preset,
                                          names.empty() ? "none" : names));
         }
+        validate_presets(info);
         for (const auto& [k, v] : preset->values) values[k] = v;
     }
     for (const auto& [key, text] : options.params) {
-        const ParamSpec* spec = nullptr;
-        for (const auto& p : info.params)
-            if (p.name == key) spec = &p;
-        if (!spec) {
-            std::string names;
-            for (const auto& p : info.params) names += (names.empty() ? "" : ", ") + p.name;
-            throw UsageError(fmt::format("algorithm '{}' has no parameter '{}' (parameters: {})", info.id, key,
-                                         names.empty() ? "none" : names));
-        }
+        const ParamSpec* spec = find_param(info, key);
+        if (!spec)
+            throw UsageError(fmt::format("algorithm '{}' has no parameter '{}' (parameters: {})", info.id, key, param_names(info)));
         double v = 0;
         try {
             std::size_t used = 0;
@@ -213,10 +244,7 @@ ParamValues resolve_params(const SolverInfo& info, const SolverOptions& options)
         } catch (const std::exception&) {
             throw UsageError(fmt::format("`{}.{}` must be a number; got '{}'", info.id, key, text));
         }
-        if (spec->integer && std::floor(v) != v)
-            throw UsageError(fmt::format("`{}.{}` must be an integer; got {}", info.id, key, text));
-        if (v < spec->min || v > spec->max)
-            throw UsageError(fmt::format("`{}.{}` must lie in [{}, {}]; got {}", info.id, key, spec->min, spec->max, text));
+        check_param(info, *spec, v, text);
         values[key] = v;
     }
     return values;
@@ -225,10 +253,13 @@ ParamValues resolve_params(const SolverInfo& info, const SolverOptions& options)
 SolveResult run_solver(const std::string& id, const Problem& problem, const Objective& objective, StopCondition stop,
                        const SolverOptions& options, Observer* observer) {
     const SolverInfo& info = find_solver(id);
-    const ParamValues params = resolve_params(info, options);
+    SolverSettings settings;
+    settings.seed = options.seed;
+    settings.max_solutions = options.max_solutions;
+    settings.params = resolve_params(info, options);
     stop.start();
     const auto solver = info.factory();
-    SolveResult result = solver->solve(problem, objective, stop, options, params, observer);
+    SolveResult result = solver->solve(problem, objective, stop, settings, observer);
     result.seed = options.seed;
     return result;
 }

@@ -41,6 +41,9 @@ const std::vector<SolverInfo>& solver_registry();
 // Throws UsageError listing the valid ids.
 const SolverInfo& find_solver(const std::string& id);
 
+// Every preset value names a declared parameter and lies in its range (the --param checks).
+void validate_presets(const SolverInfo& info);
+
 // Defaults, then the preset, then --param values; every error names the parameter and value.
 ParamValues resolve_params(const SolverInfo& info, const SolverOptions& options);
 

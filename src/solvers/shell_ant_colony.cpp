@@ -43,8 +43,9 @@ double relation_guidance(int l, int n) {
 }
 
 SolveResult ShellAntColony::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                  const SolverOptions& options, const ParamValues& params, Observer* observer) const {
-    Rng rng(options.seed);
+                                  const SolverSettings& settings, Observer* observer) const {
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const int ants = std::max(1, int_param(params, "ants"));
     const int iterations = int_param(params, "iterations");

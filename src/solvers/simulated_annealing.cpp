@@ -22,8 +22,9 @@
 namespace asmplan {
 
 SolveResult SimulatedAnnealing::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                      const SolverOptions& options, const ParamValues& params, Observer* observer) const {
-    Rng rng(options.seed);
+                                      const SolverSettings& settings, Observer* observer) const {
+    const ParamValues& params = settings.params;
+    Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const bool feasible_space = param(params, "feasible_space") != 0;
     const int chain = int_param(params, "markov_length");

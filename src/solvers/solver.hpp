@@ -93,9 +93,9 @@ struct SolveResult {
     std::string message;
 };
 
+// What a user asks of a run: parameters as text, checked and resolved by the registry.
 struct SolverOptions {
     std::uint64_t seed = 1;
-    int threads = 1;
     std::string preset;                         // "" = defaults, "paper" = the paper's configuration
     std::map<std::string, std::string> params;  // --param key=value, validated by the registry
     int max_solutions = 0;                      // exact: how many optimal sequences to list
@@ -119,12 +119,19 @@ struct ParamSpec {
 
 using ParamValues = std::map<std::string, double>;
 
+// What a solver receives: every declared parameter present, in range, from the defaults, the
+// preset and the user's values (resolve_params in solvers/registry.hpp).
+struct SolverSettings {
+    std::uint64_t seed = 1;
+    int max_solutions = 0;
+    ParamValues params;
+};
+
 class Solver {
 public:
     virtual ~Solver() = default;
     virtual SolveResult solve(const Problem& problem, const Objective& objective, const StopCondition& stop,
-                              const SolverOptions& options, const ParamValues& params,
-                              Observer* observer) const = 0;
+                              const SolverSettings& settings, Observer* observer) const = 0;
 };
 
 // Fills metrics, cost and value of `result.best`.

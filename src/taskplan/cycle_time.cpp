@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "report/table.hpp"
+#include "util/text_table.hpp"
 
 namespace asmplan {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "taskplan/task_plan.hpp"
-#include "taskplan/workcell.hpp"
+#include "model/workcell.hpp"
 
 namespace asmplan {
 

@@ -6,7 +6,8 @@
 
 #include "kbs/clips_engine.hpp"
 #include "kbs/resource_selection.hpp"
-#include "report/table.hpp"
+#include "util/data_paths.hpp"
+#include "util/text_table.hpp"
 
 namespace asmplan {
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "objective/metrics.hpp"
-#include "taskplan/workcell.hpp"
+#include "model/workcell.hpp"
 
 namespace asmplan {
 

@@ -1,4 +1,5 @@
 // The SQLite product store: round trips, atomic imports, concurrent processes, bad files.
+#include "io/workcell_json.hpp"
 #include "io/product_store.hpp"
 
 #include <gtest/gtest.h>

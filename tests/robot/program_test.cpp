@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/workcell_json.hpp"
 #include "io/product_json.hpp"
 #include "robot/jbi_reader.hpp"
 #include "robot/program_writer.hpp"

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "io/product_json.hpp"
 #include "solvers/registry.hpp"
 #include "../support/paths.hpp"
@@ -42,21 +44,23 @@ TEST_P(Conformance, ReturnsFeasibleSequencesOnThePapersProducts) {
     }
 }
 
-TEST_P(Conformance, SameSeedSameResultWithOneOrTwoThreads) {
+TEST_P(Conformance, SameSeedSameResultAloneOrInConcurrentThreads) {
     const Loaded l("punching_machine");
     const Objective o = make_objective("mishra-deb", l.pb);
-    SolverOptions one, two;
-    one.seed = two.seed = 42;
-    one.threads = 1;
-    two.threads = 2;
-    const SolveResult a = run_solver(GetParam(), l.pb, o, budget(3000), one);
-    const SolveResult b = run_solver(GetParam(), l.pb, o, budget(3000), two);
-    EXPECT_EQ(a.best, b.best);
-    EXPECT_EQ(a.evaluations, b.evaluations);
-    EXPECT_EQ(a.value, b.value);
-    // And again from the same solver configuration: no state survives a solve.
-    const SolveResult c = run_solver(GetParam(), l.pb, o, budget(3000), one);
-    EXPECT_EQ(a.best, c.best);
+    SolverOptions options;
+    options.seed = 42;
+    const SolveResult a = run_solver(GetParam(), l.pb, o, budget(3000), options);
+    // Two solves of the same problem at once: no shared state between runs.
+    SolveResult b, c;
+    std::thread first([&] { b = run_solver(GetParam(), l.pb, o, budget(3000), options); });
+    std::thread second([&] { c = run_solver(GetParam(), l.pb, o, budget(3000), options); });
+    first.join();
+    second.join();
+    for (const SolveResult* r : {&b, &c}) {
+        EXPECT_EQ(a.best, r->best);
+        EXPECT_EQ(a.evaluations, r->evaluations);
+        EXPECT_EQ(a.value, r->value);
+    }
 }
 
 TEST_P(Conformance, StopNowGivesAPromptValidAnswer) {

@@ -1,5 +1,6 @@
 // Task plans and cycle times: the rules put tool changes and reorientations exactly where the
 // evaluated sequence changes tool and direction; cycle-time arithmetic checked by hand.
+#include "io/workcell_json.hpp"
 #include "taskplan/task_plan.hpp"
 
 #include <gtest/gtest.h>

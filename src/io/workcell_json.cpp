@@ -1,4 +1,4 @@
-#include "taskplan/workcell.hpp"
+#include "io/workcell_json.hpp"
 
 #include <fmt/format.h>
 

@@ -7,8 +7,6 @@
 #include <map>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 namespace asmplan {
 
 // x, y, z in mm; rx, ry, rz in degrees (fixed XYZ angles), in the robot base frame.
@@ -51,9 +49,5 @@ struct Workcell {
     std::map<int, Pose> rack;                 // part id -> its storage slot
     std::map<std::string, Pose> tool_slots;   // tool name -> its changer slot
 };
-
-Workcell parse_workcell(const std::string& text, const std::string& source);
-Workcell read_workcell_file(const std::string& path);
-nlohmann::json workcell_to_json(const Workcell& cell);
 
 }  // namespace asmplan

@@ -1,4 +1,4 @@
-#include "report/table.hpp"
+#include "util/text_table.hpp"
 
 #include <algorithm>
 

@@ -1,0 +1,16 @@
+// Writes the man page or the bash completion of asmplan (build step; see CMakeLists.txt).
+#include <iostream>
+#include <string>
+
+#include "cli/cli_docs.hpp"
+
+int main(int argc, char** argv) {
+    const std::string what = argc > 1 ? argv[1] : "";
+    if (what == "man") std::cout << asmplan::man_page();
+    else if (what == "bash-completion") std::cout << asmplan::bash_completion();
+    else {
+        std::cerr << "usage: asmplan_docs man|bash-completion\n";
+        return 2;
+    }
+    return 0;
+}

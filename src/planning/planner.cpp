@@ -1,0 +1,108 @@
+#include "planning/planner.hpp"
+
+#include <fmt/format.h>
+
+#include <ctime>
+
+#include "model/errors.hpp"
+#include "solvers/registry.hpp"
+
+namespace asmplan {
+
+CheckedProduct check_product(Product product) {
+    CheckedProduct c;
+    c.problem = compile_problem(product);
+    const FeasibilityReport feasible = find_feasible_sequence(c.problem);
+    if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", product.source, feasible.reason));
+    c.witness = *feasible.witness;
+    c.product = std::move(product);
+    return c;
+}
+
+std::string resolve_objective_spec(const std::string& spec, const Problem& problem) {
+    if (spec != "auto") return spec;
+    return problem.is_shell() ? "song" : "lakshman";
+}
+
+ToolSelection select_tools(const Product& product, const ResourceCatalogue& catalogue, const ToolSelectionRequest& request) {
+    SelectionOptions options;
+    options.rules_path = request.rules;
+    options.mu = request.mu;
+    ToolSelection out;
+    out.selection = select_resources(product, catalogue, options);
+    if (!out.selection.all_assigned() && !request.allow_unassigned)
+        throw NoPlan(fmt::format("{}: resource selection failed (use --allow-unassigned to plan anyway):\n{}", product.source,
+                                 out.selection.unassigned_report()));
+    out.product = apply_selection(product, out.selection);
+    return out;
+}
+
+SolveOutcome solve(const Problem& problem, const SolveRequest& request) {
+    SolveOutcome out;
+    out.algorithm = request.algorithm;
+    out.objective = make_objective(resolve_objective_spec(request.objective, problem), problem);
+    out.result = run_solver(request.algorithm, problem, out.objective, request.stop, request.options, request.observer);
+    return out;
+}
+
+CompareOutcome compare(const Problem& problem, const CompareRequest& request) {
+    for (const auto& id : request.config.algorithms) find_solver(id);
+    if (request.config.algorithms.empty()) throw UsageError("--algos: no algorithm given");
+    CompareOutcome out{make_objective(resolve_objective_spec(request.objective, problem), problem), {}};
+    out.report = run_comparison(problem, out.objective, request.config, request.progress);
+    return out;
+}
+
+namespace {
+
+Metrics feasible_metrics(const Problem& problem, const std::vector<int>& sequence) {
+    Metrics m = evaluate(problem, sequence, true);
+    if (!m.feasible)
+        throw ValidationError(fmt::format("{}: the sequence is not feasible ({} violations)", problem.product->source, m.violations));
+    return m;
+}
+
+}  // namespace
+
+TaskPlan plan_sequence_tasks(const Problem& problem, const std::vector<int>& sequence, const Workcell& workcell,
+                             const std::string& rules) {
+    const Metrics m = feasible_metrics(problem, sequence);
+    return plan_tasks(problem, sequence, m, workcell, rules);
+}
+
+Execution execute_sequence(const Problem& problem, const std::vector<int>& sequence, const ProgramRequest& request) {
+    Execution e;
+    e.metrics = feasible_metrics(problem, sequence);
+    e.tasks = plan_tasks(problem, sequence, e.metrics, request.workcell, request.rules);
+    e.motions = build_motions(e.tasks, request.workcell);
+    e.files = make_program_writer(request.dialect)->write(e.motions, request.workcell,
+                                                          request.date.empty() ? now_for_jobs() : request.date);
+    e.cycle = estimate_cycle_time(e.motions, request.workcell);
+    return e;
+}
+
+PlanResult plan(const Product& product, const PlanRequest& request) {
+    PlanResult out;
+    out.product = product;
+    if (request.catalogue) {
+        ToolSelection chosen = select_tools(product, *request.catalogue, request.tools);
+        out.product = std::move(chosen.product);
+        out.selection = std::move(chosen.selection);
+    }
+    out.problem = compile_problem(out.product);
+    out.solve = solve(out.problem, request.solve);
+    if (!out.solve.feasible()) throw NoFeasibleSequence("no feasible sequence found\n");
+    out.execution = execute_sequence(out.problem, out.solve.result.best, request.program);
+    return out;
+}
+
+std::string now_for_jobs() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    localtime_r(&t, &tm);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y/%m/%d %H:%M", &tm);
+    return buffer;
+}
+
+}  // namespace asmplan

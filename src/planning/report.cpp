@@ -1,0 +1,40 @@
+#include "planning/report.hpp"
+
+#include "report/html_report.hpp"
+#include "solvers/registry.hpp"
+
+namespace asmplan {
+
+std::string report_html(const Problem& problem, const ReportRequest& request) {
+    ReportInput in;
+    in.problem = &problem;
+    in.comparison = request.comparison;
+    in.objective = make_objective(request.objective.empty() ? "lakshman" : request.objective, problem);
+    in.sequence = request.sequence;
+    if (!in.sequence && !in.comparison) {
+        const SolveResult r = run_solver("exact", problem, *in.objective, StopCondition{}, SolverOptions{});
+        if (!r.best.empty()) in.sequence = r.best;
+    }
+    if (in.sequence) {
+        in.metrics = evaluate(problem, *in.sequence, true);
+        if (request.workcell && in.metrics->feasible) {
+            in.tasks = plan_tasks(problem, *in.sequence, *in.metrics, *request.workcell);
+            in.cycle = estimate_cycle_time(build_motions(*in.tasks, *request.workcell), *request.workcell);
+        }
+    }
+    return html_report(in);
+}
+
+std::string report_html(const PlanResult& plan, const std::optional<nlohmann::json>& comparison) {
+    ReportInput in;
+    in.problem = &plan.problem;
+    in.comparison = comparison;
+    in.objective = plan.solve.objective;
+    in.sequence = plan.solve.result.best;
+    in.metrics = plan.execution.metrics;
+    in.tasks = plan.execution.tasks;
+    in.cycle = plan.execution.cycle;
+    return html_report(in);
+}
+
+}  // namespace asmplan

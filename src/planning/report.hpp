@@ -1,0 +1,30 @@
+// The HTML report of a product, a plan and a comparison: the planning layer computes what the
+// report shows (metrics, task plan, cycle time) once, and report/html_report formats it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "constraints/problem.hpp"
+#include "model/workcell.hpp"
+#include "planning/planner.hpp"
+
+namespace asmplan {
+
+struct ReportRequest {
+    // The sequence to show (0-based); none: the exact optimum, unless a comparison is given.
+    std::optional<std::vector<int>> sequence;
+    std::string objective;                     // empty: lakshman
+    std::optional<Workcell> workcell;          // for the task plan and cycle time
+    std::optional<nlohmann::json> comparison;  // the JSON of `compare --json --history`
+};
+
+std::string report_html(const Problem& problem, const ReportRequest& request);
+
+// The report of a finished plan: its sequence, task plan and cycle time as planned.
+std::string report_html(const PlanResult& plan, const std::optional<nlohmann::json>& comparison = std::nullopt);
+
+}  // namespace asmplan

@@ -1,0 +1,57 @@
+#include "planning/sources.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "io/product_json.hpp"
+#include "io/product_store.hpp"
+#include "io/resource_json.hpp"
+#include "io/workcell_json.hpp"
+#include "model/errors.hpp"
+#include "util/data_paths.hpp"
+
+namespace asmplan {
+
+Product read_product(const ProductSource& source) {
+    const bool from_db = !source.db.empty() || !source.name.empty();
+    if (from_db && !source.path.empty())
+        throw UsageError("give either a PRODUCT file or --db FILE --product NAME, not both");
+    if (from_db) {
+        if (source.db.empty() || source.name.empty()) throw UsageError("--db and --product go together");
+        ProductStore store(source.db, true);
+        return store.load_product(source.name);
+    }
+    if (source.path.empty()) throw UsageError("no product given: pass a PRODUCT file, or --db FILE --product NAME");
+    return read_product_file(source.path);
+}
+
+ResourceCatalogue find_catalogue(const ProductSource& source, const std::string& path) {
+    if (!path.empty()) return read_catalogue_file(path);
+    if (!source.db.empty()) {
+        ProductStore store(source.db, true);
+        ResourceCatalogue c = store.load_resources();
+        // Bare resources (names only, from --add-tools) carry nothing the rules can match.
+        std::erase_if(c.resources, [](const Resource& r) { return r.type.empty(); });
+        if (!c.resources.empty()) return c;
+    }
+    return read_catalogue_file(default_data_dir() + "/resources/catalogue.json");
+}
+
+std::optional<Workcell> find_workcell(const Product& product, const std::string& path, const ProductSource& source) {
+    if (!path.empty()) return read_workcell_file(path);
+    if (!source.db.empty()) {
+        ProductStore store(source.db, true);
+        if (auto cell = store.load_workcell(source.name)) return *cell;
+    }
+    const std::string bundled = default_data_dir() + "/workcells/" + product.name + ".json";
+    if (!std::filesystem::exists(bundled)) return std::nullopt;
+    return read_workcell_file(bundled);
+}
+
+Workcell require_workcell(const Product& product, const std::string& path, const ProductSource& source) {
+    if (auto cell = find_workcell(product, path, source)) return *cell;
+    throw UsageError(fmt::format("no workcell for product '{}': pass --workcell FILE (docs/workcell.md)", product.name));
+}
+
+}  // namespace asmplan
