@@ -25,3 +25,13 @@ target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtes
 target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(asmplan_tests bundled_db)
 gtest_discover_tests(asmplan_tests DISCOVERY_TIMEOUT 60)
+
+# The layering rule (docs/design.md): no folder of src/ includes a folder above it; and the
+# check itself refuses a tree that breaks the rule.
+add_test(NAME Architecture.NoUpwardInclude
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers.cmake)
+add_test(NAME Architecture.CheckRefusesAnUpwardInclude
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/architecture/upward
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers.cmake)
+set_tests_properties(Architecture.CheckRefusesAnUpwardInclude PROPERTIES
+                     PASS_REGULAR_EXPRESSION "model may not include planning")

@@ -38,6 +38,9 @@ Pose before_along(Pose p, const std::string& d, double distance) {
     return p;
 }
 
+struct TaskType;
+const TaskType* find_task_type(const std::string& name);
+
 class Builder {
 public:
     Builder(const TaskPlan& plan, const Workcell& cell) : plan_(plan), cell_(cell) {
@@ -86,100 +89,143 @@ private:
     // robot's.
     Pose beside_axis(const Task& t) const { return before_along(approach_start(t), t.via, cell_.approach_mm); }
 
-    void task(const Task& t) {
-        step_ = t.step;
-        task_ = t.type;
-        const double v = cell_.v_insert_mm_s;
-        const Pose& fixture = cell_.fixture;
-        if (t.type == "mount-tool") {
-            comment(fmt::format("Mount tool '{}' from the tool changer", t.tool));
-            const Pose& s = tool_slot(t.tool);
-            joint(above(s, cell_.approach_mm));
-            linear(s, v);
-            call(routine::pick_tool);
-            linear(above(s, cell_.approach_mm), v);
-        } else if (t.type == "tool-change") {
-            comment(fmt::format("Tool change: return '{}', take '{}'", t.from, t.tool));
-            const Pose& old_slot = tool_slot(t.from);
-            const Pose& new_slot = tool_slot(t.tool);
-            joint(above(old_slot, cell_.approach_mm));
-            linear(old_slot, v);
-            call(routine::release_tool);
-            linear(above(old_slot, cell_.approach_mm), v);
-            joint(above(new_slot, cell_.approach_mm));
-            linear(new_slot, v);
-            call(routine::pick_tool);
-            linear(above(new_slot, cell_.approach_mm), v);
-        } else if (t.type == "reorient-fixture") {
-            comment(fmt::format("Reorient the fixture from {} to {}", t.from, t.direction));
-            Motion m{Motion::Kind::Station, 0, "", "", {}, cell_.vj_percent, 0, 0, 0};
-            station_angles(t.direction, m.tilt, m.roll);
-            add(m);
-        } else if (t.type == "reorient-wrist") {
-            comment(fmt::format("Reorient the wrist from {} to {}", t.from, t.direction));
-        } else if (t.type == "init") {
-            comment(fmt::format("initialize model of component {}", t.part));
-            call(routine::init);
-        } else if (t.type == "move-safe") {
-            comment("Move Robot's TCP to a safe intermediate point");
-            joint(cell_.safe_point);
-        } else if (t.type == "move-above") {
-            comment(fmt::format("Move Robot's TCP above the component {}", t.part));
-            joint(above(slot(t.part), cell_.approach_mm));
-        } else if (t.type == "open-gripper") {
-            comment("Open the robot gripper by function 'OPEN_GRIPPER'");
-            call(routine::open_gripper);
-        } else if (t.type == "approach") {
-            comment(fmt::format("Move TCP linearly towards component {}", t.part));
-            linear(slot(t.part), cell_.v_mm_s);
-        } else if (t.type == "close-gripper") {
-            comment("Close robot gripper by function 'CLOSE_GRIPPER'");
-            call(routine::close_gripper);
-        } else if (t.type == "lift") {
-            comment(fmt::format("Move Robot's TCP above the component {}", t.part));
-            linear(above(slot(t.part), cell_.approach_mm), cell_.v_mm_s);
-        } else if (t.type == "move-above-fixture") {
-            comment("Move Robot's TCP above the fixture");
-            joint(approach_start(t));
-        } else if (t.type == "move-to-side") {
-            comment(fmt::format("Move component {} beside the shell's opening, to enter along {}", t.part, t.via));
-            joint(beside_axis(t));
-        } else if (t.type == "enter-radially") {
-            comment(fmt::format("Move component {} radially along {} onto the axis", t.part, t.via));
-            linear(approach_start(t), v);
-        } else if (t.type == "leave-radially") {
-            comment(fmt::format("Leave the shell radially, back along {}", t.via));
-            linear(beside_axis(t), cell_.v_mm_s);
-        } else if (t.type == "open-fixture") {
-            comment("Open assembly fixture");
-            call(routine::open_fixture);
-        } else if (t.type == "place") {
-            linear(fixture, cell_.v_mm_s);
-        } else if (t.type == "close-fixture") {
-            comment("Close assembly fixture");
-            call(routine::close_fixture);
-        } else if (t.type == "insert") {
-            comment(fmt::format("Insert component {} linearly along {}", t.part, t.direction));
-            linear(fixture, v);
-        } else if (t.type == "fasten") {
-            comment(fmt::format("Fasten component {} ({} times)", t.part, t.repeat));
-            for (int k = 0; k < t.repeat; ++k) call(routine::fasten);  // its job dwells screw_s
-        } else if (t.type == "rivet") {
-            comment(fmt::format("Set rivet component {} ({} times)", t.part, t.repeat));
-            for (int k = 0; k < t.repeat; ++k) call(routine::rivet);  // its job dwells rivet_s
-        } else if (t.type == "press") {
-            comment(fmt::format("Press component {} home", t.part));
-            timer(cell_.press_s);
-        } else if (t.type == "release") {
-            call(routine::open_gripper);
-        } else if (t.type == "retreat") {
-            comment("Move Robot's TCP above the fixture");
-            linear(approach_start(t), cell_.v_mm_s);
-        } else {
-            throw ValidationError(fmt::format("task {}: unknown task type '{}' from the task-planning rules", t.n, t.type));
-        }
+    void task(const Task& t);
+
+public:
+    // The motions of each task type (task_type_table below).
+    void task_mount_tool(const Task& t) {
+        comment(fmt::format("Mount tool '{}' from the tool changer", t.tool));
+        const Pose& s = tool_slot(t.tool);
+        joint(above(s, cell_.approach_mm));
+        linear(s, cell_.v_insert_mm_s);
+        call(routine::pick_tool);
+        linear(above(s, cell_.approach_mm), cell_.v_insert_mm_s);
     }
 
+    void task_tool_change(const Task& t) {
+        comment(fmt::format("Tool change: return '{}', take '{}'", t.from, t.tool));
+        const Pose& old_slot = tool_slot(t.from);
+        const Pose& new_slot = tool_slot(t.tool);
+        joint(above(old_slot, cell_.approach_mm));
+        linear(old_slot, cell_.v_insert_mm_s);
+        call(routine::release_tool);
+        linear(above(old_slot, cell_.approach_mm), cell_.v_insert_mm_s);
+        joint(above(new_slot, cell_.approach_mm));
+        linear(new_slot, cell_.v_insert_mm_s);
+        call(routine::pick_tool);
+        linear(above(new_slot, cell_.approach_mm), cell_.v_insert_mm_s);
+    }
+
+    void task_reorient_fixture(const Task& t) {
+        comment(fmt::format("Reorient the fixture from {} to {}", t.from, t.direction));
+        Motion m{Motion::Kind::Station, 0, "", "", {}, cell_.vj_percent, 0, 0, 0};
+        station_angles(t.direction, m.tilt, m.roll);
+        add(m);
+    }
+
+    void task_reorient_wrist(const Task& t) {
+        comment(fmt::format("Reorient the wrist from {} to {}", t.from, t.direction));
+    }
+
+    void task_init(const Task& t) {
+        comment(fmt::format("initialize model of component {}", t.part));
+        call(routine::init);
+    }
+
+    void task_move_safe(const Task&) {
+        comment("Move Robot's TCP to a safe intermediate point");
+        joint(cell_.safe_point);
+    }
+
+    void task_move_above(const Task& t) {
+        comment(fmt::format("Move Robot's TCP above the component {}", t.part));
+        joint(above(slot(t.part), cell_.approach_mm));
+    }
+
+    void task_open_gripper(const Task&) {
+        comment("Open the robot gripper by function 'OPEN_GRIPPER'");
+        call(routine::open_gripper);
+    }
+
+    void task_approach(const Task& t) {
+        comment(fmt::format("Move TCP linearly towards component {}", t.part));
+        linear(slot(t.part), cell_.v_mm_s);
+    }
+
+    void task_close_gripper(const Task&) {
+        comment("Close robot gripper by function 'CLOSE_GRIPPER'");
+        call(routine::close_gripper);
+    }
+
+    void task_lift(const Task& t) {
+        comment(fmt::format("Move Robot's TCP above the component {}", t.part));
+        linear(above(slot(t.part), cell_.approach_mm), cell_.v_mm_s);
+    }
+
+    void task_move_above_fixture(const Task& t) {
+        comment("Move Robot's TCP above the fixture");
+        joint(approach_start(t));
+    }
+
+    void task_move_to_side(const Task& t) {
+        comment(fmt::format("Move component {} beside the shell's opening, to enter along {}", t.part, t.via));
+        joint(beside_axis(t));
+    }
+
+    void task_enter_radially(const Task& t) {
+        comment(fmt::format("Move component {} radially along {} onto the axis", t.part, t.via));
+        linear(approach_start(t), cell_.v_insert_mm_s);
+    }
+
+    void task_leave_radially(const Task& t) {
+        comment(fmt::format("Leave the shell radially, back along {}", t.via));
+        linear(beside_axis(t), cell_.v_mm_s);
+    }
+
+    void task_open_fixture(const Task&) {
+        comment("Open assembly fixture");
+        call(routine::open_fixture);
+    }
+
+    void task_place(const Task&) {
+        linear(cell_.fixture, cell_.v_mm_s);
+    }
+
+    void task_close_fixture(const Task&) {
+        comment("Close assembly fixture");
+        call(routine::close_fixture);
+    }
+
+    void task_insert(const Task& t) {
+        comment(fmt::format("Insert component {} linearly along {}", t.part, t.direction));
+        linear(cell_.fixture, cell_.v_insert_mm_s);
+    }
+
+    void task_fasten(const Task& t) {
+        comment(fmt::format("Fasten component {} ({} times)", t.part, t.repeat));
+        for (int k = 0; k < t.repeat; ++k) call(routine::fasten);  // its job dwells screw_s
+    }
+
+    void task_rivet(const Task& t) {
+        comment(fmt::format("Set rivet component {} ({} times)", t.part, t.repeat));
+        for (int k = 0; k < t.repeat; ++k) call(routine::rivet);  // its job dwells rivet_s
+    }
+
+    void task_press(const Task& t) {
+        comment(fmt::format("Press component {} home", t.part));
+        timer(cell_.press_s);
+    }
+
+    void task_release(const Task&) {
+        call(routine::open_gripper);
+    }
+
+    void task_retreat(const Task& t) {
+        comment("Move Robot's TCP above the fixture");
+        linear(approach_start(t), cell_.v_mm_s);
+    }
+
+private:
     const TaskPlan& plan_;
     const Workcell& cell_;
     MotionProgram program_;
@@ -187,7 +233,63 @@ private:
     std::string task_;
 };
 
+// One row per task type the task-planning rules may emit (rules/task-planning.clp; the test
+// tests/taskplan/task_plan_test.cpp checks the two agree), with the motions it becomes.
+struct TaskType {
+    const char* name;
+    void (Builder::*motions)(const Task&);
+};
+
+const std::vector<TaskType>& task_type_table() {
+    static const std::vector<TaskType> table{
+    {"mount-tool", &Builder::task_mount_tool},
+    {"tool-change", &Builder::task_tool_change},
+    {"reorient-fixture", &Builder::task_reorient_fixture},
+    {"reorient-wrist", &Builder::task_reorient_wrist},
+    {"init", &Builder::task_init},
+    {"move-safe", &Builder::task_move_safe},
+    {"move-above", &Builder::task_move_above},
+    {"open-gripper", &Builder::task_open_gripper},
+    {"approach", &Builder::task_approach},
+    {"close-gripper", &Builder::task_close_gripper},
+    {"lift", &Builder::task_lift},
+    {"move-above-fixture", &Builder::task_move_above_fixture},
+    {"move-to-side", &Builder::task_move_to_side},
+    {"enter-radially", &Builder::task_enter_radially},
+    {"leave-radially", &Builder::task_leave_radially},
+    {"open-fixture", &Builder::task_open_fixture},
+    {"place", &Builder::task_place},
+    {"close-fixture", &Builder::task_close_fixture},
+    {"insert", &Builder::task_insert},
+    {"fasten", &Builder::task_fasten},
+    {"rivet", &Builder::task_rivet},
+    {"press", &Builder::task_press},
+    {"release", &Builder::task_release},
+    {"retreat", &Builder::task_retreat}};
+    return table;
+}
+
+const TaskType* find_task_type(const std::string& name) {
+    for (const TaskType& t : task_type_table())
+        if (name == t.name) return &t;
+    return nullptr;
+}
+
+void Builder::task(const Task& t) {
+    step_ = t.step;
+    task_ = t.type;
+    const TaskType* type = find_task_type(t.type);
+    if (!type) throw ValidationError(fmt::format("task {}: unknown task type '{}' from the task-planning rules", t.n, t.type));
+    (this->*type->motions)(t);
+}
+
 }  // namespace
+
+std::vector<std::string> task_types() {
+    std::vector<std::string> names;
+    for (const TaskType& t : task_type_table()) names.emplace_back(t.name);
+    return names;
+}
 
 MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell) { return Builder(plan, cell).build(); }
 

@@ -48,4 +48,7 @@ void station_angles(const std::string& direction, double& tilt, double& roll);
 // Throws ValidationError naming the missing rack slot or tool slot.
 MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell);
 
+// Every task type the task-planning rules may emit, in the order of the motion table.
+std::vector<std::string> task_types();
+
 }  // namespace asmplan

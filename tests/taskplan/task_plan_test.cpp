@@ -8,11 +8,15 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <regex>
+#include <set>
 
 #include "io/product_json.hpp"
 #include "kbs/resource_selection.hpp"
 #include "solvers/operators.hpp"
 #include "solvers/registry.hpp"
+#include "io/file.hpp"
+#include "util/data_paths.hpp"
 #include "taskplan/cycle_time.hpp"
 #include "taskplan/motion.hpp"
 #include "../support/paths.hpp"
@@ -32,6 +36,22 @@ struct Fixture {
 
 const std::vector<std::string> bundled{"motor_drive",       "punching_machine", "fourteen_component",
                                        "eccentric_milling", "wall_rack",        "rocker_arm"};
+
+// The task types are one table (taskplan/motion.cpp): the rules emit exactly those types.
+TEST(TaskPlan, TheRulesEmitExactlyTheTaskTypesOfTheMotionTable) {
+    const std::string rules = read_text_file(default_rules_dir() + "/task-planning.clp");
+    std::set<std::string> emitted;
+    const std::regex emit(R"(\((?:emit|emit-via) \S+ ([a-z][a-z-]*) )");
+    for (auto it = std::sregex_iterator(rules.begin(), rules.end(), emit); it != std::sregex_iterator(); ++it)
+        emitted.insert((*it)[1]);
+    const std::vector<std::string> table = task_types();
+    const std::set<std::string> known(table.begin(), table.end());
+    EXPECT_EQ(known.size(), table.size()) << "a task type is listed twice";
+    EXPECT_EQ(emitted, known);
+    // Types the pipeline is known to need, named independently of both lists.
+    for (const char* type : {"mount-tool", "tool-change", "reorient-fixture", "insert", "fasten", "retreat"})
+        EXPECT_TRUE(known.count(type)) << type;
+}
 
 TEST(TaskPlan, ToolChangesAndReorientationsExactlyWhereTheSequenceChanges) {
     for (const auto& name : bundled) {

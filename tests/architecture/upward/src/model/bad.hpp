@@ -1,0 +1,3 @@
+// An upward include the layer check must refuse: model may not include planning.
+#pragma once
+#include "planning/planner.hpp"
