@@ -3,6 +3,7 @@ project(asmplan VERSION 0.1.0 LANGUAGES CXX)
 
 option(ASMPLAN_BUILD_TESTS "Build the test suite" ON)
 option(ASMPLAN_BUILD_BENCH "Build the benchmarks" ON)
+option(ASMPLAN_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -138,6 +139,51 @@ add_custom_command(OUTPUT ${ASMPLAN_DB}
   DEPENDS asmplan ${ASMPLAN_PRODUCTS} ${ASMPLAN_DB_INPUTS}
   COMMENT "Building the bundled product database ${ASMPLAN_DB}")
 add_custom_target(bundled_db ALL DEPENDS ${ASMPLAN_DB})
+
+# The man page and the bash completion, written from the command-line definition.
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/asmplan.1 ${CMAKE_BINARY_DIR}/asmplan.bash-completion
+  COMMAND asmplan_docs man > ${CMAKE_BINARY_DIR}/asmplan.1
+  COMMAND asmplan_docs bash-completion > ${CMAKE_BINARY_DIR}/asmplan.bash-completion
+  DEPENDS asmplan_docs
+  COMMENT "Writing the man page and bash completion")
+add_custom_target(cli_docs ALL DEPENDS ${CMAKE_BINARY_DIR}/asmplan.1 ${CMAKE_BINARY_DIR}/asmplan.bash-completion)
+
+if(ASMPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# Installation: the program, the library with its headers and CMake package, the rules and
+# data (share/asmplan, found by the program relative to itself), the man page and completion.
+include(CMakePackageConfigHelpers)
+set(ASMPLAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/asmplan)
+set(ASMPLAN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/asmplan)
+install(TARGETS asmplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS asmplan_lib EXPORT asmplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/asmplan FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE)
+install(EXPORT asmplanTargets NAMESPACE asmplan:: DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/asmplanConfig.cmake.in ${CMAKE_BINARY_DIR}/asmplanConfig.cmake
+                              INSTALL_DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR} PATH_VARS ASMPLAN_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/asmplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/asmplanConfig.cmake ${CMAKE_BINARY_DIR}/asmplanConfigVersion.cmake
+        DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR})
+install(DIRECTORY rules/ DESTINATION ${ASMPLAN_INSTALL_DATADIR}/rules FILES_MATCHING PATTERN "*.clp")
+install(DIRECTORY data/ DESTINATION ${ASMPLAN_INSTALL_DATADIR}/data)
+install(FILES ${CMAKE_BINARY_DIR}/asmplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_BINARY_DIR}/asmplan.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME asmplan)
+
+# A Debian package: cpack -G DEB in the build directory.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME asmplan)
+set(CPACK_PACKAGE_CONTACT "asmplan maintainers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "robotic assembly planning: tools, sequences, robot programs")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libclips (>= 6.30), libsqlite3-0, libfmt9, libstdc++6")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "graphviz, python3-numpy")
+include(CPack)
 
 if(ASMPLAN_BUILD_TESTS)
   enable_testing()

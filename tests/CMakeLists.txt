@@ -35,3 +35,11 @@ add_test(NAME Architecture.CheckRefusesAnUpwardInclude
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers.cmake)
 set_tests_properties(Architecture.CheckRefusesAnUpwardInclude PROPERTIES
                      PASS_REGULAR_EXPRESSION "model may not include planning")
+
+# The Python module (docs/python.md), against the papers' optima, the CLI and brute force.
+if(TARGET asmplan_python)
+  add_test(NAME Python.Module COMMAND ${ASMPLAN_PYTHON_EXECUTABLE} -m unittest -v test_asmplan
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Module PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ASMPLAN_CLI=$<TARGET_FILE:asmplan>;ASMPLAN_SOURCE=${PROJECT_SOURCE_DIR};ASMPLAN_BINARY_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,416 @@
+// The Python module `asmplan`: the planning API of src/planning/ for notebooks and scripts
+// (docs/python.md). Results are plain Python values (dicts and lists, the same keys as the
+// CLI's --json output); errors are Python exceptions carrying the CLI's messages.
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+
+#include "io/file.hpp"
+#include "io/product_json.hpp"
+#include "io/product_store.hpp"
+#include "io/resource_json.hpp"
+#include "io/result_json.hpp"
+#include "io/workcell_json.hpp"
+#include "model/errors.hpp"
+#include "model/validation.hpp"
+#include "planning/planner.hpp"
+#include "planning/report.hpp"
+#include "planning/sources.hpp"
+#include "solvers/registry.hpp"
+
+namespace py = pybind11;
+using nlohmann::json;
+
+namespace asmplan {
+namespace {
+
+py::object to_python(const json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+json from_python(const py::handle& value) {
+    // numpy arrays and scalars become lists and numbers first, so json.dumps takes them.
+    const py::object numpy_default = py::module_::import("builtins").attr("eval")(
+        "lambda o: o.tolist() if hasattr(o, 'tolist') else (_ for _ in ()).throw(TypeError(f'{type(o).__name__} is not "
+        "JSON data'))");
+    const std::string text = py::module_::import("json").attr("dumps")(value, py::arg("default") = numpy_default).cast<std::string>();
+    return json::parse(text);
+}
+
+// The problem, compiled once per product object and shared by every call on it.
+struct PyProduct {
+    Product product;
+    std::shared_ptr<const Problem> problem;
+
+    explicit PyProduct(Product p) : product(std::move(p)), problem(std::make_shared<Problem>(compile_problem(product))) {}
+};
+
+PyProduct load_product(const std::string& path) { return PyProduct(read_product_file(path)); }
+
+PyProduct load_product_from_db(const std::string& db, const std::string& name) {
+    return PyProduct(read_product(ProductSource{"", db, name}));
+}
+
+PyProduct product_from_dict(const py::dict& document, const std::string& source, const std::string& base_dir) {
+    return PyProduct(parse_product(from_python(document).dump(), source, base_dir));
+}
+
+// A product from lists or numpy arrays: the same reader and checks as a product file.
+PyProduct product_from_arrays(const std::string& name, const py::object& precedence, const py::object& tools,
+                              const py::object& directions, const py::object& names, const py::object& base,
+                              const py::object& stability, const py::object& interference, const py::object& contact,
+                              const py::object& transition_cost) {
+    json doc = {{"format", "asmplan-product"}, {"version", product_format_version}, {"name", name}};
+    doc["precedence"] = from_python(precedence);
+    if (!doc["precedence"].is_array()) throw ValidationError("precedence: expected an n x n matrix (a list of lists or a numpy array)");
+    const std::size_t n = doc["precedence"].size();
+    const json tool_list = tools.is_none() ? json::array() : from_python(tools);
+    const json direction_list = directions.is_none() ? json::array() : from_python(directions);
+    const json name_list = names.is_none() ? json::array() : from_python(names);
+    auto check_length = [n](const json& list, const char* field) {
+        if (!list.is_array() || (!list.empty() && list.size() != n))
+            throw ValidationError(fmt::format("{}: expected one entry per part ({}), got {}", field, n, list.dump()));
+    };
+    check_length(tool_list, "tools");
+    check_length(direction_list, "directions");
+    check_length(name_list, "names");
+    const int base_id = base.is_none() ? 0 : base.cast<int>();
+    json parts = json::array();
+    for (std::size_t k = 0; k < n; ++k) {
+        json part = {{"id", k + 1}};
+        if (!name_list.empty()) part["name"] = name_list[k];
+        if (!tool_list.empty()) part["tools"] = tool_list[k];
+        if (!direction_list.empty()) part["directions"] = direction_list[k];
+        if (base_id == static_cast<int>(k + 1)) part["base"] = true;
+        parts.push_back(part);
+    }
+    doc["parts"] = parts;
+    if (!stability.is_none()) doc["stability"] = from_python(stability);
+    if (!interference.is_none()) doc["interference"] = from_python(interference);
+    if (!contact.is_none()) doc["contact"] = from_python(contact);
+    if (!transition_cost.is_none()) doc["transition_cost"] = from_python(transition_cost);
+    doc["provenance"] = {{"source", "built in Python with asmplan.product_from_arrays"}};
+    return PyProduct(parse_product(doc.dump(), name, "."));
+}
+
+py::dict check(const PyProduct& p) {
+    const ValidationReport report = validate(p.product);
+    const FeasibilityReport feasible = find_feasible_sequence(*p.problem);
+    json j;
+    j["product"] = p.product.name;
+    j["parts"] = p.product.size();
+    j["interference"] = p.problem->has_interference;
+    j["shell"] = p.problem->is_shell();
+    j["tools"] = p.problem->tool_names;
+    j["feasible"] = feasible.witness.has_value();
+    if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
+    else j["reason"] = feasible.reason;
+    json issues = json::array();
+    for (const auto& i : report.issues)
+        issues.push_back({{"severity", i.severity == ValidationIssue::Severity::Error ? "error" : "warning"},
+                          {"field", i.field},
+                          {"message", i.message}});
+    j["issues"] = issues;
+    return to_python(j);
+}
+
+py::dict evaluate_sequence(const PyProduct& p, const std::vector<int>& ids, const std::vector<std::string>& objectives) {
+    const Problem& pb = *p.problem;
+    const std::vector<int> seq = sequence_from_ids(pb, ids);
+    const Metrics m = evaluate(pb, seq, true);
+    json values = json::object();
+    std::vector<std::string> specs = objectives;
+    if (specs.empty())
+        for (const auto& preset : objective_presets()) specs.push_back(preset.id);
+    for (const auto& spec : specs) values[spec] = make_objective(spec, pb).value(m);
+    json j = metrics_to_json(pb, m);
+    j["objectives"] = values;
+    j["sequence"] = ids;
+    return to_python(j);
+}
+
+// Calls a Python function on every improvement; a Python error stops the run and is raised
+// after it.
+class PythonProgress final : public Observer {
+public:
+    PythonProgress(py::object callback, std::atomic<bool>& stop) : callback_(std::move(callback)), stop_(stop) {}
+    void on_improvement(const HistoryPoint& h) override {
+        if (callback_.is_none() || error_) return;
+        py::gil_scoped_acquire gil;
+        try {
+            callback_(h.evaluations, h.seconds, h.best_cost);
+        } catch (...) {
+            error_ = std::current_exception();
+            stop_ = true;
+        }
+    }
+    void rethrow() const {
+        if (error_) std::rethrow_exception(error_);
+    }
+
+private:
+    py::object callback_;
+    std::atomic<bool>& stop_;
+    std::exception_ptr error_;
+};
+
+SolverOptions solver_options(std::uint64_t seed, const std::map<std::string, py::object>& params, const std::string& preset,
+                             int list) {
+    SolverOptions o;
+    o.seed = seed;
+    o.preset = preset;
+    o.max_solutions = list;
+    for (const auto& [key, value] : params) o.params[key] = py::str(value).cast<std::string>();
+    return o;
+}
+
+py::dict py_solve(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed,
+               const std::map<std::string, py::object>& params, const std::string& preset, double time_limit,
+               std::uint64_t max_evaluations, std::uint64_t max_iterations, int list, bool history, const py::object& progress) {
+    std::atomic<bool> stop_now{false};
+    PythonProgress observer(progress, stop_now);
+    SolveRequest request;
+    request.algorithm = algorithm;
+    request.objective = objective;
+    request.options = solver_options(seed, params, preset, list);
+    request.stop.max_seconds = time_limit;
+    request.stop.max_evaluations = max_evaluations;
+    request.stop.max_iterations = max_iterations;
+    request.stop.stop_now = &stop_now;
+    request.observer = &observer;
+    SolveOutcome outcome;
+    {
+        py::gil_scoped_release release;
+        outcome = asmplan::solve(*p.problem, request);
+    }
+    observer.rethrow();
+    return to_python(result_to_json(*p.problem, outcome.objective, algorithm, outcome.result, history));
+}
+
+py::dict py_compare(const PyProduct& p, const std::vector<std::string>& algorithms, const std::string& objective, int runs,
+                 std::uint64_t seed, int threads, const std::vector<std::string>& params, const std::string& preset,
+                 double time_limit, std::uint64_t max_evaluations, bool history, const py::object& progress) {
+    CompareRequest request;
+    request.objective = objective;
+    request.config.algorithms = algorithms;
+    request.config.runs = runs;
+    request.config.base_seed = seed;
+    request.config.threads = threads;
+    request.config.params = params;
+    request.config.preset = preset;
+    request.config.stop.max_seconds = time_limit;
+    request.config.stop.max_evaluations = max_evaluations;
+    std::mutex mutex;
+    std::exception_ptr error;
+    if (!progress.is_none())
+        request.progress = [&](int done, int total, double best) {
+            py::gil_scoped_acquire gil;
+            std::lock_guard<std::mutex> lock(mutex);
+            if (error) return;
+            try {
+                progress(done, total, best);
+            } catch (...) {
+                error = std::current_exception();
+            }
+        };
+    CompareOutcome outcome;
+    {
+        py::gil_scoped_release release;
+        outcome = asmplan::compare(*p.problem, request);
+    }
+    if (error) std::rethrow_exception(error);
+    return to_python(comparison_to_json(*p.problem, outcome.report, history));
+}
+
+ResourceCatalogue catalogue_from(const std::optional<std::string>& path) {
+    return path ? read_catalogue_file(*path) : find_catalogue({}, "");
+}
+
+py::tuple select_tools_for(const PyProduct& p, const std::optional<std::string>& catalogue, double mu, bool allow_unassigned,
+                           const std::string& rules) {
+    const ToolSelection chosen = select_tools(p.product, catalogue_from(catalogue), {rules, mu, allow_unassigned});
+    json parts = json::array();
+    for (const auto& sel : chosen.selection.parts) {
+        json candidates = json::array();
+        for (const auto& c : sel.candidates) candidates.push_back({{"resource", c.resource}, {"rule", c.rule}, {"preference", c.preference}});
+        parts.push_back({{"part", sel.part},
+                         {"name", sel.name},
+                         {"chosen", sel.candidates.empty() ? json(nullptr) : json(sel.candidates.front().resource)},
+                         {"candidates", candidates},
+                         {"rejections", sel.rejections}});
+    }
+    return py::make_tuple(PyProduct(chosen.product), to_python({{"all_assigned", chosen.selection.all_assigned()}, {"parts", parts}}));
+}
+
+// A finished plan: its pieces as Python values, its programs and report as files on request.
+struct PyPlan {
+    PlanResult result;
+
+    py::dict to_dict() const {
+        const PlanResult& r = result;
+        json j = result_to_json(r.problem, r.solve.objective, r.solve.algorithm, r.solve.result, false);
+        j["tasks"] = task_plan_to_json(r.execution.tasks)["tasks"];
+        j["cycle_time"] = cycle_time_to_json(r.execution.cycle);
+        json files = json::array();
+        for (const auto& f : r.execution.files) files.push_back(f.name);
+        j["program_files"] = files;
+        j["tools_selected"] = r.selection.has_value();
+        return to_python(j);
+    }
+    std::map<std::string, std::string> programs() const {
+        std::map<std::string, std::string> files;
+        for (const auto& f : result.execution.files) files[f.name] = f.content;
+        return files;
+    }
+    std::vector<std::string> write_programs(const std::string& dir) const {
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (ec) throw IoError(fmt::format("{}: cannot create the directory: {}", dir, ec.message()));
+        std::vector<std::string> written;
+        for (const auto& f : result.execution.files) {
+            const std::string path = (std::filesystem::path(dir) / f.name).string();
+            write_text_file_atomic(path, f.content);
+            written.push_back(path);
+        }
+        return written;
+    }
+    std::string report_html() const { return asmplan::report_html(result); }
+    void write_report(const std::string& path) const { write_text_file_atomic(path, report_html()); }
+};
+
+PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed, bool select,
+            const std::optional<std::string>& catalogue, double mu, bool allow_unassigned, const std::optional<std::string>& workcell,
+            const std::string& dialect, const std::string& date) {
+    PlanRequest request;
+    if (select) {
+        request.catalogue = catalogue_from(catalogue);
+        request.tools = {"", mu, allow_unassigned};
+    }
+    request.solve.algorithm = algorithm;
+    request.solve.objective = objective;
+    request.solve.options.seed = seed;
+    request.program = {require_workcell(p.product, workcell.value_or("")), dialect, date, ""};
+    PyPlan out;
+    {
+        py::gil_scoped_release release;
+        out.result = asmplan::plan(p.product, request);
+    }
+    return out;
+}
+
+std::string py_report(const PyProduct& p, const std::optional<std::vector<int>>& sequence, const std::string& objective,
+                   const std::optional<std::string>& workcell, const py::object& comparison) {
+    ReportRequest request;
+    if (sequence) request.sequence = sequence_from_ids(*p.problem, *sequence);
+    request.objective = objective;
+    request.workcell = find_workcell(p.product, workcell.value_or(""));
+    if (!comparison.is_none()) request.comparison = from_python(comparison);
+    return report_html(*p.problem, request);
+}
+
+}  // namespace
+}  // namespace asmplan
+
+PYBIND11_MODULE(asmplan, m) {
+    using namespace asmplan;
+    m.doc() = "asmplan: robotic assembly planning — tools, sequences, robot programs (docs/python.md)";
+    m.attr("__version__") = ASMPLAN_VERSION;
+
+    // The same classes as the C++ errors; messages name the file, the field and the problem.
+    static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+    static py::exception<ParseError> parse_error(m, "ParseError", input_error.ptr());
+    static py::exception<ValidationError> validation_error(m, "ValidationError", input_error.ptr());
+    static py::exception<IoError> io_error(m, "IoError", input_error.ptr());
+    static py::exception<UsageError> usage_error(m, "UsageError", input_error.ptr());
+    static py::exception<NoPlan> no_plan(m, "NoPlan", PyExc_RuntimeError);
+    py::register_exception_translator([](std::exception_ptr error) {
+        try {
+            if (error) std::rethrow_exception(error);
+        } catch (const ParseError& e) {
+            parse_error(e.what());
+        } catch (const ValidationError& e) {
+            validation_error(e.what());
+        } catch (const IoError& e) {
+            io_error(e.what());
+        } catch (const UsageError& e) {
+            usage_error(e.what());
+        } catch (const InputError& e) {
+            input_error(e.what());
+        } catch (const NoPlan& e) {
+            no_plan(e.what());
+        }
+    });
+
+    py::class_<PyProduct>(m, "Product", "A product: its parts, constraints and tools, compiled for planning")
+        .def_property_readonly("name", [](const PyProduct& p) { return p.product.name; })
+        .def_property_readonly("source", [](const PyProduct& p) { return p.product.source; })
+        .def_property_readonly("size", [](const PyProduct& p) { return p.product.size(); })
+        .def_property_readonly("part_names", [](const PyProduct& p) -> std::vector<std::string> {
+            std::vector<std::string> names;
+            for (const Part& part : p.product.parts) names.push_back(part.name);
+            return names;
+        })
+        .def_property_readonly("is_shell", [](const PyProduct& p) { return p.problem->is_shell(); })
+        .def("to_dict", [](const PyProduct& p) { return to_python(product_to_json(p.product)); }, "the product file as a dict")
+        .def("write", [](const PyProduct& p, const std::string& path) { write_product_file(path, p.product); }, py::arg("path"))
+        .def("__len__", [](const PyProduct& p) { return p.product.size(); })
+        .def("__repr__", [](const PyProduct& p) { return fmt::format("<asmplan.Product '{}', {} parts>", p.product.name, p.product.size()); });
+
+    py::class_<PyPlan>(m, "Plan", "A finished plan: tools, sequence, task plan, robot programs, cycle time")
+        .def_property_readonly("sequence", [](const PyPlan& p) { return ids_from_sequence(p.result.solve.result.best); })
+        .def_property_readonly("status", [](const PyPlan& p) { return std::string(to_string(p.result.solve.result.status)); })
+        .def_property_readonly("cycle_time", [](const PyPlan& p) { return p.result.execution.cycle.total; })
+        .def_property_readonly("product", [](const PyPlan& p) { return PyProduct(p.result.product); })
+        .def_property_readonly("programs", &PyPlan::programs, "program files by name")
+        .def("to_dict", &PyPlan::to_dict, "the same keys as `asmplan plan --json`")
+        .def("write_programs", &PyPlan::write_programs, py::arg("directory"), "writes the program files; returns their paths")
+        .def("report_html", &PyPlan::report_html)
+        .def("write_report", &PyPlan::write_report, py::arg("path"));
+
+    m.def("load_product", &load_product, py::arg("path"), "read and validate a product JSON file");
+    m.def("load_product_from_db", &load_product_from_db, py::arg("db"), py::arg("name"), "a product from an asmplan database");
+    m.def("product_from_dict", &product_from_dict, py::arg("document"), py::arg("source") = "<dict>", py::arg("base_dir") = ".",
+          "a product from a dict in the product file format");
+    m.def("product_from_arrays", &product_from_arrays, py::arg("name"), py::arg("precedence"), py::arg("tools") = py::none(),
+          py::arg("directions") = py::none(), py::arg("names") = py::none(), py::arg("base") = py::none(),
+          py::arg("stability") = py::none(), py::arg("interference") = py::none(), py::arg("contact") = py::none(),
+          py::arg("transition_cost") = py::none(),
+          "a product from lists or numpy arrays: precedence[i][j] = 1 when part j+1 comes before part i+1");
+    m.def("check", &check, py::arg("product"), "validation issues and a feasible sequence (or why none exists)");
+    m.def("evaluate", &evaluate_sequence, py::arg("product"), py::arg("sequence"), py::arg("objectives") = std::vector<std::string>{},
+          "the metrics of a sequence (part ids) and the value of each objective");
+    m.def("solve", &py_solve, py::arg("product"), py::arg("algorithm") = "exact", py::arg("objective") = "auto", py::arg("seed") = 1,
+          py::arg("params") = std::map<std::string, py::object>{}, py::arg("preset") = "", py::arg("time_limit") = 0.0,
+          py::arg("max_evaluations") = 0, py::arg("max_iterations") = 0, py::arg("list") = 0, py::arg("history") = true,
+          py::arg("progress") = py::none(),
+          "the best sequence found by an algorithm; progress(evaluations, seconds, best_cost) on each improvement");
+    m.def("compare", &py_compare, py::arg("product"), py::arg("algorithms"), py::arg("objective") = "auto", py::arg("runs") = 30,
+          py::arg("seed") = 1, py::arg("threads") = 1, py::arg("params") = std::vector<std::string>{}, py::arg("preset") = "",
+          py::arg("time_limit") = 0.0, py::arg("max_evaluations") = 0, py::arg("history") = false, py::arg("progress") = py::none(),
+          "independent seeded runs of several algorithms; progress(runs_done, runs_total, best_cost)");
+    m.def("select_tools", &select_tools_for, py::arg("product"), py::arg("catalogue") = py::none(), py::arg("mu") = 0.3,
+          py::arg("allow_unassigned") = false, py::arg("rules") = "",
+          "(product with the chosen tools, selection report) by the CLIPS rules");
+    m.def("plan", &py_plan, py::arg("product"), py::arg("algorithm") = "exact", py::arg("objective") = "auto", py::arg("seed") = 1,
+          py::arg("select_tools") = false, py::arg("catalogue") = py::none(), py::arg("mu") = 0.3, py::arg("allow_unassigned") = false,
+          py::arg("workcell") = py::none(), py::arg("dialect") = "inform", py::arg("date") = "",
+          "the whole pipeline: tools, sequence, task plan, robot program, cycle time");
+    m.def("report", &py_report, py::arg("product"), py::arg("sequence") = py::none(), py::arg("objective") = "",
+          py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), "the HTML report as a string");
+    m.def("algorithms", []() -> std::vector<std::string> {
+        std::vector<std::string> ids;
+        for (const auto& info : solver_registry()) ids.push_back(info.id);
+        return ids;
+    });
+    m.def("objectives", []() -> std::vector<std::string> {
+        std::vector<std::string> ids;
+        for (const auto& p : objective_presets()) ids.push_back(p.id);
+        return ids;
+    });
+}
