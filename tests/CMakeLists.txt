@@ -43,3 +43,13 @@ if(TARGET asmplan_python)
   set_tests_properties(Python.Module PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ASMPLAN_CLI=$<TARGET_FILE:asmplan>;ASMPLAN_SOURCE=${PROJECT_SOURCE_DIR};ASMPLAN_BINARY_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The installed tree (tests/install/install_test.cmake): the CMake package from a separate
+# project, and a copied prefix with no source tree behind it.
+if(TARGET asmplan_python)
+  add_test(NAME Install.PackageAndCopiedPrefix
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test
+                   -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DPYTHON=${ASMPLAN_PYTHON_EXECUTABLE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+  set_tests_properties(Install.PackageAndCopiedPrefix PROPERTIES TIMEOUT 600)
+endif()

@@ -30,13 +30,21 @@ std::string installed_dir(const char* leaf, const char* marker) {
     return {};
 }
 
+std::string& share_dir_override() {
+    static std::string dir;
+    return dir;
+}
+
 std::string located(const char* env_name, const char* leaf, const char* marker, const char* source_dir) {
     if (const char* env = std::getenv(env_name); env && *env) return env;
+    if (!share_dir_override().empty()) return (fs::path(share_dir_override()) / leaf).string();
     if (std::string installed = installed_dir(leaf, marker); !installed.empty()) return installed;
     return source_dir;
 }
 
 }  // namespace
+
+void set_share_dir(const std::string& share_dir) { share_dir_override() = share_dir; }
 
 std::string running_module_path() {
     Dl_info info{};

@@ -1,5 +1,6 @@
 // The command line, in-process: exit codes and messages for users.
 #include "cli/cli.hpp"
+#include "cli/cli_docs.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,6 +43,49 @@ private:
     static inline int counter_ = 0;
     std::filesystem::path path_;
 };
+
+TEST(Cli, VersionUnknownSubcommandAndGlobalOptionsAnywhere) {
+    const CliRun version = run({"--version"});
+    EXPECT_EQ(version.code, exit_ok);
+    EXPECT_EQ(version.out.rfind("asmplan 0.1.0\n", 0), 0u) << version.out;
+    EXPECT_NE(version.out.find("\nrules: "), std::string::npos);
+    const CliRun unknown = run({"frobnicate", "x"});
+    EXPECT_EQ(unknown.code, exit_bad_input);
+    EXPECT_NE(unknown.err.find("unknown subcommand 'frobnicate'"), std::string::npos) << unknown.err;
+    const CliRun none = run({});
+    EXPECT_EQ(none.code, exit_bad_input);
+    EXPECT_NE(none.err.find("subcommand is required"), std::string::npos) << none.err;
+    // --quiet before or after the subcommand.
+    const std::string product = testing::product_path("motor_drive");
+    EXPECT_EQ(run({"--quiet", "check", product}).code, exit_ok);
+    const CliRun after = run({"check", product, "--quiet"});
+    EXPECT_EQ(after.code, exit_ok) << after.err;
+    EXPECT_EQ(after.out, run({"check", product}).out);
+}
+
+// The man page and the completion are written from the CLI definition: every subcommand and
+// every option of `solve --help` is in them.
+TEST(Cli, ManPageAndCompletionCoverEverySubcommand) {
+    const std::string man = man_page(), completion = bash_completion();
+    auto roff = [](const std::string& text) {  // roff writes each '-' as "\-"
+        std::string out;
+        for (char c : text) out += c == '-' ? std::string("\\-") : std::string(1, c);
+        return out;
+    };
+    for (const char* cmd : {"check", "eval", "solve", "compare", "select-tools", "taskplan", "program", "plan", "report", "graph",
+                            "subassemblies", "relations", "db", "algorithms", "objectives"}) {
+        EXPECT_NE(man.find(".SS " + roff(cmd) + "\n"), std::string::npos) << cmd;
+        EXPECT_NE(completion.find(std::string("\"") + cmd + "\") words="), std::string::npos) << cmd;
+    }
+    EXPECT_NE(man.find(".SS db import\n"), std::string::npos);
+    EXPECT_NE(completion.find("\"db import\") words=\""), std::string::npos);
+    const std::string help = run({"solve", "--help"}).out;
+    for (const char* option : {"--time-limit", "--max-evaluations", "--preset", "--select-tools", "--list"}) {
+        ASSERT_NE(help.find(option), std::string::npos) << option;
+        EXPECT_NE(man.find(roff(option)), std::string::npos) << option;
+        EXPECT_NE(completion.find(option), std::string::npos) << option;
+    }
+}
 
 TEST(Cli, CheckAcceptsABundledProduct) {
     const CliRun r = run({"check", testing::product_path("motor_drive")});
