@@ -1,6 +1,9 @@
 # The layering rule of docs/design.md: a folder of src/ includes only itself and the folders
 # below it. Run as `cmake -DSOURCE_DIR=... -P layers.cmake`; fails naming every upward include.
+cmake_policy(VERSION 3.25)
 set(LAYERS util model constraints objective solvers io kbs taskplan robot report experiments planning cli python)
+# The top folders are peers: the command line and the Python module never include each other.
+set(TOP_PEERS cli python)
 file(GLOB_RECURSE sources RELATIVE ${SOURCE_DIR}/src ${SOURCE_DIR}/src/*.hpp ${SOURCE_DIR}/src/*.cpp)
 set(violations "")
 foreach(source ${sources})
@@ -14,7 +17,11 @@ foreach(source ${sources})
   foreach(line ${includes})
     string(REGEX REPLACE "^#include \"([^/\"]+)/.*" "\\1" target ${line})
     list(FIND LAYERS ${target} target_rank)
-    if(target_rank EQUAL -1 OR target_rank GREATER own_rank)
+    set(peers FALSE)
+    if(NOT target STREQUAL folder AND target IN_LIST TOP_PEERS AND folder IN_LIST TOP_PEERS)
+      set(peers TRUE)
+    endif()
+    if(target_rank EQUAL -1 OR target_rank GREATER own_rank OR peers)
       string(APPEND violations "  src/${source}: ${line} (${folder} may not include ${target})\n")
     endif()
   endforeach()
