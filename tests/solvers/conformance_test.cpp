@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "io/product_json.hpp"
+#include "model/errors.hpp"
 #include "solvers/registry.hpp"
 #include "../support/paths.hpp"
 
@@ -146,6 +147,31 @@ TEST(Registry, EveryStochasticAlgorithmHasAPaperPreset) {
         o.preset = "paper";
         EXPECT_NO_THROW(resolve_params(info, o)) << info.id;
     }
+}
+
+}  // namespace
+}  // namespace asmplan
+
+namespace asmplan {
+namespace {
+
+// Presets pass the checks of --param: every bundled one, and a broken one is refused by name.
+TEST(Registry, PresetsAreValidatedLikeParameters) {
+    for (const SolverInfo& info : solver_registry()) EXPECT_NO_THROW(validate_presets(info)) << info.id;
+    SolverInfo broken = find_solver("ga");
+    broken.presets = {{"wide", {{"population", 1}}, "below the minimum"}};
+    try {
+        validate_presets(broken);
+        ADD_FAILURE() << "a preset below a parameter's range was accepted";
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("`ga.population` must lie in [2, 1000000]"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("preset 'wide'"), std::string::npos) << e.what();
+    }
+    broken.presets = {{"typo", {{"populaton", 10}}, ""}};
+    EXPECT_THROW(validate_presets(broken), UsageError);
+    SolverOptions nan;
+    nan.params["crossover_rate"] = "nan";
+    EXPECT_THROW(resolve_params(find_solver("ga"), nan), UsageError);
 }
 
 }  // namespace
