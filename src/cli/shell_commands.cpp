@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <memory>
-#include <set>
 
 #include "constraints/relation_matrix.hpp"
 #include "constraints/shell.hpp"
@@ -39,38 +38,8 @@ int subassemblies(const ProductSource& source, bool as_json, const std::string& 
     const Product product = read_product(source);
     require_shell(product, "subassemblies");
     const SubassemblyIdentification found = identify_subassemblies(product);
-    if (!write.empty()) {
-        Product identified = product;
-        identified.subassemblies = found.subassemblies;
-        identified.shell->foundation = found.foundation;
-        identified.provenance["subassemblies"] =
-            fmt::format("identified by `asmplan subassemblies` (seeds/002 section 2) from {}; foundation part {} ({})",
-                        product.source, found.foundation, found.foundation_rule);
-        write_product_file(write, identified);
-    }
-    // Compare as sets of part sets: the names carry no meaning beyond order.
-    auto as_sets = [](const std::vector<Subassembly>& subs) {
-        std::set<std::pair<SubassemblyKind, std::vector<int>>> sets;
-        for (const auto& s : subs) {
-            std::vector<int> parts = s.parts;
-            std::sort(parts.begin(), parts.end());
-            sets.insert({s.kind, parts});
-        }
-        return sets;
-    };
-    const auto found_sets = as_sets(found.subassemblies);
-    const auto given_sets = as_sets(product.subassemblies);
-    std::vector<const Subassembly*> only_found, only_given;
-    for (const auto& s : found.subassemblies) {
-        std::vector<int> parts = s.parts;
-        std::sort(parts.begin(), parts.end());
-        if (!given_sets.count({s.kind, parts})) only_found.push_back(&s);
-    }
-    for (const auto& s : product.subassemblies) {
-        std::vector<int> parts = s.parts;
-        std::sort(parts.begin(), parts.end());
-        if (!found_sets.count({s.kind, parts})) only_given.push_back(&s);
-    }
+    if (!write.empty()) write_product_file(write, with_identified_subassemblies(product, found));
+    const SubassemblyDifference diff = compare_subassemblies(product.subassemblies, found.subassemblies);
     if (as_json) {
         json j;
         j["product"] = product.name;
@@ -82,9 +51,9 @@ int subassemblies(const ProductSource& source, bool as_json, const std::string& 
             j["given"] = json::array();
             for (const auto& s : product.subassemblies) j["given"].push_back(group_json(s));
             j["only_identified"] = json::array();
-            for (const auto* s : only_found) j["only_identified"].push_back(group_json(*s));
+            for (const auto& s : diff.only_identified) j["only_identified"].push_back(group_json(s));
             j["only_given"] = json::array();
-            for (const auto* s : only_given) j["only_given"].push_back(group_json(*s));
+            for (const auto& s : diff.only_given) j["only_given"].push_back(group_json(s));
         }
         if (!write.empty()) j["written"] = write;
         out << j.dump(2) << "\n";
@@ -102,13 +71,13 @@ int subassemblies(const ProductSource& source, bool as_json, const std::string& 
         out << "the product gives no subassemblies; planning uses these\n";
         return exit_ok;
     }
-    if (only_found.empty() && only_given.empty()) {
+    if (diff.same()) {
         out << "the product's own list is the same; planning uses the product's list\n";
         return exit_ok;
     }
     std::vector<std::string> a, b;
-    for (const auto* s : only_given) a.push_back(group_text(*s) + " " + std::string(to_string(s->kind)));
-    for (const auto* s : only_found) b.push_back(group_text(*s) + " " + std::string(to_string(s->kind)));
+    for (const auto& s : diff.only_given) a.push_back(group_text(s) + " " + std::string(to_string(s.kind)));
+    for (const auto& s : diff.only_identified) b.push_back(group_text(s) + " " + std::string(to_string(s.kind)));
     out << fmt::format("differences from the product's list (which planning uses):\n  only in the product: {}\n"
                        "  only identified:     {}\n",
                        fmt::join(a, ", "), fmt::join(b, ", "));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <set>
 
 namespace asmplan {
 
@@ -116,6 +117,33 @@ SubassemblyIdentification identify_subassemblies(const Product& product) {
     for (std::size_t k = 0; k < radial_groups.size(); ++k)
         result.subassemblies.push_back({fmt::format("S_r{}", k + 1), radial_groups[k], SubassemblyKind::Radial});
     return result;
+}
+
+SubassemblyDifference compare_subassemblies(const std::vector<Subassembly>& given, const std::vector<Subassembly>& identified) {
+    auto key = [](const Subassembly& s) {
+        std::vector<int> parts = s.parts;
+        std::sort(parts.begin(), parts.end());
+        return std::make_pair(s.kind, parts);
+    };
+    std::set<std::pair<SubassemblyKind, std::vector<int>>> given_keys, identified_keys;
+    for (const auto& s : given) given_keys.insert(key(s));
+    for (const auto& s : identified) identified_keys.insert(key(s));
+    SubassemblyDifference d;
+    for (const auto& s : identified)
+        if (!given_keys.count(key(s))) d.only_identified.push_back(s);
+    for (const auto& s : given)
+        if (!identified_keys.count(key(s))) d.only_given.push_back(s);
+    return d;
+}
+
+Product with_identified_subassemblies(const Product& product, const SubassemblyIdentification& found) {
+    Product identified = product;
+    identified.subassemblies = found.subassemblies;
+    if (identified.shell) identified.shell->foundation = found.foundation;
+    identified.provenance["subassemblies"] =
+        fmt::format("identified by `asmplan subassemblies` (seeds/002 section 2) from {}; foundation part {} ({})", product.source,
+                    found.foundation, found.foundation_rule);
+    return identified;
 }
 
 }  // namespace asmplan

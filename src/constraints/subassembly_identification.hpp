@@ -38,4 +38,17 @@ SubassemblyIdentification identify_subassemblies(const Product& product);
 // Step 1 alone (1-based id).
 int choose_foundation(const Product& product, std::string* rule = nullptr);
 
+// The identified groups against the product's own list, compared as sets of (kind, parts):
+// the names carry no meaning beyond their order.
+struct SubassemblyDifference {
+    std::vector<Subassembly> only_identified;
+    std::vector<Subassembly> only_given;
+    bool same() const { return only_identified.empty() && only_given.empty(); }
+};
+SubassemblyDifference compare_subassemblies(const std::vector<Subassembly>& given, const std::vector<Subassembly>& identified);
+
+// The product with the identified subassemblies and foundation in place of its own, its
+// provenance saying so.
+Product with_identified_subassemblies(const Product& product, const SubassemblyIdentification& found);
+
 }  // namespace asmplan
