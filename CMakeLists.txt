@@ -52,6 +52,7 @@ add_library(asmplan_lib STATIC
   src/solvers/particle_swarm.cpp
   src/solvers/harmony_search.cpp
   src/io/file.cpp
+  src/io/json_fields.cpp
   src/io/csv.cpp
   src/io/product_json.cpp
   src/io/result_json.cpp

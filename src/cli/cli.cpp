@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "cli/common.hpp"
+#include "io/file.hpp"
+#include "io/json_fields.hpp"
 #include "model/errors.hpp"
 #include "util/data_paths.hpp"
 
@@ -76,6 +78,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         err << "asmplan: a subcommand is required\nRun 'asmplan --help' for usage.\n";
         return exit_bad_input;
     }
+    // Every file this command reads is recorded, so no output of it can replace an input.
+    InputScope inputs;
     try {
         return (*action)();
     } catch (const InputError& e) {
@@ -84,6 +88,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     } catch (const NoPlan& e) {
         err << "asmplan: " << e.what();
         return exit_no_plan;
+    } catch (const nlohmann::json::exception& e) {
+        // A reader that let a wrong JSON type through: still bad input, never a crash.
+        err << "asmplan: invalid data: " << excerpt(std::string(e.what()), 300) << "\n";
+        return exit_bad_input;
+    } catch (const std::bad_alloc&) {
+        err << "asmplan: out of memory: the input is too large for this machine\n";
+        return exit_bad_input;
     }
 }
 

@@ -145,14 +145,12 @@ std::string metrics_table(const Problem& pb, const Metrics& m) {
     return out;
 }
 
-void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw IoError(fmt::format("{}: cannot create the directory: {}", dir, ec.message()));
-    for (const auto& f : files) {
-        write_text_file_atomic((std::filesystem::path(dir) / f.name).string(), f.content);
-        out << fmt::format("wrote {}\n", (std::filesystem::path(dir) / f.name).string());
-    }
+void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out,
+                 const std::vector<NamedText>& extra) {
+    std::vector<NamedText> set;
+    for (const auto& f : files) set.push_back({f.name, f.content});
+    set.insert(set.end(), extra.begin(), extra.end());
+    for (const auto& path : write_file_set_atomic(dir, set)) out << fmt::format("wrote {}\n", path);
 }
 
 SavedPlan saved_plan(const ProductSource& source, const Problem& pb, const SolveOutcome& outcome, nlohmann::json options) {

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
+#include "io/file.hpp"
 #include "io/product_store.hpp"
 #include "planning/planner.hpp"
 #include "planning/sources.hpp"
@@ -76,8 +77,9 @@ std::vector<int> sequence_argument(const SequenceArgs& args);
 std::string join_ids(const std::vector<int>& seq);
 std::string metrics_table(const Problem& pb, const Metrics& m);
 
-// Writes each file into `dir` and says so on `out`.
-void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out);
+// Writes the files (and `extra`) into `dir` as one set and says so on `out`.
+void write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out,
+                 const std::vector<NamedText>& extra = {});
 
 // The record `--save` stores for a solver result.
 SavedPlan saved_plan(const ProductSource& source, const Problem& pb, const SolveOutcome& outcome, nlohmann::json options);

@@ -105,9 +105,7 @@ int plan(const PlanArgs& a, std::ostream& out) {
     const Execution& e = p.execution;
     if (!a.output.out_dir.empty()) {
         std::ostringstream silent;
-        write_files(a.output.out_dir, e.files, a.json ? silent : out);
-        write_text_file_atomic((std::filesystem::path(a.output.out_dir) / "taskplan.json").string(),
-                               task_plan_to_json(e.tasks).dump(2) + "\n");
+        write_files(a.output.out_dir, e.files, a.json ? silent : out, {{"taskplan.json", task_plan_to_json(e.tasks).dump(2) + "\n"}});
     }
     if (a.save) {
         ProductStore store(a.source.db, true);

@@ -1,50 +1,290 @@
 #include "io/file.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <utility>
 
 #include "model/errors.hpp"
 
 namespace asmplan {
 
-std::string read_text_file(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw IoError(fmt::format("{}: is a directory, not a file", path));
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError(fmt::format("{}: cannot open for reading: {}", path, std::strerror(errno)));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throw IoError(fmt::format("{}: read failed", path));
-    return buffer.str();
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---- inputs of the running command ---------------------------------------------------------
+
+using FileId = std::pair<dev_t, ino_t>;
+
+thread_local std::set<FileId>* inputs = nullptr;
+
+bool file_id(const std::string& path, FileId& id) {
+    struct stat st{};
+    if (::stat(path.c_str(), &st) != 0) return false;
+    id = {st.st_dev, st.st_ino};
+    return true;
 }
 
-void write_text_file_atomic(const std::string& path, const std::string& content) {
-    const std::string temp = fmt::format("{}.tmp.{}", path, ::getpid());
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw IoError(fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno)));
-        out << content;
-        out.flush();
-        if (!out) {
-            std::remove(temp.c_str());
-            throw IoError(fmt::format("{}: write failed", path));
+// ---- temporary files, removed on SIGINT and SIGTERM ----------------------------------------
+
+// A fixed table, so the signal handler needs no allocation: each slot holds a path while its
+// flag is set.
+constexpr std::size_t temp_slots = 64;
+std::array<std::array<char, 4096>, temp_slots> temp_paths{};
+std::array<std::atomic<bool>, temp_slots> temp_used{};
+std::once_flag handlers_installed;
+
+extern "C" void remove_temporaries_and_reraise(int signal_number) {
+    for (std::size_t k = 0; k < temp_slots; ++k)
+        if (temp_used[k].load()) {
+            // A set of files is a folder: its files first, then the folder (rmdir fails while
+            // it is not empty, unlink fails on a folder; both are harmless).
+            ::unlink(temp_paths[k].data());
+            ::rmdir(temp_paths[k].data());
+        }
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+}
+
+void install_handlers() {
+    std::call_once(handlers_installed, [] {
+        for (int s : {SIGINT, SIGTERM}) {
+            struct sigaction current{};
+            ::sigaction(s, nullptr, &current);
+            if (current.sa_handler != SIG_DFL) continue;  // the embedding program has its own
+            struct sigaction action{};
+            action.sa_handler = remove_temporaries_and_reraise;
+            sigemptyset(&action.sa_mask);
+            ::sigaction(s, &action, nullptr);
+        }
+    });
+}
+
+// Registers a temporary path for removal on a signal; unregisters on destruction.
+class TempGuard {
+public:
+    explicit TempGuard(const std::string& path) {
+        install_handlers();
+        for (std::size_t k = 0; k < temp_slots && path.size() < temp_paths[k].size(); ++k) {
+            bool expected = false;
+            if (!temp_used[k].load() && slot_ < 0) {
+                std::memcpy(temp_paths[k].data(), path.c_str(), path.size() + 1);
+                if (temp_used[k].compare_exchange_strong(expected, true)) slot_ = static_cast<int>(k);
+            }
         }
     }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        std::remove(temp.c_str());
-        throw IoError(fmt::format("{}: cannot replace file: {}", path, ec.message()));
+    ~TempGuard() {
+        if (slot_ >= 0) temp_used[static_cast<std::size_t>(slot_)] = false;
     }
+    TempGuard(const TempGuard&) = delete;
+    TempGuard& operator=(const TempGuard&) = delete;
+
+private:
+    int slot_ = -1;
+};
+
+std::string temp_name(const fs::path& target) {
+    static std::atomic<unsigned> counter{0};
+    return (target.parent_path() / fmt::format(".{}.tmp.{}.{}", target.filename().string(), ::getpid(), counter++)).string();
+}
+
+bool write_all(int fd, const std::string& content) {
+    std::size_t done = 0;
+    while (done < content.size()) {
+        const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        done += static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+}  // namespace
+
+InputScope::InputScope() { inputs = new std::set<FileId>(); }
+
+InputScope::~InputScope() {
+    delete inputs;
+    inputs = nullptr;
+}
+
+void note_input(const std::string& path) {
+    FileId id;
+    if (inputs && file_id(path, id)) inputs->insert(id);
+}
+
+void check_output_path(const std::string& path) {
+    struct stat st{};
+    if (::lstat(path.c_str(), &st) != 0) return;  // a new file
+    if (S_ISLNK(st.st_mode)) throw IoError(fmt::format("{}: is a symbolic link; asmplan writes regular files only", path));
+    if (S_ISDIR(st.st_mode)) throw IoError(fmt::format("{}: is a directory, not a file", path));
+    if (!S_ISREG(st.st_mode)) throw IoError(fmt::format("{}: is not a regular file (a FIFO, socket or device); refusing to write it", path));
+    if (inputs && inputs->count({st.st_dev, st.st_ino}))
+        throw IoError(fmt::format("{}: is an input of this command; refusing to write over it", path));
+}
+
+std::string read_text_file(const std::string& path) {
+    // O_NONBLOCK: opening a FIFO must not wait for a writer before fstat can refuse it.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) throw IoError(fmt::format("{}: cannot open for reading: {}", path, std::strerror(errno)));
+    struct stat st{};
+    if (::fstat(fd, &st) != 0) {
+        ::close(fd);
+        throw IoError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
+    }
+    if (S_ISDIR(st.st_mode)) {
+        ::close(fd);
+        throw IoError(fmt::format("{}: is a directory, not a file", path));
+    }
+    if (!S_ISREG(st.st_mode)) {
+        ::close(fd);
+        throw IoError(fmt::format("{}: is not a regular file (a FIFO, socket or device)", path));
+    }
+    if (static_cast<std::uintmax_t>(st.st_size) > max_input_bytes) {
+        ::close(fd);
+        throw IoError(fmt::format("{}: is {} bytes; inputs are limited to {} MiB", path, st.st_size, max_input_bytes >> 20));
+    }
+    std::string text;
+    text.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const int error = errno;
+            ::close(fd);
+            throw IoError(fmt::format("{}: read failed: {}", path, std::strerror(error)));
+        }
+        if (n == 0) break;  // the file shrank while being read
+        done += static_cast<std::size_t>(n);
+    }
+    text.resize(done);
+    ::close(fd);
+    if (inputs) inputs->insert({st.st_dev, st.st_ino});
+    return text;
+}
+
+namespace {
+
+// Writes `content` under a temporary name beside `path` (unnamed until complete where the file
+// system allows) and returns that name; the caller renames it over `path`.
+std::string stage_file(const std::string& path, const std::string& content, const std::string& temp) {
+    const fs::path target(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+    const bool unnamed = fd >= 0;
+    if (!unnamed) fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) throw IoError(fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno)));
+    if (!write_all(fd, content) || ::fsync(fd) != 0) {
+        const int error = errno ? errno : EIO;
+        ::close(fd);
+        if (!unnamed) ::unlink(temp.c_str());
+        throw IoError(fmt::format("{}: write failed: {}", path, std::strerror(error)));
+    }
+    if (unnamed) {
+        const std::string self = fmt::format("/proc/self/fd/{}", fd);
+        if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+            const int error = errno;
+            ::close(fd);
+            throw IoError(fmt::format("{}: cannot create the file: {}", path, std::strerror(error)));
+        }
+    }
+    ::close(fd);
+    return temp;
+}
+
+std::string temp_beside(const std::string& path) {
+    const fs::path target(path);
+    return temp_name(target.parent_path().empty() ? fs::path(".") / target : target);
+}
+
+}  // namespace
+
+void write_text_file_atomic(const std::string& path, const std::string& content) {
+    check_output_path(path);
+    const std::string temp = temp_beside(path);
+    TempGuard guard(temp);
+    stage_file(path, content, temp);
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+        const int error = errno;
+        ::unlink(temp.c_str());
+        throw IoError(fmt::format("{}: cannot replace the file: {}", path, std::strerror(error)));
+    }
+}
+
+std::vector<std::string> write_file_set_atomic(const std::string& dir, const std::vector<NamedText>& files) {
+    const fs::path target = fs::path(dir).lexically_normal();
+    const fs::path clean = target.filename().empty() ? target.parent_path() : target;
+    struct stat st{};
+    const bool exists = ::lstat(clean.c_str(), &st) == 0;
+    if (exists && !S_ISDIR(st.st_mode)) throw IoError(fmt::format("{}: exists and is not a directory", dir));
+    std::set<std::string> names;
+    for (const auto& f : files) {
+        if (f.name.empty() || f.name.find('/') != std::string::npos || f.name == "." || f.name == "..")
+            throw IoError(fmt::format("{}: '{}' is not a file name", dir, f.name));
+        if (!names.insert(f.name).second) throw IoError(fmt::format("{}: two files of the set are named '{}'", dir, f.name));
+    }
+    std::error_code ec;
+    if (!clean.parent_path().empty()) fs::create_directories(clean.parent_path(), ec);
+    if (ec) throw IoError(fmt::format("{}: cannot create the directory: {}", clean.parent_path().string(), ec.message()));
+    if (exists) {
+        // Into an existing folder: every file is staged first, and only when all are written are
+        // they renamed into place, so a failure leaves the folder as it was. Other files of the
+        // folder stay.
+        for (const auto& f : files) check_output_path((clean / f.name).string());
+        std::vector<std::string> staged, written;
+        std::vector<std::unique_ptr<TempGuard>> guards;
+        try {
+            for (const auto& f : files) {
+                const std::string path = (clean / f.name).string();
+                staged.push_back(temp_beside(path));
+                guards.push_back(std::make_unique<TempGuard>(staged.back()));
+                stage_file(path, f.content, staged.back());
+            }
+        } catch (...) {
+            for (const auto& t : staged) ::unlink(t.c_str());
+            throw;
+        }
+        for (std::size_t k = 0; k < files.size(); ++k) {
+            written.push_back((clean / files[k].name).string());
+            if (::rename(staged[k].c_str(), written.back().c_str()) != 0) {
+                const int error = errno;
+                for (std::size_t j = k; j < staged.size(); ++j) ::unlink(staged[j].c_str());
+                throw IoError(fmt::format("{}: cannot replace the file: {}", written.back(), std::strerror(error)));
+            }
+        }
+        return written;
+    }
+    const std::string temp = temp_name(clean);
+    TempGuard guard(temp);
+    if (::mkdir(temp.c_str(), 0755) != 0) throw IoError(fmt::format("{}: cannot create the directory: {}", dir, std::strerror(errno)));
+    try {
+        for (const auto& f : files) write_text_file_atomic((fs::path(temp) / f.name).string(), f.content);
+    } catch (...) {
+        fs::remove_all(temp, ec);
+        throw;
+    }
+    if (::rename(temp.c_str(), clean.c_str()) != 0) {
+        const int error = errno;
+        fs::remove_all(temp, ec);
+        throw IoError(fmt::format("{}: cannot create the directory: {}", dir, std::strerror(error)));
+    }
+    std::vector<std::string> written;
+    for (const auto& f : files) written.push_back((clean / f.name).string());
+    return written;
 }
 
 }  // namespace asmplan

@@ -9,6 +9,7 @@
 #include "constraints/relation_matrix.hpp"
 #include "io/csv.hpp"
 #include "io/file.hpp"
+#include "io/json_fields.hpp"
 #include "model/errors.hpp"
 #include "model/validation.hpp"
 
@@ -16,7 +17,37 @@ namespace asmplan {
 
 using nlohmann::json;
 
+namespace {
+
+// nlohmann parses iteratively but destroys and dumps recursively: a document nested 100,000
+// deep would overflow the stack after parsing. No asmplan file nests beyond a few levels.
+constexpr int max_json_depth = 64;
+
+void check_depth(const std::string& text, const std::string& source) {
+    int depth = 0;
+    bool in_string = false;
+    std::size_t line = 1;
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        const char c = text[k];
+        if (c == '\n') ++line;
+        if (in_string) {
+            if (c == '\\') ++k;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > max_json_depth)
+                throw ParseError(fmt::format("{}:{}: malformed JSON: nested deeper than {} levels", source, line, max_json_depth));
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+}
+
+}  // namespace
+
 json parse_json_text(const std::string& text, const std::string& source) {
+    check_depth(text, source);
     try {
         return json::parse(text);
     } catch (const json::parse_error& e) {
@@ -34,7 +65,12 @@ json parse_json_text(const std::string& text, const std::string& source) {
         std::string what = e.what();
         const auto pos = what.find("parse error");
         if (pos != std::string::npos) what = what.substr(pos);
-        throw ParseError(fmt::format("{}:{}:{}: malformed JSON: {}", source, line, column, what));
+        throw ParseError(fmt::format("{}:{}:{}: malformed JSON: {}", source, line, column, excerpt(what, 200)));
+    } catch (const json::exception& e) {
+        // e.g. a number beyond double range (1e400): out_of_range 406.
+        std::string what = e.what();
+        const auto pos = what.find("] ");
+        throw ParseError(fmt::format("{}: malformed JSON: {}", source, excerpt(pos == std::string::npos ? what : what.substr(pos + 2), 200)));
     }
 }
 
@@ -324,6 +360,9 @@ Product parse_product(const std::string& text, const std::string& source, const 
     if (doc.contains("description")) p.description = r.string_field(doc["description"], "description");
     const json& parts = r.member(doc, "parts", "(top level)");
     if (!parts.is_array()) r.fail("parts", fmt::format("expected an array, got {}", parts.type_name()));
+    // Before any n x n matrix is built from it.
+    if (parts.size() > static_cast<std::size_t>(max_supported_parts))
+        r.fail("parts", fmt::format("{} parts; at most {} are supported", parts.size(), max_supported_parts));
     for (std::size_t k = 0; k < parts.size(); ++k) p.parts.push_back(r.part(parts[k], fmt::format("parts[{}]", k)));
     const int n = p.size();
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 
+#include "io/file.hpp"
 #include "io/product_json.hpp"
 #include "io/workcell_json.hpp"
 #include "model/validation.hpp"
@@ -191,6 +192,7 @@ ProductStore::ProductStore(const std::string& path, bool writable)
           return path;
       }(),
           writable ? Database::Mode::ReadWrite : Database::Mode::ReadOnly) {
+    note_input(path);
     // Identify the file before changing anything in it.
     const int app = pragma_int(db_, "application_id");
     if (app != store_application_id)

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "io/file.hpp"
+#include "io/json_fields.hpp"
 #include "io/product_json.hpp"
 #include "model/errors.hpp"
 
@@ -66,7 +67,7 @@ ResourceCatalogue parse_catalogue(const std::string& text, const std::string& so
             fail(path + ".name", "required non-empty string");
         r.name = v["name"];
         if (!names.insert(r.name).second) fail(path + ".name", fmt::format("duplicate resource name '{}'", r.name));
-        const std::string kind = v.value("kind", "");
+        const std::string kind = v.contains("kind") ? string_field(v["kind"], source, path + ".kind", 40) : std::string();
         if (kind == "gripper") r.kind = ResourceKind::Gripper;
         else if (kind == "tool") r.kind = ResourceKind::Tool;
         else fail(path + ".kind", fmt::format("'{}' is not gripper or tool", kind));
@@ -77,23 +78,17 @@ ResourceCatalogue parse_catalogue(const std::string& text, const std::string& so
         for (const auto& f : number_fields) {
             if (!v.contains(f.key)) continue;
             const json& x = v[f.key];
-            if (!x.is_number() || x.get<double>() < 0) fail(path + "." + f.key, fmt::format("expected a number >= 0, got {}", x.dump()));
-            r.*f.member = x.get<double>();
+            r.*f.member = number_field(x, source, path + "." + f.key, 0, 1e9);
         }
         for (const auto& f : text_fields) {
             if (!v.contains(f.key)) continue;
-            if (!v[f.key].is_string()) fail(path + "." + f.key, "expected a string");
-            r.*f.member = v[f.key].get<std::string>();
+            r.*f.member = string_field(v[f.key], source, path + "." + f.key, 200);
         }
         if (v.contains("fingers")) {
-            if (!v["fingers"].is_number_integer() || v["fingers"].get<long long>() < 1 || v["fingers"].get<long long>() > 10)
-                fail(path + ".fingers", fmt::format("expected 1 to 10 fingers, got {}", v["fingers"].dump()));
-            r.fingers = v["fingers"].get<int>();
+            r.fingers = static_cast<int>(integer_field(v["fingers"], source, path + ".fingers", 1, 10));
         }
         if (v.contains("preference")) {
-            if (!v["preference"].is_number_integer() || std::llabs(v["preference"].get<long long>()) > 1000000)
-                fail(path + ".preference", fmt::format("expected an integer within +-1000000, got {}", v["preference"].dump()));
-            r.preference = v["preference"].get<int>();
+            r.preference = static_cast<int>(integer_field(v["preference"], source, path + ".preference", -1000000, 1000000));
         }
         c.resources.push_back(std::move(r));
     }

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <array>
+
 #include "io/file.hpp"
+#include "io/json_fields.hpp"
 #include "io/product_json.hpp"
 #include "model/errors.hpp"
 
@@ -20,24 +23,21 @@ public:
     }
     double number(const json& obj, const std::string& key, const std::string& path, double fallback, double low, double high) const {
         if (!obj.contains(key)) return fallback;
-        const json& v = obj[key];
-        if (!v.is_number()) fail(path + key, fmt::format("expected a number, got {}", v.dump()));
-        const double x = v.get<double>();
-        if (x < low || x > high) fail(path + key, fmt::format("{} is out of range [{}, {}]", x, low, high));
-        return x;
+        return number_field(obj[key], source_, path + key, low, high);
     }
     int integer(const json& obj, const std::string& key, const std::string& path, int fallback) const {
         if (!obj.contains(key)) return fallback;
-        if (!obj[key].is_number_integer() || obj[key].get<int>() < 1 || obj[key].get<int>() > 4096)
-            fail(path + key, fmt::format("expected a signal number 1..4096, got {}", obj[key].dump()));
-        return obj[key].get<int>();
+        return static_cast<int>(integer_field(obj[key], source_, path + key, 1, 4096));
     }
+    // Positions within 100 m of the robot, angles within two turns: beyond that a value is a
+    // mistake, and unbounded angles would make the angle arithmetic of the cycle time crawl.
     Pose pose(const json& v, const std::string& path) const {
         if (!v.is_array() || v.size() != 6)
-            fail(path, fmt::format("expected a pose [x, y, z, rx, ry, rz], got {}", v.dump()));
-        for (const auto& x : v)
-            if (!x.is_number()) fail(path, fmt::format("expected numbers, got {}", v.dump()));
-        return {v[0], v[1], v[2], v[3], v[4], v[5]};
+            fail(path, fmt::format("expected a pose [x, y, z, rx, ry, rz], got {}", excerpt(v)));
+        std::array<double, 6> x{};
+        for (std::size_t k = 0; k < 6; ++k)
+            x[k] = number_field(v[k], source_, fmt::format("{}[{}]", path, k), k < 3 ? -1e5 : -720.0, k < 3 ? 1e5 : 720.0);
+        return {x[0], x[1], x[2], x[3], x[4], x[5]};
     }
     const json& object(const json& obj, const std::string& key, const std::string& path) const {
         static const json empty = json::object();
@@ -66,17 +66,16 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
     if (doc.contains("format") && doc["format"] != "asmplan-workcell") r.fail("format", "expected 'asmplan-workcell'");
     Workcell c;
     c.source = source;
-    c.name = doc.value("name", std::string("workcell"));
+    c.name = doc.contains("name") ? string_field(doc["name"], source, "name", 200) : std::string("workcell");
     const json& robot = r.object(doc, "robot", "");
-    if (robot.contains("model")) c.robot.model = robot["model"].get<std::string>();
+    if (robot.contains("model")) c.robot.model = string_field(robot["model"], source, "robot.model", 200);
     for (const char* key : {"joint_speed_deg_s", "joint_accel_deg_s2"}) {
         if (!robot.contains(key)) continue;
         const json& v = robot[key];
         if (!v.is_array() || v.size() != 6) r.fail(std::string("robot.") + key, "expected six positive numbers");
         auto& target = std::string(key) == "joint_speed_deg_s" ? c.robot.joint_speed_deg_s : c.robot.joint_accel_deg_s2;
         for (std::size_t k = 0; k < 6; ++k) {
-            if (!v[k].is_number() || v[k].get<double>() <= 0) r.fail(fmt::format("robot.{}[{}]", key, k), "must be a positive number");
-            target[k] = v[k];
+            target[k] = number_field(v[k], source, fmt::format("robot.{}[{}]", key, k), 1e-3, 1e6);
         }
     }
     c.robot.tcp_speed_mm_s = r.number(robot, "tcp_speed_mm_s", "robot.", c.robot.tcp_speed_mm_s, 1, 1e5);
@@ -108,14 +107,9 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
     c.tool_lock_signal = r.integer(changer, "lock_signal", "tool_changer.", c.tool_lock_signal);
     c.tool_lock_s = r.number(changer, "lock_s", "tool_changer.", c.tool_lock_s, 0, 60);
     for (const auto& [tool, pose] : r.object(changer, "slots", "tool_changer.").items())
-        c.tool_slots[tool] = r.pose(pose, "tool_changer.slots." + tool);
+        c.tool_slots[tool] = r.pose(pose, "tool_changer.slots." + excerpt(tool));
     for (const auto& [part, pose] : r.object(doc, "rack", "").items()) {
-        int id = 0;
-        try {
-            id = std::stoi(part);
-        } catch (const std::exception&) {
-            r.fail("rack." + part, "keys are part ids (1, 2, ...)");
-        }
+        const int id = integer_key(part, source, "rack." + excerpt(part), 1, 1000000);
         c.rack[id] = r.pose(pose, "rack." + part);
     }
     const json& process = r.object(doc, "process", "");

@@ -39,6 +39,11 @@ struct PartAttributes {
     }
 };
 
+// The most parts a product may have (the bit masks of constraints/problem.hpp), and the most
+// identical items one part may stand for; both are checked before anything is allocated.
+inline constexpr int max_supported_parts = 64;
+inline constexpr int max_part_count = 10000;
+
 struct Part {
     int id = 0;
     std::string name;

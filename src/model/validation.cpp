@@ -159,7 +159,7 @@ ValidationReport validate(const Product& product) {
         report.error("parts", "the product has no parts");
         return report;
     }
-    if (n > 64) report.error("parts", fmt::format("{} parts; at most 64 are supported", n));
+    if (n > max_supported_parts) report.error("parts", fmt::format("{} parts; at most {} are supported", n, max_supported_parts));
 
     std::map<int, int> first_index_of_id;
     int bases = 0;
@@ -175,7 +175,8 @@ ValidationReport validate(const Product& product) {
             report.error(field + ".id", fmt::format("id {} where {} was expected: ids are 1..{} "
                                                     "in the order the parts are listed",
                                                     p.id, k + 1, n));
-        if (p.count < 1) report.error(field + ".count", fmt::format("count {} must be >= 1", p.count));
+        if (p.count < 1 || p.count > max_part_count)
+            report.error(field + ".count", fmt::format("count {} must lie in [1, {}]", p.count, max_part_count));
         if (p.base) ++bases;
         std::set<Direction> seen;
         for (std::size_t d = 0; d < p.directions.size(); ++d)

@@ -95,7 +95,7 @@ TEST(Validation, ValuesOutOfRange) {
     expect_error(three("", "[[0,0,0],[2,0,0],[0,1,0]]"), {"precedence[1][0]", "value 2 out of range [0, 1]"});
     expect_error(three("", "[[0,0,0],[1,0,0],[0,1,0]]", R"(, "stability": [[0,0,0],[0,0,7],[0,0,0]])"),
                  {"stability[1][2]", "value 7 out of range [0, 3]"});
-    expect_error(three(R"(, "count": 0)"), {"parts[2].count", "count 0 must be >= 1"});
+    expect_error(three(R"(, "count": 0)"), {"parts[2].count", "count 0 must lie in [1, 10000]"});
     expect_error(three(R"(, "base": true)"), {"parts", "2 parts are marked base"});
     expect_error(three(R"(, "type": "gadget")"), {"parts[2].type", "unknown part type 'gadget'"});
     expect_error(three(R"(, "count": "two")"), {"parts[2].count", "expected an integer"});
