@@ -16,6 +16,7 @@ add_executable(asmplan_tests
   solvers/shell_ant_colony_test.cpp
   cli/cli_test.cpp
   cli/golden_test.cpp
+  cli/hardening_test.cpp
   planning/planner_test.cpp
   report/report_test.cpp
   kbs/resource_selection_test.cpp

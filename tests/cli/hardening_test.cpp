@@ -1,0 +1,259 @@
+// Bad input as an attacker or a careless user gives it (docs/reliability.md): each class of
+// failure found in the review has a test here, written from its description. The promise held:
+// exit code 2 with a message naming the file, the field and the problem; no crash, no hang;
+// nothing an input names is overwritten or left half-written.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <csignal>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli.hpp"
+#include "io/file.hpp"
+#include "model/errors.hpp"
+#include "../support/paths.hpp"
+
+namespace asmplan {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CliResult {
+    int code;
+    std::string out, err;
+};
+
+CliResult run(const std::vector<std::string>& args) {
+    std::ostringstream out, err;
+    const int code = run_cli(args, out, err);
+    return {code, out.str(), err.str()};
+}
+
+class Scratch {
+public:
+    Scratch() : path_(fs::temp_directory_path() / ("asmplan_hardening_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++))) {
+        fs::create_directories(path_);
+    }
+    ~Scratch() { fs::remove_all(path_); }
+    std::string path(const std::string& name) const { return (path_ / name).string(); }
+    std::string write(const std::string& name, const std::string& text) const {
+        std::ofstream(path(name), std::ios::binary) << text;
+        return path(name);
+    }
+    std::vector<std::string> names() const {
+        std::vector<std::string> out;
+        for (const auto& e : fs::directory_iterator(path_)) out.push_back(e.path().filename().string());
+        return out;
+    }
+
+private:
+    static inline int counter_ = 0;
+    fs::path path_;
+};
+
+std::string file_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+json bundled_cell() { return json::parse(file_text(std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json")); }
+
+void expect_bad_input(const CliResult& r, const std::vector<std::string>& fragments) {
+    EXPECT_EQ(r.code, exit_bad_input) << r.out << r.err;
+    for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "'" << f << "' not in: " << r.err;
+}
+
+// --- 3. crashes in the JSON readers ---------------------------------------------------------
+
+TEST(Hardening, NumbersBeyondDoubleRangeAreParseErrors) {
+    Scratch dir;
+    const std::string product = dir.write("p.json", R"({"parts": [{"id": 1, "count": 1e400}], "precedence": [[0]]})");
+    expect_bad_input(run({"check", product}), {product, "malformed JSON", "1e400"});
+    json cell = bundled_cell();
+    cell["speeds"]["v_mm_s"] = 1;
+    std::string text = cell.dump();
+    text.replace(text.find("\"v_mm_s\":1"), 10, "\"v_mm_s\":1e400");
+    const std::string workcell = dir.write("cell.json", text);
+    expect_bad_input(run({"plan", testing::product_path("motor_drive"), "--workcell", workcell}), {workcell, "malformed JSON"});
+}
+
+TEST(Hardening, WrongTypesInAWorkcellOrCatalogueNameTheField) {
+    Scratch dir;
+    json cell = bundled_cell();
+    cell["robot"]["model"] = 5;
+    const std::string workcell = dir.write("cell.json", cell.dump());
+    expect_bad_input(run({"taskplan", testing::product_path("motor_drive"), "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--workcell", workcell}),
+                     {workcell, "robot.model", "expected a string"});
+    const std::string catalogue =
+        dir.write("catalogue.json", R"({"resources": [{"name": "g", "kind": 5, "type": "2-finger parallel gripper"}]})");
+    expect_bad_input(run({"select-tools", testing::product_path("punching_machine"), "--catalogue", catalogue}),
+                     {catalogue, "resources[0].kind", "expected a string"});
+    const std::string plan = dir.write("plan.json", R"({"sequence": [1, "two"]})");
+    expect_bad_input(run({"taskplan", testing::product_path("motor_drive"), "--plan", plan}), {plan, "sequence"});
+}
+
+// --- 4. stack overflows -----------------------------------------------------------------------
+
+TEST(Hardening, DeeplyNestedJsonIsRefusedBeforeItIsBuilt) {
+    Scratch dir;
+    std::string deep = R"({"parts": [{"id": 1}], "precedence": [[0]], "provenance": )";
+    deep += std::string(100000, '[') + std::string(100000, ']') + "}";
+    const std::string product = dir.write("deep.json", deep);
+    expect_bad_input(run({"check", product}), {product, "nested deeper than"});
+}
+
+// --- 5. hangs and unbounded memory ------------------------------------------------------------
+
+TEST(Hardening, ReadsTakeRegularFilesOnly) {
+    Scratch dir;
+    expect_bad_input(run({"check", "/dev/zero"}), {"/dev/zero", "not a regular file"});
+    const std::string fifo = dir.path("fifo.json");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    expect_bad_input(run({"check", fifo}), {fifo, "not a regular file"});
+    // A precedence CSV that is a device is refused the same way.
+    const std::string product = dir.write("p.json", R"({"parts": [{"id": 1}], "precedence": "/dev/zero"})");
+    EXPECT_EQ(run({"check", product}).code, exit_bad_input);
+}
+
+TEST(Hardening, SizesAreCheckedBeforeAllocation) {
+    Scratch dir;
+    json many = {{"parts", json::array()}, {"precedence", "m.csv"}};
+    for (int k = 1; k <= 100000; ++k) many["parts"].push_back({{"id", k}});
+    const std::string product = dir.write("many.json", many.dump());
+    expect_bad_input(run({"check", product}), {product, "parts", "100000 parts; at most 64"});
+    const std::string fasteners =
+        dir.write("f.json", R"({"parts": [{"id": 1, "type": "fastener", "count": 1000000000}], "precedence": [[0]]})");
+    expect_bad_input(run({"check", fasteners}), {fasteners, "parts[0].count", "must lie in [1, 10000]"});
+}
+
+TEST(Hardening, HugeAnglesInAWorkcellAreOutOfRange) {
+    Scratch dir;
+    json cell = bundled_cell();
+    cell["safe_point"][5] = 1e17;
+    const std::string workcell = dir.write("cell.json", cell.dump());
+    expect_bad_input(run({"plan", testing::product_path("motor_drive"), "--workcell", workcell}), {workcell, "safe_point[5]", "out of range"});
+}
+
+// --- 6. outputs that replace what is at the path ---------------------------------------------
+
+TEST(Hardening, NoOutputReplacesAnInputOfTheSameCommand) {
+    Scratch dir;
+    const std::string product = dir.write("p.json", file_text(testing::product_path("motor_drive")));
+    const std::string before = file_text(product);
+    expect_bad_input(run({"report", product, "--out", product}), {product, "input of this command"});
+    EXPECT_EQ(file_text(product), before);
+    const std::string db = dir.path("r.db");
+    ASSERT_EQ(run({"db", "init", db}).code, exit_ok);
+    ASSERT_EQ(run({"db", "import", db, product, "--add-tools"}).code, exit_ok);
+    const std::string db_before = file_text(db);
+    expect_bad_input(run({"db", "export", db, "motor_drive", "--out", db}), {db, "input of this command"});
+    EXPECT_EQ(file_text(db), db_before);
+}
+
+TEST(Hardening, SymlinksFifosAndDevicesAreNotReplaced) {
+    Scratch dir;
+    const std::string target = dir.write("target.txt", "keep me");
+    const std::string link = dir.path("link.html");
+    fs::create_symlink(target, link);
+    expect_bad_input(run({"report", testing::product_path("motor_drive"), "--out", link}), {link, "symbolic link"});
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(file_text(target), "keep me");
+    const std::string fifo = dir.path("fifo.svg");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    expect_bad_input(run({"graph", testing::product_path("motor_drive"), "--out", fifo}), {fifo, "not a regular file"});
+    EXPECT_TRUE(fs::is_fifo(fifo));
+    expect_bad_input(run({"graph", testing::product_path("motor_drive"), "--out", "/dev/null"}), {"/dev/null", "not a regular file"});
+}
+
+TEST(Hardening, AJobSetIsWrittenWholeOrNotAtAll) {
+    Scratch dir;
+    // A new folder appears only complete, with no temporary files beside it.
+    const std::string jobs = dir.path("jobs");
+    ASSERT_EQ(run({"program", testing::product_path("motor_drive"), "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--out", jobs,
+                   "--date", "2026/01/01 00:00"}).code,
+              exit_ok);
+    EXPECT_EQ(dir.names(), std::vector<std::string>{"jobs"});
+    std::size_t files = 0;
+    for (const auto& e : fs::directory_iterator(jobs)) files += e.is_regular_file();
+    EXPECT_GE(files, 2u);
+    // Into an existing folder where one job cannot be written (a symlink sits at its name):
+    // nothing of the set is written, the other files stay as they were.
+    const std::string existing = dir.path("existing");
+    fs::create_directories(existing);
+    std::ofstream(existing + "/OPENGRP.JBI") << "old";
+    fs::create_symlink(dir.write("elsewhere", "x"), existing + "/INIT.JBI");
+    const CliResult r = run({"program", testing::product_path("motor_drive"), "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--out", existing,
+                       "--date", "2026/01/01 00:00"});
+    expect_bad_input(r, {"INIT.JBI", "symbolic link"});
+    EXPECT_EQ(file_text(existing + "/OPENGRP.JBI"), "old");
+    EXPECT_FALSE(fs::exists(existing + "/MOTOR_DR.JBI"));
+    std::size_t entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(existing)) ++entries;
+    EXPECT_EQ(entries, 2u) << "temporary files were left behind";
+}
+
+// Killed in the middle of a large write, by SIGTERM (the handler removes the temporary file)
+// or by SIGKILL (the file has no name until it is complete): nothing is left.
+TEST(Hardening, AnInterruptedWriteLeavesNothingBehind) {
+    for (const int signal_number : {SIGTERM, SIGKILL}) {
+        Scratch dir;
+        const std::string out = dir.path("report.html");
+        int ready[2];
+        ASSERT_EQ(::pipe(ready), 0);
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            const std::string content(std::size_t{512} << 20, 'x');
+            const char go = 1;
+            if (::write(ready[1], &go, 1) != 1) ::_exit(3);
+            try {
+                write_text_file_atomic(out, content);
+            } catch (...) {
+                ::_exit(2);
+            }
+            ::_exit(0);
+        }
+        char go = 0;
+        ASSERT_EQ(::read(ready[0], &go, 1), 1);
+        ::usleep(30000);
+        ::kill(child, signal_number);
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        ::close(ready[0]);
+        ::close(ready[1]);
+        if (!WIFSIGNALED(status)) GTEST_SKIP() << "the write finished before the signal";
+        EXPECT_TRUE(dir.names().empty()) << "left behind: " << dir.names().front();
+    }
+}
+
+// --- 10. silent integer wrap ----------------------------------------------------------------
+
+TEST(Hardening, IntegersAreRangeChecked) {
+    Scratch dir;
+    json cell = bundled_cell();
+    cell["gripper"]["open_signal"] = 4294967303LL;  // 2^32 + 7
+    const std::string workcell = dir.write("signal.json", cell.dump());
+    expect_bad_input(run({"plan", testing::product_path("motor_drive"), "--workcell", workcell}),
+                     {workcell, "gripper.open_signal", "expected an integer in [1, 4096]"});
+    json rack = bundled_cell();
+    rack["rack"]["1abc"] = rack["rack"]["1"];
+    const std::string rack_file = dir.write("rack.json", rack.dump());
+    expect_bad_input(run({"plan", testing::product_path("motor_drive"), "--workcell", rack_file}), {rack_file, "rack.1abc", "not an id"});
+    const std::string catalogue =
+        dir.write("c.json", R"({"resources": [{"name": "g", "kind": "gripper", "preference": -9223372036854775808}]})");
+    expect_bad_input(run({"select-tools", testing::product_path("punching_machine"), "--catalogue", catalogue}),
+                     {catalogue, "resources[0].preference"});
+}
+
+}  // namespace
+}  // namespace asmplan
