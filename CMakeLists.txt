@@ -69,6 +69,7 @@ add_library(asmplan_lib STATIC
   src/robot/inform_writer.cpp
   src/robot/urscript_writer.cpp
   src/robot/jbi_reader.cpp
+  src/report/graphviz.cpp
   src/report/precedence_graph.cpp
   src/report/html_report.cpp
   src/experiments/compare.cpp

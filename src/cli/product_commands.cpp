@@ -4,10 +4,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <unistd.h>
 
 #include "constraints/feasibility.hpp"
 #include "io/file.hpp"
@@ -16,6 +14,7 @@
 #include "model/errors.hpp"
 #include "model/validation.hpp"
 #include "planning/report.hpp"
+#include "report/graphviz.hpp"
 #include "report/precedence_graph.hpp"
 #include "util/text_table.hpp"
 
@@ -24,22 +23,6 @@ namespace asmplan::cli {
 using nlohmann::json;
 
 namespace {
-
-bool graphviz_available() { return std::system("command -v dot >/dev/null 2>&1") == 0; }
-
-std::string run_graphviz(const std::string& dot) {
-    const auto dir = std::filesystem::temp_directory_path();
-    const std::string in = (dir / fmt::format("asmplan_{}.dot", ::getpid())).string();
-    const std::string svg = in + ".svg";
-    write_text_file_atomic(in, dot);
-    const int rc = std::system(fmt::format("dot -Tsvg '{}' -o '{}' 2>/dev/null", in, svg).c_str());
-    std::string text;
-    if (rc == 0) text = read_text_file(svg);
-    std::filesystem::remove(in);
-    std::filesystem::remove(svg);
-    if (rc != 0) throw IoError("graphviz `dot` failed on the generated graph");
-    return text;
-}
 
 struct ReportArgs {
     ProductSource source;
@@ -153,8 +136,8 @@ int graph(const ReportArgs& a, std::ostream& out) {
     if (a.format == "dot") {
         text = graph_dot(loaded.product, loaded.problem, kind);
     } else if (a.format == "svg") {
-        const bool use_dot = a.layout == "graphviz" || (a.layout == "auto" && graphviz_available());
-        if (a.layout == "graphviz" && !graphviz_available()) throw UsageError("--layout graphviz: `dot` is not installed (Debian package graphviz)");
+        const bool use_dot = a.layout == "graphviz" || (a.layout == "auto" && find_graphviz().has_value());
+        if (a.layout == "graphviz" && !find_graphviz().has_value()) throw UsageError("--layout graphviz: `dot` is not installed (Debian package graphviz)");
         if (a.layout != "auto" && a.layout != "graphviz" && a.layout != "builtin")
             throw UsageError(fmt::format("--layout '{}' must be auto, graphviz or builtin", a.layout));
         text = use_dot ? run_graphviz(graph_dot(loaded.product, loaded.problem, kind))

@@ -1,4 +1,5 @@
 #include "report/precedence_graph.hpp"
+#include "report/graphviz.hpp"
 
 #include <fmt/format.h>
 
@@ -67,7 +68,7 @@ std::string graph_dot(const Product& product, const Problem& pb, GraphKind kind)
     std::string out = kind == GraphKind::Precedence ? "digraph precedence {\n  rankdir=LR;\n" : "graph liaison {\n  layout=circo;\n";
     out += "  node [shape=circle, fontname=\"Helvetica\", fontsize=10];\n";
     for (const Part& p : product.parts)
-        out += fmt::format("  \"{}\" [label=\"{}\\n{}\", tooltip=\"{}\"];\n", p.id, p.id, p.name, p.name);
+        out += fmt::format("  \"{}\" [label=\"{}\\n{}\", tooltip=\"{}\"];\n", p.id, p.id, dot_quoted(p.name), dot_quoted(p.name));
     if (kind == GraphKind::Precedence) {
         for (const auto& [j, i] : precedence_reduction(pb)) out += fmt::format("  \"{}\" -> \"{}\";\n", j + 1, i + 1);
     } else {

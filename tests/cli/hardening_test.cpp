@@ -236,6 +236,50 @@ TEST(Hardening, AnInterruptedWriteLeavesNothingBehind) {
     }
 }
 
+// --- 8. graph and shell ---------------------------------------------------------------------
+
+TEST(Hardening, QuotesInPartNamesCannotInjectDot) {
+    Scratch dir;
+    json product = json::parse(file_text(testing::product_path("motor_drive")));
+    product["parts"][0]["name"] = "a\" -> \"9\" [URL=\"javascript:alert(1)\"] \"\\";
+    product["parts"][1]["name"] = "line\nbreak";
+    const std::string path = dir.write("p.json", product.dump());
+    const CliResult dot = run({"graph", path, "--format", "dot"});
+    ASSERT_EQ(dot.code, exit_ok) << dot.err;
+    const CliResult clean = run({"graph", testing::product_path("motor_drive"), "--format", "dot"});
+    auto count = [](const std::string& text, const std::string& what) {
+        std::size_t n = 0;
+        for (auto k = text.find(what); k != std::string::npos; k = text.find(what, k + 1)) ++n;
+        return n;
+    };
+    // The same edges and nodes as the product with plain names; the quote stays inside its string.
+    EXPECT_EQ(count(dot.out, "->"), count(clean.out, "->") + 2);  // the two in the (escaped) label and tooltip
+    EXPECT_EQ(count(dot.out, "\n  \""), count(clean.out, "\n  \""));
+    EXPECT_NE(dot.out.find("a\\\" -> \\\"9\\\" [URL=\\\"javascript"), std::string::npos) << dot.out;
+    if (std::system("command -v dot >/dev/null 2>&1") == 0) {
+        const CliResult svg = run({"graph", path, "--format", "svg", "--layout", "graphviz"});
+        ASSERT_EQ(svg.code, exit_ok) << svg.err;
+        // Graphviz writes tooltips as <a xlink:title>; an injected URL would be an xlink:href.
+        EXPECT_EQ(svg.out.find("xlink:href"), std::string::npos);
+    }
+}
+
+TEST(Hardening, NoShellRunsGraphviz) {
+    if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz is not installed";
+    Scratch dir;
+    const std::string marker = dir.path("ran");
+    const std::string hostile = "$(touch " + marker + ")";
+    const char* old = std::getenv("TMPDIR");
+    const std::string saved = old ? old : "";
+    ::setenv("TMPDIR", hostile.c_str(), 1);
+    const CliResult r = run({"graph", testing::product_path("motor_drive"), "--format", "svg", "--layout", "graphviz"});
+    if (old) ::setenv("TMPDIR", saved.c_str(), 1);
+    else ::unsetenv("TMPDIR");
+    EXPECT_EQ(r.code, exit_ok) << r.err;
+    EXPECT_NE(r.out.find("<svg"), std::string::npos);
+    EXPECT_FALSE(fs::exists(marker));
+}
+
 // --- 10. silent integer wrap ----------------------------------------------------------------
 
 TEST(Hardening, IntegersAreRangeChecked) {
