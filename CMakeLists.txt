@@ -65,6 +65,7 @@ add_library(asmplan_lib STATIC
   src/taskplan/task_plan.cpp
   src/taskplan/motion.cpp
   src/taskplan/cycle_time.cpp
+  src/robot/program_text.cpp
   src/robot/program_writer.cpp
   src/robot/inform_writer.cpp
   src/robot/urscript_writer.cpp

@@ -4,11 +4,14 @@
 // without gaps (///POSTYPE ROBOT, ///RECTAN), MOVJ with VJ= (% of joint speed) and MOVL with V=
 // (mm/s), CALL JOB: for the gripper, fixture, tool-changer and fastening routines (each written
 // as its own job of DOUT and TIMER instructions), TIMER for fastening dwells, and the comments
-// of Figure 9. A rotating fixture is a second control group (///GROUP2 ST1) whose two axes have
+// of Figure 9, wrapped to the controller's 32 characters and reduced to printable ASCII (text
+// from the product or the workcell never reaches a program as anything but comment text). A
+// rotating fixture is a second control group (///GROUP2 ST1) whose two axes have
 // their own position variables EC00000, ... (in pulses, 100 per degree, an assumed scale).
 // Lines end with CR LF, as the controller expects. The structure is checked by the reader of
 // robot/jbi_reader.hpp; it could not be checked on a controller or in MotoSim here.
 #include "robot/inform_writer.hpp"
+#include "robot/program_text.hpp"
 
 #include <fmt/format.h>
 
@@ -58,11 +61,19 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
     const std::string name = job_name_for(program.name);
     if (!valid_job_name(name))
         throw ValidationError(fmt::format("job name '{}' is not a valid INFORM job name (A-Z, 0-9, _, at most 8)", name));
+    check_job_date(date, "the job date (--date)");
+    for (const char* routine_name : routine::all)
+        if (name == routine_name)
+            throw ValidationError(fmt::format("product '{}': its main job {} would have the name of the routine job {}.JBI of the "
+                                              "same set; rename the product",
+                                              printable_ascii(program.name), name, routine_name));
     std::vector<std::string> positions, stations, body;
     std::set<std::string> called;
     for (const Motion& m : program.motions) {
         switch (m.kind) {
-            case Motion::Kind::Comment: body.push_back("'" + m.text); break;
+            case Motion::Kind::Comment:
+                for (const auto& line : wrap_comment(m.text, inform_comment_width)) body.push_back("'" + line);
+                break;
             case Motion::Kind::MoveJoint:
             case Motion::Kind::MoveLinear: {
                 const std::string var = fmt::format("C{:05d}", positions.size());

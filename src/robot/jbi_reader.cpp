@@ -7,6 +7,7 @@
 
 #include "io/file.hpp"
 #include "model/errors.hpp"
+#include "robot/program_text.hpp"
 #include "robot/program_writer.hpp"
 
 namespace asmplan {
@@ -29,6 +30,8 @@ public:
             const std::size_t end = text.find('\n', start);
             if (end == std::string::npos) fail(line, "the last line does not end with CR LF");
             if (end == start || text[end - 1] != '\r') fail(line, "line does not end with CR LF");
+            // Before any pattern is matched against it: no job line of the writer is this long.
+            if (end - 1 - start > max_line) fail(line, fmt::format("line is longer than {} characters", max_line));
             lines_.push_back(text.substr(start, end - 1 - start));
             start = end + 1;
             ++line;
@@ -36,8 +39,10 @@ public:
         if (lines_.empty()) fail(1, "empty file");
     }
 
+    static constexpr std::size_t max_line = 256;
+
     [[noreturn]] void fail(int line, const std::string& message) const {
-        throw ValidationError(fmt::format("{}:{}: {}", source_, line, message));
+        throw ValidationError(fmt::format("{}:{}: {}", source_, line, printable_ascii(message)));
     }
 
     bool done() const { return pos_ >= lines_.size(); }
@@ -104,9 +109,15 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
     std::smatch m;
     if (!std::regex_match(npos, m, std::regex("([0-9]+),([0-9]+),([0-9]+),([0-9]+),([0-9]+),([0-9]+)")))
         c.fail(npos_line, "///NPOS needs six counts C,BC,EC,P,BP,EX");
-    const int declared_c = std::stoi(m[1]), declared_ec = std::stoi(m[3]);
-    if (std::stoi(m[2]) || std::stoi(m[4]) || std::stoi(m[5]) || std::stoi(m[6]))
-        c.fail(npos_line, "only robot (C) and station (EC) positions are supported");
+    int counts[6];
+    for (int k = 0; k < 6; ++k) {
+        const std::string digits = m[k + 1].str();
+        // Position variables are numbered with five digits: at most 100000 of each kind.
+        if (digits.size() > 6 || std::stol(digits) > 100000) c.fail(npos_line, fmt::format("///NPOS count {} is out of range", digits));
+        counts[k] = static_cast<int>(std::stol(digits));
+    }
+    const int declared_c = counts[0], declared_ec = counts[2];
+    if (counts[1] || counts[3] || counts[4] || counts[5]) c.fail(npos_line, "only robot (C) and station (EC) positions are supported");
     std::set<std::string> defined;
     if (c.peek().rfind("///TOOL", 0) == 0) {
         c.take();
@@ -142,7 +153,11 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
         JbiInstruction ins{line, text_line, ""};
         if (!text_line.empty() && text_line[0] == '\'') {
             ins.op = "'";
+            if (text_line.size() - 1 > inform_comment_width)
+                c.fail(line, fmt::format("comment of {} characters; a comment holds at most {}", text_line.size() - 1, inform_comment_width));
+            if (printable_ascii(text_line) != text_line) c.fail(line, "comment holds a character outside printable ASCII");
         } else {
+            if (printable_ascii(text_line) != text_line) c.fail(line, "instruction holds a character outside printable ASCII");
             ins.op = text_line.substr(0, text_line.find(' '));
             for (auto it = std::sregex_iterator(text_line.begin(), text_line.end(), reference); it != std::sregex_iterator(); ++it)
                 if (!defined.count((*it)[1].str())) c.fail(line, fmt::format("position {} is not defined", (*it)[1].str()));
@@ -165,9 +180,19 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
                 job.calls.push_back(target);
             } else if (ins.op == "END") {
                 ended = true;
-            } else if (ins.op != "NOP" && ins.op != "DOUT" && ins.op != "WAIT") {
-                c.fail(line, fmt::format("unknown instruction '{}'", ins.op));
+            } else if (ins.op == "DOUT") {
+                static const std::regex dout("DOUT OT#\\(([0-9]{1,4})\\) (ON|OFF)");
+                std::smatch d;
+                if (!std::regex_match(text_line, d, dout) || std::stoi(d[1]) < 1 || std::stoi(d[1]) > 4096)
+                    c.fail(line, fmt::format("'{}' is not DOUT OT#(1..4096) ON|OFF", text_line));
+            } else if (ins.op != "NOP") {
+                c.fail(line, fmt::format("instruction '{}' is not one asmplan writes (NOP, MOVJ, MOVL, CALL, TIMER, DOUT, END, comments)", ins.op));
             }
+            // The whole line, not only its first word: nothing may follow what the writer emits.
+            static const std::regex emitted(
+                "NOP|END|MOVJ E?C[0-9]{5} VJ=[0-9]+(\\.[0-9]+)?( PL=[0-9])?|MOVL C[0-9]{5} V=[0-9]+(\\.[0-9]+)?( PL=[0-9])?|"
+                "CALL JOB:[A-Z0-9_]{1,8}|TIMER T=[0-9]+(\\.[0-9]+)?|DOUT OT#\\([0-9]{1,4}\\) (ON|OFF)");
+            if (!std::regex_match(text_line, emitted)) c.fail(line, fmt::format("'{}' is not an instruction asmplan writes", text_line));
             const double pl = number_after(c, line, text_line, "PL=");
             if (pl >= 0) check_range(c, line, pl, "PL=", 0, 8);
         }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <regex>
 
 #include "model/errors.hpp"
@@ -39,12 +40,15 @@ std::string job_name_for(const std::string& product) {
         }
         if (std::isalnum(static_cast<unsigned char>(c))) name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     }
-    if (name.size() > 8) name.resize(8);
-    while (!name.empty() && name.back() == '_') name.pop_back();
-    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) {
-        name.insert(name.begin(), 'J');
-        if (name.size() > 8) name.resize(8);
+    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) name.insert(name.begin(), 'J');
+    if (name.size() > 8) {
+        // Cutting a name would let two products share a job name ("cnt100000" and
+        // "cnt1000000"): a cut name ends in four hex digits of a hash of the whole name.
+        std::uint32_t hash = 2166136261u;  // FNV-1a
+        for (unsigned char c : product) hash = (hash ^ c) * 16777619u;
+        name = name.substr(0, 4) + fmt::format("{:04X}", (hash ^ (hash >> 16)) & 0xffffu);
     }
+    while (!name.empty() && name.back() == '_') name.pop_back();
     return name;
 }
 

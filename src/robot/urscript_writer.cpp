@@ -5,6 +5,7 @@
 // movel the TCP speed in m/s. The routines are local functions setting the same digital
 // outputs as the INFORM sub-jobs; the positioner is driven through two output float registers.
 #include "robot/urscript_writer.hpp"
+#include "robot/program_text.hpp"
 
 #include <fmt/format.h>
 
@@ -53,7 +54,8 @@ std::string function_name(const std::string& routine) {
 
 std::vector<ProgramFile> UrScriptWriter::write(const MotionProgram& program, const Workcell& cell, const std::string& date) const {
     const std::string name = "asmplan_" + function_name(job_name_for(program.name));
-    std::string s = fmt::format("# {} written by asmplan on {}\ndef {}():\n", program.name, date, name);
+    check_job_date(date, "the program date (--date)");
+    std::string s = fmt::format("# {} written by asmplan on {}\ndef {}():\n", printable_ascii(program.name), date, name);
     auto pulse = [&](const char* fn, int on, int off, double seconds) {
         s += fmt::format("  def {}():\n    set_standard_digital_out({}, False)\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n",
                          fn, off, on, seconds);
@@ -75,7 +77,7 @@ std::vector<ProgramFile> UrScriptWriter::write(const MotionProgram& program, con
     double tilt = 0, roll = 0;
     for (const Motion& m : program.motions) {
         switch (m.kind) {
-            case Motion::Kind::Comment: s += "  # " + m.text + "\n"; break;
+            case Motion::Kind::Comment: s += "  # " + printable_ascii(m.text) + "\n"; break;
             case Motion::Kind::MoveJoint:
                 s += fmt::format("  movej({}, a=1.4, v={:.4f})\n", pose(m.target), std::numbers::pi * m.speed / 100);
                 break;

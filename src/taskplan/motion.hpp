@@ -34,6 +34,8 @@ inline constexpr const char* pick_tool = "TOOLPICK";
 inline constexpr const char* release_tool = "TOOLREL";
 inline constexpr const char* fasten = "FASTEN";
 inline constexpr const char* rivet = "RIVET";
+inline constexpr const char* all[] = {init, open_gripper, close_gripper, open_fixture, close_fixture,
+                                      pick_tool, release_tool, fasten, rivet};
 }  // namespace routine
 
 struct MotionProgram {

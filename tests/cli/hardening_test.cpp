@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -71,6 +72,113 @@ json bundled_cell() { return json::parse(file_text(std::string(ASMPLAN_DATA_DIR)
 void expect_bad_input(const CliResult& r, const std::vector<std::string>& fragments) {
     EXPECT_EQ(r.code, exit_bad_input) << r.out << r.err;
     for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "'" << f << "' not in: " << r.err;
+}
+
+// --- 1. injection into robot programs --------------------------------------------------------
+
+// The motor drive with its first tool renamed (in the product and the cell) to `tool`.
+std::pair<std::string, std::string> renamed_tool(const Scratch& dir, const std::string& tool, const std::string& product_name) {
+    json product = json::parse(file_text(testing::product_path("motor_drive")));
+    const std::string old = product["parts"][0]["tools"][0];
+    for (auto& part : product["parts"])
+        for (auto& t : part["tools"])
+            if (t == old) t = tool;
+    product["name"] = product_name;
+    json cell = bundled_cell();
+    cell["tool_changer"]["slots"][tool] = cell["tool_changer"]["slots"][old];
+    return {dir.write("p.json", product.dump()), dir.write("cell.json", cell.dump())};
+}
+
+TEST(Hardening, NamesWithLineBreaksStayInsideComments) {
+    Scratch dir;
+    const auto [product, cell] = renamed_tool(dir, "A\r\nDOUT OT#(7) ON\r\nCALL JOB:EVIL", "motor\ndef evil():");
+    const std::string sequence = "1,2,3,5,7,8,11,4,9,12,6,10";
+    for (const std::string dialect : {"inform", "urscript"}) {
+        const std::string out = dir.path("jobs_" + dialect);
+        const CliResult r = run({"program", product, "--sequence", sequence, "--workcell", cell, "--dialect", dialect, "--out", out,
+                                 "--date", "2026/01/01 00:00"});
+        ASSERT_EQ(r.code, exit_ok) << r.err;
+        for (const auto& e : fs::directory_iterator(out)) {
+            const std::string text = file_text(e.path().string());
+            std::stringstream lines(text);
+            std::string line;
+            while (std::getline(lines, line)) {
+                if (!line.empty() && line.back() == '\r') line.pop_back();
+                // The names may be quoted in comments, as text; no other line may carry them.
+                const std::size_t first = line.find_first_not_of(' ');
+                if (first != std::string::npos && (line[first] == '\'' || line[first] == '#')) continue;
+                EXPECT_EQ(line.find("DOUT OT#(7)"), std::string::npos) << e.path() << ": " << line;
+                EXPECT_NE(line, "CALL JOB:EVIL");
+                EXPECT_NE(line.rfind("def evil", 0), 0u) << e.path() << ": " << line;
+            }
+            if (dialect == "inform") {
+                const CliResult check = run({"program", "--check", e.path().string()});
+                EXPECT_EQ(check.code, exit_ok) << check.err;
+            }
+        }
+    }
+}
+
+TEST(Hardening, AHostileDateIsRefused) {
+    Scratch dir;
+    for (const std::string date : {"2026/01/01 00:00\r\nCALL JOB:EVIL", "tomorrow", "2026/13/01 00:00"}) {
+        const CliResult r = run({"program", testing::product_path("motor_drive"), "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--out",
+                                 dir.path("jobs"), "--date", date});
+        expect_bad_input(r, {"--date", "YYYY/MM/DD HH:MM"});
+        EXPECT_FALSE(fs::exists(dir.path("jobs")));
+    }
+}
+
+TEST(Hardening, CheckRefusesWhatTheWriterNeverWrites) {
+    Scratch dir;
+    const std::string out = dir.path("jobs");
+    ASSERT_EQ(run({"program", testing::product_path("motor_drive"), "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--out", out, "--date",
+                   "2026/01/01 00:00"}).code,
+              exit_ok);
+    const std::string main_job = file_text(out + "/MOTOR.JBI");
+    auto with = [&](const std::string& extra) {
+        std::string text = main_job;
+        text.insert(text.find("NOP\r\n") + 5, extra);
+        return dir.write("bad.JBI", text);
+    };
+    for (const std::string& injected : {std::string("DOUT OT#(7) ON CALL JOB:EVIL\r\n"), std::string("'") + std::string(40, 'x') + "\r\n",
+                                        std::string("'\x1b[2J\r\n"), std::string("WAIT IN#(1)=ON\r\n"), std::string("MOVJ C00000 VJ=50.00 EVIL\r\n"),
+                                        std::string("CALL JOB:EVIL ARGF\r\n"), std::string(50000, 'A') + "\r\n"})
+        EXPECT_EQ(run({"program", "--check", with(injected)}).code, exit_bad_input) << injected.substr(0, 40);
+    std::string npos = main_job;
+    npos.replace(npos.find("///NPOS ") + 8, npos.find(',', npos.find("///NPOS ")) - npos.find("///NPOS ") - 8, "99999999999999999999");
+    expect_bad_input(run({"program", "--check", dir.write("npos.JBI", npos)}), {"///NPOS", "out of range"});
+}
+
+// --- 2. a program silently lost ---------------------------------------------------------------
+
+TEST(Hardening, JobNamesAreUniqueInASet) {
+    Scratch dir;
+    for (const std::string name : {"init", "opengrp", "toolpick", "closefix"}) {
+        json product = json::parse(file_text(testing::product_path("motor_drive")));
+        product["name"] = name;
+        const std::string path = dir.write(name + ".json", product.dump());
+        const CliResult r = run({"program", path, "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--workcell",
+                                 std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json", "--out", dir.path("jobs_" + name)});
+        expect_bad_input(r, {"routine job"});
+    }
+    // Names that agree in their first eight characters get different main jobs.
+    std::set<std::string> mains;
+    for (const std::string name : {"cnt100000", "cnt1000000"}) {
+        json product = json::parse(file_text(testing::product_path("motor_drive")));
+        product["name"] = name;
+        const std::string path = dir.write(name + ".json", product.dump());
+        const std::string out = dir.path("shared");
+        ASSERT_EQ(run({"program", path, "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--workcell",
+                       std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json", "--out", out, "--date", "2026/01/01 00:00"}).code,
+                  exit_ok);
+    }
+    std::size_t main_jobs = 0;
+    for (const auto& e : fs::directory_iterator(dir.path("shared"))) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("CNT", 0) == 0) ++main_jobs;
+    }
+    EXPECT_EQ(main_jobs, 2u);
 }
 
 // --- 3. crashes in the JSON readers ---------------------------------------------------------

@@ -66,7 +66,8 @@ TEST(Inform, TheFirstPartFollowsFigure9) {
     // The comments of Figure 9 are there.
     const std::string& text = p.files.front().content;
     EXPECT_NE(text.find("'initialize model of component 1\r\n"), std::string::npos);
-    EXPECT_NE(text.find("'Move Robot's TCP to a safe intermediate point\r\n"), std::string::npos);
+    // Figure 9's longer comments are wrapped to the controller's 32 characters.
+    EXPECT_NE(text.find("'Move Robot's TCP to a safe\r\n'intermediate point\r\n"), std::string::npos);
     EXPECT_NE(text.find("'Open assembly fixture\r\n"), std::string::npos);
 }
 
@@ -152,7 +153,14 @@ TEST(JobNames, ProductNamesBecomeValidJobNames) {
     EXPECT_EQ(job_name_for("wall_rack"), "WALL");
     // Words are kept until one of 4 or more letters has been taken, then cut to 8.
     EXPECT_EQ(job_name_for("a_b_c_defghijk"), "A_B_C");
-    EXPECT_EQ(job_name_for("3d printer"), "J3D_PRIN");  // a job name cannot start with a digit
+    // A job name cannot start with a digit; a name that must be cut ends in a hash of the whole
+    // name, so products that differ only after the cut get different jobs.
+    const std::string printer = job_name_for("3d printer");
+    EXPECT_EQ(printer.substr(0, 4), "J3D_");
+    EXPECT_TRUE(valid_job_name(printer));
+    EXPECT_NE(printer, job_name_for("3d printers"));
+    EXPECT_NE(job_name_for("cnt100000"), job_name_for("cnt1000000"));
+    EXPECT_TRUE(valid_job_name(job_name_for("cnt100000")));
     EXPECT_TRUE(valid_job_name("OPENGRP"));
     EXPECT_FALSE(valid_job_name("OPEN_GRIPPER"));  // 12 characters: over the limit
     EXPECT_FALSE(valid_job_name("opengrp"));
