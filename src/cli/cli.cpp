@@ -80,6 +80,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     }
     // Every file this command reads is recorded, so no output of it can replace an input.
     InputScope inputs;
+    NotesScope notes(err);
     try {
         return (*action)();
     } catch (const InputError& e) {

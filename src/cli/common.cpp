@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -42,7 +43,7 @@ void add_tool_options(CLI::App* cmd, ToolArgs& tools, bool with_rules) {
     cmd->add_option("--catalogue", tools.catalogue, "resource catalogue for --select-tools");
     if (with_rules) cmd->add_option("--rules", tools.rules, "rule file for --select-tools (default rules/resource-selection.clp)");
     cmd->add_flag("--allow-unassigned", tools.allow_unassigned, "plan even if a part has no fitting resource");
-    cmd->add_option("--mu", tools.mu, "friction coefficient for --select-tools")->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--mu", tools.mu, "friction coefficient for --select-tools")->capture_default_str()->check(positive_validator());
 }
 
 void add_sequence_options(CLI::App* cmd, SequenceArgs& sequence) {
@@ -57,16 +58,78 @@ void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& ou
     cmd->add_option("--date", output.date, "the ///DATE to write (default: now)");
 }
 
+namespace {
+
+// A decimal that fits in 64 unsigned bits: CLI11 would wrap "-1" and clamp 2^64.
+bool unsigned_64(const std::string& text) {
+    if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos) return false;
+    return text.size() < 20 || text <= "18446744073709551615";
+}
+
+std::string shown(const std::string& text) { return text.size() > 40 ? text.substr(0, 40) + "..." : text; }
+
+// A finite number in [low, high] (low excluded when `open_low`); the name is what --help shows.
+CLI::Validator finite_in(double low, bool open_low, double high, const std::string& name) {
+    return CLI::Validator(
+        [=](std::string& text) {
+            double v = 0;
+            std::size_t used = 0;
+            try {
+                v = std::stod(text, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != text.size() || !std::isfinite(v) || v < low || (open_low && v == low) || v > high)
+                return fmt::format("expected a finite number {} {:g} and at most {:g}; got {}", open_low ? "above" : "of at least", low,
+                                   high, shown(text));
+            return std::string();
+        },
+        name);
+}
+
+}  // namespace
+
 const CLI::Validator& seed_validator() {
     static const CLI::Validator check(
         [](std::string& text) {
-            return !text.empty() && text[0] == '-' ? std::string("a seed is a non-negative integer; got " + text) : std::string();
+            return unsigned_64(text) ? std::string() : "a seed is an integer in [0, 2^64-1]; got " + shown(text);
         },
         "SEED");
     return check;
 }
 
-CheckedProduct load(const ProductSource& source) { return check_product(read_product(source)); }
+const CLI::Validator& count_validator() {
+    // No name: --help shows the option's type alone, as before.
+    static const CLI::Validator check(
+        [](std::string& text) {
+            return unsigned_64(text) ? std::string() : "expected a count in [0, 2^64-1]; got " + shown(text);
+        },
+        "");
+    return check;
+}
+
+const CLI::Validator& seconds_validator() {
+    static const CLI::Validator check = finite_in(0, false, 1e9, "NONNEGATIVE");
+    return check;
+}
+
+const CLI::Validator& positive_validator() {
+    static const CLI::Validator check = finite_in(0, true, 1e6, "POSITIVE");
+    return check;
+}
+
+namespace {
+thread_local std::ostream* notes = nullptr;
+}
+
+NotesScope::NotesScope(std::ostream& err) { notes = &err; }
+NotesScope::~NotesScope() { notes = nullptr; }
+
+CheckedProduct load(const ProductSource& source) {
+    CheckedProduct checked = check_product(read_product(source));
+    if (!checked.note.empty() && notes) *notes << "asmplan: note: " << checked.note << "; going on\n";
+    return checked;
+}
 
 std::vector<int> parse_sequence(const std::string& text) {
     std::vector<int> ids;

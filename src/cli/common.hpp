@@ -65,10 +65,24 @@ struct OutputArgs {
 // --workcell, --dialect, --out, --date (program, plan).
 void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& out_help);
 
+// Option checks: a seed or a count fits in 64 unsigned bits (no sign, no wrap); seconds and
+// positive numbers are finite (no NaN, no infinity) and bounded.
 const CLI::Validator& seed_validator();
+const CLI::Validator& count_validator();
+const CLI::Validator& seconds_validator();
+const CLI::Validator& positive_validator();
 
-// A product read, compiled and shown to have a feasible sequence.
+// A product read, compiled and shown to have a feasible sequence. An undecided feasibility
+// check is said on the stream of the NotesScope run_cli holds, and the command goes on.
 CheckedProduct load(const ProductSource& source);
+
+class NotesScope {
+public:
+    explicit NotesScope(std::ostream& err);
+    ~NotesScope();
+    NotesScope(const NotesScope&) = delete;
+    NotesScope& operator=(const NotesScope&) = delete;
+};
 
 std::vector<int> parse_sequence(const std::string& text);
 // --sequence or the "sequence" of a --plan JSON file (part ids, 1-based).

@@ -186,7 +186,7 @@ void add_select_tools_command(CLI::App& app, CommandTable& table, Context& conte
     cmd->add_option("--catalogue", a->catalogue,
                     "resource catalogue JSON (default: the database's resources, else data/resources/catalogue.json)");
     cmd->add_option("--rules", a->rules, "rule file (default rules/resource-selection.clp)");
-    cmd->add_option("--mu", a->mu, "friction coefficient in m*g/(2*mu)")->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--mu", a->mu, "friction coefficient in m*g/(2*mu)")->capture_default_str()->check(positive_validator());
     cmd->add_option("--write", a->write, "write the product with the selected tools to this JSON file");
     cmd->add_flag("--write-db", a->write_db, "store the selected tools in the database given by --db");
     cmd->add_flag("--allow-unassigned", a->allow_unassigned, "exit 0 even if a part has no fitting resource");

@@ -49,6 +49,7 @@ int check(const ProductSource& source, bool as_json, std::ostream& out) {
         j["feasible"] = feasible.witness.has_value();
         if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
         else j["reason"] = feasible.reason;
+        if (!feasible.decided) j["decided"] = false;
         json issues = json::array();
         for (const auto& i : report.issues)
             issues.push_back({{"severity", i.severity == ValidationIssue::Severity::Error ? "error" : "warning"},
@@ -62,9 +63,11 @@ int check(const ProductSource& source, bool as_json, std::ostream& out) {
                            pb.is_shell() ? "enclosed shell (seeds/002 relation model)" : pb.has_interference ? "interference matrices given" : "precedence only");
         out << report.format(path);
         if (feasible.witness) out << fmt::format("ok: a feasible sequence exists, e.g. {}\n", join_ids(*feasible.witness));
+        else if (!feasible.decided) out << fmt::format("{}: undecided: {}\n", path, feasible.reason);
         else out << fmt::format("{}: error: {}\n", path, feasible.reason);
     }
-    return feasible.witness ? exit_ok : exit_bad_input;
+    // Undecided is not bad input: the solvers may still find a sequence.
+    return feasible.witness || !feasible.decided ? exit_ok : exit_bad_input;
 }
 
 int eval(const ProductSource& path, const std::string& sequence_text, const std::vector<std::string>& objectives,

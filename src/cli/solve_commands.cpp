@@ -231,9 +231,9 @@ void add_solve_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--preset", a->preset, "named parameter preset, e.g. paper");
     cmd->add_option("--seed", a->seed, "random seed")->capture_default_str()->check(seed_validator());
     cmd->add_option("--list", a->list, "exact: list up to N optimal sequences")->check(CLI::Range(0, 1000000));
-    cmd->add_option("--time-limit", a->seconds, "stop after this many seconds (0: none)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--max-evaluations", a->evaluations, "stop after this many evaluations (0: none)");
-    cmd->add_option("--max-iterations", a->iterations, "stop after this many iterations (0: none)");
+    cmd->add_option("--time-limit", a->seconds, "stop after this many seconds (0: none)")->check(seconds_validator());
+    cmd->add_option("--max-evaluations", a->evaluations, "stop after this many evaluations (0: none)")->check(count_validator());
+    cmd->add_option("--max-iterations", a->iterations, "stop after this many iterations (0: none)")->check(count_validator());
     cmd->add_flag("--history", a->history, "include the convergence history in --json output");
     cmd->add_flag("--json", a->json, "machine-readable output");
     cmd->footer("Example: asmplan solve data/products/punching_machine.json --algo exact --objective lakshman --list 5");
@@ -253,8 +253,8 @@ void add_compare_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--param,-p", a->params, "key=value for every algorithm that has it, or algo.key=value");
     cmd->add_option("--preset", a->preset, "preset for every algorithm that has it, e.g. paper");
     cmd->add_option("--sweep", a->sweep, "key=v1,v2,...: a parameter sweep (seeds/000 Table 1)");
-    cmd->add_option("--time-limit", a->seconds, "per run, seconds (0: none)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--max-evaluations", a->evaluations, "per run (0: none)");
+    cmd->add_option("--time-limit", a->seconds, "per run, seconds (0: none)")->check(seconds_validator());
+    cmd->add_option("--max-evaluations", a->evaluations, "per run (0: none)")->check(count_validator());
     cmd->add_flag("--history", a->history, "include convergence histories in --json output");
     cmd->add_flag("--json", a->json, "machine-readable output with every run");
     cmd->footer("Example: asmplan compare data/products/punching_machine.json --algos cs,ihs,ga --runs 30 --threads 2");

@@ -45,7 +45,7 @@ std::string explain_dead_end(const Problem& pb, PartMask assembled) {
 
 }  // namespace
 
-FeasibilityReport find_feasible_sequence(const Problem& pb) {
+FeasibilityReport find_feasible_sequence(const Problem& pb, std::size_t state_budget) {
     std::unordered_set<PartMask> dead;
     std::vector<int> sequence;
     PartMask deepest = 0;
@@ -75,6 +75,12 @@ FeasibilityReport find_feasible_sequence(const Problem& pb) {
             deepest = assembled;
         }
         dead.insert(assembled);
+        if (dead.size() > state_budget)
+            return {std::nullopt,
+                    fmt::format("feasibility not decided: the search met {} dead ends (its budget) without finding a feasible "
+                                "sequence or proving there is none",
+                                state_budget),
+                    false};
         cursor.pop_back();
         if (!sequence.empty()) {
             assembled &= ~bit_of(sequence.back());

@@ -11,6 +11,10 @@ namespace asmplan {
 
 namespace {
 
+constexpr double max_objective_weight = 1e6;
+
+std::string excerpt_number(const std::string& text) { return text.size() > 40 ? text.substr(0, 40) + "..." : text; }
+
 struct Spec {
     std::string name;
     std::map<std::string, std::string> values;
@@ -54,9 +58,10 @@ std::map<std::string, double> resolve(const ObjectivePreset& preset, const Spec&
                                          known.empty() ? "none" : known));
         }
         values[key] = to_number(preset.id, key, text);
-        if (values[key] < 0)
-            throw UsageError(fmt::format("objective '{}': parameter '{}' must be >= 0; got {}", preset.id, key,
-                                         values[key]));
+        // Beyond 1e6 a weight makes the costs of long sequences overflow; no objective needs it.
+        if (values[key] < 0 || values[key] > max_objective_weight)
+            throw UsageError(fmt::format("objective '{}': parameter '{}' must lie in [0, {:g}]; got {}", preset.id, key,
+                                         max_objective_weight, excerpt_number(text)));
     }
     return values;
 }

@@ -13,8 +13,9 @@ CheckedProduct check_product(Product product) {
     CheckedProduct c;
     c.problem = compile_problem(product);
     const FeasibilityReport feasible = find_feasible_sequence(c.problem);
-    if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", product.source, feasible.reason));
-    c.witness = *feasible.witness;
+    if (!feasible.decided) c.note = fmt::format("{}: {}", product.source, feasible.reason);
+    else if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", product.source, feasible.reason));
+    else c.witness = *feasible.witness;
     c.product = std::move(product);
     return c;
 }

@@ -46,11 +46,13 @@ struct NoFeasibleSequence : NoPlan {
 struct CheckedProduct {
     Product product;
     Problem problem;
-    std::vector<int> witness;  // a feasible sequence, 0-based
+    std::vector<int> witness;  // a feasible sequence, 0-based; empty when undecided
+    std::string note;          // why feasibility is undecided (the search's budget ran out)
 };
 
 // Compiles the product and searches for a feasible sequence; none is a ValidationError that
-// names the deepest dead end.
+// names the deepest dead end. A search that runs out of budget is no error: the product goes on
+// to planning undecided, with a note saying so.
 CheckedProduct check_product(Product product);
 
 // --- objective ------------------------------------------------------------------------------

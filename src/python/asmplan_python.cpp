@@ -109,6 +109,7 @@ py::dict check(const PyProduct& p) {
     j["shell"] = p.problem->is_shell();
     j["tools"] = p.problem->tool_names;
     j["feasible"] = feasible.witness.has_value();
+    j["decided"] = feasible.decided;
     if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
     else j["reason"] = feasible.reason;
     json issues = json::array();

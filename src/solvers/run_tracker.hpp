@@ -58,7 +58,8 @@ public:
         r.seconds_to_best = seconds_to_best_;
         r.history = history_;
         finish_result(r, pb_, obj_);
-        r.status = !best_.empty() && r.metrics.feasible ? Status::Feasible : Status::Infeasible;
+        // A run cut short before its first feasible sequence proves nothing about the product.
+        r.status = !best_.empty() && r.metrics.feasible ? Status::Feasible : should_stop() ? Status::Stopped : Status::Infeasible;
         double sum = 0;
         for (double c : final_costs_) sum += obj_.sense == Sense::Minimize ? c : -c;
         r.population_mean_value = final_costs_.empty() ? r.value : sum / static_cast<double>(final_costs_.size());

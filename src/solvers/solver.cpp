@@ -8,6 +8,7 @@ std::string_view to_string(Status s) {
         case Status::Feasible: return "feasible";
         case Status::Timeout: return "timeout";
         case Status::Infeasible: return "infeasible";
+        case Status::Stopped: return "stopped";
     }
     return "unknown";
 }

@@ -27,6 +27,7 @@ enum class Status {
     Feasible,    // a feasible sequence, optimality not proven
     Timeout,     // stopped by its budget before it could finish; best found so far returned
     Infeasible,  // no feasible sequence found (or, for the exact solver, none exists)
+    Stopped,     // the stop condition ended the run before it found any feasible sequence
 };
 
 std::string_view to_string(Status s);

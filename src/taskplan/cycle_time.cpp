@@ -32,10 +32,12 @@ std::array<double, 6> joint_angles(const RobotModel& robot, const Pose& p) {
 
 namespace {
 
+// Into (-180, 180] in constant time: a loop of 360-degree steps never ends at 1e17, where
+// subtracting 360 leaves the value unchanged.
 double wrap(double a) {
-    while (a > 180) a -= 360;
-    while (a < -180) a += 360;
-    return a;
+    if (!std::isfinite(a)) return 0;
+    a = std::remainder(a, 360.0);
+    return a <= -180 ? a + 360 : a;
 }
 
 std::string kind_of(const Motion& m) {

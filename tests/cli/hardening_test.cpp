@@ -244,6 +244,30 @@ TEST(Hardening, SizesAreCheckedBeforeAllocation) {
     expect_bad_input(run({"check", fasteners}), {fasteners, "parts[0].count", "must lie in [1, 10000]"});
 }
 
+// 64 parts where the last needs all others before it and collides with each of them along
+// every direction: every one of the 2^63 subsets of the others is a dead end.
+TEST(Hardening, TheFeasibilityCheckIsBounded) {
+    Scratch dir;
+    const int n = 64;
+    json product = {{"name", "dead_ends"}, {"parts", json::array()}};
+    std::vector<std::vector<int>> precedence(n, std::vector<int>(n, 0)), blocked(n, std::vector<int>(n, 0));
+    for (int k = 0; k < n; ++k) product["parts"].push_back({{"id", k + 1}, {"directions", {"-z"}}});
+    for (int j = 0; j + 1 < n; ++j) precedence[n - 1][j] = blocked[n - 1][j] = 1;
+    product["precedence"] = precedence;
+    product["interference"] = {{"-z", blocked}};
+    const std::string path = dir.write("dead_ends.json", product.dump());
+    const CliResult check = run({"check", path});
+    EXPECT_EQ(check.code, exit_ok) << check.err;
+    EXPECT_NE(check.out.find("undecided: feasibility not decided"), std::string::npos) << check.out;
+    // Every other command goes on, saying so.
+    std::string sequence;
+    for (int k = 1; k <= n; ++k) sequence += (k > 1 ? "," : "") + std::to_string(k);
+    const CliResult eval = run({"eval", path, "--sequence", sequence, "--objective", "lakshman"});
+    EXPECT_EQ(eval.code, exit_ok) << eval.err;
+    EXPECT_NE(eval.err.find("note: " + path + ": feasibility not decided"), std::string::npos) << eval.err;
+    EXPECT_NE(eval.out.find("INFEASIBLE"), std::string::npos);
+}
+
 TEST(Hardening, HugeAnglesInAWorkcellAreOutOfRange) {
     Scratch dir;
     json cell = bundled_cell();
@@ -405,6 +429,41 @@ TEST(Hardening, IntegersAreRangeChecked) {
         dir.write("c.json", R"({"resources": [{"name": "g", "kind": "gripper", "preference": -9223372036854775808}]})");
     expect_bad_input(run({"select-tools", testing::product_path("punching_machine"), "--catalogue", catalogue}),
                      {catalogue, "resources[0].preference"});
+}
+
+// --- 11. numbers and options ---------------------------------------------------------------
+
+TEST(Hardening, NumbersOnTheCommandLineAreFiniteAndInRange) {
+    const std::string product = testing::product_path("punching_machine");
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"--time-limit", "nan"}, "--time-limit"},
+        {{"--time-limit", "inf"}, "--time-limit"},
+        {{"--algo", "ga", "-p", "crossover_rate=nan"}, "`ga.crossover_rate` must be a finite number"},
+        {{"--max-evaluations", "-1"}, "--max-evaluations"},
+        {{"--max-iterations", "-5"}, "--max-iterations"},
+        {{"--seed", "18446744073709551616"}, "--seed"},
+        {{"--objective", "weighted:direction=1e308,tool=1e308"}, "must lie in [0, 1e+06]"},
+        {{"--select-tools", "--mu", "nan"}, "--mu"},
+    };
+    for (const auto& [options, message] : cases) {
+        std::vector<std::string> args{"solve", product};
+        args.insert(args.end(), options.begin(), options.end());
+        const CliResult r = run(args);
+        expect_bad_input(r, {message});
+        EXPECT_LT(r.err.size(), 400u) << "a range message spelled out a huge number: " << r.err;
+    }
+    const CliResult sweep = run({"compare", product, "--algos", "cs", "--runs", "1", "--sweep", "p_w=0.1,nan"});
+    expect_bad_input(sweep, {"cs.p_w"});
+    // The largest seed is a seed, not an error.
+    EXPECT_EQ(run({"solve", product, "--algo", "random", "--seed", "18446744073709551615", "--max-evaluations", "10"}).code, exit_ok);
+}
+
+TEST(Hardening, ARunStoppedBeforeItsFirstFeasibleSequenceIsStoppedNotInfeasible) {
+    const CliResult r = run({"solve", testing::product_path("punching_machine"), "--algo", "ga", "--param", "feasible_space=0",
+                             "--time-limit", "1e-9"});
+    EXPECT_EQ(r.code, exit_no_plan);
+    EXPECT_NE(r.out.find("status: stopped"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("infeasible"), std::string::npos) << r.out;
 }
 
 }  // namespace
