@@ -144,7 +144,7 @@ TEST(Cli, MissingFileAndBadUsage) {
     EXPECT_NE(r.err.find("sequence has 3 parts; the product has 12"), std::string::npos);
     r = run({"solve", testing::product_path("motor_drive"), "--seed", "-1"});
     EXPECT_EQ(r.code, exit_bad_input);
-    EXPECT_NE(r.err.find("a seed is a non-negative integer; got -1"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("a seed is an integer in [0, 2^64-1]; got -1"), std::string::npos) << r.err;
     r = run({"solve", testing::product_path("motor_drive"), "--param", "max_states=-4"});
     EXPECT_EQ(r.code, exit_bad_input);
     EXPECT_NE(r.err.find("`exact.max_states` must lie in"), std::string::npos);
