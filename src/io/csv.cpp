@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "io/file.hpp"
+#include "io/json_fields.hpp"
 #include "model/errors.hpp"
+#include "model/product.hpp"
 
 namespace asmplan {
 
@@ -32,12 +34,17 @@ IntMatrix parse_matrix_csv(const std::string& text, const std::string& source) {
             const auto [ptr, ec] = std::from_chars(line.data() + b, line.data() + e, value);
             if (b == e || ec != std::errc() || ptr != line.data() + e)
                 throw ParseError(fmt::format("{}:{}:{}: cell '{}' is not an integer", source,
-                                             line_number, b + 1, line.substr(b, e - b)));
+                                             line_number, b + 1, excerpt(line.substr(b, e - b), 20)));
             row.push_back(value);
+            if (row.size() > static_cast<std::size_t>(max_supported_parts))
+                throw ParseError(fmt::format("{}:{}: more than {} cells in a row", source, line_number, max_supported_parts));
             if (comma == std::string::npos) break;
             pos = comma + 1;
         }
         rows.push_back(std::move(row));
+        if (rows.size() > static_cast<std::size_t>(max_supported_parts))
+            throw ParseError(fmt::format("{}:{}: more than {} rows; a product has at most {} parts", source, line_number,
+                                         max_supported_parts, max_supported_parts));
     }
     if (rows.empty()) throw ParseError(fmt::format("{}: no matrix rows", source));
     return rows;

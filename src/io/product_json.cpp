@@ -46,6 +46,30 @@ void check_depth(const std::string& text, const std::string& source) {
 
 }  // namespace
 
+std::string confined_path(const std::string& base_dir, const std::string& name, const std::string& source, const std::string& field) {
+    namespace fs = std::filesystem;
+    const fs::path given(name);
+    const fs::path normal = given.lexically_normal();
+    auto refuse = [&](const char* why) {
+        throw ValidationError(fmt::format("{}: {}: '{}' {}; a referenced file must lie in the product file's folder", source, field,
+                                          excerpt(name, 80), why));
+    };
+    if (name.empty()) refuse("is empty");
+    if (given.is_absolute()) refuse("is an absolute path");
+    if (!normal.empty() && *normal.begin() == "..") refuse("leads out of the folder");
+    const fs::path base = fs::path(base_dir.empty() ? "." : base_dir);
+    const fs::path full = base / normal;
+    std::error_code ec;
+    // A symbolic link inside the folder may still point out of it.
+    const fs::path real_base = fs::weakly_canonical(base, ec);
+    const fs::path real_full = fs::weakly_canonical(full, ec);
+    if (!ec) {
+        const auto [end, rest] = std::mismatch(real_base.begin(), real_base.end(), real_full.begin(), real_full.end());
+        if (end != real_base.end()) refuse("resolves to a file outside the folder");
+    }
+    return full.string();
+}
+
 json parse_json_text(const std::string& text, const std::string& source) {
     check_depth(text, source);
     try {
@@ -267,7 +291,7 @@ public:
         const std::string mpath = path + ".relation_matrix";
         if (rows.is_string()) {
             // The paper's layout in a text file beside the product (docs/shell-products.md).
-            const std::string file = (std::filesystem::path(base_dir) / rows.get<std::string>()).string();
+            const std::string file = confined_path(base_dir, rows.get<std::string>(), source_, path + ".relation_matrix");
             s.relation_matrix = parse_relation_table(read_text_file(file), file);
             if (static_cast<int>(s.relation_matrix.size()) != n)
                 fail(mpath, fmt::format("{} holds {} rows; the product has {} parts", file, s.relation_matrix.size(), n));
@@ -372,8 +396,7 @@ Product parse_product(const std::string& text, const std::string& source, const 
     const json& precedence = p.shell && !doc.contains("precedence") ? zeros : r.member(doc, "precedence", "(top level)");
     if (precedence.is_string()) {
         // The papers' code keeps the precedence matrix in a CSV file beside the script.
-        const std::filesystem::path csv = std::filesystem::path(base_dir) / precedence.get<std::string>();
-        p.precedence = read_matrix_csv(csv.string());
+        p.precedence = read_matrix_csv(confined_path(base_dir, precedence.get<std::string>(), source, "precedence"));
     } else {
         p.precedence = r.matrix<int>(precedence, "precedence");
     }

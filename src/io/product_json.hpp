@@ -12,10 +12,16 @@ namespace asmplan {
 inline constexpr int product_format_version = 1;
 
 // Parses and validates. `source` names the file in messages; `base_dir` resolves a precedence
-// matrix given as a CSV file name. Throws ParseError / ValidationError / IoError.
+// matrix given as a CSV file name (or a relation-matrix table file), which must lie inside
+// `base_dir`: an absolute path, a "../" or a symbolic link out of it is refused, so a product
+// file can make asmplan read nothing outside its own folder. Throws ParseError /
+// ValidationError / IoError.
 Product parse_product(const std::string& text, const std::string& source,
                       const std::string& base_dir = ".");
 Product read_product_file(const std::string& path);
+
+// The file `name` inside `base_dir`, or a ValidationError naming `field` (see parse_product).
+std::string confined_path(const std::string& base_dir, const std::string& name, const std::string& source, const std::string& field);
 
 nlohmann::json product_to_json(const Product& product);
 nlohmann::json attributes_to_json(const PartAttributes& attributes);

@@ -412,6 +412,33 @@ TEST(Hardening, NoShellRunsGraphviz) {
     EXPECT_FALSE(fs::exists(marker));
 }
 
+// --- 9. files outside the product's folder ---------------------------------------------------
+
+TEST(Hardening, ReferencedFilesStayInTheProductFolder) {
+    Scratch dir;
+    fs::create_directories(dir.path("product"));
+    std::ofstream(dir.path("outside.csv")) << "0\n";
+    fs::create_symlink(dir.path("outside.csv"), dir.path("product/link.csv"));
+    std::ofstream(dir.path("product/inside.csv")) << "0\n";
+    for (const std::string reference : {std::string("/etc/passwd"), std::string("../outside.csv"), std::string("sub/../../outside.csv"),
+                                        std::string("link.csv")}) {
+        const std::string product =
+            dir.write("product/p.json", json{{"parts", {{{"id", 1}}}}, {"precedence", reference}}.dump());
+        const CliResult r = run({"check", product});
+        expect_bad_input(r, {product, "precedence", "must lie in the product file's folder"});
+        EXPECT_EQ(r.err.find("root:"), std::string::npos) << r.err;
+    }
+    const std::string ok = dir.write("product/ok.json", json{{"parts", {{{"id", 1}}}}, {"precedence", "inside.csv"}}.dump());
+    EXPECT_EQ(run({"check", ok}).code, exit_ok);
+    // A CSV that is not a matrix is quoted in a short, escaped excerpt only.
+    std::ofstream(dir.path("product/text.csv")) << "root:x:0:0:root:/root:/bin/bash-and-a-long-tail-of-text\x1b[2J\n";
+    const std::string text = dir.write("product/text.json", json{{"parts", {{{"id", 1}}}}, {"precedence", "text.csv"}}.dump());
+    const CliResult r = run({"check", text});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_EQ(r.err.find("/bin/bash"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+}
+
 // --- 10. silent integer wrap ----------------------------------------------------------------
 
 TEST(Hardening, IntegersAreRangeChecked) {
