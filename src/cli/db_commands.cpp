@@ -31,7 +31,7 @@ struct SelectArgs {
 
 struct DbArgs {
     std::string file, input, name, out;  // input: a JSON file to import
-    bool replace = false, add_tools = false, json = false;
+    bool replace = false, add_tools = false, drop_plans = false, json = false;
 };
 
 int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
@@ -98,11 +98,14 @@ int db(const DbArgs& a, const std::string& which, std::ostream& out) {
         out << fmt::format("{}: created (schema version {})\n", a.file, store_schema_version);
         return exit_ok;
     }
-    ProductStore store(a.file, true);
+    // Reading subcommands open the database read-only, so a read-only file can be listed.
+    const bool writes = which == "import" || which == "import-workcell" || which == "import-resources";
+    ProductStore store(a.file, writes);
     if (which == "import") {
         const Product product = check_product(read_product_file(a.input)).product;
         ImportOptions options;
         options.replace = a.replace;
+        options.drop_plans = a.drop_plans;
         options.add_tools = a.add_tools;
         store.import_product(product, options);
         out << fmt::format("{}: imported '{}' ({} parts)\n", a.file, product.name, product.size());
@@ -212,7 +215,8 @@ void add_db_command(CLI::App& app, CommandTable& table, Context& context) {
                        "asmplan db import plant.db data/products/motor_drive.json --add-tools");
     import->add_option("FILE", a->file, "database file")->required();
     import->add_option("PRODUCT", a->input, "product JSON file")->required();
-    import->add_flag("--replace", a->replace, "replace a product of the same name");
+    import->add_flag("--replace", a->replace, "replace a product of the same name (its workcell and saved plans are kept)");
+    import->add_flag("--drop-plans", a->drop_plans, "with --replace: delete saved plans that no longer fit the product");
     import->add_flag("--add-tools", a->add_tools, "register unknown tool names as bare resources");
     auto* resources = add("import-resources", "Import a resource catalogue (grippers and tools)",
                           "asmplan db import-resources plant.db data/resources/catalogue.json");

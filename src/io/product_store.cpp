@@ -198,6 +198,8 @@ ProductStore::ProductStore(const std::string& path, bool writable)
     if (app != store_application_id)
         throw DatabaseError(fmt::format("{}: is an SQLite database but not an asmplan database (application id {:#x})", path, app));
     const int version = pragma_int(db_, "user_version");
+    if (version < 0)
+        throw DatabaseError(fmt::format("{}: schema version {} is not one asmplan writes; refusing to migrate it", path, version));
     if (version > store_schema_version)
         throw DatabaseError(fmt::format("{}: schema version {} was written by a newer asmplan; this build reads up to "
                                         "version {}",
@@ -208,9 +210,9 @@ ProductStore::ProductStore(const std::string& path, bool writable)
     db_.exec("PRAGMA foreign_keys = ON");
     if (version < store_schema_version) {
         if (!writable)
-            throw DatabaseError(fmt::format("{}: schema version {} is older than {}; open it with a writing command "
-                                            "(e.g. `asmplan db list`) to migrate it",
-                                            path, version, store_schema_version));
+            throw DatabaseError(fmt::format("{}: schema version {} is older than {}; a writing command (e.g. `asmplan db "
+                                            "import-resources {} data/resources/catalogue.json`) migrates it",
+                                            path, version, store_schema_version, path));
         migrate();
     }
 }
@@ -235,8 +237,11 @@ std::int64_t ProductStore::product_id(const std::string& name) {
     Statement s = db_.prepare("SELECT id FROM products WHERE name = ?");
     s.bind(1, name);
     if (!s.step()) {
+        // At most ten names: a database of thousands of products must not make a 100 KB message.
         std::string names;
-        for (const auto& p : list_products()) names += (names.empty() ? "" : ", ") + p.name;
+        const auto products = list_products();
+        for (std::size_t k = 0; k < products.size() && k < 10; ++k) names += (names.empty() ? "" : ", ") + products[k].name;
+        if (products.size() > 10) names += fmt::format(" and {} more; `asmplan db list {}` lists them", products.size() - 10, db_.path());
         throw DatabaseError(fmt::format("{}: no product named '{}' (products: {})", db_.path(), name,
                                         names.empty() ? "none" : names));
     }
@@ -251,12 +256,29 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
         ++rows;
         if (options.after_row) options.after_row(rows);
     };
+    std::int64_t replaced = 0;  // the product being replaced, renamed aside until the new one is in
+    bool keep_plans = true;
     if (has_product(product.name)) {
         if (!options.replace)
             throw DatabaseError(fmt::format("{}: a product named '{}' already exists (use --replace to overwrite it)",
                                             db_.path(), product.name));
-        Statement del = db_.prepare("DELETE FROM products WHERE name = ?");
-        del.bind(1, product.name).run();
+        replaced = product_id(product.name);
+        Statement count_parts = db_.prepare("SELECT COUNT(*) FROM parts WHERE product_id = ?");
+        count_parts.bind(1, replaced);
+        count_parts.step();
+        const std::int64_t old_parts = count_parts.integer(0);
+        Statement count_plans = db_.prepare("SELECT COUNT(*) FROM plans WHERE product_id = ?");
+        count_plans.bind(1, replaced);
+        count_plans.step();
+        const std::int64_t plans = count_plans.integer(0);
+        // A saved plan is a sequence of the old parts: it still fits a product of as many parts.
+        keep_plans = old_parts == product.size();
+        if (plans && !keep_plans && !options.drop_plans)
+            throw DatabaseError(fmt::format("{}: replacing '{}' would lose its {} saved plan(s): they order {} parts, the new "
+                                            "product has {} (pass --drop-plans to replace it and delete them)",
+                                            db_.path(), product.name, plans, old_parts, product.size()));
+        Statement aside = db_.prepare("UPDATE products SET name = ? WHERE id = ?");
+        aside.bind(1, fmt::format("{} (being replaced {})", product.name, replaced)).bind(2, replaced).run();
     }
     Statement ins = db_.prepare("INSERT INTO products (name, description, provenance) VALUES (?, ?, ?)");
     ins.bind(1, product.name).bind(2, product.description).bind(3, product.provenance.dump()).run();
@@ -337,6 +359,16 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
                 .bind(4, product.subassemblies[s].parts[k]).run();
             wrote();
         }
+    }
+    if (replaced) {
+        // The saved plans (when they still fit) and the workcell move to the new product.
+        for (const char* table : {"plans", "workcells"}) {
+            if (std::string(table) == "plans" && !keep_plans) continue;  // dropped with the old product
+            Statement move = db_.prepare(fmt::format("UPDATE {} SET product_id = ? WHERE product_id = ?", table));
+            move.bind(1, pid).bind(2, replaced).run();
+        }
+        Statement del = db_.prepare("DELETE FROM products WHERE id = ?");
+        del.bind(1, replaced).run();
     }
     t.commit();
 }

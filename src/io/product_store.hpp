@@ -45,7 +45,8 @@ struct SavedPlan {
 };
 
 struct ImportOptions {
-    bool replace = false;    // replace a product of the same name
+    bool replace = false;     // replace a product of the same name, keeping its workcell and saved plans
+    bool drop_plans = false;  // with replace: delete saved plans that no longer fit (another part count)
     bool add_tools = false;  // register unknown tool names as bare resources
     // Test hook, called after every row written with the count so far: lets a test fail or
     // kill an import halfway and prove that nothing of it remains.

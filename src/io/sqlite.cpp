@@ -28,6 +28,10 @@ void Database::fail(const std::string& what) const {
     std::string message = sqlite3_errmsg(db_);
     if ((code & 0xff) == SQLITE_NOTADB) message = "the file is not a database (not an SQLite file, or encrypted)";
     if ((code & 0xff) == SQLITE_CORRUPT) message = "the database file is damaged (truncated or corrupt): " + message;
+    if ((code & 0xff) == SQLITE_FULL) message = "the disk is full; the change was rolled back, the database is as it was";
+    if ((code & 0xff) == SQLITE_READONLY) message = "the database is read-only (file permissions or a read-only folder)";
+    if (code == SQLITE_CONSTRAINT_CHECK || code == SQLITE_CONSTRAINT_NOTNULL)
+        message = "a value breaks a rule of the database schema (" + message + "); asmplan check should have refused it";
     throw DatabaseError(fmt::format("{}: {}: {}", path_, what, message));
 }
 

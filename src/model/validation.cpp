@@ -159,6 +159,8 @@ ValidationReport validate(const Product& product) {
         report.error("parts", "the product has no parts");
         return report;
     }
+    if (product.name.empty()) report.error("name", "the product name is empty");
+    else if (product.name.size() > 200) report.error("name", fmt::format("the product name is {} bytes; at most 200", product.name.size()));
     if (n > max_supported_parts) report.error("parts", fmt::format("{} parts; at most {} are supported", n, max_supported_parts));
 
     std::map<int, int> first_index_of_id;

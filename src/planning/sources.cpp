@@ -19,7 +19,7 @@ Product read_product(const ProductSource& source) {
         throw UsageError("give either a PRODUCT file or --db FILE --product NAME, not both");
     if (from_db) {
         if (source.db.empty() || source.name.empty()) throw UsageError("--db and --product go together");
-        ProductStore store(source.db, true);
+        ProductStore store(source.db, false);
         return store.load_product(source.name);
     }
     if (source.path.empty()) throw UsageError("no product given: pass a PRODUCT file, or --db FILE --product NAME");
@@ -29,7 +29,7 @@ Product read_product(const ProductSource& source) {
 ResourceCatalogue find_catalogue(const ProductSource& source, const std::string& path) {
     if (!path.empty()) return read_catalogue_file(path);
     if (!source.db.empty()) {
-        ProductStore store(source.db, true);
+        ProductStore store(source.db, false);
         ResourceCatalogue c = store.load_resources();
         // Bare resources (names only, from --add-tools) carry nothing the rules can match.
         std::erase_if(c.resources, [](const Resource& r) { return r.type.empty(); });
@@ -41,7 +41,7 @@ ResourceCatalogue find_catalogue(const ProductSource& source, const std::string&
 std::optional<Workcell> find_workcell(const Product& product, const std::string& path, const ProductSource& source) {
     if (!path.empty()) return read_workcell_file(path);
     if (!source.db.empty()) {
-        ProductStore store(source.db, true);
+        ProductStore store(source.db, false);
         if (auto cell = store.load_workcell(source.name)) return *cell;
     }
     const std::string bundled = default_data_dir() + "/workcells/" + product.name + ".json";

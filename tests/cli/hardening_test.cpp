@@ -18,6 +18,7 @@
 
 #include "cli/cli.hpp"
 #include "io/file.hpp"
+#include "io/sqlite.hpp"
 #include "model/errors.hpp"
 #include "../support/paths.hpp"
 
@@ -366,6 +367,115 @@ TEST(Hardening, AnInterruptedWriteLeavesNothingBehind) {
         if (!WIFSIGNALED(status)) GTEST_SKIP() << "the write finished before the signal";
         EXPECT_TRUE(dir.names().empty()) << "left behind: " << dir.names().front();
     }
+}
+
+// --- 7. database ----------------------------------------------------------------------------
+
+TEST(Hardening, ReplacingAProductKeepsItsPlansAndWorkcellOrSaysWhatWouldBeLost) {
+    Scratch dir;
+    const std::string db = dir.path("plant.db");
+    const std::string product = testing::product_path("motor_drive");
+    ASSERT_EQ(run({"db", "init", db}).code, exit_ok);
+    ASSERT_EQ(run({"db", "import", db, product, "--add-tools"}).code, exit_ok);
+    ASSERT_EQ(run({"db", "import-workcell", db, "motor_drive", std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json"}).code, exit_ok);
+    ASSERT_EQ(run({"solve", "--db", db, "--product", "motor_drive", "--save"}).code, exit_ok);
+    // The same parts, a new description: the plan and the workcell stay.
+    json changed = json::parse(file_text(product));
+    changed["description"] = "revised";
+    const std::string revised = dir.write("motor_drive.json", changed.dump());
+    ASSERT_EQ(run({"db", "import", db, revised, "--replace", "--add-tools"}).code, exit_ok);
+    const json plans = json::parse(run({"db", "plans", db, "motor_drive", "--json"}).out);
+    EXPECT_EQ(plans.size(), 1u);
+    EXPECT_EQ(run({"plan", "--db", db, "--product", "motor_drive"}).code, exit_ok) << "the workcell was lost";
+    // Fewer parts: the plan no longer fits, and replacing says so unless told to drop it.
+    json smaller = changed;
+    smaller["parts"].erase(smaller["parts"].end() - 1);
+    auto shrink = [](json& m) {
+        m.erase(m.end() - 1);
+        for (auto& row : m) row.erase(row.end() - 1);
+    };
+    for (const char* key : {"precedence", "stability", "contact", "transition_cost"})
+        if (smaller.contains(key) && smaller[key].is_array()) shrink(smaller[key]);
+    if (smaller.contains("interference"))
+        for (auto& [direction, m] : smaller["interference"].items()) shrink(m);
+    const std::string eleven = dir.write("eleven.json", smaller.dump());
+    const CliResult refused = run({"db", "import", db, eleven, "--replace", "--add-tools"});
+    expect_bad_input(refused, {"would lose its 1 saved plan(s)", "--drop-plans"});
+    EXPECT_EQ(json::parse(run({"db", "plans", db, "motor_drive", "--json"}).out).size(), 1u);
+    ASSERT_EQ(run({"db", "import", db, eleven, "--replace", "--drop-plans", "--add-tools"}).code, exit_ok);
+    EXPECT_TRUE(json::parse(run({"db", "plans", db, "motor_drive", "--json"}).out).empty());
+}
+
+TEST(Hardening, ReadingADatabaseNeedsNoWriteAccess) {
+    Scratch dir;
+    const std::string db = dir.path("plant.db");
+    ASSERT_EQ(run({"db", "init", db}).code, exit_ok);
+    ASSERT_EQ(run({"db", "import", db, testing::product_path("motor_drive"), "--add-tools"}).code, exit_ok);
+    // Read-only for everyone: file modes bind other users; the immutable flag binds root too.
+    fs::permissions(db, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const std::string flag = "chattr +i '" + db + "' 2>/dev/null";
+    const bool immutable = ::geteuid() != 0 || std::system(flag.c_str()) == 0;
+    if (!immutable) GTEST_SKIP() << "running as root without chattr: the file cannot be made read-only";
+    const std::string before = file_text(db);
+    const CliResult list = run({"db", "list", db});
+    const CliResult show = run({"check", "--db", db, "--product", "motor_drive"});
+    const CliResult write = run({"db", "import-workcell", db, "motor_drive", std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json"});
+    if (::geteuid() == 0) EXPECT_EQ(std::system(("chattr -i '" + db + "'").c_str()), 0);
+    EXPECT_EQ(file_text(db), before);
+    EXPECT_EQ(write.code, exit_bad_input) << "a write to a read-only database succeeded";
+    EXPECT_EQ(list.code, exit_ok) << list.err;
+    EXPECT_NE(list.out.find("motor_drive"), std::string::npos);
+    EXPECT_EQ(show.code, exit_ok) << show.err;
+}
+
+TEST(Hardening, BadSchemaVersionsNamesAndLookupsAreClearErrors) {
+    Scratch dir;
+    const std::string db = dir.path("plant.db");
+    ASSERT_EQ(run({"db", "init", db}).code, exit_ok);
+    {
+        Database raw(db, Database::Mode::ReadWrite);
+        raw.exec("PRAGMA user_version = -1");
+    }
+    expect_bad_input(run({"db", "list", db}), {db, "schema version -1"});
+    {
+        Database raw(db, Database::Mode::ReadWrite);
+        raw.exec("PRAGMA user_version = 4");
+    }
+    // An empty name is refused by check, before the database sees it.
+    json unnamed = json::parse(file_text(testing::product_path("motor_drive")));
+    unnamed["name"] = "";
+    const std::string path = dir.write("unnamed.json", unnamed.dump());
+    expect_bad_input(run({"check", path}), {path, "name", "empty"});
+    expect_bad_input(run({"db", "import", db, path, "--add-tools"}), {"name", "empty"});
+    EXPECT_EQ(run({"db", "import", db, path, "--add-tools"}).err.find("CHECK constraint"), std::string::npos);
+    // An unknown name lists a few products, not all of them.
+    json one = json::parse(file_text(testing::product_path("motor_drive")));
+    for (int k = 0; k < 30; ++k) {
+        one["name"] = "product_" + std::to_string(k);
+        ASSERT_EQ(run({"db", "import", db, dir.write("p.json", one.dump()), "--add-tools"}).code, exit_ok);
+    }
+    const CliResult unknown = run({"db", "show", db, "nope"});
+    expect_bad_input(unknown, {"no product named 'nope'", "and 20 more"});
+    EXPECT_LT(unknown.err.size(), 600u);
+}
+
+TEST(Hardening, AFullDiskIsSaidSoAndRolledBack) {
+    Scratch dir;
+    Database db(dir.path("full.db"), Database::Mode::Create);
+    db.exec("CREATE TABLE t (x TEXT)");
+    db.exec("PRAGMA max_page_count = 8");  // a disk with room for eight pages
+    try {
+        Transaction t(db);
+        Statement insert = db.prepare("INSERT INTO t VALUES (?)");
+        for (int k = 0; k < 1000; ++k) insert.bind(1, std::string(1000, 'x')).run();
+        t.commit();
+        ADD_FAILURE() << "eight pages held a megabyte";
+    } catch (const DatabaseError& e) {
+        EXPECT_NE(std::string(e.what()).find("the disk is full"), std::string::npos) << e.what();
+    }
+    Statement count = db.prepare("SELECT COUNT(*) FROM t");
+    ASSERT_TRUE(count.step());
+    EXPECT_EQ(count.integer(0), 0);
 }
 
 // --- 8. graph and shell ---------------------------------------------------------------------
