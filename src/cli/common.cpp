@@ -152,15 +152,7 @@ std::vector<int> sequence_argument(const SequenceArgs& args) {
     if (!args.sequence.empty()) return parse_sequence(args.sequence);
     if (args.plan_file.empty())
         throw UsageError("no sequence: pass --sequence 1,2,... or --plan FILE (the JSON of `solve --json`)");
-    const json doc = parse_json_text(read_text_file(args.plan_file), args.plan_file);
-    if (!doc.is_object() || !doc.contains("sequence") || !doc["sequence"].is_array())
-        throw ValidationError(fmt::format("{}: sequence: required array of part ids is missing", args.plan_file));
-    std::vector<int> ids;
-    for (const auto& v : doc["sequence"]) {
-        if (!v.is_number_integer()) throw ValidationError(fmt::format("{}: sequence: {} is not a part id", args.plan_file, v.dump()));
-        ids.push_back(v.get<int>());
-    }
-    return ids;
+    return parse_plan_file(read_text_file(args.plan_file), args.plan_file).sequence;
 }
 
 std::string join_ids(const std::vector<int>& seq) { return fmt::format("{}", fmt::join(ids_from_sequence(seq), ",")); }

@@ -108,16 +108,13 @@ int report(const ReportArgs& a, std::ostream& out) {
     const Problem& pb = loaded.problem;
     ReportRequest request;
     if (!a.compare_file.empty()) {
-        request.comparison = parse_json_text(read_text_file(a.compare_file), a.compare_file);
-        if (!request.comparison->contains("summaries") || !request.comparison->contains("runs"))
-            throw ValidationError(fmt::format("{}: not the output of `asmplan compare --json` (summaries, runs missing)", a.compare_file));
+        request.comparison = parse_comparison(read_text_file(a.compare_file), a.compare_file);
         if ((*request.comparison)["objective"].contains("spec")) request.objective = (*request.comparison)["objective"]["spec"];
     }
     if (!a.plan_file.empty()) {
-        request.sequence = sequence_from_ids(pb, sequence_argument({"", a.plan_file}));
-        const json plan = parse_json_text(read_text_file(a.plan_file), a.plan_file);
-        if (request.objective.empty() && plan.contains("objective") && plan["objective"].is_object() && plan["objective"].contains("spec"))
-            request.objective = plan["objective"]["spec"];
+        const PlanFile plan = parse_plan_file(read_text_file(a.plan_file), a.plan_file);
+        request.sequence = sequence_from_ids(pb, plan.sequence);
+        if (request.objective.empty()) request.objective = plan.objective;
     }
     if (!a.objective.empty()) request.objective = a.objective;
     // No layout for this product: the report leaves out the task plan and cycle time.

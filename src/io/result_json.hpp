@@ -13,4 +13,16 @@ nlohmann::json result_to_json(const Problem& problem, const Objective& objective
                               const SolveResult& result, bool with_history);
 nlohmann::json count_to_json(const Count& count);
 
+// What `--plan FILE` reads: the part ids of the "sequence" of a solve or plan JSON output, and
+// its objective spec ("" when absent). Throws ParseError / ValidationError naming the field.
+struct PlanFile {
+    std::vector<int> sequence;
+    std::string objective;
+};
+PlanFile parse_plan_file(const std::string& text, const std::string& source);
+
+// What `--compare FILE` reads (the JSON of `compare --json`), checked field by field for
+// everything the report uses, so a wrong type is a message and never an exception later.
+nlohmann::json parse_comparison(const std::string& text, const std::string& source);
+
 }  // namespace asmplan

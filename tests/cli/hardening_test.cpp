@@ -211,6 +211,29 @@ TEST(Hardening, WrongTypesInAWorkcellOrCatalogueNameTheField) {
     expect_bad_input(run({"taskplan", testing::product_path("motor_drive"), "--plan", plan}), {plan, "sequence"});
 }
 
+TEST(Hardening, ACompareFileWithWrongTypesNamesTheField) {
+    Scratch dir;
+    const std::string product = testing::product_path("punching_machine");
+    const CliResult cmp = run({"compare", product, "--algos", "cs", "--runs", "2", "--max-evaluations", "200", "--history", "--json"});
+    ASSERT_EQ(cmp.code, exit_ok);
+    json doc = json::parse(cmp.out);
+    const std::string good = dir.write("good.json", doc.dump());
+    EXPECT_EQ(run({"report", product, "--compare", good, "--out", dir.path("good.html")}).code, exit_ok);
+    json bad_summary = doc;
+    bad_summary["summaries"][0]["best_value"] = "high";
+    const std::string a = dir.write("a.json", bad_summary.dump());
+    expect_bad_input(run({"report", product, "--compare", a, "--out", dir.path("a.html")}), {a, "summaries[0].best_value", "expected a number"});
+    json bad_history = doc;
+    bad_history["runs"][0]["history"][0]["best_cost"] = json::array();
+    const std::string b = dir.write("b.json", bad_history.dump());
+    expect_bad_input(run({"report", product, "--compare", b, "--out", dir.path("b.html")}), {b, "runs[0].history[0].best_cost"});
+    json bad_algorithm = doc;
+    bad_algorithm["runs"][1]["algorithm"] = 7;
+    const std::string c = dir.write("c.json", bad_algorithm.dump());
+    expect_bad_input(run({"report", product, "--compare", c, "--out", dir.path("c.html")}), {c, "runs[1].algorithm"});
+    EXPECT_FALSE(fs::exists(dir.path("a.html")) || fs::exists(dir.path("b.html")) || fs::exists(dir.path("c.html")));
+}
+
 // --- 4. stack overflows -----------------------------------------------------------------------
 
 TEST(Hardening, DeeplyNestedJsonIsRefusedBeforeItIsBuilt) {
