@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages asmplan needs, only those that are missing. pybind11-dev and
-# python3-numpy build and test the Python module; graphviz draws
+# python3-numpy build and test the Python module; clang and its runtimes build the ASan and
+# libFuzzer run of `make test`; graphviz draws
 # `asmplan graph --format svg` when present; chromium runs the report tests headless.
 set -euo pipefail
 packages=(g++ cmake make libfmt-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev libclips-dev libgtest-dev libgmock-dev libbenchmark-dev
-          python3 python3-dev pybind11-dev python3-numpy
+          python3 python3-dev pybind11-dev python3-numpy clang libclang-rt-14-dev
           graphviz chromium)
 missing=()
 for p in "${packages[@]}"; do

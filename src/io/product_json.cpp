@@ -231,7 +231,9 @@ public:
 
     PartAttributes attributes(const json& v, const std::string& path) const {
         if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
-        for (const auto& [key, value] : v.items()) {
+        for (const auto& [field, value] : v.items()) {
+            // A named copy: clang 14 cannot capture a structured binding in a lambda.
+            const std::string& key = field;
             const bool known = std::any_of(std::begin(attribute_numbers), std::end(attribute_numbers), [&](const auto& f) { return key == f.key; }) ||
                                std::any_of(std::begin(attribute_texts), std::end(attribute_texts), [&](const auto& f) { return key == f.key; });
             if (!known) {

@@ -1,0 +1,5 @@
+// The resource catalogue reader.
+#include "fuzz_input.hpp"
+#include "io/resource_json.hpp"
+
+ASMPLAN_FUZZ_TARGET({ asmplan::parse_catalogue(text, "fuzz.json"); })

@@ -1,0 +1,20 @@
+// What every fuzz target shares: the input as text, and the rule that a reader may refuse it
+// only with an InputError (the usual message and exit 2); anything else escapes and libFuzzer
+// reports it as a crash.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "model/errors.hpp"
+
+#define ASMPLAN_FUZZ_TARGET(body)                                                              \
+    extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {         \
+        const std::string text(reinterpret_cast<const char*>(data), size);                       \
+        try {                                                                                    \
+            body                                                                                 \
+        } catch (const asmplan::InputError&) {                                                   \
+        }                                                                                        \
+        return 0;                                                                                \
+    }
