@@ -589,6 +589,10 @@ TEST(Hardening, IntegersAreRangeChecked) {
         dir.write("c.json", R"({"resources": [{"name": "g", "kind": "gripper", "preference": -9223372036854775808}]})");
     expect_bad_input(run({"select-tools", testing::product_path("punching_machine"), "--catalogue", catalogue}),
                      {catalogue, "resources[0].preference"});
+    // A part id of 2^32 + 1 in a plan file is not part 1.
+    const std::string plan = dir.write("plan.json", R"({"sequence": [4294967297, 2, 3, 5, 7, 8, 11, 4, 9, 12, 6, 10]})");
+    expect_bad_input(run({"taskplan", testing::product_path("motor_drive"), "--plan", plan}), {plan, "sequence[0]", "[1, 64]"});
+    expect_bad_input(run({"eval", testing::product_path("motor_drive"), "--sequence", "4294967297,2,3"}), {"--sequence", "4294967297"});
 }
 
 // --- 11. numbers and options ---------------------------------------------------------------
