@@ -42,19 +42,8 @@ int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
     const SelectionResult& selection = chosen.selection;
     const Product& selected = chosen.product;
     if (a.json) {
-        json parts = json::array();
-        for (const auto& sel : selection.parts) {
-            json candidates = json::array();
-            for (const auto& c : sel.candidates)
-                candidates.push_back({{"resource", c.resource}, {"rule", c.rule}, {"preference", c.preference}});
-            parts.push_back({{"part", sel.part},
-                             {"name", sel.name},
-                             {"chosen", sel.candidates.empty() ? json(nullptr) : json(sel.candidates.front().resource)},
-                             {"candidates", candidates},
-                             {"rejections", sel.rejections}});
-        }
         out << json{{"product", product.name}, {"catalogue", catalogue.source}, {"all_assigned", selection.all_assigned()},
-                    {"parts", parts}}
+                    {"parts", selection_to_json(selection)}}
                    .dump(2)
             << "\n";
     } else {

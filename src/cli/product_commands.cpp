@@ -50,12 +50,7 @@ int check(const ProductSource& source, bool as_json, std::ostream& out) {
         if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
         else j["reason"] = feasible.reason;
         if (!feasible.decided) j["decided"] = false;
-        json issues = json::array();
-        for (const auto& i : report.issues)
-            issues.push_back({{"severity", i.severity == ValidationIssue::Severity::Error ? "error" : "warning"},
-                              {"field", i.field},
-                              {"message", i.message}});
-        j["issues"] = issues;
+        j["issues"] = validation_issues_to_json(report);
         out << j.dump(2) << "\n";
     } else {
         out << fmt::format("{}: product '{}', {} parts, {} precedence relations, {} tools, {}\n", path, product.name,

@@ -100,6 +100,15 @@ json result_to_json(const Problem& pb, const Objective& objective, const std::st
     return j;
 }
 
+json validation_issues_to_json(const ValidationReport& report) {
+    json issues = json::array();
+    for (const auto& i : report.issues)
+        issues.push_back({{"severity", i.severity == ValidationIssue::Severity::Error ? "error" : "warning"},
+                          {"field", i.field},
+                          {"message", i.message}});
+    return issues;
+}
+
 PlanFile parse_plan_file(const std::string& text, const std::string& source) {
     const nlohmann::json doc = parse_json_text(text, source);
     if (!doc.is_object() || !doc.contains("sequence") || !doc["sequence"].is_array())

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/validation.hpp"
 #include "objective/objective.hpp"
 #include "solvers/solver.hpp"
 
@@ -12,6 +13,9 @@ nlohmann::json metrics_to_json(const Problem& problem, const Metrics& metrics);
 nlohmann::json result_to_json(const Problem& problem, const Objective& objective, const std::string& algorithm,
                               const SolveResult& result, bool with_history);
 nlohmann::json count_to_json(const Count& count);
+
+// The issues of `check`: [{severity, field, message}].
+nlohmann::json validation_issues_to_json(const ValidationReport& report);
 
 // What `--plan FILE` reads: the part ids of the "sequence" of a solve or plan JSON output, and
 // its objective spec ("" when absent). Throws ParseError / ValidationError naming the field.

@@ -135,4 +135,19 @@ Product apply_selection(const Product& product, const SelectionResult& selection
     return out;
 }
 
+nlohmann::json selection_to_json(const SelectionResult& selection) {
+    using nlohmann::json;
+    json parts = json::array();
+    for (const auto& sel : selection.parts) {
+        json candidates = json::array();
+        for (const auto& c : sel.candidates) candidates.push_back({{"resource", c.resource}, {"rule", c.rule}, {"preference", c.preference}});
+        parts.push_back({{"part", sel.part},
+                         {"name", sel.name},
+                         {"chosen", sel.candidates.empty() ? json(nullptr) : json(sel.candidates.front().resource)},
+                         {"candidates", candidates},
+                         {"rejections", sel.rejections}});
+    }
+    return parts;
+}
+
 }  // namespace asmplan

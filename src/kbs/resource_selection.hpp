@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "model/product.hpp"
 #include "model/resource.hpp"
 
@@ -39,6 +41,9 @@ struct SelectionResult {
 // Throws RuleError for a malformed rule file, ValidationError for part data CLIPS cannot take.
 SelectionResult select_resources(const Product& product, const ResourceCatalogue& catalogue,
                                  const SelectionOptions& options = {});
+
+// Per part: {part, name, chosen, candidates: [{resource, rule, preference}], rejections}.
+nlohmann::json selection_to_json(const SelectionResult& selection);
 
 // The product with every assigned part's tools replaced by its ranked candidates; unassigned
 // parts keep their tools.

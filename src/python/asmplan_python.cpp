@@ -112,12 +112,7 @@ py::dict check(const PyProduct& p) {
     j["decided"] = feasible.decided;
     if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
     else j["reason"] = feasible.reason;
-    json issues = json::array();
-    for (const auto& i : report.issues)
-        issues.push_back({{"severity", i.severity == ValidationIssue::Severity::Error ? "error" : "warning"},
-                          {"field", i.field},
-                          {"message", i.message}});
-    j["issues"] = issues;
+    j["issues"] = validation_issues_to_json(report);
     return to_python(j);
 }
 
@@ -236,17 +231,8 @@ ResourceCatalogue catalogue_from(const std::optional<std::string>& path) {
 py::tuple select_tools_for(const PyProduct& p, const std::optional<std::string>& catalogue, double mu, bool allow_unassigned,
                            const std::string& rules) {
     const ToolSelection chosen = select_tools(p.product, catalogue_from(catalogue), {rules, mu, allow_unassigned});
-    json parts = json::array();
-    for (const auto& sel : chosen.selection.parts) {
-        json candidates = json::array();
-        for (const auto& c : sel.candidates) candidates.push_back({{"resource", c.resource}, {"rule", c.rule}, {"preference", c.preference}});
-        parts.push_back({{"part", sel.part},
-                         {"name", sel.name},
-                         {"chosen", sel.candidates.empty() ? json(nullptr) : json(sel.candidates.front().resource)},
-                         {"candidates", candidates},
-                         {"rejections", sel.rejections}});
-    }
-    return py::make_tuple(PyProduct(chosen.product), to_python({{"all_assigned", chosen.selection.all_assigned()}, {"parts", parts}}));
+    return py::make_tuple(PyProduct(chosen.product),
+                          to_python({{"all_assigned", chosen.selection.all_assigned()}, {"parts", selection_to_json(chosen.selection)}}));
 }
 
 // A finished plan: its pieces as Python values, its programs and report as files on request.
