@@ -32,22 +32,29 @@ seed_into jbi "$out"/jobs/*.JBI
 seed_into relation_matrix "$out/figure4.txt"
 
 status=0
+passed=0
+failed=0
 printf '%-16s %12s %8s %8s %s\n' target executions cov ft result
 for fuzzer in "$build"/fuzz/*_fuzzer; do
   name="$(basename "$fuzzer" _fuzzer)"
   mkdir -p "$work/corpus/$name"
   log="$work/logs/$name.log"
   result=ok
-  if ! "$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2560 -timeout=20 -max_len=65536 -print_final_stats=1 \
+  if "$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2560 -timeout=20 -max_len=65536 -print_final_stats=1 \
        -artifact_prefix="$work/artifacts/$name-" "$work/corpus/$name" "$work/seeds/$name" > "$log" 2>&1; then
+    passed=$((passed + 1))
+  else
     result=FAILED
     status=1
+    failed=$((failed + 1))
   fi
-  runs="$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | awk '{print $2}')"
-  cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')"
-  ft="$(grep -o 'ft: [0-9]*' "$log" | tail -1 | awk '{print $2}')"
+  runs="$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | awk '{print $2}' || true)"
+  cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}' || true)"
+  ft="$(grep -o 'ft: [0-9]*' "$log" | tail -1 | awk '{print $2}' || true)"
   printf '%-16s %12s %8s %8s %s\n' "$name" "${runs:-?}" "${cov:-?}" "${ft:-?}" "$result"
   if [ "$result" != ok ]; then grep -E 'ERROR|SUMMARY|terminate|==[0-9]+==' "$log" | head -20 || tail -30 "$log"; fi
 done
-if [ "$status" -ne 0 ]; then echo "fuzzing found a failure: inputs in $work/artifacts/"; exit 1; fi
-echo "fuzzing: every target ran ${seconds} s without a finding"
+if [ "$status" -ne 0 ]; then echo "fuzzing found a failure: inputs in $work/artifacts/"; fi
+[ "$status" -eq 0 ] && echo "fuzzing: every target ran ${seconds} s without a finding"
+echo "fuzz: $passed passed, $failed failed"
+exit "$status"
