@@ -115,14 +115,7 @@ int plan(const PlanArgs& a, std::ostream& out) {
         store.save_plan(saved);
     }
     if (a.json) {
-        json j = result_to_json(pb, p.solve.objective, a.algo, r, false);
-        j["tasks"] = task_plan_to_json(e.tasks)["tasks"];
-        j["cycle_time"] = cycle_time_to_json(e.cycle);
-        json files = json::array();
-        for (const auto& f : e.files) files.push_back(f.name);
-        j["program_files"] = files;
-        j["dialect"] = a.output.dialect;
-        out << j.dump(2) << "\n";
+        out << plan_result_to_json(p).dump(2) << "\n";
         return exit_ok;
     }
     out << fmt::format("product '{}' ({} parts), {}\n", p.product.name, pb.n,

@@ -4,6 +4,7 @@
 
 #include <ctime>
 
+#include "io/result_json.hpp"
 #include "model/errors.hpp"
 #include "solvers/registry.hpp"
 
@@ -79,6 +80,7 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
     e.files = make_program_writer(request.dialect)->write(e.motions, request.workcell,
                                                           request.date.empty() ? now_for_jobs() : request.date);
     e.cycle = estimate_cycle_time(e.motions, request.workcell);
+    e.dialect = request.dialect;
     return e;
 }
 
@@ -95,6 +97,17 @@ PlanResult plan(const Product& product, const PlanRequest& request) {
     if (!out.solve.feasible()) throw NoFeasibleSequence("no feasible sequence found\n");
     out.execution = execute_sequence(out.problem, out.solve.result.best, request.program);
     return out;
+}
+
+nlohmann::json plan_result_to_json(const PlanResult& plan) {
+    nlohmann::json j = result_to_json(plan.problem, plan.solve.objective, plan.solve.algorithm, plan.solve.result, false);
+    j["tasks"] = task_plan_to_json(plan.execution.tasks)["tasks"];
+    j["cycle_time"] = cycle_time_to_json(plan.execution.cycle);
+    nlohmann::json files = nlohmann::json::array();
+    for (const auto& f : plan.execution.files) files.push_back(f.name);
+    j["program_files"] = files;
+    j["dialect"] = plan.execution.dialect;
+    return j;
 }
 
 std::string now_for_jobs() {

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "constraints/feasibility.hpp"
 #include "constraints/problem.hpp"
 #include "experiments/compare.hpp"
@@ -126,6 +128,7 @@ struct Execution {
     MotionProgram motions;
     std::vector<ProgramFile> files;
     CycleTime cycle;
+    std::string dialect;  // the dialect the files are written in
 };
 
 // The task plan alone; throws ValidationError when the sequence is not feasible.
@@ -155,6 +158,10 @@ struct PlanResult {
 
 // Throws NoFeasibleSequence when the search finds no feasible sequence.
 PlanResult plan(const Product& product, const PlanRequest& request);
+
+// The JSON of `asmplan plan --json` (docs/json-output.md): the solve result with the tasks,
+// the cycle time, the program file names and the dialect.
+nlohmann::json plan_result_to_json(const PlanResult& plan);
 
 // The date written into robot programs when none is given: local time, "YYYY/MM/DD HH:MM".
 std::string now_for_jobs();

@@ -240,14 +240,8 @@ struct PyPlan {
     PlanResult result;
 
     py::dict to_dict() const {
-        const PlanResult& r = result;
-        json j = result_to_json(r.problem, r.solve.objective, r.solve.algorithm, r.solve.result, false);
-        j["tasks"] = task_plan_to_json(r.execution.tasks)["tasks"];
-        j["cycle_time"] = cycle_time_to_json(r.execution.cycle);
-        json files = json::array();
-        for (const auto& f : r.execution.files) files.push_back(f.name);
-        j["program_files"] = files;
-        j["tools_selected"] = r.selection.has_value();
+        json j = plan_result_to_json(result);
+        j["tools_selected"] = result.selection.has_value();
         return to_python(j);
     }
     std::map<std::string, std::string> programs() const {
@@ -255,17 +249,11 @@ struct PyPlan {
         for (const auto& f : result.execution.files) files[f.name] = f.content;
         return files;
     }
+    // As the CLI writes them: the job set whole or not at all.
     std::vector<std::string> write_programs(const std::string& dir) const {
-        std::error_code ec;
-        std::filesystem::create_directories(dir, ec);
-        if (ec) throw IoError(fmt::format("{}: cannot create the directory: {}", dir, ec.message()));
-        std::vector<std::string> written;
-        for (const auto& f : result.execution.files) {
-            const std::string path = (std::filesystem::path(dir) / f.name).string();
-            write_text_file_atomic(path, f.content);
-            written.push_back(path);
-        }
-        return written;
+        std::vector<NamedText> set;
+        for (const auto& f : result.execution.files) set.push_back({f.name, f.content});
+        return write_file_set_atomic(dir, set);
     }
     std::string report_html() const { return asmplan::report_html(result); }
     void write_report(const std::string& path) const { write_text_file_atomic(path, report_html()); }
