@@ -24,6 +24,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(SQLite3 REQUIRED)
 include(GNUInstallDirs)
+# OpenCASCADE (Debian libocct-*-dev) reads STEP assemblies and meshes them; FCL (libfcl-dev)
+# measures the distance between part meshes; Eigen fits cylinders (src/cad/).
+find_package(OpenCASCADE REQUIRED)
+find_package(fcl REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+set(ASMPLAN_OCCT_LIBRARIES TKXDESTEP TKXCAF TKLCAF TKCAF TKSTEP TKXSBase TKMesh TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
 find_library(CLIPS_LIBRARY NAMES clips REQUIRED)
 find_path(CLIPS_INCLUDE_DIR clips/clips.h REQUIRED)
 
@@ -73,6 +79,11 @@ add_library(asmplan_lib STATIC
   src/io/sop.cpp
   src/io/sqlite.cpp
   src/io/product_store.cpp
+  src/cad/step_reader.cpp
+  src/cad/shape_analysis.cpp
+  src/cad/sweep_interference.cpp
+  src/cad/contact.cpp
+  src/cad/cad_import.cpp
   src/kbs/clips_engine.cpp
   src/kbs/resource_selection.cpp
   src/taskplan/task_plan.cpp
@@ -107,8 +118,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(asmplan_lib PRIVATE -Wno-restrict)
 endif()
 target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads SQLite::SQLite3
-                                  PRIVATE ${CLIPS_LIBRARY} PkgConfig::HTTPLIB ${CMAKE_DL_LIBS} m)
-target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})
+                                  PRIVATE ${CLIPS_LIBRARY} PkgConfig::HTTPLIB ${ASMPLAN_OCCT_LIBRARIES} fcl Eigen3::Eigen ${CMAKE_DL_LIBS} m)
+target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR} ${OpenCASCADE_INCLUDE_DIR})
 # The knowledge (rules/*.clp) and the bundled data are found at run time: the environment,
 # share/asmplan beside the installed program, or this source tree (src/util/data_paths.hpp).
 target_compile_definitions(asmplan_lib PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"
@@ -118,6 +129,7 @@ target_compile_definitions(asmplan_lib PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE
 add_library(asmplan_cli STATIC
   src/cli/common.cpp
   src/cli/product_commands.cpp
+  src/cli/cad_commands.cpp
   src/cli/solve_commands.cpp
   src/cli/db_commands.cpp
   src/cli/robot_commands.cpp

@@ -47,7 +47,7 @@
          (allowed-symbols screw bolt nut rivet washer pin none) (default none))
    (slot specification (type STRING) (default ""))
    (slot head_type (type SYMBOL)
-         (allowed-symbols slotted phillips pozidriv torx hexagonal hexagon_socket dome countersunk flat none)
+         (allowed-symbols slotted phillips pozidriv torx hexagonal square hexagon_socket dome countersunk flat none)
          (default none))
    (slot head_size_1 (type NUMBER) (default 0))
    (slot head_size_2 (type NUMBER) (default 0)))
@@ -232,6 +232,16 @@
    (assert (tool_selected (for_fastener ?a) (name ?d) (rule tool_selection_10) (preference ?p))))
 
 ;;; ---------------------------------------------------------------- tools: asmplan's extension
+
+;; A square (or rectangular plate) nut has two flats a wrench can take, but no hexagon a socket
+;; fits: an open-end wrench across its narrow flats.
+(defrule MAIN::tool_square_nut_open_end
+   "Square nut: an open-end wrench across its narrow flats."
+   (component (number ?a) (component_type fastener) (type nut) (head_type square) (head_size_1 ?f))
+   (tool_available (name ?d) (type open_end_wrench) (size_1 ?e) (preference ?p))
+   (test (same-size ?f ?e))
+   =>
+   (assert (tool_selected (for_fastener ?a) (name ?d) (rule tool_square_nut_open_end) (preference ?p))))
 
 (defrule MAIN::tool_nut_socket_wrench
    "Hexagonal nut: a socket wrench of the head size."

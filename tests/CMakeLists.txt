@@ -29,8 +29,12 @@ add_executable(asmplan_tests
   taskplan/task_plan_test.cpp
   robot/program_test.cpp
   server/serve_test.cpp
+  cad/cad_import_test.cpp
 )
-target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtest_main PkgConfig::HTTPLIB)
+target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtest_main PkgConfig::HTTPLIB
+                                            TKPrim TKBO ${ASMPLAN_OCCT_LIBRARIES})
+# The CAD tests build their assemblies with OpenCASCADE (tests/support/step_builder.hpp).
+target_include_directories(asmplan_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(asmplan_tests bundled_db asmplan)
 # A test that hangs (a server that never stops, a browser that never returns) fails rather

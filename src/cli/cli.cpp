@@ -40,6 +40,7 @@ void build_cli(CLI::App& app, CommandTable& table, Context& context) {
     add_report_command(app, table, context);
     add_graph_command(app, table, context);
     add_generate_command(app, table, context);
+    add_import_cad_command(app, table, context);
     add_subassemblies_command(app, table, context);
     add_relations_command(app, table, context);
     add_db_command(app, table, context);

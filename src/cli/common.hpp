@@ -109,6 +109,7 @@ void add_plan_command(CLI::App& app, CommandTable& table, Context& context);    
 void add_report_command(CLI::App& app, CommandTable& table, Context& context);       // product_commands.cpp
 void add_graph_command(CLI::App& app, CommandTable& table, Context& context);        // product_commands.cpp
 void add_generate_command(CLI::App& app, CommandTable& table, Context& context);     // product_commands.cpp
+void add_import_cad_command(CLI::App& app, CommandTable& table, Context& context);   // cad_commands.cpp
 void add_subassemblies_command(CLI::App& app, CommandTable& table, Context& context);  // shell_commands.cpp
 void add_relations_command(CLI::App& app, CommandTable& table, Context& context);    // shell_commands.cpp
 void add_db_command(CLI::App& app, CommandTable& table, Context& context);           // db_commands.cpp

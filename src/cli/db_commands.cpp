@@ -91,7 +91,8 @@ int db(const DbArgs& a, const std::string& which, std::ostream& out) {
     const bool writes = which == "import" || which == "import-workcell" || which == "import-resources";
     ProductStore store(a.file, writes);
     if (which == "import") {
-        const Product product = check_product(read_product_file(a.input)).product;
+        // A STEP assembly is imported first (planning/sources.hpp); its provenance says how.
+        const Product product = check_product(read_product(ProductSource{a.input, {}, {}})).product;
         ImportOptions options;
         options.replace = a.replace;
         options.drop_plans = a.drop_plans;

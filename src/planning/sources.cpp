@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "cad/cad_import.hpp"
 #include "io/product_json.hpp"
 #include "io/product_store.hpp"
 #include "io/resource_json.hpp"
@@ -28,6 +29,12 @@ Product read_product(const ProductSource& source) {
     // A TSPLIB sequential ordering problem reads as a product too (io/sop.hpp).
     if (std::filesystem::path(source.path).extension() == ".sop") {
         Product p = read_sop_file(source.path);
+        require_valid(p);
+        return p;
+    }
+    // A STEP assembly is imported with the default options (cad/cad_import.hpp).
+    if (is_step_path(source.path)) {
+        Product p = import_cad(source.path).product;
         require_valid(p);
         return p;
     }

@@ -1,0 +1,291 @@
+#include "cad/cad_import.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "cad/contact.hpp"
+#include "cad/shape_analysis.hpp"
+#include "cad/sweep_interference.hpp"
+#include "model/errors.hpp"
+
+namespace asmplan {
+
+std::string_view to_string(SubassemblyLevel level) {
+    switch (level) {
+        case SubassemblyLevel::Top: return "top";
+        case SubassemblyLevel::Lowest: return "lowest";
+        case SubassemblyLevel::None: return "none";
+    }
+    return "top";
+}
+
+std::optional<SubassemblyLevel> parse_subassembly_level(std::string_view text) {
+    if (text == "top") return SubassemblyLevel::Top;
+    if (text == "lowest") return SubassemblyLevel::Lowest;
+    if (text == "none") return SubassemblyLevel::None;
+    return std::nullopt;
+}
+
+std::vector<int> free_parts(const std::map<Direction, IntMatrix>& removal, Direction r) {
+    std::vector<int> out;
+    const IntMatrix& m = removal.at(r);
+    for (std::size_t i = 0; i < m.size(); ++i) {
+        if (std::all_of(m[i].begin(), m[i].end(), [](int v) { return v == 0; })) out.push_back(static_cast<int>(i));
+    }
+    return out;
+}
+
+namespace {
+
+Eigen::Vector3d vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+Direction opposite(Direction d) { return all_directions[static_cast<std::size_t>(static_cast<int>(d) ^ 1)]; }
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Threaded joints: a nut's hole coaxial with another part's shaft of the same diameter, the
+// shaft running through the hole.
+std::vector<ThreadedJoint> find_threaded_joints(const CadAssembly& assembly, const std::vector<ShapeGuess>& guesses,
+                                                double tolerance) {
+    std::vector<ThreadedJoint> out;
+    for (std::size_t k = 0; k < assembly.parts.size(); ++k) {
+        const ShapeGuess& g = guesses[k];
+        if (g.fastener != "nut" || !g.main_cylinder) continue;
+        const CylinderFace& hole = assembly.parts[k].cylinders[static_cast<std::size_t>(*g.main_cylinder)];
+        const Eigen::Vector3d axis = vec(hole.axis);
+        int best = -1;
+        double best_gap = 0;
+        for (std::size_t s = 0; s < assembly.parts.size(); ++s) {
+            if (s == k) continue;
+            for (const CylinderFace& shaft : assembly.parts[s].cylinders) {
+                if (shaft.hole || std::abs(vec(shaft.axis).dot(axis)) < 0.9999) continue;
+                const double gap = std::abs(shaft.radius - hole.radius);
+                if (gap > std::max(tolerance, 0.1 * hole.radius)) continue;
+                Eigen::Vector3d offset = vec(shaft.origin) - vec(hole.origin);
+                const double along = offset.dot(axis);
+                if ((offset - along * axis).norm() > tolerance + 1e-3 * hole.radius) continue;
+                // The shaft must reach into the hole.
+                if (std::abs(along) > 0.5 * (shaft.length + hole.length)) continue;
+                if (best < 0 || gap < best_gap) {
+                    best = static_cast<int>(s);
+                    best_gap = gap;
+                }
+            }
+        }
+        if (best >= 0) out.push_back({static_cast<int>(k), best, 2 * hole.radius});
+    }
+    return out;
+}
+
+std::optional<std::string> metric_size(double diameter) {
+    static const double sizes[] = {1.6, 2, 2.5, 3, 4, 5, 6, 8, 10, 12, 14, 16, 20, 24, 27, 30, 36};
+    for (double s : sizes) {
+        if (std::abs(diameter - s) <= 0.05 * s) return fmt::format("M{}", s);
+    }
+    return std::nullopt;
+}
+
+double round_to(double x, double step) { return std::round(x / step) * step; }
+
+}  // namespace
+
+CadImport import_cad(const std::string& path, const CadImportOptions& options) {
+    if (!(options.tolerance > 0) || options.tolerance > 100) throw UsageError("--tolerance must be in (0, 100] mm");
+    if (!(options.default_density > 0)) throw UsageError("--density must be positive");
+    if (options.directions.empty()) throw UsageError("--directions needs at least one direction");
+    CadImport out;
+    auto t0 = std::chrono::steady_clock::now();
+    StepReadOptions mesh = options.mesh;
+    // The meshes' chord error must stay well below the tolerance (step_reader.hpp).
+    mesh.linear_deflection = std::min(mesh.linear_deflection, options.tolerance / 4);
+    out.assembly = read_step_file(path, mesh);
+    CadAssembly& assembly = out.assembly;
+    const int n = static_cast<int>(assembly.parts.size());
+    if (n > max_supported_parts)
+        throw ValidationError(fmt::format("{}: {} parts; asmplan takes at most {}", path, n, max_supported_parts));
+    std::vector<ShapeGuess> guesses;
+    for (CadPart& p : assembly.parts) {
+        analyse_faces(p, 3 * mesh.linear_deflection);
+        guesses.push_back(guess_shape(p));
+    }
+    out.read_seconds = seconds_since(t0);
+
+    std::vector<TriangleMesh> meshes;
+    for (const CadPart& p : assembly.parts) meshes.push_back(p.mesh);
+    t0 = std::chrono::steady_clock::now();
+    SweepOptions sweep;
+    sweep.tolerance = options.tolerance;
+    sweep.threads = options.threads;
+    sweep.directions = options.directions;
+    out.removal = removal_interference(meshes, sweep);
+    out.sweep_seconds = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    IntMatrix contact = contact_matrix(meshes, options.tolerance, options.threads);
+    out.contact_seconds = seconds_since(t0);
+    out.threaded = find_threaded_joints(assembly, guesses, options.tolerance);
+
+    // The base: the named part, else the largest. Chosen before the precedences, which start
+    // from it.
+    int base = 0;
+    if (!options.base_part.empty()) {
+        base = -1;
+        for (int k = 0; k < n; ++k) {
+            const CadPart& p = assembly.parts[static_cast<std::size_t>(k)];
+            if (p.name == options.base_part || p.instance_path == options.base_part) base = k;
+        }
+        if (base < 0) {
+            std::vector<std::string> names;
+            for (const CadPart& p : assembly.parts) names.push_back(p.name);
+            throw UsageError(fmt::format("--base '{}' is not a part of {} (its parts: {})", options.base_part, path, fmt::join(names, ", ")));
+        }
+    } else {
+        for (int k = 1; k < n; ++k)
+            if (assembly.parts[static_cast<std::size_t>(k)].volume > assembly.parts[static_cast<std::size_t>(base)].volume) base = k;
+    }
+
+    Product& product = out.product;
+    product.name = std::filesystem::path(path).stem().string();
+    product.source = path;
+    product.description = fmt::format("imported from the STEP assembly {} ({} parts)", assembly.root_name, n);
+    const auto zero = [&] { return IntMatrix(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0)); };
+    product.precedence = zero();
+    product.stability = zero();
+    product.contact = contact;
+    for (const ThreadedJoint& j : out.threaded) product.precedence[static_cast<std::size_t>(j.nut)][static_cast<std::size_t>(j.shaft)] = 1;
+    // The base is the foundation the others are put on: it goes first.
+    for (int k = 0; k < n; ++k)
+        if (k != base) product.precedence[static_cast<std::size_t>(k)][static_cast<std::size_t>(base)] = 1;
+    // asmplan's I_d is the assembly direction: part i moving in along d sweeps what its removal
+    // along -d sweeps.
+    for (Direction d : options.directions) {
+        if (out.removal.count(opposite(d))) product.interference[d] = out.removal.at(opposite(d));
+    }
+    // A direction left out is not free: the parts are simply not assembled along it.
+    std::set<Direction> allowed(options.directions.begin(), options.directions.end());
+
+    std::set<int> shafts_with_nut;
+    for (const ThreadedJoint& j : out.threaded) shafts_with_nut.insert(j.shaft);
+    nlohmann::json parts_provenance = nlohmann::json::array();
+    for (int k = 0; k < n; ++k) {
+        const CadPart& c = assembly.parts[static_cast<std::size_t>(k)];
+        const ShapeGuess& g = guesses[static_cast<std::size_t>(k)];
+        Part part;
+        part.id = k + 1;
+        part.name = c.name;
+        part.base = k == base;
+        const bool fastener = g.fastener.has_value() && *g.fastener != "pin";
+        part.type = fastener ? PartType::Fastener : PartType::Functional;
+        if (g.fastener == "nut" || ((g.fastener == "bolt" || g.fastener == "screw") && !shafts_with_nut.count(k))) part.operation = "screw";
+        else if (g.fastener == "rivet") part.operation = "rivet";
+        // Candidate directions: those along which the part can go in past its base and the
+        // parts that must precede it; the interference decides the rest per state.
+        for (Direction d : options.directions) {
+            if (!product.interference.count(d)) continue;
+            const IntMatrix& m = product.interference.at(d);
+            bool free = true;
+            for (int j = 0; j < n && free; ++j) {
+                const bool before = j == base || product.precedence[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] == 1;
+                if (j != k && before && m[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)]) free = false;
+            }
+            if (free) part.directions.push_back(d);
+        }
+        if (part.directions.empty() && allowed.size() < all_directions.size()) part.directions.assign(allowed.begin(), allowed.end());
+        const double density = c.density.value_or(options.default_density);
+        PartAttributes& a = part.attributes;
+        a.mass = round_to(c.volume * density, 1e-6);
+        a.shape = g.shape;
+        a.length = round_to(g.length, 0.01);
+        a.breadth = round_to(g.breadth, 0.01);
+        a.height = round_to(g.height, 0.01);
+        if (g.diameter) a.diameter = g.diameter;
+        if (!g.diameter && (g.shape == "cylindrical" || g.shape == "disc_shaped")) {
+            double widest = 0;
+            for (const CylinderFace& cyl : c.cylinders) if (!cyl.hole) widest = std::max(widest, 2 * cyl.radius);
+            if (widest > 0) a.diameter = round_to(widest, 0.01);
+        }
+        if (fastener) {
+            a.fastener_type = g.fastener;
+            if (g.head_type) a.head_type = g.head_type;
+            if (g.head_size) a.head_size_1 = g.head_size;
+            if (g.head_size_2) a.head_size_2 = g.head_size_2;
+            if (g.diameter) a.specification = metric_size(*g.diameter);
+        }
+        product.parts.push_back(part);
+        nlohmann::json derived = {
+            {"id", k + 1}, {"instance", c.instance_path}, {"definition", c.product_name},
+            {"volume_mm3", round_to(c.volume, 0.001)},
+            {"density_kg_mm3", density},
+            {"density_from", c.density ? "the file's material" : "the default"},
+            {"shape_from", "faces and proportions"},
+            {"placement", c.placement},
+        };
+        if (g.fastener) derived["fastener_from"] = g.fastener_reason;
+        parts_provenance.push_back(derived);
+    }
+    // Subassemblies from the product tree.
+    std::vector<std::vector<int>> members(assembly.nodes.size());
+    for (int k = 0; k < n; ++k)
+        for (int node : assembly.parts[static_cast<std::size_t>(k)].ancestors) members[static_cast<std::size_t>(node)].push_back(k + 1);
+    if (options.subassemblies == SubassemblyLevel::Top) {
+        for (std::size_t node = 1; node < assembly.nodes.size(); ++node) {
+            if (assembly.nodes[node].depth == 1 && members[node].size() >= 2)
+                product.subassemblies.push_back({assembly.nodes[node].name, members[node], SubassemblyKind::Unspecified});
+        }
+    } else if (options.subassemblies == SubassemblyLevel::Lowest) {
+        std::map<int, std::vector<int>> groups;
+        for (int k = 0; k < n; ++k) {
+            const auto& chain = assembly.parts[static_cast<std::size_t>(k)].ancestors;
+            for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+                if (*it != 0 && members[static_cast<std::size_t>(*it)].size() >= 2) {
+                    groups[*it].push_back(k + 1);
+                    break;
+                }
+            }
+        }
+        for (const auto& [node, ids] : groups)
+            if (ids.size() >= 2) product.subassemblies.push_back({assembly.nodes[static_cast<std::size_t>(node)].path.substr(assembly.nodes.front().path.size() + 1), ids, SubassemblyKind::Unspecified});
+    }
+    // Subassembly names must be unique; the top level's instance names are.
+    nlohmann::json tree = nlohmann::json::array();
+    for (std::size_t node = 0; node < assembly.nodes.size(); ++node)
+        tree.push_back({{"path", assembly.nodes[node].path}, {"parts", members[node]}});
+    nlohmann::json threaded = nlohmann::json::array();
+    for (const ThreadedJoint& j : out.threaded)
+        threaded.push_back({{"nut", j.nut + 1}, {"shaft", j.shaft + 1}, {"diameter_mm", round_to(j.diameter, 0.01)}});
+    std::vector<std::string> direction_names;
+    for (Direction d : options.directions) direction_names.emplace_back(to_string(d));
+    product.provenance = {
+        {"source", fmt::format("STEP assembly {} (root product '{}'), read with OpenCASCADE XCAF; units mm",
+                               std::filesystem::path(path).filename().string(), assembly.root_name)},
+        {"derived_by", "asmplan import-cad"},
+        {"tolerance_mm", options.tolerance},
+        {"mesh_deflection_mm", mesh.linear_deflection},
+        {"directions", direction_names},
+        {"derived", {
+            "interference: assembly by disassembly; I_d[i][j] = 1 when part i, moved out of the assembled product along the "
+            "opposite of d, sweeps through part j (both meshes shrunk by half the tolerance, so touching faces do not collide)",
+            "contact: part meshes at most the tolerance apart (FCL distance)",
+            "precedence: the base first, and a nut after the bolt or rod it is threaded on (coaxial cylinders of one "
+            "diameter); geometry alone lets a nut slide along an unthreaded shaft",
+            "directions: those along which a part goes in past the base and its predecessors",
+            "attributes: mass from volume and density, shape class, sizes and fastener data guessed from the faces and names",
+            fmt::format("base: {}", options.base_part.empty() ? "the part of largest volume" : "named by --base"),
+            fmt::format("subassemblies: the product tree, level '{}'", to_string(options.subassemblies))}},
+        {"gaps", {"stability: not derived from the geometry (all zero)"}},
+        {"product_tree", tree},
+        {"threaded_joints", threaded},
+        {"parts", parts_provenance},
+    };
+    return out;
+}
+
+}  // namespace asmplan

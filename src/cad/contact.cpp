@@ -1,0 +1,71 @@
+// Mesh-to-mesh distance with FCL (the Flexible Collision Library, Pan, Chitta and Manocha,
+// ICRA 2012): an OBB-RSS hierarchy per part, a box test first, then FCL's distance query.
+#include "cad/contact.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+namespace asmplan {
+
+IntMatrix contact_matrix(const std::vector<TriangleMesh>& meshes, double tolerance, int threads) {
+    const int n = static_cast<int>(meshes.size());
+    std::vector<std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>>> models;
+    std::vector<Box3> boxes;
+    for (const TriangleMesh& mesh : meshes) {
+        auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        std::vector<fcl::Vector3d> points;
+        points.reserve(mesh.vertices.size());
+        for (const Vec3& v : mesh.vertices) points.emplace_back(v[0], v[1], v[2]);
+        std::vector<fcl::Triangle> triangles;
+        triangles.reserve(mesh.triangles.size());
+        for (const auto& t : mesh.triangles)
+            triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+        model->beginModel();
+        model->addSubModel(points, triangles);
+        model->endModel();
+        models.push_back(model);
+        boxes.push_back(mesh.bounds());
+    }
+    std::vector<std::pair<int, int>> pairs;
+    for (int i = 0; i < n; ++i) {
+        for (int j = i + 1; j < n; ++j) {
+            const Box3 &a = boxes[static_cast<std::size_t>(i)], &b = boxes[static_cast<std::size_t>(j)];
+            bool apart = false;
+            for (int k = 0; k < 3; ++k) apart = apart || a.min[k] > b.max[k] + tolerance || b.min[k] > a.max[k] + tolerance;
+            if (!apart) pairs.push_back({i, j});
+        }
+    }
+    std::vector<char> touching(pairs.size(), 0);
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t k = next++; k < pairs.size(); k = next++) {
+            fcl::CollisionObjectd a(models[static_cast<std::size_t>(pairs[k].first)]);
+            fcl::CollisionObjectd b(models[static_cast<std::size_t>(pairs[k].second)]);
+            fcl::DistanceRequestd request;
+            fcl::DistanceResultd result;
+            fcl::distance(&a, &b, request, result);
+            touching[k] = result.min_distance <= tolerance;
+        }
+    };
+    const int count = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < count; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    IntMatrix contact(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0));
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        if (!touching[k]) continue;
+        contact[static_cast<std::size_t>(pairs[k].first)][static_cast<std::size_t>(pairs[k].second)] = 1;
+        contact[static_cast<std::size_t>(pairs[k].second)][static_cast<std::size_t>(pairs[k].first)] = 1;
+    }
+    return contact;
+}
+
+}  // namespace asmplan

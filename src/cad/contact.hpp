@@ -1,0 +1,16 @@
+// Contact (liaison) between the parts of a CAD assembly: two parts are in contact when their
+// surfaces come within the tolerance of each other.
+#pragma once
+
+#include <vector>
+
+#include "cad/cad_model.hpp"
+#include "model/product.hpp"
+
+namespace asmplan {
+
+// contact[i][j] = contact[j][i] = 1 when the meshes of parts i and j are at most `tolerance`
+// (mm) apart (or overlap). Computed with FCL's bounding-volume hierarchies, pairs in parallel.
+IntMatrix contact_matrix(const std::vector<TriangleMesh>& meshes, double tolerance, int threads);
+
+}  // namespace asmplan

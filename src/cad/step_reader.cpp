@@ -1,0 +1,306 @@
+// The STEP reader: XCAF (STEPCAFControl_Reader) keeps the product tree, instance names and
+// placements that the plain STEPControl_Reader flattens away. Each part definition is meshed
+// once (BRepMesh) and its triangles are placed per instance, so eight instances of one nut cost
+// one meshing.
+#include "cad/step_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include <BRepBndLib.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Poly_Triangulation.hxx>
+#include <STEPCAFControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <TCollection_AsciiString.hxx>
+#include <TDF_LabelSequence.hxx>
+#include <TDataStd_Name.hxx>
+#include <TDocStd_Document.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_MaterialTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
+
+#include "io/file.hpp"
+#include "model/errors.hpp"
+
+namespace asmplan {
+
+void Box3::add(const Vec3& p) {
+    if (empty) {
+        min = max = p;
+        empty = false;
+        return;
+    }
+    for (int a = 0; a < 3; ++a) {
+        min[a] = std::min(min[a], p[a]);
+        max[a] = std::max(max[a], p[a]);
+    }
+}
+
+Box3 TriangleMesh::bounds() const {
+    Box3 b;
+    for (const Vec3& v : vertices) b.add(v);
+    return b;
+}
+
+bool is_step_path(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".step" || ext == ".stp";
+}
+
+namespace {
+
+std::string label_name(const TDF_Label& label) {
+    Handle(TDataStd_Name) name;
+    if (!label.FindAttribute(TDataStd_Name::GetID(), name)) return {};
+    TCollection_AsciiString text(name->Get());
+    return text.ToCString();
+}
+
+// Names go into product files, robot program comments and HTML: keep printable ASCII only.
+std::string clean_name(std::string s) {
+    std::string out;
+    for (char c : s) out += (static_cast<unsigned char>(c) >= 32 && static_cast<unsigned char>(c) < 127) ? c : '_';
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
+Placement to_placement(const gp_Trsf& t) {
+    Placement p{};
+    for (int r = 1; r <= 3; ++r) {
+        for (int c = 1; c <= 4; ++c) p[static_cast<std::size_t>((r - 1) * 4 + (c - 1))] = t.Value(r, c);
+    }
+    return p;
+}
+
+// One meshed part definition, in its own frame.
+struct Prototype {
+    TriangleMesh mesh;
+    double volume = 0, area = 0;
+    Vec3 local_size{0, 0, 0};
+    int face_count = 0;
+};
+
+struct Reader {
+    const std::string& path;
+    const StepReadOptions& options;
+    Handle(XCAFDoc_ShapeTool) shapes;
+    CadAssembly out;
+    std::map<int, Prototype> prototypes;  // by the label's tag
+    std::map<int, std::pair<std::optional<double>, std::string>> materials;
+
+    const Prototype& prototype(const TDF_Label& definition, const std::string& part_name) {
+        const int key = definition.Tag();
+        if (auto it = prototypes.find(key); it != prototypes.end()) return it->second;
+        TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(definition);
+        if (shape.IsNull() || !TopExp_Explorer(shape, TopAbs_SOLID).More())
+            throw ValidationError(fmt::format("{}: part '{}' has no solid (a surface or wire model cannot be swept)", path, part_name));
+        if (!BRepCheck_Analyzer(shape).IsValid())
+            throw ValidationError(fmt::format("{}: part '{}' has a broken shape (BRepCheck finds invalid topology or geometry)",
+                                              path, part_name));
+        Prototype p;
+        GProp_GProps volume_props, surface_props;
+        BRepGProp::VolumeProperties(shape, volume_props);
+        BRepGProp::SurfaceProperties(shape, surface_props);
+        p.volume = std::abs(volume_props.Mass());
+        p.area = surface_props.Mass();
+        Bnd_Box box;
+        BRepBndLib::AddOptimal(shape, box, false, false);
+        double x0, y0, z0, x1, y1, z1;
+        box.Get(x0, y0, z0, x1, y1, z1);
+        p.local_size = {x1 - x0, y1 - y0, z1 - z0};
+        BRepMesh_IncrementalMesh mesher(shape, options.linear_deflection, false, options.angular_deflection, false);
+        if (!mesher.IsDone())
+            throw ValidationError(fmt::format("{}: part '{}' could not be meshed", path, part_name));
+        int face_index = 0;
+        for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next(), ++face_index) {
+            const TopoDS_Face& face = TopoDS::Face(e.Current());
+            TopLoc_Location location;
+            Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
+            if (triangulation.IsNull())
+                throw ValidationError(fmt::format("{}: part '{}': face {} could not be meshed", path, part_name, face_index + 1));
+            const gp_Trsf& t = location.Transformation();
+            const int base = static_cast<int>(p.mesh.vertices.size());
+            for (int k = 1; k <= triangulation->NbNodes(); ++k) {
+                gp_Pnt q = triangulation->Node(k).Transformed(t);
+                p.mesh.vertices.push_back({q.X(), q.Y(), q.Z()});
+            }
+            const bool reversed = face.Orientation() == TopAbs_REVERSED;
+            for (int k = 1; k <= triangulation->NbTriangles(); ++k) {
+                int a, b, c;
+                triangulation->Triangle(k).Get(a, b, c);
+                if (reversed) std::swap(b, c);
+                p.mesh.triangles.push_back({base + a - 1, base + b - 1, base + c - 1});
+                p.mesh.triangle_face.push_back(face_index);
+            }
+        }
+        p.face_count = face_index;
+        if (p.mesh.triangles.empty()) throw ValidationError(fmt::format("{}: part '{}' has no faces to mesh", path, part_name));
+        return prototypes.emplace(key, std::move(p)).first->second;
+    }
+
+    std::pair<std::optional<double>, std::string> material(const TDF_Label& definition) {
+        const int key = definition.Tag();
+        if (auto it = materials.find(key); it != materials.end()) return it->second;
+        std::pair<std::optional<double>, std::string> m;
+        // OpenCASCADE keeps a STEP material density in g/cm^3.
+        const double density = XCAFDoc_MaterialTool::GetDensityForShape(definition);
+        if (density > 0) m.first = density * 1e-6;
+        return materials.emplace(key, m).first->second;
+    }
+
+    void walk(const TDF_Label& label, const gp_Trsf& above, int parent_node) {
+        TDF_Label definition = label;
+        gp_Trsf here = above;
+        std::string name = clean_name(label_name(label));
+        if (XCAFDoc_ShapeTool::IsReference(label)) {
+            XCAFDoc_ShapeTool::GetReferredShape(label, definition);
+            here = above * XCAFDoc_ShapeTool::GetLocation(label).Transformation();
+        }
+        const std::string product = clean_name(label_name(definition));
+        if (name.empty()) name = product.empty() ? "unnamed" : product;
+        const std::string parent_path = parent_node < 0 ? std::string() : out.nodes[static_cast<std::size_t>(parent_node)].path + "/";
+        if (XCAFDoc_ShapeTool::IsAssembly(definition)) {
+            AssemblyNode node;
+            node.name = name;
+            node.path = parent_path + name;
+            node.parent = parent_node;
+            node.depth = parent_node < 0 ? 0 : out.nodes[static_cast<std::size_t>(parent_node)].depth + 1;
+            out.nodes.push_back(node);
+            const int index = static_cast<int>(out.nodes.size()) - 1;
+            TDF_LabelSequence components;
+            XCAFDoc_ShapeTool::GetComponents(definition, components);
+            for (int k = 1; k <= components.Length(); ++k) walk(components.Value(k), here, index);
+            return;
+        }
+        CadPart part;
+        part.name = name;
+        part.product_name = product.empty() ? name : product;
+        part.instance_path = parent_path + name;
+        for (int n = parent_node; n >= 0; n = out.nodes[static_cast<std::size_t>(n)].parent) part.ancestors.insert(part.ancestors.begin(), n);
+        // A leaf shape may carry its own location besides the instance's.
+        const TopoDS_Shape own = XCAFDoc_ShapeTool::GetShape(definition);
+        const gp_Trsf placement = here * own.Location().Transformation();
+        part.placement = to_placement(placement);
+        const Prototype& p = prototype(definition, part.instance_path);
+        // The prototype's mesh is in the shape's located frame; GetShape included its own location.
+        const gp_Trsf& t = here;
+        part.mesh.triangles = p.mesh.triangles;
+        part.mesh.triangle_face = p.mesh.triangle_face;
+        part.mesh.vertices.reserve(p.mesh.vertices.size());
+        for (const Vec3& v : p.mesh.vertices) {
+            gp_Pnt q = gp_Pnt(v[0], v[1], v[2]).Transformed(t);
+            part.mesh.vertices.push_back({q.X(), q.Y(), q.Z()});
+        }
+        // A mirroring placement turns the winding inside out.
+        if (t.IsNegative()) {
+            for (auto& tri : part.mesh.triangles) std::swap(tri[1], tri[2]);
+        }
+        part.volume = p.volume;
+        part.area = p.area;
+        part.local_size = p.local_size;
+        std::tie(part.density, part.material) = material(definition);
+        out.parts.push_back(std::move(part));
+    }
+};
+
+// OpenCASCADE prints its reader's warnings on stdout; asmplan's output is its own.
+struct QuietMessenger {
+    QuietMessenger() {
+        const Handle(Message_Messenger)& m = Message::DefaultMessenger();
+        printers = m->Printers();
+        m->RemovePrinters(STANDARD_TYPE(Message_Printer));
+    }
+    ~QuietMessenger() {
+        const Handle(Message_Messenger)& m = Message::DefaultMessenger();
+        for (Message_SequenceOfPrinters::Iterator it(printers); it.More(); it.Next()) m->AddPrinter(it.Value());
+    }
+    Message_SequenceOfPrinters printers;
+};
+
+}  // namespace
+
+CadAssembly read_step_file(const std::string& path, const StepReadOptions& options) {
+    // Through the guarded reader: a regular file of bounded size, recorded as an input so that
+    // no output of the command can replace it (io/file.hpp).
+    const std::string text = read_text_file(path);
+    if (text.substr(0, 256).find("ISO-10303-21") == std::string::npos)
+        throw ParseError(fmt::format("{}: not a STEP file (a STEP file starts with 'ISO-10303-21;')", path));
+    if (!(options.linear_deflection > 0) || !(options.angular_deflection > 0))
+        throw UsageError("the mesh deflections must be positive");
+    QuietMessenger quiet;
+    try {
+        Interface_Static::SetCVal("xstep.cascade.unit", "MM");
+        Handle(TDocStd_Document) document;
+        XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", document);
+        STEPCAFControl_Reader reader;
+        reader.SetNameMode(true);
+        reader.SetMatMode(true);
+        reader.SetColorMode(false);
+        reader.SetLayerMode(false);
+        if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+            throw ParseError(fmt::format("{}: the STEP reader refused the file (syntax or schema error)", path));
+        if (!reader.Transfer(document)) throw ParseError(fmt::format("{}: no shape could be transferred from the file", path));
+        Reader r{path, options, XCAFDoc_DocumentTool::ShapeTool(document->Main()), {}, {}, {}};
+        r.out.source = path;
+        r.out.linear_deflection = options.linear_deflection;
+        TDF_LabelSequence roots;
+        r.shapes->GetFreeShapes(roots);
+        if (roots.IsEmpty()) throw ValidationError(fmt::format("{}: the file holds no shape", path));
+        if (roots.Length() == 1 && XCAFDoc_ShapeTool::IsAssembly(roots.Value(1))) {
+            r.walk(roots.Value(1), gp_Trsf(), -1);
+        } else {
+            // Several free shapes, or one part: a root of their own, named after the file.
+            AssemblyNode root;
+            root.name = root.path = std::filesystem::path(path).stem().string();
+            r.out.nodes.push_back(root);
+            for (int k = 1; k <= roots.Length(); ++k) r.walk(roots.Value(k), gp_Trsf(), 0);
+        }
+        r.out.root_name = r.out.nodes.front().name;
+        if (r.out.parts.empty()) throw ValidationError(fmt::format("{}: the assembly has no part with a solid", path));
+        // A name that repeats (nut_3 in each of six nut-bolt assemblies) is lengthened by its
+        // parents' instance names until it is unique.
+        for (int level = 1;; ++level) {
+            std::map<std::string, int> seen;
+            for (const CadPart& p : r.out.parts) ++seen[p.name];
+            bool repeated = false;
+            for (CadPart& p : r.out.parts) {
+                if (seen[p.name] < 2) continue;
+                repeated = true;
+                const int depth = static_cast<int>(p.ancestors.size()) - level;
+                std::string name = p.instance_path;
+                if (depth > 0) {
+                    std::size_t cut = 0;
+                    for (int k = 0; k < depth; ++k) cut = name.find('/', cut) + 1;
+                    name = name.substr(cut);
+                }
+                p.name = name;
+            }
+            if (!repeated || level > 64) break;
+        }
+        return std::move(r.out);
+    } catch (const Standard_Failure& failure) {
+        throw ParseError(fmt::format("{}: OpenCASCADE failed on the file: {}", path, failure.GetMessageString()));
+    }
+}
+
+}  // namespace asmplan

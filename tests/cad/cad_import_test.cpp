@@ -1,0 +1,388 @@
+// The CAD import against hand-built assemblies with known answers and against AS1 (the CAx-IF
+// test assembly, data/cad/README.md), whose expected facts are read off its drawing: nuts
+// under the plate and on the rod's ends, two bolts under the rod.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include "cad/cad_import.hpp"
+#include "cad/sweep_interference.hpp"
+#include "constraints/feasibility.hpp"
+#include "constraints/frontier.hpp"
+#include "constraints/problem.hpp"
+#include "io/product_json.hpp"
+#include "io/file.hpp"
+#include "model/errors.hpp"
+#include "../support/cli_run.hpp"
+#include "../support/step_builder.hpp"
+
+namespace asmplan {
+namespace {
+
+using testing::box;
+using testing::cut;
+using testing::cylinder_z;
+using testing::fuse;
+using testing::ScratchDir;
+
+const std::string as1_path = std::string(ASMPLAN_DATA_DIR) + "/cad/as1-oc-214.stp";
+
+// The removal directions along which part k leaves the assembled product.
+std::set<Direction> free_directions_of(const CadImport& c, int k) {
+    std::set<Direction> out;
+    for (const auto& [d, m] : c.removal) {
+        const auto& row = m[static_cast<std::size_t>(k)];
+        if (std::all_of(row.begin(), row.end(), [](int v) { return v == 0; })) out.insert(d);
+    }
+    return out;
+}
+
+std::set<int> blockers(const CadImport& c, int k, Direction d) {
+    std::set<int> out;
+    const auto& row = c.removal.at(d)[static_cast<std::size_t>(k)];
+    for (std::size_t j = 0; j < row.size(); ++j)
+        if (row[j]) out.insert(static_cast<int>(j));
+    return out;
+}
+
+int part_index(const CadImport& c, const std::string& name) {
+    for (std::size_t k = 0; k < c.assembly.parts.size(); ++k)
+        if (c.assembly.parts[k].name == name) return static_cast<int>(k);
+    ADD_FAILURE() << "no part " << name;
+    return -1;
+}
+
+CadImport import_parts(const ScratchDir& dir, const std::vector<testing::StepPart>& parts, CadImportOptions options = {}) {
+    const std::string path = dir.path("assembly.step");
+    EXPECT_TRUE(testing::write_step_assembly(path, "assembly", parts));
+    return import_cad(path, options);
+}
+
+const std::set<Direction> six{all_directions.begin(), all_directions.end()};
+
+TEST(CadImport, PegInABlindHoleLeavesUpwardsOnly) {
+    ScratchDir dir;
+    // A 40 x 40 x 30 block with a blind hole of radius 5 from its top down to z = 10; the peg
+    // fills the hole with the same radius and stands 5 mm proud.
+    const auto block = cut(box(0, 0, 0, 40, 40, 30), cylinder_z(20, 20, 10, 31, 5));
+    const auto peg = cylinder_z(20, 20, 10, 35, 5);
+    const CadImport c = import_parts(dir, {{"block", block}, {"peg", peg}});
+    ASSERT_EQ(c.assembly.parts.size(), 2u);
+    EXPECT_EQ(free_directions_of(c, 1), (std::set<Direction>{Direction::PlusZ}));
+    EXPECT_EQ(free_directions_of(c, 0), (std::set<Direction>{Direction::MinusZ}));
+    // The block is the base (largest); the peg goes in downwards, and only so.
+    EXPECT_TRUE(c.product.parts[0].base);
+    EXPECT_EQ(c.product.parts[1].directions, (std::vector<Direction>{Direction::MinusZ}));
+    EXPECT_EQ(c.product.contact[0][1], 1);
+}
+
+TEST(CadImport, ALidWithALipLiftsOffAndAPlainLidAlsoSlides) {
+    ScratchDir dir;
+    const auto tray = cut(box(0, 0, 0, 50, 50, 30), box(5, 5, 5, 45, 45, 31));
+    const auto lipped = fuse(box(0, 0, 30, 50, 50, 35), box(5, 5, 27, 45, 45, 30));
+    const CadImport with_lip = import_parts(dir, {{"tray", tray}, {"lid", lipped}});
+    EXPECT_EQ(free_directions_of(with_lip, 1), (std::set<Direction>{Direction::PlusZ}));
+    ScratchDir other;
+    const CadImport plain = import_parts(other, {{"tray", tray}, {"lid", box(0, 0, 30, 50, 50, 35)}});
+    // Resting on the rim is touching, not colliding: the lid slides off sideways too.
+    std::set<Direction> expected = six;
+    expected.erase(Direction::MinusZ);
+    EXPECT_EQ(free_directions_of(plain, 1), expected);
+    EXPECT_EQ(blockers(plain, 1, Direction::MinusZ), (std::set<int>{0}));
+}
+
+TEST(CadImport, AStackHeldByAThroughBoltAndNut) {
+    ScratchDir dir;
+    const auto hole = cylinder_z(30, 30, -20, 40, 5);
+    const auto lower = cut(box(0, 0, 0, 60, 60, 10), hole);
+    const auto upper = cut(box(0, 0, 10, 60, 60, 20), hole);
+    const auto bolt = fuse(cylinder_z(30, 30, -8, 20, 5), cylinder_z(30, 30, 20, 25, 8));
+    // A square nut 16 x 16 x 5 under the stack, threaded on the bolt (same diameter).
+    const auto nut = cut(box(22, 22, -5, 38, 38, 0), cylinder_z(30, 30, -6, 1, 5));
+    const CadImport c = import_parts(dir, {{"lower plate", lower}, {"upper plate", upper}, {"hex bolt", bolt}, {"nut", nut}});
+    ASSERT_EQ(c.assembly.parts.size(), 4u);
+    EXPECT_EQ(free_directions_of(c, 3), (std::set<Direction>{Direction::MinusZ}));  // the nut
+    EXPECT_EQ(free_directions_of(c, 2), (std::set<Direction>{Direction::PlusZ}));   // the bolt
+    EXPECT_TRUE(free_directions_of(c, 0).empty());
+    EXPECT_TRUE(free_directions_of(c, 1).empty());
+    EXPECT_EQ(blockers(c, 1, Direction::PlusZ), (std::set<int>{2}));  // the head holds the upper plate
+    EXPECT_EQ(blockers(c, 0, Direction::MinusZ), (std::set<int>{3}));  // the nut holds the lower one
+    ASSERT_EQ(c.threaded.size(), 1u);
+    EXPECT_EQ(c.threaded[0].nut, 3);
+    EXPECT_EQ(c.threaded[0].shaft, 2);
+    EXPECT_NEAR(c.threaded[0].diameter, 10.0, 0.05);
+    EXPECT_EQ(c.product.precedence[3][2], 1);
+    const Part& nut_part = c.product.parts[3];
+    EXPECT_EQ(nut_part.type, PartType::Fastener);
+    EXPECT_EQ(nut_part.attributes.fastener_type, "nut");
+    EXPECT_EQ(nut_part.attributes.head_type, "square");
+    EXPECT_NEAR(*nut_part.attributes.head_size_1, 16.0, 0.05);
+    EXPECT_EQ(nut_part.attributes.specification, "M10");
+    EXPECT_EQ(c.product.parts[2].attributes.fastener_type, "bolt");
+    EXPECT_NEAR(*c.product.parts[2].attributes.diameter, 10.0, 0.05);
+    // Steel by default: the nut is 16 x 16 x 5 less a 10 mm hole.
+    const double nut_volume = 16.0 * 16.0 * 5.0 - M_PI * 25.0 * 5.0;
+    EXPECT_NEAR(*nut_part.attributes.mass, nut_volume * 7.85e-6, 1e-5);
+    const Problem pb = compile_problem(c.product);
+    const auto feasible = find_feasible_sequence(pb);
+    ASSERT_TRUE(feasible.witness.has_value());
+    EXPECT_TRUE(is_feasible(pb, *feasible.witness));
+}
+
+TEST(CadImport, APartEnclosedOnFiveSidesLeavesThroughTheOpenOne) {
+    ScratchDir dir;
+    // A housing open towards +x; the insert touches its floor, walls and back.
+    const auto housing = cut(box(0, 0, 0, 40, 40, 40), box(5, 5, 5, 41, 35, 35));
+    const auto insert = box(5, 5, 5, 30, 35, 35);
+    const CadImport c = import_parts(dir, {{"housing", housing}, {"insert", insert}});
+    EXPECT_EQ(free_directions_of(c, 1), (std::set<Direction>{Direction::PlusX}));
+    for (Direction d : all_directions) {
+        if (d != Direction::PlusX) EXPECT_EQ(blockers(c, 1, d), (std::set<int>{0})) << to_string(d);
+    }
+}
+
+TEST(CadImport, TouchingBlocksDoNotCollide) {
+    ScratchDir dir;
+    // a | b side by side, c on top of b only.
+    const CadImport c = import_parts(dir, {{"a", box(0, 0, 0, 10, 10, 10)}, {"b", box(10, 0, 0, 20, 10, 10)},
+                                           {"c", box(10, 0, 10, 20, 10, 20)}});
+    std::set<Direction> a_free = six;
+    a_free.erase(Direction::PlusX);
+    EXPECT_EQ(free_directions_of(c, 0), a_free);
+    EXPECT_EQ(blockers(c, 0, Direction::PlusX), (std::set<int>{1}));
+    EXPECT_EQ(blockers(c, 1, Direction::PlusZ), (std::set<int>{2}));
+    EXPECT_EQ(blockers(c, 1, Direction::MinusX), (std::set<int>{0}));
+    EXPECT_EQ(c.product.contact[0][1], 1);
+    EXPECT_EQ(c.product.contact[1][2], 1);
+    // a and c touch along an edge only: within the tolerance, so in contact, and no collision.
+    EXPECT_TRUE(blockers(c, 2, Direction::MinusX).empty());
+    // With a gap of 1 mm and a tolerance of 0.1 mm, no contact.
+    ScratchDir apart;
+    const CadImport gap = import_parts(apart, {{"a", box(0, 0, 0, 10, 10, 10)}, {"b", box(11, 0, 0, 21, 10, 10)}});
+    EXPECT_EQ(gap.product.contact[0][1], 0);
+    EXPECT_EQ(blockers(gap, 0, Direction::PlusX), (std::set<int>{1}));
+}
+
+TEST(CadImport, BadFilesAreRefusedWithTheirReason) {
+    ScratchDir dir;
+    EXPECT_THROW(import_cad(dir.path("missing.step")), IoError);
+    const std::string text = dir.write("text.step", "not a step file\n");
+    try {
+        import_cad(text);
+        FAIL();
+    } catch (const ParseError& e) {
+        EXPECT_NE(std::string(e.what()).find("not a STEP file"), std::string::npos);
+    }
+    const std::string broken = dir.write("broken.step", "ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n#1=FOO(;\nENDSEC;\nEND-ISO-10303-21;\n");
+    EXPECT_THROW(import_cad(broken), InputError);
+    const auto cli = testing::run({"import-cad", text, "--out", dir.path("out.json")});
+    EXPECT_EQ(cli.code, 2);
+    EXPECT_NE(cli.err.find("text.step"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir.path("out.json")));
+    CadImportOptions bad;
+    bad.base_part = "no such part";
+    EXPECT_THROW(import_cad(as1_path, bad), UsageError);
+}
+
+// ---------------------------------------------------------------- AS1
+
+const CadImport& as1() {
+    static const CadImport c = import_cad(as1_path);
+    return c;
+}
+
+std::vector<int> parts_of(const CadImport& c, const std::string& fastener) {
+    std::vector<int> out;
+    for (std::size_t k = 0; k < c.product.parts.size(); ++k)
+        if (c.product.parts[k].attributes.fastener_type == fastener) out.push_back(static_cast<int>(k));
+    return out;
+}
+
+Vec3 centre(const CadPart& p) {
+    const Box3 b = p.mesh.bounds();
+    return {(b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2};
+}
+
+std::string parent_path(const std::string& path) { return path.substr(0, path.rfind('/')); }
+
+TEST(CadImportAs1, EighteenPartsWithTheFilesNamesAndItsProductTree) {
+    const CadImport& c = as1();
+    ASSERT_EQ(c.product.size(), 18);
+    EXPECT_EQ(c.assembly.root_name, "as1");
+    std::map<std::string, int> definitions;
+    for (const CadPart& p : c.assembly.parts) ++definitions[p.product_name];
+    EXPECT_EQ(definitions, (std::map<std::string, int>{{"bolt", 6}, {"l-bracket", 2}, {"nut", 8}, {"plate", 1}, {"rod", 1}}));
+    EXPECT_EQ(c.product.parts[static_cast<std::size_t>(part_index(c, "plate_1"))].name, "plate_1");
+    part_index(c, "rod_1");
+    part_index(c, "l-bracket-assembly_1/nut-bolt-assembly_2/bolt_1");
+    // The tree: two L-bracket assemblies of a bracket and three bolt-nut pairs, one rod assembly.
+    ASSERT_EQ(c.product.subassemblies.size(), 3u);
+    std::map<std::string, std::map<std::string, int>> contents;
+    for (const Subassembly& s : c.product.subassemblies)
+        for (int id : s.parts) ++contents[s.name][c.assembly.parts[static_cast<std::size_t>(id - 1)].product_name];
+    EXPECT_EQ(contents["rod-assembly_1"], (std::map<std::string, int>{{"nut", 2}, {"rod", 1}}));
+    for (const char* bracket : {"l-bracket-assembly_1", "l-bracket-assembly_2"})
+        EXPECT_EQ(contents[bracket], (std::map<std::string, int>{{"bolt", 3}, {"l-bracket", 1}, {"nut", 3}}));
+    int pairs = 0;
+    for (const AssemblyNode& node : c.assembly.nodes) {
+        if (node.name.rfind("nut-bolt-assembly", 0) != 0) continue;
+        ++pairs;
+        std::map<std::string, int> in_pair;
+        for (const CadPart& p : c.assembly.parts)
+            if (parent_path(p.instance_path) == node.path) ++in_pair[p.product_name];
+        EXPECT_EQ(in_pair, (std::map<std::string, int>{{"bolt", 1}, {"nut", 1}})) << node.path;
+    }
+    EXPECT_EQ(pairs, 6);
+    // The lowest level keeps the six bolt-nut pairs and the rod assembly instead; a bracket, the
+    // only leaf of its level, belongs to none.
+    CadImportOptions lowest;
+    lowest.subassemblies = SubassemblyLevel::Lowest;
+    EXPECT_EQ(import_cad(as1_path, lowest).product.subassemblies.size(), 7u);
+}
+
+TEST(CadImportAs1, EachNutLeavesAlongItsShaftAwayFromTheHeadOrTheRodsMiddle) {
+    const CadImport& c = as1();
+    const std::vector<int> nuts = parts_of(c, "nut");
+    ASSERT_EQ(nuts.size(), 8u);
+    ASSERT_EQ(c.threaded.size(), 8u);
+    for (int nut : nuts) {
+        const auto joint = std::find_if(c.threaded.begin(), c.threaded.end(), [&](const ThreadedJoint& j) { return j.nut == nut; });
+        ASSERT_NE(joint, c.threaded.end()) << c.assembly.parts[static_cast<std::size_t>(nut)].name;
+        const int shaft = joint->shaft;
+        // The shaft is the nut's own bolt (same bolt-nut pair) or the rod (same rod assembly).
+        EXPECT_EQ(parent_path(c.assembly.parts[static_cast<std::size_t>(nut)].instance_path),
+                  parent_path(c.assembly.parts[static_cast<std::size_t>(shaft)].instance_path));
+        // Away from the shaft's middle, along the axis where the two centres differ most.
+        const Vec3 a = centre(c.assembly.parts[static_cast<std::size_t>(nut)]);
+        const Vec3 b = centre(c.assembly.parts[static_cast<std::size_t>(shaft)]);
+        int axis = 0;
+        for (int k = 1; k < 3; ++k)
+            if (std::abs(a[k] - b[k]) > std::abs(a[axis] - b[axis])) axis = k;
+        const Direction away = all_directions[static_cast<std::size_t>(2 * axis + (a[axis] > b[axis] ? 0 : 1))];
+        const std::string name = c.assembly.parts[static_cast<std::size_t>(nut)].name;
+        EXPECT_EQ(free_directions_of(c, nut), (std::set<Direction>{away})) << name;
+        const bool on_rod = c.assembly.parts[static_cast<std::size_t>(shaft)].product_name == "rod";
+        const Direction inwards = all_directions[static_cast<std::size_t>(static_cast<int>(away) ^ 1)];
+        for (Direction d : all_directions) {
+            if (d == away) continue;
+            // The rod has no head: towards its middle a rod nut is stopped by the brackets'
+            // walls (and the far nut), not by the rod (the "blocked by its rod" cannot
+            // hold there).
+            if (on_rod && d == inwards) {
+                std::multiset<std::string> by;
+                for (int j : blockers(c, nut, d)) by.insert(c.assembly.parts[static_cast<std::size_t>(j)].product_name);
+                EXPECT_EQ(by, (std::multiset<std::string>{"l-bracket", "l-bracket", "nut"})) << name;
+                continue;
+            }
+            EXPECT_TRUE(blockers(c, nut, d).count(shaft)) << name << " " << to_string(d);
+        }
+        // In assembly: after its shaft.
+        EXPECT_EQ(c.product.precedence[static_cast<std::size_t>(nut)][static_cast<std::size_t>(shaft)], 1) << name;
+    }
+}
+
+TEST(CadImportAs1, TheTwoBoltsUnderTheRodAreHeldByTheRodAlone) {
+    const CadImport& c = as1();
+    const std::vector<int> bolts = parts_of(c, "bolt");
+    ASSERT_EQ(bolts.size(), 6u);
+    const int rod = part_index(c, "rod_1");
+    const Box3 rod_box = c.assembly.parts[static_cast<std::size_t>(rod)].mesh.bounds();
+    int under = 0;
+    for (int bolt : bolts) {
+        const Vec3 axis = centre(c.assembly.parts[static_cast<std::size_t>(bolt)]);
+        const bool below_rod = axis[1] > rod_box.min[1] && axis[1] < rod_box.max[1];
+        const auto up = blockers(c, bolt, Direction::PlusZ);
+        if (below_rod) {
+            ++under;
+            EXPECT_EQ(up, (std::set<int>{rod})) << c.assembly.parts[static_cast<std::size_t>(bolt)].name;
+        } else {
+            EXPECT_TRUE(up.empty()) << c.assembly.parts[static_cast<std::size_t>(bolt)].name;
+        }
+    }
+    EXPECT_EQ(under, 2);
+}
+
+TEST(CadImportAs1, ThePlateIsTheBaseAndAFeasibleSequenceExists) {
+    const CadImport& c = as1();
+    const int plate = part_index(c, "plate_1");
+    EXPECT_TRUE(c.product.parts[static_cast<std::size_t>(plate)].base);
+    for (const Part& p : c.product.parts) {
+        if (!p.base) EXPECT_EQ(c.product.precedence[static_cast<std::size_t>(p.id - 1)][static_cast<std::size_t>(plate)], 1);
+    }
+    const Problem pb = compile_problem(c.product);
+    const auto feasible = find_feasible_sequence(pb);
+    ASSERT_TRUE(feasible.witness.has_value()) << feasible.reason;
+    EXPECT_EQ(feasible.witness->front(), plate);
+    EXPECT_TRUE(is_feasible(pb, *feasible.witness));
+}
+
+TEST(CadImportAs1, TheMatricesDoNotDependOnThreadsOrPartOrder) {
+    const CadImport& c = as1();
+    std::vector<TriangleMesh> meshes;
+    for (const CadPart& p : c.assembly.parts) meshes.push_back(p.mesh);
+    SweepOptions one;
+    one.threads = 1;
+    SweepOptions three;
+    three.threads = 3;
+    const auto serial = removal_interference(meshes, one);
+    EXPECT_EQ(serial, removal_interference(meshes, three));
+    EXPECT_EQ(serial, c.removal);
+    // The parts reversed and shuffled: the same relations between the same parts.
+    std::vector<int> order(meshes.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::reverse(order.begin(), order.end());
+    std::swap(order[2], order[9]);
+    std::vector<TriangleMesh> permuted;
+    for (int k : order) permuted.push_back(meshes[static_cast<std::size_t>(k)]);
+    const auto shuffled = removal_interference(permuted, three);
+    for (const auto& [d, m] : serial) {
+        for (std::size_t i = 0; i < order.size(); ++i)
+            for (std::size_t j = 0; j < order.size(); ++j)
+                EXPECT_EQ(shuffled.at(d)[i][j], m[static_cast<std::size_t>(order[i])][static_cast<std::size_t>(order[j])]);
+    }
+    CadImportOptions single;
+    single.threads = 1;
+    EXPECT_EQ(product_to_json(import_cad(as1_path, single).product).dump(), product_to_json(c.product).dump());
+}
+
+}  // namespace
+}  // namespace asmplan
+
+namespace asmplan {
+namespace {
+
+TEST(CadImportCli, ImportCadWritesAProductThatChecksAndPlans) {
+    testing::ScratchDir dir;
+    const std::string product = dir.path("as1.json");
+    const auto imported = testing::run({"import-cad", as1_path, "--out", product, "--tolerance", "0.1"});
+    ASSERT_EQ(imported.code, 0) << imported.err;
+    EXPECT_NE(imported.out.find("18 parts"), std::string::npos);
+    const Product p = read_product_file(product);
+    EXPECT_EQ(p.size(), 18);
+    EXPECT_EQ(p.provenance.at("tolerance_mm"), 0.1);
+    EXPECT_EQ(p.provenance.at("threaded_joints").size(), 8u);
+    EXPECT_EQ(testing::run({"check", product}).code, 0);
+    // plan takes the STEP file itself, and writes a program that passes the checker.
+    const auto plan = testing::run({"plan", as1_path, "--out", dir.path("plan")});
+    ASSERT_EQ(plan.code, 0) << plan.err;
+    const std::string job = dir.path("plan") + "/AS1_OC.JBI";
+    ASSERT_TRUE(std::filesystem::exists(job));
+    const auto checked = testing::run({"program", "--check", job});  // the INFORM checker of robot/jbi_reader
+    EXPECT_EQ(checked.code, 0) << checked.out << checked.err;
+    // db import stores the derived product with its provenance.
+    const std::string db = dir.path("store.db");
+    ASSERT_EQ(testing::run({"db", "init", db}).code, 0);
+    const auto stored = testing::run({"db", "import", db, as1_path});
+    ASSERT_EQ(stored.code, 0) << stored.err;
+    const auto exported = testing::run({"db", "export", db, "as1-oc-214"});
+    ASSERT_EQ(exported.code, 0) << exported.err;
+    EXPECT_NE(exported.out.find("asmplan import-cad"), std::string::npos);
+    // No output replaces the input.
+    EXPECT_EQ(testing::run({"import-cad", product, "--out", product}).code, 2);
+    EXPECT_EQ(testing::run({"import-cad", as1_path, "--out", dir.path("x.json"), "--directions", "+q"}).code, 2);
+}
+
+}  // namespace
+}  // namespace asmplan
