@@ -1,0 +1,64 @@
+// The CAD import's speed (issue: AS1 under 2 s, 100 parts under 60 s on this machine):
+// AS1 as bundled, and a 100-part assembly built here with OpenCASCADE, a base plate with 33
+// bolt-washer-nut sets through it. Run: build/bench/asmplan_cad_bench [--benchmark_repetitions=3]
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "../tests/support/step_builder.hpp"
+#include "cad/cad_import.hpp"
+
+namespace {
+
+using namespace asmplan;
+
+const std::string& hundred_part_file() {
+    static const std::string path = [] {
+        const std::string file = (std::filesystem::temp_directory_path() / "asmplan_bench_100_parts.step").string();
+        std::vector<testing::StepPart> parts;
+        TopoDS_Shape plate = testing::box(0, 0, 0, 660, 180, 10);
+        std::vector<std::pair<double, double>> holes;
+        for (int row = 0; row < 3; ++row)
+            for (int col = 0; col < 11; ++col) holes.push_back({30.0 + 60.0 * col, 30.0 + 60.0 * row});
+        for (const auto& [x, y] : holes) plate = testing::cut(plate, testing::cylinder_z(x, y, -1, 11, 4));
+        parts.push_back({"base plate", plate});
+        int k = 0;
+        for (const auto& [x, y] : holes) {
+            ++k;
+            parts.push_back({"bolt " + std::to_string(k), testing::fuse(testing::cylinder_z(x, y, -12, 12, 4), testing::cylinder_z(x, y, 12, 17, 7))});
+            parts.push_back({"washer " + std::to_string(k), testing::cut(testing::cylinder_z(x, y, 10, 12, 8), testing::cylinder_z(x, y, 9, 13, 4))});
+            parts.push_back({"nut " + std::to_string(k), testing::cut(testing::box(x - 6.5, y - 6.5, -6, x + 6.5, y + 6.5, 0),
+                                                                    testing::cylinder_z(x, y, -7, 1, 4))});
+        }
+        testing::write_step_assembly(file, "hundred", parts);
+        return file;
+    }();
+    return path;
+}
+
+void BM_ImportAs1(benchmark::State& state) {
+    CadImportOptions options;
+    options.threads = static_cast<int>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(import_cad(std::string(ASMPLAN_DATA_DIR) + "/cad/as1-oc-214.stp", options));
+}
+BENCHMARK(BM_ImportAs1)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_Import100Parts(benchmark::State& state) {
+    const std::string& file = hundred_part_file();
+    CadImportOptions options;
+    options.threads = static_cast<int>(state.range(0));
+    for (auto _ : state) {
+        CadImport c = import_cad(file, options);
+        state.counters["parts"] = static_cast<double>(c.product.size());
+        state.counters["read_s"] = c.read_seconds;
+        state.counters["sweep_s"] = c.sweep_seconds;
+        state.counters["contact_s"] = c.contact_seconds;
+    }
+}
+BENCHMARK(BM_Import100Parts)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
