@@ -98,6 +98,7 @@ add_library(asmplan_lib STATIC
   src/report/precedence_graph.cpp
   src/report/svg_chart.cpp
   src/report/charts.cpp
+  src/report/assembly_view.cpp
   src/report/html_report.cpp
   src/experiments/compare.cpp
   src/experiments/product_generator.cpp

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cad/cad_import.hpp"
 #include "constraints/feasibility.hpp"
 #include "experiments/product_generator.hpp"
 #include "io/file.hpp"
@@ -132,6 +133,10 @@ int report(const ReportArgs& a, std::ostream& out) {
     if (!a.objective.empty()) request.objective = a.objective;
     // No layout for this product: the report leaves out the task plan and cycle time.
     request.workcell = find_workcell(loaded.product, a.workcell, a.source);
+    // A STEP product is shown in 3D: its meshes come from a second read of the file (the
+    // product above went through the same import).
+    if (is_step_path(a.source.path))
+        request.geometry = std::make_shared<const CadAssembly>(import_cad(a.source.path).assembly);
     write_text_file_atomic(a.out_file, report_html(pb, request));
     out << fmt::format("wrote {}\n", a.out_file);
     return exit_ok;

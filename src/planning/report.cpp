@@ -9,6 +9,7 @@ std::string report_html(const Problem& problem, const ReportRequest& request) {
     ReportInput in;
     in.problem = &problem;
     in.comparison = request.comparison;
+    in.geometry = request.geometry.get();
     in.objective = make_objective(request.objective.empty() ? "lakshman" : request.objective, problem);
     in.sequence = request.sequence;
     if (!in.sequence && !in.comparison) {

@@ -2,12 +2,14 @@
 // report shows (metrics, task plan, cycle time) once, and report/html_report formats it.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "cad/cad_model.hpp"
 #include "constraints/problem.hpp"
 #include "model/workcell.hpp"
 #include "planning/planner.hpp"
@@ -20,6 +22,7 @@ struct ReportRequest {
     std::string objective;                     // empty: lakshman
     std::optional<Workcell> workcell;          // for the task plan and cycle time
     std::optional<nlohmann::json> comparison;  // the JSON of `compare --json --history`
+    std::shared_ptr<const CadAssembly> geometry;  // a CAD product's meshes: the report shows it in 3D
 };
 
 std::string report_html(const Problem& problem, const ReportRequest& request);

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "constraints/shell.hpp"
+#include "report/assembly_view.hpp"
 #include "report/charts.hpp"
 #include "report/precedence_graph.hpp"
 #include "report/svg_chart.hpp"
@@ -111,6 +112,13 @@ std::string html_report(const ReportInput& in) {
         if (in.objective)
             rows.push_back({"objective " + in.objective->spec, fmt::format("{:.6f} ({})", in.objective->value(m), in.objective->formula)});
         body += "<h2>Metrics</h2>\n" + table("metrics", {"metric", "value"}, rows, "metrics");
+        if (in.geometry && m.feasible && static_cast<int>(in.geometry->parts.size()) == product.size()) {
+            std::vector<ViewStep> view;
+            for (const StepChoice& s : m.steps)
+                view.push_back({s.part - 1, product.part(s.part).name, s.tool >= 0 ? pb.tool_names[static_cast<std::size_t>(s.tool)] : "",
+                                std::string(to_string(s.direction))});
+            body += assembly_view_section(*in.geometry, view);
+        }
         if (in.tasks && in.cycle && m.feasible) {
             const TaskPlan& plan = *in.tasks;
             const CycleTime& c = *in.cycle;

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cad/cad_model.hpp"
 #include "objective/objective.hpp"
 #include "taskplan/cycle_time.hpp"
 #include "taskplan/motion.hpp"
@@ -30,6 +31,7 @@ struct ReportInput {
     std::optional<MotionProgram> motions;      // of the task plan, for the Gantt chart
     std::optional<CycleTime> cycle;
     std::optional<nlohmann::json> comparison;  // the JSON of `asmplan compare --json --history`
+    const CadAssembly* geometry = nullptr;     // the parts' meshes, for the 3D view of a CAD product
 };
 
 std::string html_report(const ReportInput& input);

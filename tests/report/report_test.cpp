@@ -56,7 +56,9 @@ protected:
     };
     Browser open_in_chromium(const std::string& page, const std::string& keep_as = "") {
         // A profile of its own, so the test needs no HOME and leaves nothing behind.
-        const std::string flags = "--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars "
+        // Software WebGL (SwiftShader), asked for explicitly, for the 3D view.
+        const std::string flags = "--headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-dev-shm-usage --hide-scrollbars "
+                                  "--virtual-time-budget=3000 "
                                   "--enable-logging=stderr --v=0 --user-data-dir='" + path("profile") + "'";
         const std::string dom = path("dom.html"), log = path("chromium.log"), png = path("shot.png");
         const int code = std::system(("timeout 120 chromium " + flags + " --dump-dom 'file://" + page + "' > '" + dom + "' 2> '" + log + "'").c_str());
@@ -101,9 +103,16 @@ std::string csv_of(const std::string& html, const std::string& name) {
 }
 
 void expect_no_console_errors(const std::string& log) {
-    // Chromium logs page console messages as "CONSOLE(...)" and uncaught errors as "Uncaught".
+    // Chromium 156 logs every page console message as "INFO:CONSOLE:<line>] ..." (older ones
+    // wrote "CONSOLE(<line>)"), uncaught errors with "Uncaught". The software GL driver's own
+    // notices ("[.WebGL-...] GL Driver Message") come through the same channel and are not the
+    // page's.
     EXPECT_EQ(log.find("Uncaught"), std::string::npos) << log;
-    EXPECT_EQ(log.find(":CONSOLE("), std::string::npos) << log;
+    std::istringstream lines(log);
+    for (std::string line; std::getline(lines, line);) {
+        const bool console = line.find(":CONSOLE(") != std::string::npos || line.find(":CONSOLE:") != std::string::npos;
+        if (console && line.find("\"[.WebGL-") == std::string::npos) ADD_FAILURE() << "console message: " << line;
+    }
 }
 
 TEST_F(Report, PunchingMachinePlanOpensInChromium) {
@@ -218,6 +227,41 @@ TEST(Graph, FiftyPartsAreDrawnWithoutOverlapsAndWithAPortPerArrow) {
         }
     }
     EXPECT_EQ(edges, precedence_reduction(pb).size());
+}
+
+// A STEP product's report shows the assembly in 3D: three.js inlined (the page needs no
+// network), the meshes embedded, and the sequence played step by step in a browser.
+TEST_F(Report, AStepAssemblyIsShownIn3DAndPlaysItsSequence) {
+    ASSERT_EQ(std::system("command -v chromium > /dev/null 2>&1"), 0) << "chromium is not installed";
+    const std::string step = std::string(ASMPLAN_DATA_DIR) + "/cad/as1-oc-214.stp";
+    std::string json;
+    cli({"solve", step, "--json"}, &json);
+    std::ofstream(path("as1.json")) << json;
+    cli({"report", step, "--plan", path("as1.json"), "--out", path("as1.html")});
+    const std::string html = read_text_file(path("as1.html"));
+    ASSERT_NE(html.find("<h2>Assembly in 3D</h2>"), std::string::npos);
+    EXPECT_EQ(count(html, "<script src="), 0u) << "nothing is loaded from elsewhere";
+    EXPECT_NE(html.find("REVISION"), std::string::npos) << "three.js is inlined";
+    // The embedded data: 18 parts and the sequence's 18 steps, each with its direction.
+    const auto at = html.find("<script type=\"application/json\" id=\"asm3d-data\">");
+    ASSERT_NE(at, std::string::npos);
+    const auto start = html.find('>', at) + 1;
+    const nlohmann::json data = nlohmann::json::parse(html.substr(start, html.find("</script>", start) - start));
+    ASSERT_EQ(data["parts"].size(), 18u);
+    ASSERT_EQ(data["steps"].size(), 18u);
+    const nlohmann::json plan = nlohmann::json::parse(json);
+    for (std::size_t k = 0; k < 18; ++k) {
+        EXPECT_EQ(data["steps"][k]["part"].get<int>() + 1, plan["sequence"][k].get<int>());
+        EXPECT_EQ(data["parts"][k]["vertices"].size() % 3, 0u);
+        EXPECT_GT(data["parts"][k]["triangles"].size(), 0u);
+    }
+    const Browser b = open_in_chromium(path("as1.html"), "report-as1-3d.png");
+    EXPECT_EQ(b.code, 0);
+    expect_no_console_errors(b.log);
+    // The viewer ran: its caption names a step, and the status line is cleared.
+    EXPECT_NE(b.dom.find("id=\"asm3d-caption\">step "), std::string::npos) << b.dom.substr(b.dom.find("asm3d-caption"), 300);
+    EXPECT_NE(b.dom.find("id=\"asm3d-status\"></span>"), std::string::npos);
+    EXPECT_GT(b.screenshot_bytes, 20000u);
 }
 
 TEST_F(Report, AComparisonOfAllAlgorithmsDrawsOneCurveEach) {

@@ -1,0 +1,184 @@
+#include "report/assembly_view.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "io/file.hpp"
+
+namespace asmplan {
+
+std::string three_js_path() {
+    if (const char* env = std::getenv("ASMPLAN_THREE_JS"); env && *env) return env;
+    return "/usr/share/javascript/three/three.min.js";
+}
+
+namespace {
+
+// JSON inside a <script> element: "<" never appears raw, so no "</script>" can end it early.
+std::string script_safe(const std::string& json) {
+    std::string out;
+    out.reserve(json.size());
+    for (char c : json) {
+        if (c == '<') out += "\\u003c";
+        else out += c;
+    }
+    return out;
+}
+
+std::string html_escape(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '&': out += "&amp;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+double rounded(double x) { return std::round(x * 100.0) / 100.0; }
+
+// The viewer: a turntable camera (drag to turn, wheel to zoom), play/pause and a step slider.
+// Before its step a part is hidden; during it, it travels in along its direction from a
+// distance of the assembly's size; after, it stays in place.
+constexpr const char* viewer_script = R"JS(
+(function () {
+  var data = JSON.parse(document.getElementById('asm3d-data').textContent);
+  var canvas = document.getElementById('asm3d');
+  var status = document.getElementById('asm3d-status');
+  var probe = document.createElement('canvas');
+  var gl = null;
+  try { gl = probe.getContext('webgl'); } catch (e) { gl = null; }
+  if (!gl || typeof THREE === 'undefined') {
+    status.textContent = 'This browser shows no WebGL: the 3D view is off (the sequence is in the tables above).';
+    return;
+  }
+  var renderer = new THREE.WebGLRenderer({canvas: canvas, antialias: true});
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.setSize(canvas.clientWidth || 900, canvas.clientHeight || 520, false);
+  var scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xf4f5f7);
+  scene.add(new THREE.AmbientLight(0xffffff, 0.55));
+  var sun = new THREE.DirectionalLight(0xffffff, 0.75);
+  sun.position.set(1, -2, 3);
+  scene.add(sun);
+  var lo = data.bounds[0], hi = data.bounds[1];
+  var centre = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
+  var size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1);
+  var palette = [0x4e79a7, 0xf28e2b, 0xe15759, 0x76b7b2, 0x59a14f, 0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac];
+  var meshes = data.parts.map(function (p, k) {
+    var g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(p.vertices, 3));
+    g.setIndex(p.triangles);
+    g.computeVertexNormals();
+    var m = new THREE.Mesh(g, new THREE.MeshLambertMaterial({color: palette[k % palette.length]}));
+    scene.add(m);
+    return m;
+  });
+  var camera = new THREE.PerspectiveCamera(35, (canvas.clientWidth || 900) / (canvas.clientHeight || 520), size / 100, size * 50);
+  camera.up.set(0, 0, 1);
+  var yaw = -0.9, pitch = 0.55, distance = size * 2.6;
+  function place_camera() {
+    camera.position.set(centre.x + distance * Math.cos(pitch) * Math.cos(yaw),
+                        centre.y + distance * Math.cos(pitch) * Math.sin(yaw),
+                        centre.z + distance * Math.sin(pitch));
+    camera.lookAt(centre);
+  }
+  var dragging = null;
+  canvas.addEventListener('mousedown', function (e) { dragging = [e.clientX, e.clientY]; });
+  window.addEventListener('mouseup', function () { dragging = null; });
+  window.addEventListener('mousemove', function (e) {
+    if (!dragging) return;
+    yaw -= (e.clientX - dragging[0]) * 0.01;
+    pitch = Math.max(-1.5, Math.min(1.5, pitch + (e.clientY - dragging[1]) * 0.01));
+    dragging = [e.clientX, e.clientY];
+  });
+  canvas.addEventListener('wheel', function (e) { e.preventDefault(); distance *= e.deltaY > 0 ? 1.1 : 0.9; }, {passive: false});
+  var axes = {'+x': [1, 0, 0], '-x': [-1, 0, 0], '+y': [0, 1, 0], '-y': [0, -1, 0], '+z': [0, 0, 1], '-z': [0, 0, -1]};
+  var steps = data.steps, slider = document.getElementById('asm3d-step'), button = document.getElementById('asm3d-play');
+  var caption = document.getElementById('asm3d-caption');
+  var position = 0, playing = true, last = null;
+  function show(t) {
+    var current = Math.min(Math.floor(t), steps.length - 1);
+    var fraction = Math.min(1, t - current);
+    steps.forEach(function (s, k) {
+      var m = meshes[s.part];
+      m.visible = k <= current;
+      var away = k === current ? (1 - fraction) * size * 0.8 : 0;
+      var d = axes[s.direction] || [0, 0, 0];
+      m.position.set(-d[0] * away, -d[1] * away, -d[2] * away);
+    });
+    var s = steps[current];
+    caption.textContent = 'step ' + (current + 1) + ' of ' + steps.length + ': ' + s.name +
+        (s.tool ? ', tool ' + s.tool : '') + ', along ' + s.direction;
+    slider.value = String(current);
+  }
+  slider.max = String(steps.length - 1);
+  slider.addEventListener('input', function () { position = Number(slider.value) + 1; playing = false; button.textContent = 'play'; show(position); });
+  button.addEventListener('click', function () {
+    playing = !playing;
+    if (playing && position >= steps.length) position = 0;
+    button.textContent = playing ? 'pause' : 'play';
+  });
+  function frame(now) {
+    if (playing && last !== null) {
+      position += (now - last) / 1000;
+      if (position >= steps.length) { position = steps.length; playing = false; button.textContent = 'play'; }
+    }
+    last = now;
+    show(position);
+    place_camera();
+    renderer.render(scene, camera);
+    window.requestAnimationFrame(frame);
+  }
+  status.textContent = '';
+  window.requestAnimationFrame(frame);
+})();
+)JS";
+
+}  // namespace
+
+std::string assembly_view_section(const CadAssembly& assembly, const std::vector<ViewStep>& steps) {
+    std::string section = "<h2>Assembly in 3D</h2>\n";
+    const std::string three = three_js_path();
+    if (!std::filesystem::is_regular_file(three)) {
+        return section + fmt::format("<p>The 3D view needs three.js ({}; Debian package libjs-three).</p>\n", html_escape(three));
+    }
+    nlohmann::json data;
+    Box3 all;
+    nlohmann::json parts = nlohmann::json::array();
+    for (const CadPart& p : assembly.parts) {
+        std::vector<double> vertices;
+        vertices.reserve(p.mesh.vertices.size() * 3);
+        for (const Vec3& v : p.mesh.vertices) {
+            all.add(v);
+            for (double x : v) vertices.push_back(rounded(x));
+        }
+        std::vector<int> triangles;
+        triangles.reserve(p.mesh.triangles.size() * 3);
+        for (const auto& t : p.mesh.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
+        parts.push_back({{"name", p.name}, {"vertices", vertices}, {"triangles", triangles}});
+    }
+    data["parts"] = parts;
+    data["bounds"] = {{all.min[0], all.min[1], all.min[2]}, {all.max[0], all.max[1], all.max[2]}};
+    nlohmann::json list = nlohmann::json::array();
+    for (const ViewStep& s : steps) list.push_back({{"part", s.part}, {"name", s.name}, {"tool", s.tool}, {"direction", s.direction}});
+    data["steps"] = list;
+    section += "<p>Drag to turn, scroll to zoom. Each part moves in along its assembly direction, in the sequence's order.</p>\n"
+               "<div class=\"asm3d\"><canvas id=\"asm3d\" width=\"900\" height=\"520\" style=\"width:900px;height:520px;border:1px solid #ccc\"></canvas>\n"
+               "<p><button id=\"asm3d-play\" type=\"button\">pause</button> <input id=\"asm3d-step\" type=\"range\" min=\"0\" max=\"0\" value=\"0\"> "
+               "<span id=\"asm3d-caption\"></span> <span id=\"asm3d-status\">Loading the 3D view...</span></p></div>\n";
+    section += "<script type=\"application/json\" id=\"asm3d-data\">" + script_safe(data.dump()) + "</script>\n";
+    section += "<script>" + read_text_file(three) + "</script>\n<script>" + viewer_script + "</script>\n";
+    return section;
+}
+
+}  // namespace asmplan

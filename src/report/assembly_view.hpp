@@ -1,0 +1,26 @@
+// The report's 3D view of a CAD assembly: the tessellated parts embedded in the page with
+// three.js (Debian libjs-three, inlined, so the report stays one file), playing the sequence
+// as each part moving in along its assembly direction, with the step's tool and direction.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cad/cad_model.hpp"
+
+namespace asmplan {
+
+struct ViewStep {
+    int part = 0;           // 0-based
+    std::string name, tool, direction;  // direction: the travel direction, "+x" .. "-z"
+};
+
+// Where three.js is looked for: $ASMPLAN_THREE_JS, else Debian's libjs-three files.
+std::string three_js_path();
+
+// The HTML section (heading, canvas, controls, data and scripts). Without three.js on the
+// machine the section says so and shows nothing else; in a browser without WebGL the page says
+// so instead of failing.
+std::string assembly_view_section(const CadAssembly& assembly, const std::vector<ViewStep>& steps);
+
+}  // namespace asmplan
