@@ -186,6 +186,60 @@ TEST(CadImport, BadFilesAreRefusedWithTheirReason) {
     EXPECT_THROW(import_cad(as1_path, bad), UsageError);
 }
 
+TEST(CadImport, AFileInMetresIsReadInMillimetres) {
+    ScratchDir dir;
+    const std::string path = dir.path("metres.step");
+    ASSERT_TRUE(testing::write_step_assembly(path, "assembly", {{"a", box(0, 0, 0, 40, 20, 10)}, {"b", box(0, 0, 10, 40, 20, 15)}}, "M"));
+    ASSERT_NE(read_text_file(path).find("SI_UNIT($,.METRE.)"), std::string::npos) << "the file is in metres";
+    const CadImport c = import_cad(path);
+    ASSERT_EQ(c.assembly.parts.size(), 2u);
+    const Box3 b = c.assembly.parts[0].mesh.bounds();
+    EXPECT_NEAR(b.extent(0), 40.0, 1e-6);
+    EXPECT_NEAR(b.extent(2), 10.0, 1e-6);
+    EXPECT_NEAR(c.assembly.parts[0].volume, 8000.0, 1e-3);
+    EXPECT_EQ(blockers(c, 0, Direction::PlusZ), (std::set<int>{1}));
+}
+
+TEST(CadImport, AFileWithoutASolidIsRefused) {
+    ScratchDir dir;
+    const std::string path = dir.path("face.step");
+    const TopoDS_Shape face = BRepBuilderAPI_MakeFace(gp_Pln(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 0, 10, 0, 10).Shape();
+    ASSERT_TRUE(testing::write_step_assembly(path, "sheet", {{"sheet", face}}));
+    try {
+        import_cad(path);
+        FAIL() << "a face alone was accepted";
+    } catch (const ValidationError& e) {
+        EXPECT_NE(std::string(e.what()).find("no solid"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(testing::run({"check", path}).code, 2);
+}
+
+TEST(CadImport, TheFilesPartOrderDoesNotChangeTheRelations) {
+    const auto hole = cylinder_z(30, 30, -20, 40, 5);
+    const std::vector<testing::StepPart> parts{
+        {"lower plate", cut(box(0, 0, 0, 60, 60, 10), hole)},
+        {"upper plate", cut(box(0, 0, 10, 60, 60, 20), hole)},
+        {"bolt", fuse(cylinder_z(30, 30, -8, 20, 5), cylinder_z(30, 30, 20, 25, 8))},
+        {"nut", cut(box(22, 22, -5, 38, 38, 0), cylinder_z(30, 30, -6, 1, 5))}};
+    const std::vector<int> order{3, 1, 0, 2};  // the file's k-th part is parts[order[k]]
+    std::vector<testing::StepPart> shuffled;
+    for (int k : order) shuffled.push_back(parts[static_cast<std::size_t>(k)]);
+    ScratchDir a, b;
+    CadImportOptions options;
+    options.base_part = "lower plate";
+    const CadImport first = import_parts(a, parts, options);
+    const CadImport second = import_parts(b, shuffled, options);
+    for (const auto& [d, m] : first.product.interference) {
+        for (std::size_t i = 0; i < order.size(); ++i)
+            for (std::size_t j = 0; j < order.size(); ++j) {
+                const auto oi = static_cast<std::size_t>(order[i]), oj = static_cast<std::size_t>(order[j]);
+                EXPECT_EQ(second.product.interference.at(d)[i][j], m[oi][oj]) << to_string(d);
+                EXPECT_EQ(second.product.precedence[i][j], first.product.precedence[oi][oj]);
+                EXPECT_EQ(second.product.contact[i][j], first.product.contact[oi][oj]);
+            }
+    }
+}
+
 // ---------------------------------------------------------------- AS1
 
 const CadImport& as1() {
