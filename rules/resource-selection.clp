@@ -162,6 +162,19 @@
    =>
    (assert (gripper_selected (for_comp ?A) (name ?n) (rule gripper_round_v_groove) (preference ?p))))
 
+;; A bolt or pin with no drive in its head (a plain cylinder head, as CAD models often draw it)
+;; is placed, not turned: its nut is what a wrench turns. It is held across its shank like a shaft.
+(defrule MAIN::gripper_plain_head_fastener
+   (component (number ?A) (component_type fastener) (type bolt|pin) (head_type none|flat|dome) (mass ?M)
+              (shape cylindrical) (diameter ?D))
+   (gripper_available (name ?n) (shape ?gs&:(suits-shape ?gs cylindrical)) (max_opening ?b) (gripping_force ?f)
+                      (fingers ?k) (finger_tiptype ?tip) (preference ?p))
+   (test (or (= ?k 3) (and (= ?k 2) (eq ?tip v_groove))))
+   (test (< ?D ?b))
+   (test (>= ?f (required-force ?M)))
+   =>
+   (assert (gripper_selected (for_comp ?A) (name ?n) (rule gripper_plain_head_fastener) (preference ?p))))
+
 ;; Plates, covers and bent sheet parts (U-brackets: shape others) are held across their breadth.
 (defrule MAIN::gripper_flat_or_other
    (component (number ?A) (component_type functional_part) (mass ?M) (shape ?s&flat|others) (breadth ?C))
@@ -242,6 +255,15 @@
    (test (same-size ?f ?e))
    =>
    (assert (tool_selected (for_fastener ?a) (name ?d) (rule tool_square_nut_open_end) (preference ?p))))
+
+;; An adjustable wrench opens to a square nut's narrow flats as it does to a hexagon's.
+(defrule MAIN::tool_square_nut_adjustable
+   "Square nut: an adjustable wrench whose range covers its narrow flats."
+   (component (number ?a) (component_type fastener) (type nut) (head_type square) (head_size_1 ?f))
+   (tool_available (name ?d) (type adjustable_wrench) (size_1 ?lo) (size_2 ?hi) (preference ?p))
+   (test (and (>= ?f ?lo) (<= ?f ?hi)))
+   =>
+   (assert (tool_selected (for_fastener ?a) (name ?d) (rule tool_square_nut_adjustable) (preference ?p))))
 
 (defrule MAIN::tool_nut_socket_wrench
    "Hexagonal nut: a socket wrench of the head size."
@@ -339,6 +361,7 @@
    "Which tool types drive which fasteners: the same pairs as the selection rules above."
    (or (and (member$ ?tool (create$ open_end_wrench socket_wrench adjustable_wrench))
             (member$ ?fastener (create$ bolt nut)) (eq ?head hexagonal))
+       (and (member$ ?tool (create$ open_end_wrench adjustable_wrench)) (eq ?fastener nut) (eq ?head square))
        (and (eq ?tool slotted_screw_driver) (eq ?fastener screw) (eq ?head slotted))
        (and (eq ?tool phillips_screw_driver) (eq ?fastener screw) (eq ?head phillips))
        (and (eq ?tool allen_key) (member$ ?fastener (create$ screw bolt)) (eq ?head hexagon_socket))

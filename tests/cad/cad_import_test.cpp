@@ -188,15 +188,22 @@ TEST(CadImport, BadFilesAreRefusedWithTheirReason) {
 
 TEST(CadImport, AFileInMetresIsReadInMillimetres) {
     ScratchDir dir;
-    const std::string path = dir.path("metres.step");
-    ASSERT_TRUE(testing::write_step_assembly(path, "assembly", {{"a", box(0, 0, 0, 40, 20, 10)}, {"b", box(0, 0, 10, 40, 20, 15)}}, "M"));
-    ASSERT_NE(read_text_file(path).find("SI_UNIT($,.METRE.)"), std::string::npos) << "the file is in metres";
+    const std::string mm = dir.path("mm.step");
+    ASSERT_TRUE(testing::write_step_assembly(mm, "assembly", {{"a", box(0, 0, 0, 4, 2, 1)}, {"b", box(0, 0, 1, 4, 2, 1.5)}}));
+    // The same numbers declared in metres (OpenCASCADE 7.6's XCAF writer always writes mm).
+    std::string text = read_text_file(mm);
+    const std::string millimetre = "SI_UNIT(.MILLI.,.METRE.)";
+    ASSERT_NE(text.find(millimetre), std::string::npos);
+    // Every representation context (one per part and the assembly's) declares its unit.
+    for (auto at = text.find(millimetre); at != std::string::npos; at = text.find(millimetre, at))
+        text.replace(at, millimetre.size(), "SI_UNIT($,.METRE.)");
+    const std::string path = dir.write("metres.step", text);
     const CadImport c = import_cad(path);
     ASSERT_EQ(c.assembly.parts.size(), 2u);
     const Box3 b = c.assembly.parts[0].mesh.bounds();
-    EXPECT_NEAR(b.extent(0), 40.0, 1e-6);
-    EXPECT_NEAR(b.extent(2), 10.0, 1e-6);
-    EXPECT_NEAR(c.assembly.parts[0].volume, 8000.0, 1e-3);
+    EXPECT_NEAR(b.extent(0), 4000.0, 1e-6);
+    EXPECT_NEAR(b.extent(2), 1000.0, 1e-6);
+    EXPECT_NEAR(c.assembly.parts[0].volume, 8e9, 1e3);
     EXPECT_EQ(blockers(c, 0, Direction::PlusZ), (std::set<int>{1}));
 }
 
@@ -436,6 +443,42 @@ TEST(CadImportCli, ImportCadWritesAProductThatChecksAndPlans) {
     // No output replaces the input.
     EXPECT_EQ(testing::run({"import-cad", product, "--out", product}).code, 2);
     EXPECT_EQ(testing::run({"import-cad", as1_path, "--out", dir.path("x.json"), "--directions", "+q"}).code, 2);
+}
+
+}  // namespace
+}  // namespace asmplan
+
+namespace asmplan {
+namespace {
+
+// Tool selection on the imported AS1 with no hand edit: each nut (a 20 x 15 mm plate nut, so
+// square with narrow flats of 15 mm) takes the bundled adjustable wrench, whose range is 6-24 mm;
+// each plain-headed bolt is held across its 10 mm shank; the 4.2 kg plate and the 60 mm wide
+// brackets exceed the bundled grippers, and the output says why.
+TEST(CadImportCli, SelectToolsWorksOnTheImportedProduct) {
+    const auto r = testing::run({"select-tools", as1_path, "--json"});
+    EXPECT_EQ(r.code, 1) << "not every part has a resource (the plate and brackets)";
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    const CadImport& c = as1();
+    int wrenched = 0, gripped = 0, unassigned = 0;
+    for (const auto& p : j["parts"]) {
+        const auto& part = c.product.parts[static_cast<std::size_t>(p["part"].get<int>() - 1)];
+        const std::string chosen = p["chosen"].is_string() ? p["chosen"].get<std::string>() : "";
+        if (part.attributes.fastener_type == "nut") {
+            EXPECT_EQ(chosen, "adjustable wrench 6-24") << part.name;
+            ++wrenched;
+        } else if (part.attributes.fastener_type == "bolt" || part.name == "rod_1") {
+            EXPECT_NE(chosen.find("gripper"), std::string::npos) << part.name;
+            ++gripped;
+        } else {
+            EXPECT_TRUE(chosen.empty() || chosen == "NONE") << part.name;
+            EXPECT_FALSE(p["rejections"].empty()) << part.name;
+            ++unassigned;
+        }
+    }
+    EXPECT_EQ(wrenched, 8);
+    EXPECT_EQ(gripped, 7);
+    EXPECT_EQ(unassigned, 3);
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
-#include <Interface_Static.hxx>
 #include <gp_Pln.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <STEPCAFControl_Writer.hxx>
@@ -41,10 +40,8 @@ inline TopoDS_Shape cylinder_z(double x, double y, double z0, double z1, double 
 inline TopoDS_Shape cut(const TopoDS_Shape& a, const TopoDS_Shape& b) { return BRepAlgoAPI_Cut(a, b).Shape(); }
 inline TopoDS_Shape fuse(const TopoDS_Shape& a, const TopoDS_Shape& b) { return BRepAlgoAPI_Fuse(a, b).Shape(); }
 
-// One assembly named `root` holding the parts as components (identity placements), written
-// in `unit` (the STEP writer's "write.step.unit": MM, M, IN, ...).
-inline bool write_step_assembly(const std::string& path, const std::string& root, const std::vector<StepPart>& parts,
-                                const std::string& unit = "MM") {
+// One assembly named `root` holding the parts as components (identity placements), in mm.
+inline bool write_step_assembly(const std::string& path, const std::string& root, const std::vector<StepPart>& parts) {
     Handle(TDocStd_Document) doc;
     XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
     Handle(XCAFDoc_ShapeTool) tool = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
@@ -57,12 +54,9 @@ inline bool write_step_assembly(const std::string& path, const std::string& root
         TDataStd_Name::Set(component, p.name.c_str());
     }
     tool->UpdateAssemblies();
-    Interface_Static::SetCVal("write.step.unit", unit.c_str());
     STEPCAFControl_Writer writer;
     if (!writer.Transfer(doc, STEPControl_AsIs)) return false;
-    const bool written = writer.Write(path.c_str()) == IFSelect_RetDone;
-    Interface_Static::SetCVal("write.step.unit", "MM");
-    return written;
+    return writer.Write(path.c_str()) == IFSelect_RetDone;
 }
 
 }  // namespace asmplan::testing
