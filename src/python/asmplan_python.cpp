@@ -13,6 +13,7 @@
 #include <mutex>
 #include <optional>
 
+#include "cad/cad_import.hpp"
 #include "io/file.hpp"
 #include "io/product_json.hpp"
 #include "io/product_store.hpp"
@@ -51,7 +52,24 @@ struct PyProduct {
     explicit PyProduct(Product p) : product(std::move(p)), problem(std::make_shared<Problem>(compile_problem(product))) {}
 };
 
-PyProduct load_product(const std::string& path) { return PyProduct(read_product_file(path)); }
+// A product JSON file, a TSPLIB .sop file or a STEP assembly (imported with the defaults).
+PyProduct load_product(const std::string& path) { return PyProduct(read_product(ProductSource{path, {}, {}})); }
+
+// A STEP assembly with the import's options (docs/cad-import.md).
+PyProduct import_cad_file(const std::string& path, double tolerance, const std::string& base, double density, int threads,
+                          const std::string& subassemblies) {
+    CadImportOptions o;
+    o.tolerance = tolerance;
+    o.base_part = base;
+    o.default_density = density;
+    o.threads = threads;
+    const auto level = parse_subassembly_level(subassemblies);
+    if (!level) throw UsageError(fmt::format("subassemblies: '{}' is not top, lowest or none", subassemblies));
+    o.subassemblies = *level;
+    Product p = import_cad(path, o).product;
+    require_valid(p);
+    return PyProduct(std::move(p));
+}
 
 PyProduct load_product_from_db(const std::string& db, const std::string& name) {
     return PyProduct(read_product(ProductSource{"", db, name}));
@@ -348,7 +366,10 @@ PYBIND11_MODULE(asmplan, m) {
         .def("report_html", &PyPlan::report_html)
         .def("write_report", &PyPlan::write_report, py::arg("path"));
 
-    m.def("load_product", &load_product, py::arg("path"), "read and validate a product JSON file");
+    m.def("load_product", &load_product, py::arg("path"), "read and validate a product JSON file (or a .sop or STEP file)");
+    m.def("import_cad", &import_cad_file, py::arg("path"), py::arg("tolerance") = 0.1, py::arg("base") = "",
+          py::arg("density") = 7.85e-6, py::arg("threads") = 0, py::arg("subassemblies") = "top",
+          "a product derived from a STEP assembly: interference, contact, fastening, attributes (docs/cad-import.md)");
     m.def("load_product_from_db", &load_product_from_db, py::arg("db"), py::arg("name"), "a product from an asmplan database");
     m.def("product_from_dict", &product_from_dict, py::arg("document"), py::arg("source") = "<dict>", py::arg("base_dir") = ".",
           "a product from a dict in the product file format");

@@ -22,6 +22,22 @@ def product_path(name):
     return os.path.join(SOURCE, "data", "products", name + ".json")
 
 
+class CadImport(unittest.TestCase):
+    """A STEP assembly in (docs/cad-import.md): AS1, the CAx-IF test assembly."""
+
+    def test_as1_imports_and_plans(self):
+        step = os.path.join(SOURCE, "data", "cad", "as1-oc-214.stp")
+        product = asmplan.import_cad(step, tolerance=0.1, threads=1)
+        self.assertEqual(len(product), 18)
+        self.assertIn("plate_1", product.part_names)
+        document = product.to_dict()
+        self.assertEqual(len(document["provenance"]["threaded_joints"]), 8)
+        self.assertEqual(document["provenance"]["tolerance_mm"], 0.1)
+        self.assertEqual(asmplan.load_product(step).to_dict(), asmplan.import_cad(step).to_dict())
+        with self.assertRaises(ValueError):
+            asmplan.import_cad(step, subassemblies="middle")
+
+
 class ProvenOptima(unittest.TestCase):
     """docs/design.md's checked facts, found by exhaustive dynamic programming outside asmplan."""
 
