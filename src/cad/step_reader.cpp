@@ -7,10 +7,22 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <filesystem>
 #include <map>
 #include <set>
+
+// OpenCASCADE's Debian build converts signals to exceptions (OCC_CONVERT_SIGNALS); the macro
+// must be seen before Standard_ErrorHandler.hxx for OCC_CATCH_SIGNALS to do the same here.
+#ifndef OCC_CONVERT_SIGNALS
+#define OCC_CONVERT_SIGNALS
+#endif
+#include <Standard_ErrorHandler.hxx>
+#include <OSD.hxx>
+
+#include <csignal>
+#include <mutex>
 
 #include <BRepBndLib.hxx>
 #include <BRepCheck_Analyzer.hxx>
@@ -113,7 +125,7 @@ struct Reader {
         if (auto it = prototypes.find(key); it != prototypes.end()) return it->second;
         TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(definition);
         if (shape.IsNull() || !TopExp_Explorer(shape, TopAbs_SOLID).More())
-            throw ValidationError(fmt::format("{}: part '{}' has no solid (a surface or wire model cannot be swept)", path, part_name));
+            throw ValidationError(fmt::format("{}: part '{}' has no solid (a surface or wire model, or geometry the STEP reader could not translate: a corrupt file)", path, part_name));
         if (!BRepCheck_Analyzer(shape).IsValid())
             throw ValidationError(fmt::format("{}: part '{}' has a broken shape (BRepCheck finds invalid topology or geometry)",
                                               path, part_name));
@@ -237,6 +249,38 @@ struct QuietMessenger {
     Message_SequenceOfPrinters printers;
 };
 
+// A corrupt file (a reference to an entity that is not there) makes OpenCASCADE's translators
+// dereference a null handle. Its own signal handlers turn that fault into a Standard_Failure,
+// which its transfer loop or the catch below takes, instead of ending the process: they are set
+// for the read of one file, for the fault signals only, and the process's handlers (ASan's, the
+// CLI's SIGINT cleanup) come back afterwards. One read at a time: the handlers and the STEP
+// reader's static settings are process-wide.
+class FaultsAsExceptions {
+public:
+    FaultsAsExceptions() {
+        for (std::size_t k = 0; k < all.size(); ++k) sigaction(all[k], nullptr, &saved_[k]);
+        OSD::SetSignal(OSD_SignalMode_Set, false);
+        // Only faults: an interrupt stays the user's.
+        for (std::size_t k = 0; k < all.size(); ++k)
+            if (!is_fault(all[k])) sigaction(all[k], &saved_[k], nullptr);
+    }
+    ~FaultsAsExceptions() {
+        for (std::size_t k = 0; k < all.size(); ++k) sigaction(all[k], &saved_[k], nullptr);
+    }
+    FaultsAsExceptions(const FaultsAsExceptions&) = delete;
+    FaultsAsExceptions& operator=(const FaultsAsExceptions&) = delete;
+
+private:
+    static constexpr std::array<int, 11> all{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGSYS, SIGTRAP, SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGABRT};
+    static bool is_fault(int s) { return s == SIGSEGV || s == SIGBUS || s == SIGFPE || s == SIGILL || s == SIGSYS || s == SIGTRAP; }
+    std::array<struct sigaction, all.size()> saved_{};
+};
+
+std::mutex& reader_mutex() {
+    static std::mutex m;
+    return m;
+}
+
 }  // namespace
 
 CadAssembly read_step_file(const std::string& path, const StepReadOptions& options) {
@@ -247,8 +291,11 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
         throw ParseError(fmt::format("{}: not a STEP file (a STEP file starts with 'ISO-10303-21;')", path));
     if (!(options.linear_deflection > 0) || !(options.angular_deflection > 0))
         throw UsageError("the mesh deflections must be positive");
+    std::lock_guard<std::mutex> one_at_a_time(reader_mutex());
     QuietMessenger quiet;
+    FaultsAsExceptions faults;
     try {
+        OCC_CATCH_SIGNALS
         Interface_Static::SetCVal("xstep.cascade.unit", "MM");
         Handle(TDocStd_Document) document;
         XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", document);
@@ -299,7 +346,8 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
         }
         return std::move(r.out);
     } catch (const Standard_Failure& failure) {
-        throw ParseError(fmt::format("{}: OpenCASCADE failed on the file: {}", path, failure.GetMessageString()));
+        throw ParseError(fmt::format("{}: the file is corrupt or not readable: OpenCASCADE failed with {} ({})", path,
+                                     failure.DynamicType()->Name(), failure.GetMessageString()));
     }
 }
 

@@ -247,6 +247,29 @@ TEST(CadImport, TheFilesPartOrderDoesNotChangeTheRelations) {
     }
 }
 
+// Corrupt files make OpenCASCADE's translators dereference missing entities; each must end in
+// a clear error with exit code 2, never a crash of the process (this test would not return).
+TEST(CadImport, ACorruptFileIsAnErrorNotACrash) {
+    ScratchDir dir;
+    const std::string as1_text = read_text_file(as1_path);
+    const std::vector<std::pair<std::string, std::string>> edits{
+        {"#5625 = VECTOR('',#5626,1.);", ""},                                          // a vector referred to, gone
+        {"#697 = EDGE_LOOP('',(#698,#721,#722,#723));", "#9697 = EDGE_LOOP('',(#698,#721,#722,#723));"},  // renumbered
+        {"#320 = CARTESIAN_POINT(", "#320 = ;ARTESIAN_POINT("},                         // a point unreadable
+    };
+    for (std::size_t k = 0; k < edits.size(); ++k) {
+        std::string text = as1_text;
+        const auto at = text.find(edits[k].first);
+        ASSERT_NE(at, std::string::npos) << edits[k].first;
+        text.replace(at, edits[k].first.size(), edits[k].second);
+        const std::string path = dir.write("corrupt" + std::to_string(k) + ".stp", text);
+        const auto r = testing::run({"import-cad", path, "--out", dir.path("out.json")});
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir.path("out.json")));
+    }
+}
+
 // ---------------------------------------------------------------- AS1
 
 const CadImport& as1() {
