@@ -39,7 +39,9 @@ target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOU
 add_dependencies(asmplan_tests bundled_db asmplan)
 # A test that hangs (a server that never stops, a browser that never returns) fails rather
 # than stalls the run.
-gtest_discover_tests(asmplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# Under ASan, LeakSanitizer skips what OpenCASCADE itself never frees (tests/lsan.supp says what).
+gtest_discover_tests(asmplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 
 # The layering rule (docs/design.md): no folder of src/ includes a folder above it; and the
 # check itself refuses a tree that breaks the rule.

@@ -299,6 +299,13 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
         Interface_Static::SetCVal("xstep.cascade.unit", "MM");
         Handle(TDocStd_Document) document;
         XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", document);
+        // The application keeps every document it made until it is closed.
+        struct Closer {
+            Handle(TDocStd_Document)& doc;
+            ~Closer() {
+                if (!doc.IsNull() && doc->IsOpened()) XCAFApp_Application::GetApplication()->Close(doc);
+            }
+        } closer{document};
         STEPCAFControl_Reader reader;
         reader.SetNameMode(true);
         reader.SetMatMode(true);

@@ -56,7 +56,9 @@ inline bool write_step_assembly(const std::string& path, const std::string& root
     tool->UpdateAssemblies();
     STEPCAFControl_Writer writer;
     if (!writer.Transfer(doc, STEPControl_AsIs)) return false;
-    return writer.Write(path.c_str()) == IFSelect_RetDone;
+    const bool written = writer.Write(path.c_str()) == IFSelect_RetDone;
+    XCAFApp_Application::GetApplication()->Close(doc);
+    return written;
 }
 
 }  // namespace asmplan::testing
