@@ -29,6 +29,8 @@ include(GNUInstallDirs)
 find_package(OpenCASCADE REQUIRED)
 find_package(fcl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# Orocos KDL (Debian liborocos-kdl-dev): robot kinematics (src/kinematics/).
+find_package(orocos_kdl REQUIRED)
 set(ASMPLAN_OCCT_LIBRARIES TKXDESTEP TKXCAF TKLCAF TKCAF TKSTEP TKXSBase TKMesh TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
 find_library(CLIPS_LIBRARY NAMES clips REQUIRED)
 find_path(CLIPS_INCLUDE_DIR clips/clips.h REQUIRED)
@@ -79,11 +81,13 @@ add_library(asmplan_lib STATIC
   src/io/sop.cpp
   src/io/sqlite.cpp
   src/io/product_store.cpp
+  src/io/robot_json.cpp
   src/cad/step_reader.cpp
   src/cad/shape_analysis.cpp
   src/cad/sweep_interference.cpp
   src/cad/contact.cpp
   src/cad/cad_import.cpp
+  src/kinematics/kinematics.cpp
   src/kbs/clips_engine.cpp
   src/kbs/resource_selection.cpp
   src/taskplan/task_plan.cpp
@@ -119,8 +123,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(asmplan_lib PRIVATE -Wno-restrict)
 endif()
 target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads SQLite::SQLite3
-                                  PRIVATE ${CLIPS_LIBRARY} PkgConfig::HTTPLIB ${ASMPLAN_OCCT_LIBRARIES} fcl Eigen3::Eigen ${CMAKE_DL_LIBS} m)
-target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR} ${OpenCASCADE_INCLUDE_DIR})
+                                  PRIVATE ${CLIPS_LIBRARY} PkgConfig::HTTPLIB ${ASMPLAN_OCCT_LIBRARIES} fcl Eigen3::Eigen ${orocos_kdl_LIBRARIES} ${CMAKE_DL_LIBS} m)
+target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR} ${OpenCASCADE_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 # The knowledge (rules/*.clp) and the bundled data are found at run time: the environment,
 # share/asmplan beside the installed program, or this source tree (src/util/data_paths.hpp).
 target_compile_definitions(asmplan_lib PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"

@@ -1,0 +1,45 @@
+// A robot arm as data (data/robots/*.json): a serial chain of six revolute joints, each an
+// origin (a fixed transform from the previous joint's frame, as a URDF writes it) and an axis,
+// with its position limits, speed and acceleration; then the flange. Kinematics is computed
+// from this alone (kinematics/kinematics.hpp), so a robot is added by writing a file.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace asmplan {
+
+inline constexpr int robot_axes = 6;
+
+struct RobotJoint {
+    std::string name;
+    std::array<double, 3> origin_xyz{0, 0, 0};  // mm
+    std::array<double, 3> origin_rpy{0, 0, 0};  // degrees, fixed axes x, y, z (URDF's roll, pitch, yaw)
+    std::array<double, 3> axis{0, 0, 1};        // unit
+    double lower_deg = -180, upper_deg = 180;
+    double max_speed_deg_s = 180;
+    double max_accel_deg_s2 = 360;
+};
+
+struct ReferencePose {
+    std::array<double, robot_axes> joints_deg{};
+    std::array<double, 3> flange_xyz{0, 0, 0};  // mm
+    std::string from;
+};
+
+struct RobotModel {
+    std::string name;
+    std::string controller;
+    std::vector<std::string> dialects;
+    std::array<RobotJoint, robot_axes> joints;
+    std::array<double, 3> flange_xyz{0, 0, 0};
+    std::array<double, 3> flange_rpy{0, 0, 0};
+    std::vector<ReferencePose> reference_poses;
+    nlohmann::json provenance = nlohmann::json::object();
+    std::string source;
+};
+
+}  // namespace asmplan
