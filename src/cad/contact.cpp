@@ -1,5 +1,4 @@
-// Mesh-to-mesh distance with FCL (the Flexible Collision Library, Pan, Chitta and Manocha,
-// ICRA 2012): an OBB-RSS hierarchy per part, a box test first, then FCL's distance query.
+// Mesh-to-mesh distance with FCL (the Flexible Collision Library, Pan et al. 2012): an OBB-RSS hierarchy per part, a box test first, then FCL's distance query.
 #include "cad/contact.hpp"
 
 #include <algorithm>
