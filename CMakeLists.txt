@@ -92,6 +92,7 @@ add_library(asmplan_lib STATIC
   src/kbs/resource_selection.cpp
   src/taskplan/task_plan.cpp
   src/taskplan/motion.cpp
+  src/taskplan/joint_targets.cpp
   src/taskplan/cycle_time.cpp
   src/robot/program_text.cpp
   src/robot/program_writer.cpp

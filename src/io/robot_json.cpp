@@ -36,14 +36,14 @@ void only(const json& obj, const std::vector<std::string>& allowed, const std::s
 
 }  // namespace
 
-RobotModel parse_robot(const std::string& text, const std::string& source) {
+RobotArm parse_robot(const std::string& text, const std::string& source) {
     const json doc = parse_json_text(text, source);
     if (!doc.is_object()) field_error(source, "(top level)", "expected an object");
     only(doc, {"format", "version", "name", "controller", "dialects", "units", "base_frame", "joints", "flange", "reference_poses", "provenance"},
          source, "");
     if (doc.contains("format") && doc["format"] != "asmplan-robot") field_error(source, "format", "expected 'asmplan-robot'");
     if (doc.contains("version") && integer_field(doc["version"], source, "version", 1, 1) != 1) field_error(source, "version", "expected 1");
-    RobotModel r;
+    RobotArm r;
     r.source = source;
     r.name = doc.contains("name") ? string_field(doc["name"], source, "name", 200) : std::string("robot");
     if (doc.contains("controller")) r.controller = string_field(doc["controller"], source, "controller", 200);
@@ -102,9 +102,9 @@ RobotModel parse_robot(const std::string& text, const std::string& source) {
     return r;
 }
 
-RobotModel read_robot_file(const std::string& path) { return parse_robot(read_text_file(path), path); }
+RobotArm read_robot_file(const std::string& path) { return parse_robot(read_text_file(path), path); }
 
-RobotModel bundled_robot(const std::string& stem) {
+RobotArm bundled_robot(const std::string& stem) {
     const bool plain = !stem.empty() && std::all_of(stem.begin(), stem.end(), [](char c) {
         return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
     });

@@ -3,14 +3,14 @@
 
 #include <string>
 
-#include "model/robot_model.hpp"
+#include "model/robot_arm.hpp"
 
 namespace asmplan {
 
-RobotModel parse_robot(const std::string& text, const std::string& source);
-RobotModel read_robot_file(const std::string& path);
+RobotArm parse_robot(const std::string& text, const std::string& source);
+RobotArm read_robot_file(const std::string& path);
 
 // A bundled robot by its file stem ("motoman_gp7", "ur5e"), from data/robots/.
-RobotModel bundled_robot(const std::string& stem);
+RobotArm bundled_robot(const std::string& stem);
 
 }  // namespace asmplan

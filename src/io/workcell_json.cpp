@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <filesystem>
 
 #include "io/file.hpp"
 #include "io/json_fields.hpp"
 #include "io/product_json.hpp"
+#include "io/robot_json.hpp"
 #include "model/errors.hpp"
 
 namespace asmplan {
@@ -69,6 +71,13 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
     c.name = doc.contains("name") ? string_field(doc["name"], source, "name", 200) : std::string("workcell");
     const json& robot = r.object(doc, "robot", "");
     if (robot.contains("model")) c.robot.model = string_field(robot["model"], source, "robot.model", 200);
+    if (robot.contains("arm")) {
+        // A bundled robot's name (data/robots/NAME.json), or a robot file beside the workcell.
+        c.arm_ref = string_field(robot["arm"], source, "robot.arm", 400);
+        const std::filesystem::path beside = std::filesystem::path(source).parent_path() / c.arm_ref;
+        if (c.arm_ref.size() > 5 && c.arm_ref.substr(c.arm_ref.size() - 5) == ".json") c.arm = read_robot_file(beside.string());
+        else c.arm = bundled_robot(c.arm_ref);
+    }
     for (const char* key : {"joint_speed_deg_s", "joint_accel_deg_s2"}) {
         if (!robot.contains(key)) continue;
         const json& v = robot[key];
@@ -153,6 +162,7 @@ json workcell_to_json(const Workcell& c) {
                   {"base_height_mm", c.robot.base_height_mm},
                   {"upper_arm_mm", c.robot.upper_arm_mm},
                   {"forearm_mm", c.robot.forearm_mm}};
+    if (!c.arm_ref.empty()) j["robot"]["arm"] = c.arm_ref;
     j["speeds"] = {{"vj_percent", c.vj_percent}, {"v_mm_s", c.v_mm_s}, {"v_insert_mm_s", c.v_insert_mm_s}, {"approach_mm", c.approach_mm}};
     j["safe_point"] = pose_json(c.safe_point);
     j["fixture"] = {{"pose", pose_json(c.fixture)},

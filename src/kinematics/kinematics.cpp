@@ -41,7 +41,7 @@ Frame3 frame3(const KDL::Frame& k) {
 }
 
 // Metres inside KDL: its solvers' default tolerances and weights are made for them.
-KDL::Chain chain_of(const RobotModel& robot) {
+KDL::Chain chain_of(const RobotArm& robot) {
     KDL::Chain chain;
     for (const RobotJoint& j : robot.joints) {
         const KDL::Frame origin = kdl_frame(j.origin_xyz, j.origin_rpy);
@@ -87,7 +87,7 @@ std::array<double, 6> xyzrpy_from_frame(const Frame3& f) {
     return {f.p[0], f.p[1], f.p[2], roll / deg, pitch / deg, yaw / deg};
 }
 
-Frame3 forward_kinematics(const RobotModel& robot, const JointAngles& joints) {
+Frame3 forward_kinematics(const RobotArm& robot, const JointAngles& joints) {
     const KDL::Chain chain = chain_of(robot);
     KDL::ChainFkSolverPos_recursive fk(chain);
     KDL::Frame out;
@@ -104,7 +104,7 @@ std::pair<double, double> frame_distance(const Frame3& a, const Frame3& b) {
     return {position, std::abs(angle) / deg};
 }
 
-IkSolution inverse_kinematics(const RobotModel& robot, const Frame3& target, const JointAngles& seed) {
+IkSolution inverse_kinematics(const RobotArm& robot, const Frame3& target, const JointAngles& seed) {
     const KDL::Chain chain = chain_of(robot);
     Eigen::Matrix<double, 6, 1> weights;
     weights << 1, 1, 1, 0.1, 0.1, 0.1;
@@ -166,7 +166,7 @@ IkSolution inverse_kinematics(const RobotModel& robot, const Frame3& target, con
     return {std::nullopt, "unreachable: no joint solution reaches the pose"};
 }
 
-double manipulability(const RobotModel& robot, const JointAngles& joints) {
+double manipulability(const RobotArm& robot, const JointAngles& joints) {
     const KDL::Chain chain = chain_of(robot);
     KDL::ChainJntToJacSolver solver(chain);
     KDL::Jacobian jac(robot_axes);

@@ -1,4 +1,4 @@
-// Forward and inverse kinematics of a robot model (model/robot_model.hpp), with the Orocos
+// Forward and inverse kinematics of a robot model (model/robot_arm.hpp), with the Orocos
 // Kinematics and Dynamics Library (KDL, Debian liborocos-kdl-dev): the chain is built from the
 // model's joint origins and axes as kdl_parser builds one from a URDF, forward kinematics is
 // KDL's recursive solver, inverse kinematics its Levenberg-Marquardt solver started from the
@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "model/robot_model.hpp"
+#include "model/robot_arm.hpp"
 
 namespace asmplan {
 
@@ -28,7 +28,7 @@ Frame3 frame_from_xyzrpy(const std::array<double, 6>& pose);
 std::array<double, 6> xyzrpy_from_frame(const Frame3& f);
 
 // The flange in the robot's base frame.
-Frame3 forward_kinematics(const RobotModel& robot, const JointAngles& joints);
+Frame3 forward_kinematics(const RobotArm& robot, const JointAngles& joints);
 
 struct IkSolution {
     std::optional<JointAngles> joints;  // within the joint limits
@@ -37,10 +37,10 @@ struct IkSolution {
 
 // Joint angles that put the flange at `target`, within the limits, nearest `seed` among those
 // found. Position within 1e-6 mm and rotation within 1e-7 rad of the target.
-IkSolution inverse_kinematics(const RobotModel& robot, const Frame3& target, const JointAngles& seed);
+IkSolution inverse_kinematics(const RobotArm& robot, const Frame3& target, const JointAngles& seed);
 
 // sqrt(det(J J^T)) with positions in metres: 0 at a singularity.
-double manipulability(const RobotModel& robot, const JointAngles& joints);
+double manipulability(const RobotArm& robot, const JointAngles& joints);
 
 // The position and rotation distance between two frames: mm and degrees.
 std::pair<double, double> frame_distance(const Frame3& a, const Frame3& b);

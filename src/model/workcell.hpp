@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "model/robot_arm.hpp"
+
 namespace asmplan {
 
 // x, y, z in mm; rx, ry, rz in degrees (fixed XYZ angles), in the robot base frame.
@@ -30,6 +32,10 @@ struct Workcell {
     std::string name;
     std::string source;
     RobotModel robot;
+    // The arm with its real kinematics (data/robots/, docs/kinematics.md), when the cell names
+    // one: every target is then solved to joint angles, and joint moves are timed with them.
+    std::optional<RobotArm> arm;
+    std::string arm_ref;          // as the workcell file names it: a bundled robot or a file
     double vj_percent = 50;       // MOVJ speed, % of the joint limits
     double v_mm_s = 93;           // MOVL speed between points (Figure 9: V=93)
     double v_insert_mm_s = 40;    // MOVL speed of approach, insertion and retreat

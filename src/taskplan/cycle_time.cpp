@@ -55,6 +55,9 @@ std::string motion_category(const Motion& m) {
 CycleTime estimate_cycle_time(const MotionProgram& program, const Workcell& cell) {
     CycleTime c;
     Pose at = cell.safe_point;
+    // With a real arm, where its joints are: the first target's angles stand for the start
+    // (the first move leaves the safe point, whose angles the program does not keep).
+    std::optional<JointAngles> at_joints;
     double tilt = 0, roll = 0;
     const RobotModel& robot = cell.robot;
     for (const Motion& m : program.motions) {
@@ -69,10 +72,21 @@ CycleTime estimate_cycle_time(const MotionProgram& program, const Workcell& cell
                 break;
             }
             case Motion::Kind::MoveJoint: {
-                const auto from = joint_angles(robot, at), to = joint_angles(robot, m.target);
-                for (std::size_t k = 0; k < 6; ++k)
-                    t = std::max(t, trapezoid_time(wrap(to[k] - from[k]), robot.joint_speed_deg_s[k] * m.speed / 100,
-                                                   robot.joint_accel_deg_s2[k]));
+                if (cell.arm && m.joints && at_joints) {
+                    // The real arm: every axis turns from the previous target's angles to this
+                    // one's under its own speed (scaled by VJ) and acceleration; the slowest
+                    // sets the time (a synchronised joint move).
+                    for (std::size_t k = 0; k < 6; ++k) {
+                        const RobotJoint& j = cell.arm->joints[k];
+                        t = std::max(t, trapezoid_time((*m.joints)[k] - (*at_joints)[k], j.max_speed_deg_s * m.speed / 100,
+                                                       j.max_accel_deg_s2));
+                    }
+                } else {
+                    const auto from = joint_angles(robot, at), to = joint_angles(robot, m.target);
+                    for (std::size_t k = 0; k < 6; ++k)
+                        t = std::max(t, trapezoid_time(wrap(to[k] - from[k]), robot.joint_speed_deg_s[k] * m.speed / 100,
+                                                       robot.joint_accel_deg_s2[k]));
+                }
                 at = m.target;
                 break;
             }
@@ -93,6 +107,7 @@ CycleTime estimate_cycle_time(const MotionProgram& program, const Workcell& cell
                 break;
             }
         }
+        if (m.joints) at_joints = m.joints;
         c.per_motion.push_back(t);
         c.per_step[m.step] += t;
         c.per_kind[motion_category(m)] += t;

@@ -3,9 +3,11 @@
 // time does not depend on the dialect it is written in.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "kinematics/kinematics.hpp"
 #include "taskplan/task_plan.hpp"
 #include "model/workcell.hpp"
 
@@ -22,6 +24,9 @@ struct Motion {
     double seconds = 0;    // Timer
     double tilt = 0, roll = 0;  // Station: the fixture's two positioner axes, degrees
     int task_n = 0;        // the Task::n it comes from (0: none)
+    // MoveJoint / MoveLinear in a cell with a real arm: the joint angles of the target, solved
+    // from the previous target's, so the program keeps one configuration (joint_targets.hpp).
+    std::optional<JointAngles> joints;
 };
 
 // The routines a program calls (one sub-job each in INFORM).
@@ -48,7 +53,8 @@ struct MotionProgram {
 // The positioner angles that present assembly direction d upwards: tilt about y, roll about x.
 void station_angles(const std::string& direction, double& tilt, double& roll);
 
-// Throws ValidationError naming the missing rack slot or tool slot.
+// Throws ValidationError naming the missing rack slot or tool slot; in a cell with a real arm,
+// also every target it cannot reach (solve_joint_targets).
 MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell);
 
 // Every task type the task-planning rules may emit, in the order of the motion table.

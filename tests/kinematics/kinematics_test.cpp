@@ -35,7 +35,7 @@ std::array<double, 3> ur5e_by_dh(const JointAngles& q) {
 }
 
 TEST(Kinematics, Ur5eMatchesUniversalRobotsDhTable) {
-    const RobotModel ur = bundled_robot("ur5e");
+    const RobotArm ur = bundled_robot("ur5e");
     const Frame3 zero = forward_kinematics(ur, {0, 0, 0, 0, 0, 0});
     // At zero the arm lies stretched along -x: x = a2 + a3, y = -(d4 + d6), z = d1 - d5.
     EXPECT_NEAR(zero.p[0], -817.2, 1e-9);
@@ -55,7 +55,7 @@ TEST(Kinematics, Ur5eMatchesUniversalRobotsDhTable) {
 }
 
 TEST(Kinematics, Gp7MatchesItsPublishedDimensions) {
-    const RobotModel gp7 = bundled_robot("motoman_gp7");
+    const RobotArm gp7 = bundled_robot("motoman_gp7");
     // Zero: the forearm horizontal, the flange a1 + c3 + c4 = 40 + 440 + 80 mm out and
     // c2 + |a2| = 445 + 40 mm above the L axis, which lies in the base frame's x-y plane.
     const Frame3 zero = forward_kinematics(gp7, {0, 0, 0, 0, 0, 0});
@@ -74,7 +74,7 @@ TEST(Kinematics, Gp7MatchesItsPublishedDimensions) {
     EXPECT_NEAR(turned.p[1], 560.0, 1e-9);
 }
 
-void round_trip(const RobotModel& robot, int count, double spread) {
+void round_trip(const RobotArm& robot, int count, double spread) {
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> unit(0, 1), noise(-spread, spread);
     int found = 0;
@@ -112,7 +112,7 @@ TEST(Kinematics, InverseOfForwardIsThePoseForEveryBundledRobot) {
 }
 
 TEST(Kinematics, ANearbySeedKeepsTheConfiguration) {
-    const RobotModel gp7 = bundled_robot("motoman_gp7");
+    const RobotArm gp7 = bundled_robot("motoman_gp7");
     const JointAngles q{20, 30, 10, 40, -50, 60};
     JointAngles near = q;
     for (double& v : near) v += 3;
@@ -122,7 +122,7 @@ TEST(Kinematics, ANearbySeedKeepsTheConfiguration) {
 }
 
 TEST(Kinematics, UnreachablePosesAndSingularitiesAreNamed) {
-    const RobotModel gp7 = bundled_robot("motoman_gp7");
+    const RobotArm gp7 = bundled_robot("motoman_gp7");
     const IkSolution far = inverse_kinematics(gp7, frame_from_xyzrpy({3000, 0, 400, 180, 0, 0}), {});
     EXPECT_FALSE(far.joints);
     EXPECT_NE(far.failure.find("unreachable"), std::string::npos) << far.failure;

@@ -30,7 +30,7 @@ struct ReferencePose {
     std::string from;
 };
 
-struct RobotModel {
+struct RobotArm {
     std::string name;
     std::string controller;
     std::vector<std::string> dialects;
