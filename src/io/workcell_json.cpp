@@ -4,6 +4,7 @@
 
 #include <array>
 #include <filesystem>
+#include <set>
 
 #include "io/file.hpp"
 #include "io/json_fields.hpp"
@@ -97,6 +98,10 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
     c.v_mm_s = r.number(speeds, "v_mm_s", "speeds.", c.v_mm_s, 0.1, 9999.9);
     c.v_insert_mm_s = r.number(speeds, "v_insert_mm_s", "speeds.", c.v_insert_mm_s, 0.1, 9999.9);
     c.approach_mm = r.number(speeds, "approach_mm", "speeds.", c.approach_mm, 1, 2000);
+    if (speeds.contains("v_unit")) {
+        c.v_unit = string_field(speeds["v_unit"], source, "speeds.v_unit", 10);
+        if (c.v_unit != "mm/s" && c.v_unit != "cm/min") r.fail("speeds.v_unit", fmt::format("'{}' is not mm/s or cm/min", excerpt(c.v_unit)));
+    }
     if (doc.contains("safe_point")) c.safe_point = r.pose(doc["safe_point"], "safe_point");
     const json& fixture = r.object(doc, "fixture", "");
     if (fixture.contains("pose")) c.fixture = r.pose(fixture["pose"], "fixture.pose");
@@ -108,6 +113,7 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
     c.fixture_open_signal = r.integer(fixture, "open_signal", "fixture.", c.fixture_open_signal);
     c.fixture_close_signal = r.integer(fixture, "close_signal", "fixture.", c.fixture_close_signal);
     c.fixture_s = r.number(fixture, "actuation_s", "fixture.", c.fixture_s, 0, 60);
+    c.station_pulses_per_degree = r.number(fixture, "pulses_per_degree", "fixture.", c.station_pulses_per_degree, 1e-3, 1e6);
     const json& gripper = r.object(doc, "gripper", "");
     c.gripper_open_signal = r.integer(gripper, "open_signal", "gripper.", c.gripper_open_signal);
     c.gripper_close_signal = r.integer(gripper, "close_signal", "gripper.", c.gripper_close_signal);
@@ -118,6 +124,12 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
     for (const auto& [tool, pose] : r.object(changer, "slots", "tool_changer.").items()) {
         if (tool == "*") c.tool_slot_default = r.pose(pose, "tool_changer.slots.*");
         else c.tool_slots[tool] = r.pose(pose, "tool_changer.slots." + excerpt(tool));
+    }
+    std::set<int> numbers_taken;
+    for (const auto& [tool, number] : r.object(changer, "numbers", "tool_changer.").items()) {
+        const int n = static_cast<int>(integer_field(number, source, "tool_changer.numbers." + excerpt(tool), 1, 63));
+        if (!numbers_taken.insert(n).second) r.fail("tool_changer.numbers." + excerpt(tool), fmt::format("tool number {} is given twice", n));
+        c.tool_numbers[tool] = n;
     }
     for (const auto& [part, pose] : r.object(doc, "rack", "").items()) {
         if (part == "*") {
@@ -176,6 +188,9 @@ json workcell_to_json(const Workcell& c) {
     for (const auto& [t, p] : c.tool_slots) slots[t] = pose_json(p);
     if (c.tool_slot_default) slots["*"] = pose_json(*c.tool_slot_default);
     j["tool_changer"] = {{"lock_signal", c.tool_lock_signal}, {"lock_s", c.tool_lock_s}, {"slots", slots}};
+    if (!c.tool_numbers.empty()) j["tool_changer"]["numbers"] = c.tool_numbers;
+    j["fixture"]["pulses_per_degree"] = c.station_pulses_per_degree;
+    j["speeds"]["v_unit"] = c.v_unit;
     json rack = json::object();
     for (const auto& [id, p] : c.rack) rack[std::to_string(id)] = pose_json(p);
     if (c.rack_default) rack["*"] = pose_json(*c.rack_default);

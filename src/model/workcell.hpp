@@ -57,6 +57,13 @@ struct Workcell {
     double press_s = 1.0;
     std::map<int, Pose> rack;                 // part id -> its storage slot
     std::map<std::string, Pose> tool_slots;   // tool name -> its changer slot
+    // The controller's tool file number of each tool (INFORM ///TOOL n, 1..63; 0 is no tool).
+    // A tool not listed takes the next free number in the order the program first uses it.
+    std::map<std::string, int> tool_numbers;
+    // The positioner's pulses per degree of its axes (a controller parameter; asmplan cannot
+    // know it, 100 is a placeholder the cell should replace), and the unit of MOVL's V=.
+    double station_pulses_per_degree = 100;
+    std::string v_unit = "mm/s";              // mm/s or cm/min (a controller parameter)
     std::optional<Pose> rack_default;         // rack "*": the slot of every part not listed
     std::optional<Pose> tool_slot_default;    // tool_changer.slots "*": of every tool not listed
 

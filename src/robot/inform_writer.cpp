@@ -6,8 +6,12 @@
 // as its own job of DOUT and TIMER instructions), TIMER for fastening dwells, and the comments
 // of Figure 9, wrapped to the controller's 32 characters and reduced to printable ASCII (text
 // from the product or the workcell never reaches a program as anything but comment text). A
-// rotating fixture is a second control group (///GROUP2 ST1) whose two axes have
-// their own position variables EC00000, ... (in pulses, 100 per degree, an assumed scale).
+// rotating fixture is a second control group (///GROUP2 ST1): every move then moves both groups
+// (MOVJ C.. VJ=.. +MOVJ EC.. VJ=..), one holding still, so C and EC positions pair one to one
+// (as RoboDK's Motoman post writes external axes as a separate unit); the station's positions
+// are pulses at the cell's fixture.pulses_per_degree. Positions are grouped under the ///TOOL
+// number of the tool held when they are reached (the cell's tool_changer.numbers, else numbered
+// in order of first use).
 // Lines end with CR LF, as the controller expects. The structure is checked by the reader of
 // robot/jbi_reader.hpp; it could not be checked on a controller or in MotoSim here.
 #include "robot/inform_writer.hpp"
@@ -15,6 +19,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <map>
 #include <set>
 
 #include "model/errors.hpp"
@@ -67,8 +73,51 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
             throw ValidationError(fmt::format("product '{}': its main job {} would have the name of the routine job {}.JBI of the "
                                               "same set; rename the product",
                                               printable_ascii(program.name), name, routine_name));
-    std::vector<std::string> positions, stations, body;
+    // Tool file numbers: the cell's, else the next free one in the order of first use.
+    std::map<std::string, int> tool_number = cell.tool_numbers;
+    std::set<int> taken;
+    for (const auto& [tool, n] : tool_number) taken.insert(n);
+    auto number_of = [&](const std::string& tool) {
+        if (tool.empty()) return 0;
+        auto it = tool_number.find(tool);
+        if (it != tool_number.end()) return it->second;
+        int n = 1;
+        while (taken.count(n)) ++n;
+        if (n > 63) throw ValidationError(fmt::format("tool '{}': INFORM has tool numbers 1-63 only", printable_ascii(tool)));
+        taken.insert(n);
+        return tool_number[tool] = n;
+    };
+    // With the rotating fixture as a second group (///GROUP2 ST1) every move is one of both
+    // groups: a robot move holds the station where it is (+MOVJ EC with its current angles),
+    // a station move holds the robot at its current position, so C and EC positions pair one
+    // to one, as coordinated jobs of two groups are written.
+    bool has_station = false;
+    for (const Motion& m : program.motions) has_station = has_station || m.kind == Motion::Kind::Station;
+    const bool station = program.rotating_fixture && has_station;
+    const double pulses = cell.station_pulses_per_degree;
+    // V= in the controller's unit.
+    const double v_scale = cell.v_unit == "cm/min" ? 6.0 : 1.0;
+    struct Position {
+        std::string text;
+        int tool;
+    };
+    std::vector<Position> positions;
+    std::vector<std::string> stations, body;
     std::set<std::string> called;
+    Pose robot_at = cell.safe_point;
+    std::string robot_tool;
+    double tilt = 0, roll = 0;
+    auto robot_position = [&](const Pose& p, const std::string& tool) {
+        const std::string var = fmt::format("C{:05d}", positions.size());
+        positions.push_back({fmt::format("{}={:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f}", var, p.x, p.y, p.z, p.rx, p.ry, p.rz),
+                             number_of(tool)});
+        return var;
+    };
+    auto station_position = [&]() {
+        const std::string var = fmt::format("EC{:05d}", stations.size());
+        stations.push_back(fmt::format("{}={},{}", var, std::lround(tilt * pulses), std::lround(roll * pulses)));
+        return var;
+    };
     for (const Motion& m : program.motions) {
         switch (m.kind) {
             case Motion::Kind::Comment:
@@ -76,11 +125,13 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
                 break;
             case Motion::Kind::MoveJoint:
             case Motion::Kind::MoveLinear: {
-                const std::string var = fmt::format("C{:05d}", positions.size());
-                positions.push_back(fmt::format("{}={:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f}", var, m.target.x, m.target.y,
-                                                m.target.z, m.target.rx, m.target.ry, m.target.rz));
-                body.push_back(m.kind == Motion::Kind::MoveJoint ? fmt::format("MOVJ {} VJ={:.2f}", var, m.speed)
-                                                                 : fmt::format("MOVL {} V={:.1f}", var, m.speed));
+                const std::string var = robot_position(m.target, m.tool);
+                robot_at = m.target;
+                robot_tool = m.tool;
+                std::string line = m.kind == Motion::Kind::MoveJoint ? fmt::format("MOVJ {} VJ={:.2f}", var, m.speed)
+                                                                     : fmt::format("MOVL {} V={:.1f}", var, std::min(9999.9, m.speed * v_scale));
+                if (station) line += fmt::format(" +MOVJ {} VJ={:.2f}", station_position(), cell.vj_percent);
+                body.push_back(line);
                 break;
             }
             case Motion::Kind::Call:
@@ -89,24 +140,31 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
                 break;
             case Motion::Kind::Timer: body.push_back(timer(m.seconds)); break;
             case Motion::Kind::Station: {
-                const std::string var = fmt::format("EC{:05d}", stations.size());
-                stations.push_back(fmt::format("{}={},{}", var, std::lround(m.tilt * 100), std::lround(m.roll * 100)));
-                body.push_back(fmt::format("MOVJ {} VJ={:.2f}", var, m.speed));
+                tilt = m.tilt;
+                roll = m.roll;
+                if (station) {
+                    const std::string var = robot_position(robot_at, robot_tool);
+                    body.push_back(fmt::format("MOVJ {} VJ={:.2f} +MOVJ {} VJ={:.2f}", var, m.speed, station_position(), m.speed));
+                }
                 break;
             }
         }
     }
-    const bool station = program.rotating_fixture && !stations.empty();
     Job main;
     main.line("/JOB");
     main.line("//NAME " + name);
     main.line("//POS");
     main.line(fmt::format("///NPOS {},0,{},0,0,0", positions.size(), stations.size()));
-    main.line("///TOOL 0");
-    main.line("///POSTYPE ROBOT");
-    main.line("///RECTAN");
-    main.line("///RCONF 0,0,0,0,0,0,0,0");
-    for (const auto& p : positions) main.line(p);
+    // Each run of positions taught with one tool is headed by its ///TOOL number.
+    for (std::size_t k = 0; k < positions.size(); ++k) {
+        if (k == 0 || positions[k].tool != positions[k - 1].tool) main.line(fmt::format("///TOOL {}", positions[k].tool));
+        if (k == 0) {
+            main.line("///POSTYPE ROBOT");
+            main.line("///RECTAN");
+            main.line("///RCONF 0,0,0,0,0,0,0,0");
+        }
+        main.line(positions[k].text);
+    }
     if (!stations.empty()) {
         main.line("///POSTYPE PULSE");
         main.line("///PULSE");

@@ -79,9 +79,10 @@ void check_range(Checker& c, int line, double v, const std::string& key, double 
     if (v < low - 1e-9 || v > high + 1e-9) c.fail(line, fmt::format("{}{} is out of range [{}, {}]", key, v, low, high));
 }
 
-// Reads "PREFIXnnnnn=..." lines, checking that they are numbered 0, 1, ... without gaps.
-int positions(Checker& c, const std::string& prefix, std::set<std::string>& defined) {
-    int count = 0;
+// Reads "PREFIXnnnnn=..." lines, checking that they are numbered first, first + 1, ... without
+// gaps; returns how many.
+int positions(Checker& c, const std::string& prefix, std::set<std::string>& defined, int first = 0) {
+    int count = first;
     const std::regex pattern(prefix + "([0-9]{5})=(.+)");
     std::smatch m;
     while (!c.done() && std::regex_match(c.peek(), m, pattern)) {
@@ -92,7 +93,7 @@ int positions(Checker& c, const std::string& prefix, std::set<std::string>& defi
         c.take();
         ++count;
     }
-    return count;
+    return count - first;
 }
 
 }  // namespace
@@ -119,12 +120,30 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
     const int declared_c = counts[0], declared_ec = counts[2];
     if (counts[1] || counts[3] || counts[4] || counts[5]) c.fail(npos_line, "only robot (C) and station (EC) positions are supported");
     std::set<std::string> defined;
+    // "///TOOL n" heads each run of positions taught with tool file n (0-63).
+    auto tool_line = [&]() {
+        const int line = c.line();
+        static const std::regex tool("///TOOL ([0-9]{1,2})");
+        std::smatch t;
+        const std::string text_line = c.take();
+        if (!std::regex_match(text_line, t, tool) || std::stoi(t[1]) > 63) c.fail(line, fmt::format("'{}' is not ///TOOL 0..63", text_line));
+        job.tools.insert(std::stoi(t[1]));
+    };
     if (c.peek().rfind("///TOOL", 0) == 0) {
-        c.take();
+        tool_line();
         c.expect_prefix("///POSTYPE ROBOT");
         c.expect_prefix("///RECTAN");
         c.expect_prefix("///RCONF ");
         job.robot_positions = positions(c, "C", defined);
+        while (c.peek().rfind("///TOOL", 0) == 0) {
+            tool_line();
+            const int before = job.robot_positions;
+            std::set<std::string> more;
+            const int added = positions(c, "C", more, before);
+            if (added == 0) c.fail(c.line(), "a ///TOOL line heads no position");
+            defined.insert(more.begin(), more.end());
+            job.robot_positions += added;
+        }
     }
     if (c.peek() == "///POSTYPE PULSE") {
         c.take();
@@ -144,6 +163,8 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
         job.station_group = true;
     }
     if (job.station_positions && !job.station_group) c.fail(c.line(), "station positions without ///GROUP2");
+    if (job.station_group && job.station_positions != job.robot_positions)
+        c.fail(npos_line, fmt::format("a job of two groups pairs its positions: {} C and {} EC", job.robot_positions, job.station_positions));
     if (c.peek() != "NOP") c.fail(c.line(), fmt::format("expected NOP, found '{}'", c.peek()));
     bool ended = false;
     const std::regex reference("\\b(E?C[0-9]{5})\\b");
@@ -161,6 +182,15 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
             ins.op = text_line.substr(0, text_line.find(' '));
             for (auto it = std::sregex_iterator(text_line.begin(), text_line.end(), reference); it != std::sregex_iterator(); ++it)
                 if (!defined.count((*it)[1].str())) c.fail(line, fmt::format("position {} is not defined", (*it)[1].str()));
+            if (job.station_group && (ins.op == "MOVJ" || ins.op == "MOVL")) {
+                // Both groups in every move, their positions paired one to one.
+                static const std::regex paired("MOV[JL] C([0-9]{5}) V[J]?=[0-9.]+( PL=[0-9])? \\+MOVJ EC([0-9]{5}) VJ=[0-9.]+( PL=[0-9])?");
+                std::smatch pm;
+                if (!std::regex_match(text_line, pm, paired))
+                    c.fail(line, "a job of two groups moves both in every move: 'MOVJ|MOVL C.. .. +MOVJ EC.. VJ=..'");
+                if (pm[1].str() != pm[3].str())
+                    c.fail(line, fmt::format("C{} is paired with EC{}; the two groups' positions pair one to one", pm[1].str(), pm[3].str()));
+            }
             if (ins.op == "MOVJ") {
                 const double vj = number_after(c, line, text_line, "VJ=");
                 if (vj < 0) c.fail(line, "MOVJ needs VJ=");
@@ -190,7 +220,8 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
             }
             // The whole line, not only its first word: nothing may follow what the writer emits.
             static const std::regex emitted(
-                "NOP|END|MOVJ E?C[0-9]{5} VJ=[0-9]+(\\.[0-9]+)?( PL=[0-9])?|MOVL C[0-9]{5} V=[0-9]+(\\.[0-9]+)?( PL=[0-9])?|"
+                "NOP|END|(MOVJ C[0-9]{5} VJ=[0-9]+(\\.[0-9]+)?( PL=[0-9])?|MOVL C[0-9]{5} V=[0-9]+(\\.[0-9]+)?( PL=[0-9])?)"
+                "( \\+MOVJ EC[0-9]{5} VJ=[0-9]+(\\.[0-9]+)?( PL=[0-9])?)?|"
                 "CALL JOB:[A-Z0-9_]{1,8}|TIMER T=[0-9]+(\\.[0-9]+)?|DOUT OT#\\([0-9]{1,4}\\) (ON|OFF)");
             if (!std::regex_match(text_line, emitted)) c.fail(line, fmt::format("'{}' is not an instruction asmplan writes", text_line));
             const double pl = number_after(c, line, text_line, "PL=");

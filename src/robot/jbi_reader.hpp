@@ -9,6 +9,7 @@
 // V 0.1-9999.9, PL 0-8, TIMER T 0.01-655.35; CALL JOB: names valid.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct JbiJob {
     int robot_positions = 0;    // C
     int station_positions = 0;  // EC
     bool station_group = false;  // ///GROUP2
+    std::set<int> tools;         // the ///TOOL numbers of its positions
     std::vector<JbiInstruction> instructions;  // NOP .. END
     std::vector<std::string> calls;            // CALL JOB: targets, in order
 

@@ -59,13 +59,14 @@ private:
         m.step = step_;
         m.task = task_;
         m.task_n = task_n_;
+        m.tool = tool_;
         program_.motions.push_back(std::move(m));
     }
-    void comment(const std::string& text) { add({Motion::Kind::Comment, 0, "", text, {}, 0, 0, 0, 0, 0, {}}); }
-    void joint(const Pose& p) { add({Motion::Kind::MoveJoint, 0, "", "", p, cell_.vj_percent, 0, 0, 0, 0, {}}); }
-    void linear(const Pose& p, double v) { add({Motion::Kind::MoveLinear, 0, "", "", p, v, 0, 0, 0, 0, {}}); }
-    void call(const char* job) { add({Motion::Kind::Call, 0, "", job, {}, 0, 0, 0, 0, 0, {}}); }
-    void timer(double s) { add({Motion::Kind::Timer, 0, "", "", {}, 0, s, 0, 0, 0, {}}); }
+    void comment(const std::string& text) { add({Motion::Kind::Comment, 0, "", text, {}, 0, 0, 0, 0, 0, {}, {}}); }
+    void joint(const Pose& p) { add({Motion::Kind::MoveJoint, 0, "", "", p, cell_.vj_percent, 0, 0, 0, 0, {}, {}}); }
+    void linear(const Pose& p, double v) { add({Motion::Kind::MoveLinear, 0, "", "", p, v, 0, 0, 0, 0, {}, {}}); }
+    void call(const char* job) { add({Motion::Kind::Call, 0, "", job, {}, 0, 0, 0, 0, 0, {}, {}}); }
+    void timer(double s) { add({Motion::Kind::Timer, 0, "", "", {}, 0, s, 0, 0, 0, {}, {}}); }
 
     const Pose& slot(int part) const {
         if (const Pose* p = cell_.rack_slot(part)) return *p;
@@ -100,6 +101,7 @@ public:
         joint(above(s, cell_.approach_mm));
         linear(s, cell_.v_insert_mm_s);
         call(routine::pick_tool);
+        tool_ = t.tool;
         linear(above(s, cell_.approach_mm), cell_.v_insert_mm_s);
     }
 
@@ -110,16 +112,18 @@ public:
         joint(above(old_slot, cell_.approach_mm));
         linear(old_slot, cell_.v_insert_mm_s);
         call(routine::release_tool);
+        tool_.clear();
         linear(above(old_slot, cell_.approach_mm), cell_.v_insert_mm_s);
         joint(above(new_slot, cell_.approach_mm));
         linear(new_slot, cell_.v_insert_mm_s);
         call(routine::pick_tool);
+        tool_ = t.tool;
         linear(above(new_slot, cell_.approach_mm), cell_.v_insert_mm_s);
     }
 
     void task_reorient_fixture(const Task& t) {
         comment(fmt::format("Reorient the fixture from {} to {}", t.from, t.direction));
-        Motion m{Motion::Kind::Station, 0, "", "", {}, cell_.vj_percent, 0, 0, 0, 0, {}};
+        Motion m{Motion::Kind::Station, 0, "", "", {}, cell_.vj_percent, 0, 0, 0, 0, {}, {}};
         station_angles(t.direction, m.tilt, m.roll);
         add(m);
     }
@@ -233,6 +237,7 @@ private:
     int step_ = 0;
     std::string task_;
     int task_n_ = 0;
+    std::string tool_;  // held since its TOOLPICK
 };
 
 // One row per task type the task-planning rules may emit (rules/task-planning.clp; the test

@@ -27,6 +27,7 @@ struct Motion {
     // MoveJoint / MoveLinear in a cell with a real arm: the joint angles of the target, solved
     // from the previous target's, so the program keeps one configuration (joint_targets.hpp).
     std::optional<JointAngles> joints;
+    std::string tool;      // the tool the robot holds during the motion ("" before the first)
 };
 
 // The routines a program calls (one sub-job each in INFORM).

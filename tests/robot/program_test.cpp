@@ -61,7 +61,8 @@ TEST(Inform, TheFirstPartFollowsFigure9) {
     for (std::size_t k = 0; k < figure9.size(); ++k)
         EXPECT_EQ((init + static_cast<long>(k))->rfind(figure9[k], 0), 0u) << "instruction " << k << ": " << *(init + static_cast<long>(k));
     // Speeds as in Figure 9; the tool mounted before the first part used C00000-C00002.
-    EXPECT_EQ(init[1], "MOVJ C00003 VJ=50.00");
+    // (With the rotating fixture, a second group: the station holds still in the same move.)
+    EXPECT_EQ(init[1], "MOVJ C00003 VJ=50.00 +MOVJ EC00003 VJ=50.00");
     EXPECT_NE(init[4].find("V=93.0"), std::string::npos);
     // The comments of Figure 9 are there.
     const std::string& text = p.files.front().content;
@@ -90,9 +91,18 @@ TEST(Inform, TheReaderAcceptsEveryGeneratedJob) {
                 moves += m.kind == Motion::Kind::MoveJoint || m.kind == Motion::Kind::MoveLinear;
                 stations += m.kind == Motion::Kind::Station;
             }
-            EXPECT_EQ(main.robot_positions, moves);
-            EXPECT_EQ(main.station_positions, stations);
-            EXPECT_EQ(main.station_group, rotating && stations > 0);
+            // With the positioner as a second group every move moves both: a position of each
+            // per robot move and per station move.
+            const bool group = rotating && stations > 0;
+            EXPECT_EQ(main.station_group, group);
+            EXPECT_EQ(main.robot_positions, moves + (group ? stations : 0));
+            EXPECT_EQ(main.station_positions, group ? moves + stations : 0);
+            // One ///TOOL number per tool the program holds, and 0 for the moves before the first.
+            std::set<std::string> tools;
+            for (const auto& m : p.motions.motions)
+                if (m.kind == Motion::Kind::MoveJoint || m.kind == Motion::Kind::MoveLinear) tools.insert(m.tool);
+            EXPECT_EQ(main.tools.size(), tools.size()) << name;
+            EXPECT_TRUE(main.tools.count(0)) << name;
         }
 }
 
@@ -103,7 +113,16 @@ TEST(Inform, ToolChangesInTheJobMatchTheSequence) {
     const auto picks = std::count(main.calls.begin(), main.calls.end(), "TOOLPICK");
     EXPECT_EQ(releases, 6);  // the optimum's 6 tool changes
     EXPECT_EQ(picks, 7);     // and the first tool
-    EXPECT_EQ(main.station_positions, 3);  // its 3 direction changes
+    // Its 3 direction changes are 3 station moves, each pairing with a robot position.
+    EXPECT_EQ(main.station_positions, main.robot_positions);
+    int reorientations = 0;
+    for (const auto& m : p.motions.motions) reorientations += m.kind == Motion::Kind::Station;
+    EXPECT_EQ(reorientations, 3);
+    // One ///TOOL number per tool the optimum holds, and 0 before the first.
+    std::set<std::string> held;
+    for (const auto& m : p.motions.motions)
+        if (!m.tool.empty()) held.insert(m.tool);
+    EXPECT_EQ(main.tools.size(), held.size() + 1);
 }
 
 // Breaks one thing in a generated job and expects the reader's message.
@@ -143,8 +162,47 @@ TEST(Inform, TheReaderRejectsHandBrokenJobs) {
     }, "T=700 is out of range");
     expect_rejected(good, [](std::string& t) {
         const auto at = t.find("NOP\r\n");
-        t.insert(at + 5, "MOVL C00000 V=93.0 PL=9\r\n");
+        t.insert(at + 5, t.find("///GROUP2") == std::string::npos ? "MOVL C00000 V=93.0 PL=9\r\n"
+                                                                  : "MOVL C00000 V=93.0 PL=9 +MOVJ EC00000 VJ=50.00\r\n");
     }, "PL=9 is out of range [0, 8]");
+    expect_rejected(good, [](std::string& t) { t = std::regex_replace(t, std::regex("///TOOL 0"), "///TOOL 64"); }, "is not ///TOOL 0..63");
+    // A job of two groups: a bare robot move, or mismatched pairs, are refused.
+    const Program rotating("punching_machine", nullptr, true);
+    const std::string grouped = rotating.files.front().content;
+    ASSERT_NO_THROW(read_jbi(grouped, "grouped"));
+    expect_rejected(grouped, [](std::string& t) {
+        const auto at = t.find(" +MOVJ EC");
+        t.erase(at, t.find("\r\n", at) - at);
+    }, "moves both in every move");
+    expect_rejected(grouped, [](std::string& t) {
+        const auto at = t.find("+MOVJ EC00001");
+        t.replace(at, 13, "+MOVJ EC00000");
+    }, "is paired with EC00000");
+}
+
+// The controller's own settings: the positioner's pulses per degree, the unit of V=, the tool
+// file numbers. 93 mm/s is 93 * 60 / 10 = 558 cm/min; a 90-degree tilt at 1,000 pulses per
+// degree is EC=90000.
+TEST(Inform, ControllerParametersOfTheCellAreWritten) {
+    Program p("punching_machine");
+    Workcell cell = p.cell;
+    cell.v_unit = "cm/min";
+    cell.station_pulses_per_degree = 1000;
+    std::set<std::string> tools;
+    for (const auto& m : p.motions.motions)
+        if (!m.tool.empty()) tools.insert(m.tool);
+    int n = 10;
+    for (const auto& t : tools) cell.tool_numbers[t] = n++;
+    const std::string text = make_program_writer("inform")->write(p.motions, cell, "2026/12/12 08:00").front().content;
+    const JbiJob job = read_jbi(text, "job");
+    EXPECT_NE(text.find(" V=558.0 "), std::string::npos);
+    EXPECT_EQ(text.find(" V=93.0 "), std::string::npos);
+    EXPECT_TRUE(text.find("=90000,0\r\n") != std::string::npos || text.find("=-90000,0\r\n") != std::string::npos ||
+                text.find("=0,90000\r\n") != std::string::npos || text.find("=0,-90000\r\n") != std::string::npos ||
+                text.find("=18000") != std::string::npos);
+    std::set<int> expected{0};
+    for (int k = 10; k < n; ++k) expected.insert(k);
+    EXPECT_EQ(job.tools, expected);
 }
 
 TEST(JobNames, ProductNamesBecomeValidJobNames) {
