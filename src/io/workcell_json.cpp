@@ -131,6 +131,10 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
         if (!numbers_taken.insert(n).second) r.fail("tool_changer.numbers." + excerpt(tool), fmt::format("tool number {} is given twice", n));
         c.tool_numbers[tool] = n;
     }
+    for (const auto& [tool, pose] : r.object(changer, "tcp", "tool_changer.").items())
+        c.tool_tcp[tool] = r.pose(pose, "tool_changer.tcp." + excerpt(tool));
+    for (const auto& [tool, kg] : r.object(changer, "payload_kg", "tool_changer.").items())
+        c.tool_payload_kg[tool] = number_field(kg, source, "tool_changer.payload_kg." + excerpt(tool), 0, 1000);
     for (const auto& [part, pose] : r.object(doc, "rack", "").items()) {
         if (part == "*") {
             c.rack_default = r.pose(pose, "rack.*");
@@ -189,6 +193,12 @@ json workcell_to_json(const Workcell& c) {
     if (c.tool_slot_default) slots["*"] = pose_json(*c.tool_slot_default);
     j["tool_changer"] = {{"lock_signal", c.tool_lock_signal}, {"lock_s", c.tool_lock_s}, {"slots", slots}};
     if (!c.tool_numbers.empty()) j["tool_changer"]["numbers"] = c.tool_numbers;
+    if (!c.tool_tcp.empty()) {
+        json tcp = json::object();
+        for (const auto& [t, p] : c.tool_tcp) tcp[t] = pose_json(p);
+        j["tool_changer"]["tcp"] = tcp;
+    }
+    if (!c.tool_payload_kg.empty()) j["tool_changer"]["payload_kg"] = c.tool_payload_kg;
     j["fixture"]["pulses_per_degree"] = c.station_pulses_per_degree;
     j["speeds"]["v_unit"] = c.v_unit;
     json rack = json::object();

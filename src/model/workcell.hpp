@@ -60,6 +60,10 @@ struct Workcell {
     // The controller's tool file number of each tool (INFORM ///TOOL n, 1..63; 0 is no tool).
     // A tool not listed takes the next free number in the order the program first uses it.
     std::map<std::string, int> tool_numbers;
+    // Per tool: its tool centre point from the flange (x, y, z mm; rx, ry, rz deg) and its mass
+    // (kg), set on the controller when the tool is picked (URScript set_tcp, set_payload).
+    std::map<std::string, Pose> tool_tcp;
+    std::map<std::string, double> tool_payload_kg;
     // The positioner's pulses per degree of its axes (a controller parameter; asmplan cannot
     // know it, 100 is a placeholder the cell should replace), and the unit of MOVL's V=.
     double station_pulses_per_degree = 100;

@@ -2,14 +2,22 @@
 //
 // Poses become p[x, y, z, rx, ry, rz] in metres and a rotation vector (converted from the
 // fixed-angle rx, ry, rz of the workcell); movej takes the joint speed as a share of pi rad/s,
-// movel the TCP speed in m/s. The routines are local functions setting the same digital
-// outputs as the INFORM sub-jobs; the positioner is driven through two output float registers.
+// movel the TCP speed in m/s. In a cell with a real arm (robot.arm) movej goes to the joint
+// angles solved for its target, as RoboDK's UR post sends joint targets, so the controller
+// never picks another inverse-kinematics branch. The routines are local functions setting the
+// same digital outputs as the INFORM sub-jobs: the workcell numbers its signals from 1 (INFORM's
+// OT#(1) ...), the controller's standard digital outputs are 0-7, so signal n is output n - 1
+// and a signal above 8 is refused. Each tool pick sets the tool's TCP and payload (set_tcp,
+// set_payload, from the workcell's tool_changer.tcp and payload_kg), and a release resets
+// them. The positioner is driven through two output float registers.
 #include "robot/urscript_writer.hpp"
 #include "robot/program_text.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
+
+#include "model/errors.hpp"
 #include <numbers>
 
 namespace asmplan {
@@ -55,31 +63,69 @@ std::string function_name(const std::string& routine) {
 std::vector<ProgramFile> UrScriptWriter::write(const MotionProgram& program, const Workcell& cell, const std::string& date) const {
     const std::string name = "asmplan_" + function_name(job_name_for(program.name));
     check_job_date(date, "the program date (--date)");
+    // Standard digital outputs 0-7 for the cell's signals 1-8.
+    auto output = [&](int signal, const char* field) {
+        if (signal < 1 || signal > 8)
+            throw ValidationError(fmt::format("{}: {} is signal {}; a Universal Robots controller has standard digital outputs 0-7, "
+                                              "which are the workcell's signals 1-8",
+                                              cell.source, field, signal));
+        return signal - 1;
+    };
+    const int gripper_open = output(cell.gripper_open_signal, "gripper.open_signal");
+    const int gripper_close = output(cell.gripper_close_signal, "gripper.close_signal");
+    const int fixture_open = output(cell.fixture_open_signal, "fixture.open_signal");
+    const int fixture_close = output(cell.fixture_close_signal, "fixture.close_signal");
+    const int tool_lock = output(cell.tool_lock_signal, "tool_changer.lock_signal");
+    const int fasten_out = output(cell.fasten_signal, "process.fasten_signal");
+    const int rivet_out = output(cell.rivet_signal, "process.rivet_signal");
     std::string s = fmt::format("# {} written by asmplan on {}\ndef {}():\n", printable_ascii(program.name), date, name);
     auto pulse = [&](const char* fn, int on, int off, double seconds) {
         s += fmt::format("  def {}():\n    set_standard_digital_out({}, False)\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n",
                          fn, off, on, seconds);
     };
-    pulse("opengrp", cell.gripper_open_signal, cell.gripper_close_signal, cell.gripper_s);
-    pulse("closegrp", cell.gripper_close_signal, cell.gripper_open_signal, cell.gripper_s);
-    pulse("openfix", cell.fixture_open_signal, cell.fixture_close_signal, cell.fixture_s);
-    pulse("closefix", cell.fixture_close_signal, cell.fixture_open_signal, cell.fixture_s);
+    pulse("opengrp", gripper_open, gripper_close, cell.gripper_s);
+    pulse("closegrp", gripper_close, gripper_open, cell.gripper_s);
+    pulse("openfix", fixture_open, fixture_close, cell.fixture_s);
+    pulse("closefix", fixture_close, fixture_open, cell.fixture_s);
     s += fmt::format("  def init():\n    set_standard_digital_out({}, False)\n    set_standard_digital_out({}, False)\n  end\n",
-                     cell.gripper_open_signal, cell.gripper_close_signal);
-    s += fmt::format("  def toolpick():\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n", cell.tool_lock_signal, cell.tool_lock_s);
-    s += fmt::format("  def toolrel():\n    set_standard_digital_out({}, False)\n    sleep({:.2f})\n  end\n", cell.tool_lock_signal, cell.tool_lock_s);
+                     gripper_open, gripper_close);
+    s += fmt::format("  def toolpick():\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n", tool_lock, cell.tool_lock_s);
+    s += fmt::format("  def toolrel():\n    set_standard_digital_out({}, False)\n    sleep({:.2f})\n  end\n", tool_lock, cell.tool_lock_s);
     s += fmt::format("  def fasten():\n    set_standard_digital_out({0}, True)\n    sleep({1:.2f})\n    set_standard_digital_out({0}, False)\n  end\n",
-                     cell.fasten_signal, cell.screw_s);
+                     fasten_out, cell.screw_s);
     s += fmt::format("  def rivet():\n    set_standard_digital_out({0}, True)\n    sleep({1:.2f})\n    set_standard_digital_out({0}, False)\n  end\n",
-                     cell.rivet_signal, cell.rivet_s);
+                     rivet_out, cell.rivet_s);
     s += "  def turn_fixture(tilt, roll, seconds):\n    write_output_float_register(0, tilt)\n"
          "    write_output_float_register(1, roll)\n    sleep(seconds)\n  end\n";
     double tilt = 0, roll = 0;
+    std::string held;
+    auto set_tool = [&](const std::string& tool) {
+        if (tool == held) return;
+        held = tool;
+        if (tool.empty()) {
+            s += "  set_tcp(p[0, 0, 0, 0, 0, 0])\n  set_payload(0.0)\n";
+            return;
+        }
+        const auto tcp = cell.tool_tcp.find(tool);
+        const Pose offset = tcp == cell.tool_tcp.end() ? Pose{0, 0, 0, 0, 0, 0} : tcp->second;
+        const auto kg = cell.tool_payload_kg.find(tool);
+        if (tcp == cell.tool_tcp.end() || kg == cell.tool_payload_kg.end())
+            s += "  # the workcell gives no TCP or payload for " + printable_ascii(tool) + ": the flange and 0 kg\n";
+        s += fmt::format("  set_tcp({})\n  set_payload({:.3f})\n", pose(offset), kg == cell.tool_payload_kg.end() ? 0.0 : kg->second);
+    };
     for (const Motion& m : program.motions) {
+        if (m.kind == Motion::Kind::MoveJoint || m.kind == Motion::Kind::MoveLinear) set_tool(m.tool);
         switch (m.kind) {
             case Motion::Kind::Comment: s += "  # " + printable_ascii(m.text) + "\n"; break;
             case Motion::Kind::MoveJoint:
-                s += fmt::format("  movej({}, a=1.4, v={:.4f})\n", pose(m.target), std::numbers::pi * m.speed / 100);
+                if (m.joints) {
+                    const JointAngles& q = *m.joints;
+                    const double r = std::numbers::pi / 180;
+                    s += fmt::format("  movej([{:.6f}, {:.6f}, {:.6f}, {:.6f}, {:.6f}, {:.6f}], a=1.4, v={:.4f})\n", q[0] * r, q[1] * r,
+                                     q[2] * r, q[3] * r, q[4] * r, q[5] * r, std::numbers::pi * m.speed / 100);
+                } else {
+                    s += fmt::format("  movej({}, a=1.4, v={:.4f})\n", pose(m.target), std::numbers::pi * m.speed / 100);
+                }
                 break;
             case Motion::Kind::MoveLinear:
                 s += fmt::format("  movel({}, a={:.3f}, v={:.4f})\n", pose(m.target), cell.robot.tcp_accel_mm_s2 / 1000, m.speed / 1000);

@@ -2,12 +2,19 @@
 // rejects hand-broken jobs; the URScript dialect writes the same motions.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <regex>
 #include <set>
 #include <sstream>
 
+#include "io/robot_json.hpp"
 #include "io/workcell_json.hpp"
+#include "model/errors.hpp"
+#include "taskplan/motion.hpp"
 #include "io/product_json.hpp"
 #include "robot/jbi_reader.hpp"
 #include "robot/program_writer.hpp"
@@ -255,6 +262,75 @@ TEST(UrScript, TheSecondDialectWritesTheSameMotions) {
     // A pose down the z axis (rx = 180) is the rotation vector (pi, 0, 0).
     EXPECT_NE(s.find("3.141593, 0.000000, 0.000000]"), std::string::npos);
     EXPECT_THROW(make_program_writer("krl"), std::exception);
+}
+
+// The controller's standard digital outputs are 0-7: the workcell's signal n is output n - 1,
+// and a signal beyond 8 is refused naming its field.
+TEST(UrScript, SignalsAreTheControllersOutputs) {
+    Program p("punching_machine", nullptr, true, "urscript");
+    const std::string& s = p.files.front().content;
+    EXPECT_NE(s.find(fmt::format("set_standard_digital_out({}, True)", p.cell.gripper_open_signal - 1)), std::string::npos);
+    for (std::size_t at = s.find("set_standard_digital_out("); at != std::string::npos; at = s.find("set_standard_digital_out(", at + 1)) {
+        const int out = std::stoi(s.substr(at + 25));
+        EXPECT_GE(out, 0);
+        EXPECT_LE(out, 7);
+    }
+    Workcell cell = p.cell;
+    cell.rivet_signal = 9;
+    try {
+        make_program_writer("urscript")->write(p.motions, cell, "2026/12/12 08:00");
+        FAIL();
+    } catch (const ValidationError& e) {
+        EXPECT_NE(std::string(e.what()).find("process.rivet_signal is signal 9"), std::string::npos) << e.what();
+    }
+}
+
+// Each tool pick sets that tool's TCP and payload, each release resets them.
+TEST(UrScript, EveryToolChangeSetsTheTcpAndPayload) {
+    Program p("punching_machine", nullptr, true, "urscript");
+    Workcell cell = p.cell;
+    std::vector<std::string> held;  // the tools in the order they are picked
+    std::string last;
+    for (const auto& m : p.motions.motions) {
+        if (m.tool != last && !m.tool.empty()) held.push_back(m.tool);
+        if (m.kind == Motion::Kind::MoveJoint || m.kind == Motion::Kind::MoveLinear) last = m.tool;
+    }
+    ASSERT_GE(held.size(), 2u);
+    cell.tool_tcp[held[0]] = Pose{0, 0, 150, 0, 0, 0};
+    cell.tool_payload_kg[held[0]] = 1.25;
+    const std::string s = make_program_writer("urscript")->write(p.motions, cell, "2026/12/12 08:00").front().content;
+    std::size_t sets = 0;
+    for (std::size_t at = s.find("  set_tcp("); at != std::string::npos; at = s.find("  set_tcp(", at + 1)) ++sets;
+    std::size_t payloads = 0;
+    for (std::size_t at = s.find("  set_payload("); at != std::string::npos; at = s.find("  set_payload(", at + 1)) ++payloads;
+    // A pick and a release per tool change, and the first pick.
+    const auto picks = static_cast<std::size_t>(std::count_if(p.motions.motions.begin(), p.motions.motions.end(), [](const Motion& m) {
+        return m.kind == Motion::Kind::Call && m.text == std::string(routine::pick_tool);
+    }));
+    const auto releases = static_cast<std::size_t>(std::count_if(p.motions.motions.begin(), p.motions.motions.end(), [](const Motion& m) {
+        return m.kind == Motion::Kind::Call && m.text == std::string(routine::release_tool);
+    }));
+    EXPECT_EQ(sets, picks + releases);
+    EXPECT_EQ(payloads, sets);
+    EXPECT_NE(s.find("set_tcp(p[0.000000, 0.000000, 0.150000, 0.000000, 0.000000, 0.000000])\n  set_payload(1.250)"), std::string::npos);
+}
+
+// In a cell with the UR5e, movej goes to the solved joint angles, in radians.
+TEST(UrScript, MovejTakesTheSolvedJointAngles) {
+    Program p("punching_machine", nullptr, true, "urscript");
+    Workcell cell = p.cell;
+    cell.arm = bundled_robot("ur5e");
+    const std::vector<int> seq = run_solver("exact", p.pb, make_objective("lakshman", p.pb), StopCondition{}, SolverOptions{}).best;
+    const Metrics m = evaluate(p.pb, seq, true);
+    const MotionProgram motions = build_motions(plan_tasks(p.pb, seq, m, cell), cell);
+    const std::string s = make_program_writer("urscript")->write(motions, cell, "2026/12/12 08:00").front().content;
+    const Motion* first = nullptr;
+    for (const auto& mo : motions.motions)
+        if (mo.kind == Motion::Kind::MoveJoint && !first) first = &mo;
+    ASSERT_TRUE(first && first->joints);
+    const JointAngles& q = *first->joints;
+    EXPECT_NE(s.find(fmt::format("  movej([{:.6f}, {:.6f}", q[0] * M_PI / 180, q[1] * M_PI / 180)), std::string::npos);
+    EXPECT_EQ(s.find("  movej(p["), std::string::npos) << "no movej leaves the branch to the controller";
 }
 
 }  // namespace
