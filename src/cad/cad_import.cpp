@@ -33,15 +33,6 @@ std::optional<SubassemblyLevel> parse_subassembly_level(std::string_view text) {
     return std::nullopt;
 }
 
-std::vector<int> free_parts(const std::map<Direction, IntMatrix>& removal, Direction r) {
-    std::vector<int> out;
-    const IntMatrix& m = removal.at(r);
-    for (std::size_t i = 0; i < m.size(); ++i) {
-        if (std::all_of(m[i].begin(), m[i].end(), [](int v) { return v == 0; })) out.push_back(static_cast<int>(i));
-    }
-    return out;
-}
-
 namespace {
 
 Eigen::Vector3d vec(const Vec3& v) { return {v[0], v[1], v[2]}; }

@@ -48,9 +48,6 @@ struct CadImport {
 // a non-positive tolerance or density).
 CadImport import_cad(const std::string& path, const CadImportOptions& options = {});
 
-// The part indices that are free to leave the assembled product along r (0-based).
-std::vector<int> free_parts(const std::map<Direction, IntMatrix>& removal, Direction r);
-
 std::string_view to_string(SubassemblyLevel level);
 std::optional<SubassemblyLevel> parse_subassembly_level(std::string_view text);
 

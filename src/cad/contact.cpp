@@ -1,15 +1,14 @@
 // Mesh-to-mesh distance with FCL (the Flexible Collision Library, Pan et al. 2012): an OBB-RSS hierarchy per part, a box test first, then FCL's distance query.
 #include "cad/contact.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <memory>
-#include <thread>
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
+
+#include "util/parallel.hpp"
 
 namespace asmplan {
 
@@ -42,22 +41,14 @@ IntMatrix contact_matrix(const std::vector<TriangleMesh>& meshes, double toleran
         }
     }
     std::vector<char> touching(pairs.size(), 0);
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t k = next++; k < pairs.size(); k = next++) {
-            fcl::CollisionObjectd a(models[static_cast<std::size_t>(pairs[k].first)]);
-            fcl::CollisionObjectd b(models[static_cast<std::size_t>(pairs[k].second)]);
-            fcl::DistanceRequestd request;
-            fcl::DistanceResultd result;
-            fcl::distance(&a, &b, request, result);
-            touching[k] = result.min_distance <= tolerance;
-        }
-    };
-    const int count = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < count; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
+    parallel_for(pairs.size(), threads, [&](std::size_t k) {
+        fcl::CollisionObjectd a(models[static_cast<std::size_t>(pairs[k].first)]);
+        fcl::CollisionObjectd b(models[static_cast<std::size_t>(pairs[k].second)]);
+        fcl::DistanceRequestd request;
+        fcl::DistanceResultd result;
+        fcl::distance(&a, &b, request, result);
+        touching[k] = result.min_distance <= tolerance;
+    });
     IntMatrix contact(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0));
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         if (!touching[k]) continue;

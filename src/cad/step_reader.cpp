@@ -109,7 +109,6 @@ struct Prototype {
     TriangleMesh mesh;
     double volume = 0, area = 0;
     Vec3 local_size{0, 0, 0};
-    int face_count = 0;
 };
 
 struct Reader {
@@ -165,7 +164,6 @@ struct Reader {
                 p.mesh.triangle_face.push_back(face_index);
             }
         }
-        p.face_count = face_index;
         if (p.mesh.triangles.empty()) throw ValidationError(fmt::format("{}: part '{}' has no faces to mesh", path, part_name));
         return prototypes.emplace(key, std::move(p)).first->second;
     }

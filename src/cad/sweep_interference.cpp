@@ -20,10 +20,10 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 #include <unordered_map>
+
+#include "util/parallel.hpp"
 
 namespace asmplan {
 
@@ -246,7 +246,6 @@ std::map<Direction, IntMatrix> removal_interference(const std::vector<TriangleMe
     const double min_area = min_gap * min_gap;
     std::map<Direction, IntMatrix> out;
     for (Direction d : options.directions) out[d] = IntMatrix(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0));
-    const int thread_count = options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     for (int axis = 0; axis < 3; ++axis) {
         const Direction plus = all_directions[static_cast<std::size_t>(2 * axis)];
         const Direction minus = all_directions[static_cast<std::size_t>(2 * axis + 1)];
@@ -258,16 +257,10 @@ std::map<Direction, IntMatrix> removal_interference(const std::vector<TriangleMe
         for (int i = 0; i < n; ++i)
             for (int j = i + 1; j < n; ++j) pairs.push_back({i, j});
         std::vector<int> bits(pairs.size(), 0);
-        std::atomic<std::size_t> next{0};
-        auto work = [&] {
-            for (std::size_t k = next++; k < pairs.size(); k = next++)
-                bits[k] = compare_parts(projections[static_cast<std::size_t>(pairs[k].first)],
-                                        projections[static_cast<std::size_t>(pairs[k].second)], min_area, min_gap);
-        };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < thread_count; ++t) pool.emplace_back(work);
-        work();
-        for (std::thread& t : pool) t.join();
+        parallel_for(pairs.size(), options.threads, [&](std::size_t k) {
+            bits[k] = compare_parts(projections[static_cast<std::size_t>(pairs[k].first)],
+                                    projections[static_cast<std::size_t>(pairs[k].second)], min_area, min_gap);
+        });
         for (std::size_t k = 0; k < pairs.size(); ++k) {
             const auto i = static_cast<std::size_t>(pairs[k].first), j = static_cast<std::size_t>(pairs[k].second);
             const bool j_ahead = bits[k] & 1, j_behind = bits[k] & 2;

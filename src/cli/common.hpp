@@ -74,7 +74,7 @@ const CLI::Validator& positive_validator();
 
 // A product read, compiled and shown to have a feasible sequence. An undecided feasibility
 // check is said on the stream of the NotesScope run_cli holds, and the command goes on.
-CheckedProduct load(const ProductSource& source);
+CheckedProduct load(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry = nullptr);
 
 class NotesScope {
 public:

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <memory>
 
-#include "cad/cad_import.hpp"
 #include "constraints/feasibility.hpp"
 #include "experiments/product_generator.hpp"
 #include "io/file.hpp"
@@ -118,9 +117,10 @@ int eval(const ProductSource& path, const std::string& sequence_text, const std:
 
 int report(const ReportArgs& a, std::ostream& out) {
     if (a.out_file.empty()) throw UsageError("--out FILE is required");
-    const CheckedProduct loaded = load(a.source);
-    const Problem& pb = loaded.problem;
     ReportRequest request;
+    // A STEP product is shown in 3D, from the meshes of the same import.
+    const CheckedProduct loaded = load(a.source, &request.geometry);
+    const Problem& pb = loaded.problem;
     if (!a.compare_file.empty()) {
         request.comparison = parse_comparison(read_text_file(a.compare_file), a.compare_file);
         if ((*request.comparison)["objective"].contains("spec")) request.objective = (*request.comparison)["objective"]["spec"];
@@ -133,10 +133,6 @@ int report(const ReportArgs& a, std::ostream& out) {
     if (!a.objective.empty()) request.objective = a.objective;
     // No layout for this product: the report leaves out the task plan and cycle time.
     request.workcell = find_workcell(loaded.product, a.workcell, a.source);
-    // A STEP product is shown in 3D: its meshes come from a second read of the file (the
-    // product above went through the same import).
-    if (is_step_path(a.source.path))
-        request.geometry = std::make_shared<const CadAssembly>(import_cad(a.source.path).assembly);
     write_text_file_atomic(a.out_file, report_html(pb, request));
     out << fmt::format("wrote {}\n", a.out_file);
     return exit_ok;

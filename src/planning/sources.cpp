@@ -16,7 +16,7 @@
 
 namespace asmplan {
 
-Product read_product(const ProductSource& source) {
+Product read_product(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry) {
     const bool from_db = !source.db.empty() || !source.name.empty();
     if (from_db && !source.path.empty())
         throw UsageError("give either a PRODUCT file or --db FILE --product NAME, not both");
@@ -34,9 +34,10 @@ Product read_product(const ProductSource& source) {
     }
     // A STEP assembly is imported with the default options (cad/cad_import.hpp).
     if (is_step_path(source.path)) {
-        Product p = import_cad(source.path).product;
-        require_valid(p);
-        return p;
+        CadImport imported = import_cad(source.path);
+        require_valid(imported.product);
+        if (geometry) *geometry = std::make_shared<const CadAssembly>(std::move(imported.assembly));
+        return std::move(imported.product);
     }
     return read_product_file(source.path);
 }

@@ -2,9 +2,11 @@
 // catalogue and the workcell, with the fallbacks a user expects (docs/design.md, "Planning").
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "cad/cad_model.hpp"
 #include "model/product.hpp"
 #include "model/resource.hpp"
 #include "model/workcell.hpp"
@@ -18,8 +20,10 @@ struct ProductSource {
     std::string name;
 };
 
-// Throws UsageError when the source is incomplete or ambiguous, else the reader's errors.
-Product read_product(const ProductSource& source);
+// Throws UsageError when the source is incomplete or ambiguous, else the reader's errors. A
+// STEP source's meshes go to `geometry` when it is given (one import serves the product and
+// the report's 3D view).
+Product read_product(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry = nullptr);
 
 // The catalogue: `path` when given, else the database's described resources, else the bundled
 // data/resources/catalogue.json.

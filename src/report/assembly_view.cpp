@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/file.hpp"
+#include "report/precedence_graph.hpp"
 
 namespace asmplan {
 
@@ -26,20 +27,6 @@ std::string script_safe(const std::string& json) {
     for (char c : json) {
         if (c == '<') out += "\\u003c";
         else out += c;
-    }
-    return out;
-}
-
-std::string html_escape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
     }
     return out;
 }
@@ -150,7 +137,7 @@ std::string assembly_view_section(const CadAssembly& assembly, const std::vector
     std::string section = "<h2>Assembly in 3D</h2>\n";
     const std::string three = three_js_path();
     if (!std::filesystem::is_regular_file(three)) {
-        return section + fmt::format("<p>The 3D view needs three.js ({}; Debian package libjs-three).</p>\n", html_escape(three));
+        return section + fmt::format("<p>The 3D view needs three.js ({}; Debian package libjs-three).</p>\n", xml_escape(three));
     }
     nlohmann::json data;
     Box3 all;
