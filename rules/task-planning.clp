@@ -3,11 +3,17 @@
 ;;; After Mishra and Deb 2017 section 2.3 (the knowledge-based task planner in CLIPS whose output Figure 9
 ;;; shows): for every step of the sequence, change the tool or gripper when the step needs
 ;;; another one, reorient the fixture when the assembly direction changes, then pick the part
-;;; from its rack slot and insert it on the fixture, fasten it when it is a fastener (once per
-;;; item of a set), release and retreat. The base part is clamped by the fixture (Figure 9:
-;;; open fixture, place, close fixture). A radial part of an enclosed shell (Song et al. 2014 section
-;;; 3.2, direction ±YRa) comes in along X through the shell's side onto the axis, then along Y, and
-;;; leaves the same way.
+;;; from its rack slot and insert it on the fixture, fasten it when it is a fastener, release and
+;;; retreat. The base part is clamped by the fixture (Figure 9: open fixture, place, close
+;;; fixture). A radial part of an enclosed shell (Song et al. 2014 section 3.2, direction ±YRa)
+;;; comes in along X through the shell's side onto the axis, then along Y, and leaves the same way.
+;;;
+;;; Departures from the paper, whose parts are single items held by grippers:
+;;; - a part of several items (a bolt set of 4) is picked, inserted and fastened item by item,
+;;;   each at its own mounting position (task slot item, 1..count);
+;;; - a step whose tool is not a gripper (a socket wrench, a screwdriver, a rivet gun: the
+;;;   plan-step's holder is tool) takes the part onto the tool itself, so it never calls the
+;;;   gripper routines.
 ;;;
 ;;; The planner asserts one plan-step fact per step (tool and direction already chosen by the
 ;;; sequence evaluation), a cell fact, and (cursor (step 1) (phase start)); the rules walk the
@@ -24,6 +30,7 @@
    (slot direction (type SYMBOL))
    (slot operation (type SYMBOL))
    (slot count (type INTEGER) (default 1))
+   (slot holder (type SYMBOL) (allowed-symbols gripper tool) (default gripper))
    (slot via (type SYMBOL) (default none)))
 
 (deftemplate MAIN::cell
@@ -36,7 +43,8 @@
 
 (deftemplate MAIN::cursor
    (slot step (type INTEGER))
-   (slot phase (type SYMBOL)))
+   (slot phase (type SYMBOL))
+   (slot item (type INTEGER) (default 1)))
 
 (deftemplate MAIN::task
    (slot n (type INTEGER))
@@ -48,25 +56,35 @@
    (slot from (type STRING) (default ""))
    (slot direction (type SYMBOL) (default none))
    (slot via (type SYMBOL) (default none))
-   (slot repeat (type INTEGER) (default 1)))
+   (slot repeat (type INTEGER) (default 1))
+   (slot item (type INTEGER) (default 0)))
 
 (defglobal MAIN ?*tasks* = 0)
 
-(deffunction MAIN::emit-task (?step ?type ?part ?target ?tool ?from ?direction ?via ?repeat)
+(deffunction MAIN::emit-task (?step ?type ?part ?target ?tool ?from ?direction ?via ?repeat ?item)
    (bind ?*tasks* (+ ?*tasks* 1))
    (assert (task (n ?*tasks*) (step ?step) (type ?type) (part ?part) (target ?target) (tool ?tool)
-                 (from ?from) (direction ?direction) (via ?via) (repeat ?repeat))))
+                 (from ?from) (direction ?direction) (via ?via) (repeat ?repeat) (item ?item))))
 
+;; A task of the whole step or the robot (no item).
 (deffunction MAIN::emit (?step ?type ?part ?target ?tool ?from ?direction ?repeat)
-   (emit-task ?step ?type ?part ?target ?tool ?from ?direction none ?repeat))
+   (emit-task ?step ?type ?part ?target ?tool ?from ?direction none ?repeat 0))
+
+;; A task on one item of the step's part.
+(deffunction MAIN::emit-item (?step ?type ?part ?target ?direction ?item)
+   (emit-task ?step ?type ?part ?target "" "" ?direction none 1 ?item))
 
 ;; A motion at the fixture of a radial part, which also moves along ?via.
-(deffunction MAIN::emit-via (?step ?type ?part ?direction ?via)
-   (emit-task ?step ?type ?part "fixture" "" "" ?direction ?via 1))
+(deffunction MAIN::emit-via (?step ?type ?part ?direction ?via ?item)
+   (emit-task ?step ?type ?part "fixture" "" "" ?direction ?via 1 ?item))
 
 (deffunction MAIN::advance (?cursor ?step ?phase)
    (retract ?cursor)
    (assert (cursor (step ?step) (phase ?phase))))
+
+(deffunction MAIN::advance-item (?cursor ?step ?phase ?item)
+   (retract ?cursor)
+   (assert (cursor (step ?step) (phase ?phase) (item ?item))))
 
 (defrule MAIN::reset-task-counter
    (declare (salience 100))
@@ -146,100 +164,135 @@
 
 ;;; ---- pick the part (Mishra and Deb 2017 Figure 9, lines 2-15)
 
-(defrule MAIN::pick-part
-   ?c <- (cursor (step ?k) (phase pick))
+(defrule MAIN::start-part
+   ?c <- (cursor (step ?k) (phase pick) (item 1))
    (plan-step (index ?k) (part ?p))
    =>
-   (bind ?slot (str-cat "rack:" ?p))
    (emit ?k init ?p "" "" "" none 1)
    (emit ?k move-safe ?p "safe" "" "" none 1)
-   (emit ?k move-above ?p ?slot "" "" none 1)
-   (emit ?k open-gripper ?p "" "" "" none 1)
-   (emit ?k approach ?p ?slot "" "" none 1)
-   (emit ?k close-gripper ?p "" "" "" none 1)
-   (emit ?k lift ?p ?slot "" "" none 1)
-   (advance ?c ?k place))
+   (advance-item ?c ?k take 1))
+
+(defrule MAIN::next-item
+   "The next item of a set is taken from the same rack slot, straight after the previous one."
+   ?c <- (cursor (step ?k) (phase pick) (item ?i&:(> ?i 1)))
+   =>
+   (advance-item ?c ?k take ?i))
+
+(defrule MAIN::take-with-gripper
+   ?c <- (cursor (step ?k) (phase take) (item ?i))
+   (plan-step (index ?k) (part ?p) (holder gripper))
+   =>
+   (bind ?slot (str-cat "rack:" ?p))
+   (emit-item ?k move-above ?p ?slot none ?i)
+   (emit-item ?k open-gripper ?p "" none ?i)
+   (emit-item ?k approach ?p ?slot none ?i)
+   (emit-item ?k close-gripper ?p "" none ?i)
+   (emit-item ?k lift ?p ?slot none ?i)
+   (advance-item ?c ?k place ?i))
+
+(defrule MAIN::take-with-tool
+   "A tool that is not a gripper takes the part onto itself (a magnetic socket, a bit, a feeding gun)."
+   ?c <- (cursor (step ?k) (phase take) (item ?i))
+   (plan-step (index ?k) (part ?p) (holder tool))
+   =>
+   (bind ?slot (str-cat "rack:" ?p))
+   (emit-item ?k move-above ?p ?slot none ?i)
+   (emit-item ?k approach ?p ?slot none ?i)
+   (emit-item ?k lift ?p ?slot none ?i)
+   (advance-item ?c ?k place ?i))
 
 ;;; ---- place it (Figure 9, lines 16-25)
 
 (defrule MAIN::place-base
    "The base is clamped: open the fixture, place the part, close the fixture."
-   ?c <- (cursor (step ?k) (phase place))
+   ?c <- (cursor (step ?k) (phase place) (item ?i))
    (plan-step (index ?k) (part ?p) (base yes) (direction ?d))
    =>
-   (emit ?k move-above-fixture ?p "fixture" "" "" ?d 1)
-   (emit ?k open-fixture ?p "fixture" "" "" none 1)
-   (emit ?k place ?p "fixture" "" "" ?d 1)
-   (emit ?k close-fixture ?p "fixture" "" "" none 1)
-   (advance ?c ?k release))
+   (emit-item ?k move-above-fixture ?p "fixture" ?d ?i)
+   (emit-item ?k open-fixture ?p "fixture" none ?i)
+   (emit-item ?k place ?p "fixture" ?d ?i)
+   (emit-item ?k close-fixture ?p "fixture" none ?i)
+   (advance-item ?c ?k release ?i))
 
 (defrule MAIN::insert-part
    "Every other part goes in linearly along its assembly direction."
-   ?c <- (cursor (step ?k) (phase place))
+   ?c <- (cursor (step ?k) (phase place) (item ?i))
    (plan-step (index ?k) (part ?p) (base no) (direction ?d) (via none))
    =>
-   (emit ?k move-above-fixture ?p "fixture" "" "" ?d 1)
-   (emit ?k insert ?p "fixture" "" "" ?d 1)
-   (advance ?c ?k fasten))
+   (emit-item ?k move-above-fixture ?p "fixture" ?d ?i)
+   (emit-item ?k insert ?p "fixture" ?d ?i)
+   (advance-item ?c ?k fasten ?i))
 
 (defrule MAIN::insert-radially
    "A radial part goes to the shell's side, moves along ?x onto the axis, then along its direction."
-   ?c <- (cursor (step ?k) (phase place))
+   ?c <- (cursor (step ?k) (phase place) (item ?i))
    (plan-step (index ?k) (part ?p) (base no) (direction ?d) (via ?x&~none))
    =>
-   (emit-via ?k move-to-side ?p ?d ?x)
-   (emit-via ?k enter-radially ?p ?d ?x)
-   (emit-via ?k insert ?p ?d ?x)
-   (advance ?c ?k fasten))
+   (emit-via ?k move-to-side ?p ?d ?x ?i)
+   (emit-via ?k enter-radially ?p ?d ?x ?i)
+   (emit-via ?k insert ?p ?d ?x ?i)
+   (advance-item ?c ?k fasten ?i))
 
 (defrule MAIN::fasten-screw
-   "Screws and bolt sets are driven, once per item of the set."
-   ?c <- (cursor (step ?k) (phase fasten))
-   (plan-step (index ?k) (part ?p) (operation screw) (count ?n) (direction ?d))
+   "Screws and bolts are driven where they were inserted, each item of a set at its own place."
+   ?c <- (cursor (step ?k) (phase fasten) (item ?i))
+   (plan-step (index ?k) (part ?p) (operation screw) (direction ?d))
    =>
-   (emit ?k fasten ?p "fixture" "" "" ?d ?n)
-   (advance ?c ?k release))
+   (emit-item ?k fasten ?p "fixture" ?d ?i)
+   (advance-item ?c ?k release ?i))
 
 (defrule MAIN::fasten-rivet
-   "Rivets are set by the rivet gun, once per rivet."
-   ?c <- (cursor (step ?k) (phase fasten))
-   (plan-step (index ?k) (part ?p) (operation rivet) (count ?n) (direction ?d))
+   "Rivets are set by the rivet gun, each where it was inserted."
+   ?c <- (cursor (step ?k) (phase fasten) (item ?i))
+   (plan-step (index ?k) (part ?p) (operation rivet) (direction ?d))
    =>
-   (emit ?k rivet ?p "fixture" "" "" ?d ?n)
-   (advance ?c ?k release))
+   (emit-item ?k rivet ?p "fixture" ?d ?i)
+   (advance-item ?c ?k release ?i))
 
 (defrule MAIN::press-fit
    "Bearings and other press fits get a pressing dwell."
-   ?c <- (cursor (step ?k) (phase fasten))
+   ?c <- (cursor (step ?k) (phase fasten) (item ?i))
    (plan-step (index ?k) (part ?p) (operation press) (direction ?d))
    =>
-   (emit ?k press ?p "fixture" "" "" ?d 1)
-   (advance ?c ?k release))
+   (emit-item ?k press ?p "fixture" ?d ?i)
+   (advance-item ?c ?k release ?i))
 
 (defrule MAIN::no-fastening
-   ?c <- (cursor (step ?k) (phase fasten))
+   ?c <- (cursor (step ?k) (phase fasten) (item ?i))
    (plan-step (index ?k) (operation ?o&~screw&~rivet&~press))
    =>
-   (advance ?c ?k release))
+   (advance-item ?c ?k release ?i))
 
-;;; ---- release and retreat, then the next step
+;;; ---- release and retreat, then the next item or the next step
 
 (defrule MAIN::release-and-retreat
-   ?c <- (cursor (step ?k) (phase release))
-   (plan-step (index ?k) (part ?p) (direction ?d) (via none))
+   ?c <- (cursor (step ?k) (phase release) (item ?i))
+   (plan-step (index ?k) (part ?p) (direction ?d) (via none) (holder ?h))
    =>
-   (emit ?k release ?p "" "" "" none 1)
-   (emit ?k retreat ?p "fixture" "" "" ?d 1)
-   (advance ?c (+ ?k 1) start))
+   (if (eq ?h gripper) then (emit-item ?k release ?p "" none ?i))
+   (emit-item ?k retreat ?p "fixture" ?d ?i)
+   (advance-item ?c ?k done ?i))
 
 (defrule MAIN::release-and-leave-radially
    "The gripper leaves a radial part the way the part came in: back along the axis, then out the side."
-   ?c <- (cursor (step ?k) (phase release))
-   (plan-step (index ?k) (part ?p) (direction ?d) (via ?x&~none))
+   ?c <- (cursor (step ?k) (phase release) (item ?i))
+   (plan-step (index ?k) (part ?p) (direction ?d) (via ?x&~none) (holder ?h))
    =>
-   (emit ?k release ?p "" "" "" none 1)
-   (emit-via ?k retreat ?p ?d ?x)
-   (emit-via ?k leave-radially ?p ?d ?x)
+   (if (eq ?h gripper) then (emit-item ?k release ?p "" none ?i))
+   (emit-via ?k retreat ?p ?d ?x ?i)
+   (emit-via ?k leave-radially ?p ?d ?x ?i)
+   (advance-item ?c ?k done ?i))
+
+(defrule MAIN::next-item-of-the-set
+   ?c <- (cursor (step ?k) (phase done) (item ?i))
+   (plan-step (index ?k) (count ?n&:(< ?i ?n)))
+   =>
+   (advance-item ?c ?k pick (+ ?i 1)))
+
+(defrule MAIN::next-step
+   ?c <- (cursor (step ?k) (phase done) (item ?i))
+   (plan-step (index ?k) (count ?n&:(>= ?i ?n)))
+   =>
    (advance ?c (+ ?k 1) start))
 
 (defrule MAIN::finish

@@ -32,6 +32,7 @@ add_executable(asmplan_tests
   cad/cad_import_test.cpp
   kinematics/kinematics_test.cpp
   taskplan/joint_targets_test.cpp
+  taskplan/mounting_test.cpp
 )
 target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtest_main PkgConfig::HTTPLIB
                                             TKPrim TKBO ${ASMPLAN_OCCT_LIBRARIES})

@@ -166,6 +166,13 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
     std::set<int> shafts_with_nut;
     for (const ThreadedJoint& j : out.threaded) shafts_with_nut.insert(j.shaft);
     nlohmann::json parts_provenance = nlohmann::json::array();
+    // Mounting positions: each part's grasp point (the centre of its bounding box) from the
+    // base's, in the file's axes, which are the product's directions.
+    auto centre = [&](int k) {
+        const Box3 b = assembly.parts[static_cast<std::size_t>(k)].mesh.bounds();
+        return std::array<double, 3>{(b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2};
+    };
+    const std::array<double, 3> origin = centre(base);
     for (int k = 0; k < n; ++k) {
         const CadPart& c = assembly.parts[static_cast<std::size_t>(k)];
         const ShapeGuess& g = guesses[static_cast<std::size_t>(k)];
@@ -210,6 +217,8 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
             if (g.head_size_2) a.head_size_2 = g.head_size_2;
             if (g.diameter) a.specification = metric_size(*g.diameter);
         }
+        const std::array<double, 3> at = centre(k);
+        part.mounting = {{round_to(at[0] - origin[0], 0.001), round_to(at[1] - origin[1], 0.001), round_to(at[2] - origin[2], 0.001)}};
         product.parts.push_back(part);
         nlohmann::json derived = {
             {"id", k + 1}, {"instance", c.instance_path}, {"definition", c.product_name},
@@ -270,8 +279,10 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
             "directions: those along which a part goes in past the base and its predecessors",
             "attributes: mass from volume and density, shape class, sizes and fastener data guessed from the faces and names",
             fmt::format("base: {}", options.base_part.empty() ? "the part of largest volume" : "named by --base"),
-            fmt::format("subassemblies: the product tree, level '{}'", to_string(options.subassemblies))}},
-        {"gaps", {"stability: not derived from the geometry (all zero)"}},
+            fmt::format("subassemblies: the product tree, level '{}'", to_string(options.subassemblies)),
+            "mounting: each part's bounding-box centre from the base's, in the file's axes"}},
+        {"gaps", {"stability: not derived from the geometry (all zero)",
+                  "mounting: positions only; the part's orientation is not carried to the robot targets"}},
         {"product_tree", tree},
         {"threaded_joints", threaded},
         {"parts", parts_provenance},

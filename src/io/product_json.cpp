@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -232,7 +233,7 @@ public:
 
     Part part(const json& v, const std::string& path) const {
         if (!v.is_object()) fail(path, fmt::format("expected an object, got {}", kind(v)));
-        only_keys(v, path, {"id", "name", "type", "count", "base", "tools", "directions", "operation", "attributes"});
+        only_keys(v, path, {"id", "name", "type", "count", "base", "tools", "directions", "operation", "attributes", "mounting"});
         Part p;
         p.id = int_field(member(v, "id", path), path + ".id");
         p.name = v.contains("name") ? string_field(v["name"], path + ".name") : fmt::format("part {}", p.id);
@@ -257,7 +258,32 @@ public:
         }
         if (v.contains("operation")) p.operation = string_field(v["operation"], path + ".operation");
         if (v.contains("attributes")) p.attributes = attributes(v["attributes"], path + ".attributes");
+        if (v.contains("mounting")) p.mounting = mounting(v["mounting"], path + ".mounting", p.count);
         return p;
+    }
+
+    // One [x, y, z] per item of the part (mm, the assembly frame).
+    std::vector<std::array<double, 3>> mounting(const json& v, const std::string& path, int count) const {
+        if (!v.is_array()) fail(path, fmt::format("expected an array of [x, y, z] (one per item), got {}", kind(v)));
+        if (static_cast<long long>(v.size()) != count)
+            fail(path, fmt::format("gives {} positions for a part of count {} (one [x, y, z] per item)", v.size(), count));
+        std::vector<std::array<double, 3>> out;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            const std::string item = fmt::format("{}[{}]", path, k);
+            if (!v[k].is_array() || v[k].size() != 3) fail(item, fmt::format("expected [x, y, z] in mm, got {}", kind(v[k])));
+            std::array<double, 3> p{};
+            for (std::size_t c = 0; c < 3; ++c) {
+                const json& x = v[k][c];
+                const std::string field = fmt::format("{}[{}]", item, c);
+                if (!x.is_number()) fail(field, fmt::format("expected a number (mm), got {}", x.dump()));
+                const double value = x.get<double>();
+                if (!std::isfinite(value) || std::abs(value) > 1e5)
+                    fail(field, fmt::format("{} mm lies outside [-100000, 100000]", x.dump()));
+                p[c] = value;
+            }
+            out.push_back(p);
+        }
+        return out;
     }
 
     PartAttributes attributes(const json& v, const std::string& path) const {
@@ -525,6 +551,7 @@ json product_to_json(const Product& product) {
         jp["directions"] = dirs;
         jp["operation"] = p.operation;
         if (!p.attributes.empty()) jp["attributes"] = attributes_to_json(p.attributes);
+        if (!p.mounting.empty()) jp["mounting"] = p.mounting;
         parts.push_back(jp);
     }
     doc["parts"] = parts;

@@ -177,6 +177,19 @@ INSERT INTO resources_v5 (id, name, kind, type, max_opening, gripping_force, fin
 DROP TABLE resources;
 ALTER TABLE resources_v5 RENAME TO resources;
 )sql",
+    // 5 -> 6: where each item of a part is mounted (the assembly frame, mm).
+    R"sql(
+CREATE TABLE IF NOT EXISTS part_mounting (
+  product_id INTEGER NOT NULL,
+  part_no INTEGER NOT NULL,
+  item INTEGER NOT NULL CHECK (item >= 1),
+  x REAL NOT NULL,
+  y REAL NOT NULL,
+  z REAL NOT NULL,
+  PRIMARY KEY (product_id, part_no, item),
+  FOREIGN KEY (product_id, part_no) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
+);
+)sql",
 };
 
 std::string now_utc() {
@@ -326,6 +339,7 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
         "height, diameter, fastener_type, specification, head_type, head_size_1, head_size_2) VALUES "
         "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     Statement dir = db_.prepare("INSERT INTO part_directions (product_id, part_no, rank, direction) VALUES (?, ?, ?, ?)");
+    Statement mount = db_.prepare("INSERT INTO part_mounting (product_id, part_no, item, x, y, z) VALUES (?, ?, ?, ?, ?, ?)");
     Statement find_tool = db_.prepare("SELECT id FROM resources WHERE name = ?");
     Statement add_tool = db_.prepare("INSERT INTO resources (name, kind) VALUES (?, 'tool')");
     Statement tool = db_.prepare("INSERT INTO part_tools (product_id, part_no, rank, resource_id) VALUES (?, ?, ?, ?)");
@@ -340,6 +354,11 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
         wrote();
         for (std::size_t d = 0; d < p.directions.size(); ++d) {
             dir.bind(1, pid).bind(2, p.id).bind(3, static_cast<int>(d)).bind(4, std::string(to_string(p.directions[d]))).run();
+            wrote();
+        }
+        for (std::size_t item = 0; item < p.mounting.size(); ++item) {
+            const auto& at = p.mounting[item];
+            mount.bind(1, pid).bind(2, p.id).bind(3, static_cast<int>(item + 1)).bind(4, at[0]).bind(5, at[1]).bind(6, at[2]).run();
             wrote();
         }
         for (std::size_t r = 0; r < p.tools.size(); ++r) {
@@ -461,6 +480,11 @@ Product ProductStore::load_product(const std::string& name) {
         Statement s = db_.prepare("SELECT part_no, direction FROM part_directions WHERE product_id = ? ORDER BY part_no, rank");
         s.bind(1, pid);
         while (s.step()) part_at(s.integer(0)).directions.push_back(*parse_direction(s.text(1)));
+    }
+    {
+        Statement s = db_.prepare("SELECT part_no, x, y, z FROM part_mounting WHERE product_id = ? ORDER BY part_no, item");
+        s.bind(1, pid);
+        while (s.step()) part_at(s.integer(0)).mounting.push_back({s.real(1), s.real(2), s.real(3)});
     }
     {
         Statement s = db_.prepare(

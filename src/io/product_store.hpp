@@ -18,7 +18,7 @@
 
 namespace asmplan {
 
-inline constexpr int store_schema_version = 5;
+inline constexpr int store_schema_version = 6;
 inline constexpr int store_application_id = 0x41534D50;  // "ASMP"
 
 struct ProductSummary {

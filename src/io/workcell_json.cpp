@@ -135,6 +135,12 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
         c.tool_tcp[tool] = r.pose(pose, "tool_changer.tcp." + excerpt(tool));
     for (const auto& [tool, kg] : r.object(changer, "payload_kg", "tool_changer.").items())
         c.tool_payload_kg[tool] = number_field(kg, source, "tool_changer.payload_kg." + excerpt(tool), 0, 1000);
+    for (const auto& [tool, kind] : r.object(changer, "kinds", "tool_changer.").items()) {
+        const std::string field = "tool_changer.kinds." + excerpt(tool);
+        const std::string k = string_field(kind, source, field, 20);
+        if (k != "gripper" && k != "tool") r.fail(field, fmt::format("expected 'gripper' or 'tool', got '{}'", excerpt(k)));
+        c.tool_is_gripper[tool] = k == "gripper";
+    }
     for (const auto& [part, pose] : r.object(doc, "rack", "").items()) {
         if (part == "*") {
             c.rack_default = r.pose(pose, "rack.*");
@@ -199,6 +205,7 @@ json workcell_to_json(const Workcell& c) {
         j["tool_changer"]["tcp"] = tcp;
     }
     if (!c.tool_payload_kg.empty()) j["tool_changer"]["payload_kg"] = c.tool_payload_kg;
+    for (const auto& [tool, gripper] : c.tool_is_gripper) j["tool_changer"]["kinds"][tool] = gripper ? "gripper" : "tool";
     j["fixture"]["pulses_per_degree"] = c.station_pulses_per_degree;
     j["speeds"]["v_unit"] = c.v_unit;
     json rack = json::object();

@@ -5,6 +5,7 @@
 // Mishra and Deb 2017 Figure 7 and Lakshman and Yatindra 2017 Tables 1-2.
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -60,6 +61,10 @@ struct Part {
     std::vector<Direction> directions;
     std::string operation = "insert";  // operation type (insert, screw, rivet, press, ...)
     PartAttributes attributes;
+    // Where each item of the part is mounted: its grasp point in the assembly frame (x, y, z mm,
+    // the frame the fixture holds, the base's grasp point at its origin), one per item, so a
+    // bolt set of 4 has four. Empty: every item at the origin (the papers give no geometry).
+    std::vector<std::array<double, 3>> mounting;
 };
 
 // Song et al. 2014 section 2: axial subassemblies go in along the shaft axis directly; radial ones

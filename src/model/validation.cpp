@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <set>
 
@@ -180,6 +181,15 @@ ValidationReport validate(const Product& product) {
                                                     p.id, k + 1, n));
         if (p.count < 1 || p.count > max_part_count)
             report.error(field + ".count", fmt::format("count {} must lie in [1, {}]", p.count, max_part_count));
+        if (!p.mounting.empty() && static_cast<long long>(p.mounting.size()) != p.count)
+            report.error(field + ".mounting", fmt::format("gives {} positions for a part of count {} (one per item)",
+                                                          p.mounting.size(), p.count));
+        for (std::size_t m = 0; m < p.mounting.size(); ++m)
+            for (double c : p.mounting[m])
+                if (!std::isfinite(c) || std::abs(c) > 1e5) {
+                    report.error(fmt::format("{}.mounting[{}]", field, m), "a coordinate is not a number in [-100000, 100000] mm");
+                    break;
+                }
         if (p.base) ++bases;
         std::set<Direction> seen;
         for (std::size_t d = 0; d < p.directions.size(); ++d)

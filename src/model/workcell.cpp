@@ -1,5 +1,8 @@
 #include "model/workcell.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 namespace asmplan {
 
 const Pose* Workcell::rack_slot(int part) const {
@@ -12,6 +15,17 @@ const Pose* Workcell::tool_slot(const std::string& tool) const {
     const auto it = tool_slots.find(tool);
     if (it != tool_slots.end()) return &it->second;
     return tool_slot_default ? &*tool_slot_default : nullptr;
+}
+
+bool Workcell::is_gripper(const std::string& tool) const {
+    const auto it = tool_is_gripper.find(tool);
+    if (it != tool_is_gripper.end()) return it->second;
+    std::string lower(tool);
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (lower.find("gripper") != std::string::npos) return true;
+    for (const char* word : {"wrench", "spanner", "driver", "runner", "socket", "gun", "setter"})
+        if (lower.find(word) != std::string::npos) return false;
+    return true;
 }
 
 }  // namespace asmplan

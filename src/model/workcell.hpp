@@ -64,6 +64,10 @@ struct Workcell {
     // (kg), set on the controller when the tool is picked (URScript set_tcp, set_payload).
     std::map<std::string, Pose> tool_tcp;
     std::map<std::string, double> tool_payload_kg;
+    // Per tool: whether it holds parts by jaws or suction (a gripper, driven by the gripper
+    // routines) or is a tool that carries the part itself (a magnetic socket, a feeding rivet
+    // gun) and never opens or closes. A tool not listed is a gripper when its name says so.
+    std::map<std::string, bool> tool_is_gripper;
     // The positioner's pulses per degree of its axes (a controller parameter; asmplan cannot
     // know it, 100 is a placeholder the cell should replace), and the unit of MOVL's V=.
     double station_pulses_per_degree = 100;
@@ -74,6 +78,8 @@ struct Workcell {
     // The slot of a part or a tool, the default one when it has none of its own; null if neither.
     const Pose* rack_slot(int part) const;
     const Pose* tool_slot(const std::string& tool) const;
+    // tool_is_gripper, else from the name (any case): "gripper" is one, a tool word is not.
+    bool is_gripper(const std::string& tool) const;
 };
 
 }  // namespace asmplan

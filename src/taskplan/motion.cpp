@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "model/direction.hpp"
 #include "model/errors.hpp"
 #include "taskplan/joint_targets.hpp"
@@ -79,11 +81,49 @@ private:
             "{}: tool_changer.slots: no slot for tool '{}'{} (give it one, or a default slot \"*\")", cell_.source, tool,
             tool == "gripper" ? ", the gripper of the parts the product names no tool for" : ""));
     }
-    // Where the part meets the fixture, and where its straight approach starts. On a rotating
-    // fixture the positioner presents every direction upwards, so the robot always comes down.
+    // Where the task's item is mounted: the fixture holds the assembly frame's origin at
+    // cell.fixture, axes along the robot's when the positioner is at home; a rotating fixture
+    // turns the frame (and the item's offset) to present the task's direction upwards. The
+    // flange keeps the fixture's orientation: part orientations are not modelled.
+    Pose mounting_point(const Task& t) const {
+        Pose p = cell_.fixture;
+        const auto parts = plan_.mounting.find(t.part);
+        if (parts == plan_.mounting.end() || t.item < 1 || t.item > static_cast<int>(parts->second.size())) return p;
+        auto offset = parts->second[static_cast<std::size_t>(t.item - 1)];
+        if (cell_.rotating_fixture) {
+            double tilt = 0, roll = 0;
+            station_angles(t.direction, tilt, roll);
+            const double deg = std::acos(-1.0) / 180;
+            const double cr = std::cos(roll * deg), sr = std::sin(roll * deg);
+            const double ct = std::cos(tilt * deg), st = std::sin(tilt * deg);
+            // Rx(roll), then Ry(tilt): only one of them is not zero for any direction.
+            const double y = cr * offset[1] - sr * offset[2], z1 = sr * offset[1] + cr * offset[2];
+            offset = {ct * offset[0] + st * z1, y, -st * offset[0] + ct * z1};
+        }
+        p.x += offset[0];
+        p.y += offset[1];
+        p.z += offset[2];
+        return p;
+    }
+    // Where its straight approach starts. On a rotating fixture the positioner presents every
+    // direction upwards, so the robot always comes down.
     std::string approach_direction(const Task& t) const { return cell_.rotating_fixture ? "-z" : t.direction; }
     Pose approach_start(const Task& t) const {
-        return before_along(cell_.fixture, approach_direction(t), cell_.approach_mm);
+        return before_along(mounting_point(t), approach_direction(t), cell_.approach_mm);
+    }
+    // The gripper routines drive the jaws of the tool held: calling them with a wrench on the
+    // flange would switch another tool's valves.
+    void require_gripper(const Task& t) const {
+        if (!cell_.is_gripper(tool_))
+            throw ValidationError(fmt::format("{}: task {} '{}' of step {} calls the gripper while the robot holds '{}', "
+                                              "which is not a gripper (tool_changer.kinds)",
+                                              cell_.source, t.n, t.type, t.step, tool_.empty() ? "no tool" : tool_));
+    }
+    // A gripper goes back to the changer open, as every pick expects to find it.
+    void leave_gripper_open() {
+        if (!gripper_closed_) return;
+        call(routine::open_gripper);
+        gripper_closed_ = false;
     }
     // A radial part comes onto the approach line (the shell's axis) from approach_mm beside it,
     // on the side it enters from. The positioner turns a shell product about x only (its
@@ -109,6 +149,7 @@ public:
         comment(fmt::format("Tool change: return '{}', take '{}'", t.from, t.tool));
         const Pose& old_slot = tool_slot(t.from);
         const Pose& new_slot = tool_slot(t.tool);
+        leave_gripper_open();
         joint(above(old_slot, cell_.approach_mm));
         linear(old_slot, cell_.v_insert_mm_s);
         call(routine::release_tool);
@@ -147,9 +188,11 @@ public:
         joint(above(slot(t.part), cell_.approach_mm));
     }
 
-    void task_open_gripper(const Task&) {
+    void task_open_gripper(const Task& t) {
+        require_gripper(t);
         comment("Open the robot gripper by function 'OPEN_GRIPPER'");
         call(routine::open_gripper);
+        gripper_closed_ = false;
     }
 
     void task_approach(const Task& t) {
@@ -157,9 +200,11 @@ public:
         linear(slot(t.part), cell_.v_mm_s);
     }
 
-    void task_close_gripper(const Task&) {
+    void task_close_gripper(const Task& t) {
+        require_gripper(t);
         comment("Close robot gripper by function 'CLOSE_GRIPPER'");
         call(routine::close_gripper);
+        gripper_closed_ = true;
     }
 
     void task_lift(const Task& t) {
@@ -192,8 +237,8 @@ public:
         call(routine::open_fixture);
     }
 
-    void task_place(const Task&) {
-        linear(cell_.fixture, cell_.v_mm_s);
+    void task_place(const Task& t) {
+        linear(mounting_point(t), cell_.v_mm_s);
     }
 
     void task_close_fixture(const Task&) {
@@ -202,17 +247,20 @@ public:
     }
 
     void task_insert(const Task& t) {
-        comment(fmt::format("Insert component {} linearly along {}", t.part, t.direction));
-        linear(cell_.fixture, cell_.v_insert_mm_s);
+        comment(t.item > 0 ? fmt::format("Insert component {} item {} linearly along {}", t.part, t.item, t.direction)
+                           : fmt::format("Insert component {} linearly along {}", t.part, t.direction));
+        linear(mounting_point(t), cell_.v_insert_mm_s);
     }
 
     void task_fasten(const Task& t) {
-        comment(fmt::format("Fasten component {} ({} times)", t.part, t.repeat));
+        comment(t.repeat > 1 ? fmt::format("Fasten component {} ({} times)", t.part, t.repeat)
+                             : fmt::format("Fasten component {}", t.part));
         for (int k = 0; k < t.repeat; ++k) call(routine::fasten);  // its job dwells screw_s
     }
 
     void task_rivet(const Task& t) {
-        comment(fmt::format("Set rivet component {} ({} times)", t.part, t.repeat));
+        comment(t.repeat > 1 ? fmt::format("Set rivet component {} ({} times)", t.part, t.repeat)
+                             : fmt::format("Set rivet component {}", t.part));
         for (int k = 0; k < t.repeat; ++k) call(routine::rivet);  // its job dwells rivet_s
     }
 
@@ -221,8 +269,10 @@ public:
         timer(cell_.press_s);
     }
 
-    void task_release(const Task&) {
+    void task_release(const Task& t) {
+        require_gripper(t);
         call(routine::open_gripper);
+        gripper_closed_ = false;
     }
 
     void task_retreat(const Task& t) {
@@ -238,6 +288,7 @@ private:
     std::string task_;
     int task_n_ = 0;
     std::string tool_;  // held since its TOOLPICK
+    bool gripper_closed_ = false;
 };
 
 // One row per task type the task-planning rules may emit (rules/task-planning.clp; the test

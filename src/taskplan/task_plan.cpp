@@ -49,18 +49,20 @@ TaskPlan plan_tasks(const Problem& pb, const std::vector<int>& sequence, const M
         const bool radial = pb.is_shell() && pb.shell_role[index] == ShellRole::Radial;
         engine.assert_fact(fmt::format(
             "(plan-step (index {}) (part {}) (name {}) (kind {}) (base {}) (tool {}) (direction {}) (operation {}) (count {}) "
-            "(via {}))",
+            "(holder {}) (via {}))",
             k + 1, part.id, ClipsEngine::quote(part.name), part.type == PartType::Fastener ? "fastener" : "functional",
             part.base || k == 0 ? "yes" : "no", ClipsEngine::quote(tools[k]), to_string(m.steps[k].direction),
-            operation_symbol(part.operation), part.count,
+            operation_symbol(part.operation), part.count, cell.is_gripper(tools[k]) ? "gripper" : "tool",
             radial ? std::string(to_string(pb.product->shell->radial_direction)) : std::string("none")));
     }
     engine.run();
     TaskPlan plan;
     plan.product = pb.product->name;
     plan.sequence = ids_from_sequence(sequence);
+    for (const Part& part : pb.product->parts)
+        if (!part.mounting.empty()) plan.mounting[part.id] = part.mounting;
     for (const auto& f :
-         engine.facts("task", {"n", "step", "type", "part", "target", "tool", "from", "direction", "via", "repeat"})) {
+         engine.facts("task", {"n", "step", "type", "part", "target", "tool", "from", "direction", "via", "repeat", "item"})) {
         Task t;
         t.n = static_cast<int>(f.at("n").number);
         t.step = static_cast<int>(f.at("step").number);
@@ -72,6 +74,7 @@ TaskPlan plan_tasks(const Problem& pb, const std::vector<int>& sequence, const M
         t.direction = f.at("direction").text == "none" ? "" : f.at("direction").text;
         t.via = f.at("via").text == "none" ? "" : f.at("via").text;
         t.repeat = static_cast<int>(f.at("repeat").number);
+        t.item = static_cast<int>(f.at("item").number);
         plan.tasks.push_back(std::move(t));
     }
     std::sort(plan.tasks.begin(), plan.tasks.end(), [](const Task& a, const Task& b) { return a.n < b.n; });
@@ -92,6 +95,7 @@ nlohmann::json task_plan_to_json(const TaskPlan& plan) {
         if (!t.direction.empty()) j["direction"] = t.direction;
         if (!t.via.empty()) j["via"] = t.via;
         if (t.repeat != 1) j["repeat"] = t.repeat;
+        if (t.item) j["item"] = t.item;
         tasks.push_back(j);
     }
     return {{"product", plan.product}, {"sequence", plan.sequence}, {"tasks", tasks}};
@@ -107,6 +111,7 @@ std::string task_plan_table(const TaskPlan& plan) {
         else if (task.type == "enter-radially" || task.type == "leave-radially") detail = "along " + task.via;
         else if (!task.direction.empty()) detail = "along " + task.direction;
         if (task.repeat > 1) detail += fmt::format(" x{}", task.repeat);
+        if (task.item) detail += fmt::format("{}item {}", detail.empty() ? "" : ", ", task.item);
         t.add({std::to_string(task.n), std::to_string(task.step), task.type, task.part ? std::to_string(task.part) : "",
                task.target, detail});
     }

@@ -2,6 +2,8 @@
 // evaluated sequence (Mishra and Deb 2017 section 2.3).
 #pragma once
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,13 +24,17 @@ struct Task {
     std::string from;       // the tool taken off, or the previous direction
     std::string direction;  // assembly direction, for motions along it
     std::string via;        // a radial part's move along X before its direction (Song et al. 2014 ±YRa)
-    int repeat = 1;         // fastening count (a bolt set of 4: 4)
+    int repeat = 1;         // how many times the task is done in place
+    int item = 0;           // which item of the part (1..count) a pick, insert or fasten handles; 0: none
 };
 
 struct TaskPlan {
     std::string product;
     std::vector<int> sequence;  // 1-based ids
     std::vector<Task> tasks;
+    // Where each item of a part is mounted, from the product (Part::mounting); a part not
+    // listed sits at the assembly origin.
+    std::map<int, std::vector<std::array<double, 3>>> mounting;
     int count(const std::string& type) const;
 };
 

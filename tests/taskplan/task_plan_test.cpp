@@ -41,7 +41,7 @@ const std::vector<std::string> bundled{"motor_drive",       "punching_machine", 
 TEST(TaskPlan, TheRulesEmitExactlyTheTaskTypesOfTheMotionTable) {
     const std::string rules = read_text_file(default_rules_dir() + "/task-planning.clp");
     std::set<std::string> emitted;
-    const std::regex emit(R"(\((?:emit|emit-via) \S+ ([a-z][a-z-]*) )");
+    const std::regex emit(R"(\((?:emit|emit-via|emit-item) \S+ ([a-z][a-z-]*) )");
     for (auto it = std::sregex_iterator(rules.begin(), rules.end(), emit); it != std::sregex_iterator(); ++it)
         emitted.insert((*it)[1]);
     const std::vector<std::string> table = task_types();
@@ -88,11 +88,20 @@ TEST(TaskPlan, FastenersAreFastenedOncePerItem) {
     Fixture f("fourteen_component");
     const std::vector<int> seq = sequence_from_ids(f.pb, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14});
     const TaskPlan plan = plan_tasks(f.pb, seq, evaluate(f.pb, seq, true), f.cell);
-    int bolt_set_1 = 0;
-    for (const Task& t : plan.tasks)
-        if (t.type == "fasten" && t.part == 10) bolt_set_1 = t.repeat;
-    EXPECT_EQ(bolt_set_1, 4);  // Fig. 1: bolt set 1 has 4 bolts
-    EXPECT_EQ(plan.count("fasten"), 5);  // screws 1-3 and the two bolt sets
+    // Each bolt of a set is picked, inserted and fastened on its own, items 1..count in order.
+    std::vector<int> bolt_set_1_items, bolt_set_1_picks;
+    for (const Task& t : plan.tasks) {
+        if (t.part != 10) continue;
+        if (t.type == "fasten") {
+            bolt_set_1_items.push_back(t.item);
+            EXPECT_EQ(t.repeat, 1);
+        }
+        if (t.type == "lift") bolt_set_1_picks.push_back(t.item);
+    }
+    EXPECT_EQ(bolt_set_1_items, (std::vector<int>{1, 2, 3, 4}));  // Fig. 1: bolt set 1 has 4 bolts
+    EXPECT_EQ(bolt_set_1_picks, (std::vector<int>{1, 2, 3, 4}));
+    EXPECT_EQ(plan.count("fasten"), 3 + 4 + 3);  // screws 1-3 and the bolts of the two sets
+    EXPECT_EQ(plan.count("insert"), 13 - 2 + 4 + 3);  // every item but the base's
     EXPECT_EQ(plan.count("press"), 2);   // the bearings
     EXPECT_EQ(plan.count("open-fixture"), 1);  // only the base is clamped
 }
