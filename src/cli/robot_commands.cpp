@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "constraints/shell.hpp"
@@ -61,12 +62,28 @@ int taskplan(const TaskplanArgs& a, std::ostream& out) {
     return exit_ok;
 }
 
+// The checker of the file's dialect, by its extension.
+int check_program(const std::string& path, std::ostream& out) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext == ".JBI" || ext == ".jbi") {
+        const std::vector<JbiJob> jobs = read_jbi_job_set(path);
+        for (std::size_t k = 0; k < jobs.size(); ++k) {
+            const JbiJob& job = jobs[k];
+            const std::string file =
+                k == 0 ? path : (std::filesystem::path(path).parent_path() / (job.name + ".JBI")).string();
+            const std::set<std::string> called(job.calls.begin(), job.calls.end());
+            out << fmt::format("{}: ok: job {}, {} robot and {} station positions, {} instructions, calls {}\n", file, job.name,
+                               job.robot_positions, job.station_positions, job.instructions.size(),
+                               called.empty() ? std::string("none") : fmt::format("{}", fmt::join(called, ",")));
+        }
+        return exit_ok;
+    }
+    throw UsageError(fmt::format("{}: --check reads INFORM jobs (.JBI); '{}' is not one", path, ext));
+}
+
 int program(const ProgramArgs& a, std::ostream& out) {
     if (!a.check.empty()) {
-        const JbiJob job = read_jbi_file(a.check);
-        out << fmt::format("{}: ok: job {}, {} robot and {} station positions, {} instructions, calls {}\n", a.check, job.name,
-                           job.robot_positions, job.station_positions, job.instructions.size(), fmt::join(job.calls, ","));
-        return exit_ok;
+        return check_program(a.check, out);
     }
     const CheckedProduct loaded = load(a.source);
     const Problem& pb = loaded.problem;

@@ -3,7 +3,8 @@
 // The main job holds one Cartesian position variable per move, numbered C00000, C00001, ...
 // without gaps (///POSTYPE ROBOT, ///RECTAN), MOVJ with VJ= (% of joint speed) and MOVL with V=
 // (mm/s), CALL JOB: for the gripper, fixture, tool-changer and fastening routines (each written
-// as its own job of DOUT and TIMER instructions), TIMER for fastening dwells, and the comments
+// as its own job of DOUT and TIMER instructions, named after the main job so that every
+// product's routines are its own), TIMER for fastening dwells, and the comments
 // of Figure 9, wrapped to the controller's 32 characters and reduced to printable ASCII (text
 // from the product or the workcell never reaches a program as anything but comment text). A
 // rotating fixture is a second control group (///GROUP2 ST1): every move then moves both groups
@@ -69,10 +70,10 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
         throw ValidationError(fmt::format("job name '{}' is not a valid INFORM job name (A-Z, 0-9, _, at most 8)", name));
     check_job_date(date, "the job date (--date)");
     for (const char* routine_name : routine::all)
-        if (name == routine_name)
-            throw ValidationError(fmt::format("product '{}': its main job {} would have the name of the routine job {}.JBI of the "
-                                              "same set; rename the product",
-                                              printable_ascii(program.name), name, routine_name));
+        if (name == routine_job_name(name, routine_name))
+            throw ValidationError(fmt::format("product '{}': its main job {} would have the name of its routine job {}.JBI; "
+                                              "rename the product",
+                                              printable_ascii(program.name), name, routine_job_name(name, routine_name)));
     // Tool file numbers: the cell's, else the next free one in the order of first use.
     std::map<std::string, int> tool_number = cell.tool_numbers;
     std::set<int> taken;
@@ -135,7 +136,7 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
                 break;
             }
             case Motion::Kind::Call:
-                body.push_back(std::string("CALL JOB:") + m.text);
+                body.push_back("CALL JOB:" + routine_job_name(name, m.text));
                 called.insert(m.text);
                 break;
             case Motion::Kind::Timer: body.push_back(timer(m.seconds)); break;
@@ -180,7 +181,9 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
     std::vector<ProgramFile> files{{name + ".JBI", text}};
     auto out = [&](int signal, bool on) { return fmt::format("DOUT OT#({}) {}", signal, on ? "ON" : "OFF"); };
     const std::map<std::string, std::vector<std::string>> routines{
-        {routine::init, {out(cell.gripper_open_signal, false), out(cell.gripper_close_signal, false)}},
+        // A part starts with the process tools' drives off; the gripper's valves are left alone,
+        // as the tool on the flange may not be a gripper.
+        {routine::init, {out(cell.fasten_signal, false), out(cell.rivet_signal, false)}},
         {routine::open_gripper, {out(cell.gripper_close_signal, false), out(cell.gripper_open_signal, true), timer(cell.gripper_s)}},
         {routine::close_gripper, {out(cell.gripper_open_signal, false), out(cell.gripper_close_signal, true), timer(cell.gripper_s)}},
         {routine::open_fixture, {out(cell.fixture_close_signal, false), out(cell.fixture_open_signal, true), timer(cell.fixture_s)}},
@@ -190,7 +193,10 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
         {routine::fasten, {out(cell.fasten_signal, true), timer(cell.screw_s), out(cell.fasten_signal, false)}},
         {routine::rivet, {out(cell.rivet_signal, true), timer(cell.rivet_s), out(cell.rivet_signal, false)}},
     };
-    for (const auto& job : called) files.push_back({job + ".JBI", routine_job(job, date, routines.at(job))});
+    for (const auto& job : called) {
+        const std::string job_name = routine_job_name(name, job);
+        files.push_back({job_name + ".JBI", routine_job(job_name, date, routines.at(job))});
+    }
     return files;
 }
 

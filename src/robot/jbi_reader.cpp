@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+#include <functional>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -236,5 +239,36 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
 }
 
 JbiJob read_jbi_file(const std::string& path) { return read_jbi(read_text_file(path), path); }
+
+std::vector<JbiJob> read_jbi_job_set(const std::string& path) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(path).parent_path();
+    std::vector<JbiJob> jobs;
+    std::map<std::string, int> state;  // 1: being read (its calls not done), 2: done
+    std::function<void(const std::string&, const std::string&)> visit = [&](const std::string& file, const std::string& caller) {
+        std::error_code ec;
+        if (!caller.empty() && !fs::is_regular_file(file, ec))
+            throw ValidationError(fmt::format("{}: calls job {} but {} is not beside it", caller,
+                                              fs::path(file).stem().string(), file));
+        JbiJob job = read_jbi_file(file);
+        const std::string stem = fs::path(file).stem().string();
+        if (job.name != stem)
+            throw ValidationError(fmt::format("{}: //NAME {} differs from the file's name {}: the controller loads a "
+                                              "job by its name", file, job.name, stem));
+        state[job.name] = 1;
+        const std::vector<std::string> calls = job.calls;
+        jobs.push_back(std::move(job));
+        for (const std::string& called : calls) {
+            const auto it = state.find(called);
+            if (it != state.end() && it->second == 1)
+                throw ValidationError(fmt::format("{}: calls job {}, which is still running: a call cycle", file, called));
+            if (it != state.end()) continue;
+            visit((dir / (called + ".JBI")).string(), file);
+        }
+        state[stem] = 2;
+    };
+    visit(path, "");
+    return jobs;
+}
 
 }  // namespace asmplan

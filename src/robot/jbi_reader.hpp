@@ -38,4 +38,9 @@ struct JbiJob {
 JbiJob read_jbi(const std::string& text, const std::string& source);
 JbiJob read_jbi_file(const std::string& path);
 
+// A job and every job it calls, read from the files beside it (NAME.JBI): each must exist and
+// be valid, be named as its file, and be loaded once even when called from several jobs; a
+// call cycle is refused. Throws ValidationError naming the file.
+std::vector<JbiJob> read_jbi_job_set(const std::string& path);
+
 }  // namespace asmplan

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <map>
 #include <regex>
 
 #include "model/errors.hpp"
@@ -50,6 +51,22 @@ std::string job_name_for(const std::string& product) {
     }
     while (!name.empty() && name.back() == '_') name.pop_back();
     return name;
+}
+
+std::string routine_job_name(const std::string& main_job, const std::string& routine) {
+    static const std::map<std::string, std::string> codes{
+        {routine::init, "INI"},         {routine::open_gripper, "OGR"}, {routine::close_gripper, "CGR"},
+        {routine::open_fixture, "OFX"}, {routine::close_fixture, "CFX"}, {routine::pick_tool, "TPK"},
+        {routine::release_tool, "TRL"}, {routine::fasten, "FST"},       {routine::rivet, "RVT"}};
+    const auto code = codes.find(routine);
+    if (code == codes.end()) throw ValidationError(fmt::format("no job code for routine '{}'", routine));
+    std::string prefix = main_job;
+    if (prefix.size() > 5) {
+        std::uint32_t hash = 2166136261u;  // FNV-1a
+        for (unsigned char c : main_job) hash = (hash ^ c) * 16777619u;
+        prefix = prefix.substr(0, 3) + fmt::format("{:02X}", (hash ^ (hash >> 8) ^ (hash >> 16) ^ (hash >> 24)) & 0xffu);
+    }
+    return prefix + code->second;
 }
 
 }  // namespace asmplan

@@ -36,5 +36,10 @@ std::unique_ptr<ProgramWriter> make_program_writer(const std::string& dialect);
 bool valid_job_name(const std::string& name);
 // The main job name for a product: "punching_machine" -> "PUNCHING".
 std::string job_name_for(const std::string& product);
+// The job of a routine (motion.hpp's routine::) in the job set of main job `main_job`: unique
+// to the product, so the routines of two products loaded on one controller never overwrite
+// each other: "PUNCHING", OPENGRP -> "PUN1FOGR" (3 letters of the main job, 2 hex digits of its
+// hash, a 3-letter routine code; a main job of at most 5 characters is used whole).
+std::string routine_job_name(const std::string& main_job, const std::string& routine);
 
 }  // namespace asmplan

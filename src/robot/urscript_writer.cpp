@@ -88,7 +88,7 @@ std::vector<ProgramFile> UrScriptWriter::write(const MotionProgram& program, con
     pulse("openfix", fixture_open, fixture_close, cell.fixture_s);
     pulse("closefix", fixture_close, fixture_open, cell.fixture_s);
     s += fmt::format("  def init():\n    set_standard_digital_out({}, False)\n    set_standard_digital_out({}, False)\n  end\n",
-                     gripper_open, gripper_close);
+                     fasten_out, rivet_out);
     s += fmt::format("  def toolpick():\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n", tool_lock, cell.tool_lock_s);
     s += fmt::format("  def toolrel():\n    set_standard_digital_out({}, False)\n    sleep({:.2f})\n  end\n", tool_lock, cell.tool_lock_s);
     s += fmt::format("  def fasten():\n    set_standard_digital_out({0}, True)\n    sleep({1:.2f})\n    set_standard_digital_out({0}, False)\n  end\n",

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -20,6 +21,7 @@
 #include "io/file.hpp"
 #include "io/sqlite.hpp"
 #include "model/errors.hpp"
+#include "robot/program_writer.hpp"
 #include "../support/paths.hpp"
 
 namespace asmplan {
@@ -108,7 +110,7 @@ TEST(Hardening, NamesWithLineBreaksStayInsideComments) {
                 // The names may be quoted in comments, as text; no other line may carry them.
                 const std::size_t first = line.find_first_not_of(' ');
                 if (first != std::string::npos && (line[first] == '\'' || line[first] == '#')) continue;
-                EXPECT_EQ(line.find("DOUT OT#(7)"), std::string::npos) << e.path() << ": " << line;
+                EXPECT_EQ(line.find("DOUT OT#(7) ON"), std::string::npos) << e.path() << ": " << line;
                 EXPECT_NE(line, "CALL JOB:EVIL");
                 EXPECT_NE(line.rfind("def evil", 0), 0u) << e.path() << ": " << line;
             }
@@ -155,13 +157,24 @@ TEST(Hardening, CheckRefusesWhatTheWriterNeverWrites) {
 
 TEST(Hardening, JobNamesAreUniqueInASet) {
     Scratch dir;
+    // Products named like routines, written into one folder: every product's routines are its
+    // own jobs, so no file of one set replaces a file of another.
+    std::size_t written = 0;
     for (const std::string name : {"init", "opengrp", "toolpick", "closefix"}) {
         json product = json::parse(file_text(testing::product_path("motor_drive")));
         product["name"] = name;
         const std::string path = dir.write(name + ".json", product.dump());
+        const std::string out = dir.path("routines");
         const CliResult r = run({"program", path, "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--workcell",
-                                 std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json", "--out", dir.path("jobs_" + name)});
-        expect_bad_input(r, {"routine job"});
+                                 std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json", "--out", out, "--json"});
+        ASSERT_EQ(r.code, exit_ok) << r.err;
+        std::size_t files = 0;
+        for (const auto& e : fs::directory_iterator(out)) files += e.is_regular_file();
+        EXPECT_GT(files, written + 2) << name;
+        written = files;
+        const std::string main_job = dir.path("routines") + "/" + job_name_for(name) + ".JBI";
+        const CliResult check = run({"program", "--check", main_job});
+        EXPECT_EQ(check.code, exit_ok) << check.err;
     }
     // Names that agree in their first eight characters get different main jobs.
     std::set<std::string> mains;
@@ -174,12 +187,31 @@ TEST(Hardening, JobNamesAreUniqueInASet) {
                        std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json", "--out", out, "--date", "2026/01/01 00:00"}).code,
                   exit_ok);
     }
-    std::size_t main_jobs = 0;
-    for (const auto& e : fs::directory_iterator(dir.path("shared"))) {
-        const std::string name = e.path().filename().string();
-        if (name.rfind("CNT", 0) == 0) ++main_jobs;
+    EXPECT_NE(job_name_for("cnt100000"), job_name_for("cnt1000000"));
+    for (const std::string name : {"cnt100000", "cnt1000000"}) {
+        const CliResult check = run({"program", "--check", dir.path("shared") + "/" + job_name_for(name) + ".JBI"});
+        EXPECT_EQ(check.code, exit_ok) << check.err;
     }
-    EXPECT_EQ(main_jobs, 2u);
+}
+
+TEST(Hardening, CheckReadsTheWholeJobSet) {
+    Scratch dir;
+    const std::string jobs = dir.path("jobs");
+    ASSERT_EQ(run({"program", testing::product_path("motor_drive"), "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--out", jobs,
+                   "--date", "2026/01/01 00:00"}).code,
+              exit_ok);
+    std::size_t files = 0;
+    for (const auto& e : fs::directory_iterator(jobs)) files += e.path().extension() == ".JBI";
+    const CliResult all = run({"program", "--check", jobs + "/MOTOR.JBI"});
+    ASSERT_EQ(all.code, exit_ok) << all.err;
+    EXPECT_EQ(static_cast<std::size_t>(std::count(all.out.begin(), all.out.end(), '\n')), files) << all.out;
+    // A called job that is missing, or a job not named as its file, is an error naming it.
+    const std::string fasten = routine_job_name("MOTOR", routine::close_gripper);
+    fs::rename(jobs + "/" + fasten + ".JBI", dir.path(fasten + ".JBI"));
+    expect_bad_input(run({"program", "--check", jobs + "/MOTOR.JBI"}), {"calls job " + fasten, "is not beside it"});
+    fs::rename(dir.path(fasten + ".JBI"), jobs + "/" + fasten + ".JBI");
+    fs::copy_file(jobs + "/MOTOR.JBI", jobs + "/OTHER.JBI");
+    expect_bad_input(run({"program", "--check", jobs + "/OTHER.JBI"}), {"//NAME MOTOR differs from the file's name OTHER"});
 }
 
 // --- 3. crashes in the JSON readers ---------------------------------------------------------
@@ -358,13 +390,15 @@ TEST(Hardening, AJobSetIsWrittenWholeOrNotAtAll) {
     // nothing of the set is written, the other files stay as they were.
     const std::string existing = dir.path("existing");
     fs::create_directories(existing);
-    std::ofstream(existing + "/OPENGRP.JBI") << "old";
-    fs::create_symlink(dir.write("elsewhere", "x"), existing + "/INIT.JBI");
+    const std::string open_gripper = routine_job_name("MOTOR", routine::open_gripper) + ".JBI";
+    const std::string init = routine_job_name("MOTOR", routine::init) + ".JBI";
+    std::ofstream(existing + "/" + open_gripper) << "old";
+    fs::create_symlink(dir.write("elsewhere", "x"), existing + "/" + init);
     const CliResult r = run({"program", testing::product_path("motor_drive"), "--sequence", "1,2,3,5,7,8,11,4,9,12,6,10", "--out", existing,
                        "--date", "2026/01/01 00:00"});
-    expect_bad_input(r, {"INIT.JBI", "symbolic link"});
-    EXPECT_EQ(file_text(existing + "/OPENGRP.JBI"), "old");
-    EXPECT_FALSE(fs::exists(existing + "/MOTOR_DR.JBI"));
+    expect_bad_input(r, {init, "symbolic link"});
+    EXPECT_EQ(file_text(existing + "/" + open_gripper), "old");
+    EXPECT_FALSE(fs::exists(existing + "/MOTOR.JBI"));
     std::size_t entries = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(existing)) ++entries;
     EXPECT_EQ(entries, 2u) << "temporary files were left behind";

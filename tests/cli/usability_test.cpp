@@ -10,6 +10,7 @@
 
 #include "cli/cli.hpp"
 #include "io/references_json.hpp"
+#include "robot/program_writer.hpp"
 #include "../support/cli_run.hpp"
 #include "../support/paths.hpp"
 
@@ -118,11 +119,12 @@ TEST(Usability, ProcessSignalsAreFieldsAndNeverShared) {
     const std::string path = dir.write("cell.json", cell.dump());
     testing::CliResult r = run({"plan", testing::product_path("punching_machine"), "--workcell", path, "--out", dir.path("jobs")});
     ASSERT_EQ(r.code, exit_ok) << r.err;
-    EXPECT_NE(testing::file_text(dir.path("jobs/RIVET.JBI")).find("DOUT OT#(12) ON"), std::string::npos);
+    const std::string rivet_job = routine_job_name("PUNCHING", routine::rivet) + ".JBI";
+    EXPECT_NE(testing::file_text(dir.path("jobs/" + rivet_job)).find("DOUT OT#(12) ON"), std::string::npos);
     // Left out, they follow the tool lock as before (lock 5: fasten 6, rivet 7).
     r = run({"plan", testing::product_path("punching_machine"), "--out", dir.path("jobs2")});
     ASSERT_EQ(r.code, exit_ok) << r.err;
-    EXPECT_NE(testing::file_text(dir.path("jobs2/RIVET.JBI")).find("DOUT OT#(7) ON"), std::string::npos);
+    EXPECT_NE(testing::file_text(dir.path("jobs2/" + rivet_job)).find("DOUT OT#(7) ON"), std::string::npos);
     cell["process"]["rivet_signal"] = 1;
     const std::string clash = dir.write("clash.json", cell.dump());
     r = run({"plan", testing::product_path("punching_machine"), "--workcell", clash});

@@ -57,13 +57,17 @@ TEST(Inform, TheFirstPartFollowsFigure9) {
     const JbiJob job = read_jbi(p.files.front().content, p.files.front().name);
     EXPECT_EQ(job.name, "FOURTEEN");
     const std::vector<std::string> ops = job.operations();
-    const auto init = std::find(ops.begin(), ops.end(), "CALL JOB:INIT");
+    // The routines are the product's own jobs: 3 letters of its main job, 2 hex digits, a code.
+    auto call = [](const char* routine) { return "CALL JOB:" + routine_job_name("FOURTEEN", routine); };
+    EXPECT_EQ(call(routine::open_gripper).size(), std::string("CALL JOB:").size() + 8);
+    EXPECT_EQ(call(routine::open_gripper).rfind("CALL JOB:FOU", 0), 0u);
+    const auto init = std::find(ops.begin(), ops.end(), call(routine::init));
     ASSERT_NE(init, ops.end());
     // Figure 9: init, safe point, above part, open gripper, linear approach, close, lift,
     // above fixture, open fixture, place, close fixture, release, retreat.
-    const std::vector<std::string> figure9{"CALL JOB:INIT", "MOVJ", "MOVJ", "CALL JOB:OPENGRP", "MOVL", "CALL JOB:CLOSEGRP",
-                                           "MOVL", "MOVJ", "CALL JOB:OPENFIX", "MOVL", "CALL JOB:CLOSEFIX", "CALL JOB:OPENGRP",
-                                           "MOVL"};
+    const std::vector<std::string> figure9{call(routine::init), "MOVJ", "MOVJ", call(routine::open_gripper), "MOVL",
+                                           call(routine::close_gripper), "MOVL", "MOVJ", call(routine::open_fixture), "MOVL",
+                                           call(routine::close_fixture), call(routine::open_gripper), "MOVL"};
     ASSERT_GE(static_cast<std::size_t>(ops.end() - init), figure9.size());
     for (std::size_t k = 0; k < figure9.size(); ++k)
         EXPECT_EQ((init + static_cast<long>(k))->rfind(figure9[k], 0), 0u) << "instruction " << k << ": " << *(init + static_cast<long>(k));
@@ -116,8 +120,8 @@ TEST(Inform, TheReaderAcceptsEveryGeneratedJob) {
 TEST(Inform, ToolChangesInTheJobMatchTheSequence) {
     const Program p("punching_machine");
     const JbiJob main = read_jbi(p.files.front().content, "main");
-    const auto releases = std::count(main.calls.begin(), main.calls.end(), "TOOLREL");
-    const auto picks = std::count(main.calls.begin(), main.calls.end(), "TOOLPICK");
+    const auto releases = std::count(main.calls.begin(), main.calls.end(), routine_job_name("PUNCHING", routine::release_tool));
+    const auto picks = std::count(main.calls.begin(), main.calls.end(), routine_job_name("PUNCHING", routine::pick_tool));
     EXPECT_EQ(releases, 6);  // the optimum's 6 tool changes
     EXPECT_EQ(picks, 7);     // and the first tool
     // Its 3 direction changes are 3 station moves, each pairing with a robot position.
