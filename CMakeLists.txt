@@ -98,6 +98,8 @@ add_library(asmplan_lib STATIC
   src/robot/program_writer.cpp
   src/robot/inform_writer.cpp
   src/robot/urscript_writer.cpp
+  src/robot/krl_writer.cpp
+  src/robot/krl_reader.cpp
   src/robot/jbi_reader.cpp
   src/report/graphviz.cpp
   src/report/precedence_graph.cpp

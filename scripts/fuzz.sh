@@ -26,10 +26,12 @@ rm -rf "$out" && mkdir -p "$out"
 "$asmplan" plan data/products/motor_drive.json --json --date "2026/01/01 00:00" > "$out/plan.json"
 "$asmplan" compare data/products/punching_machine.json --algos cs,ga --runs 2 --max-evaluations 300 --history --json > "$out/compare.json"
 "$asmplan" program data/products/punching_machine.json --plan "$out/solve.json" --out "$out/jobs" --date "2026/01/01 00:00" > /dev/null
+"$asmplan" program data/products/punching_machine.json --plan "$out/solve.json" --dialect krl --out "$out/krl" --date "2026/01/01 00:00" > /dev/null
 "$asmplan" relations data/products/rocker_arm.json > "$out/figure4.txt"
 seed_into plan "$out/solve.json" "$out/plan.json"
 seed_into compare "$out/compare.json"
 seed_into jbi "$out"/jobs/*.JBI
+seed_into krl "$out"/krl/*.src
 seed_into relation_matrix "$out/figure4.txt"
 
 status=0

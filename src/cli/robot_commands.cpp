@@ -15,6 +15,7 @@
 #include "io/result_json.hpp"
 #include "model/errors.hpp"
 #include "robot/jbi_reader.hpp"
+#include "robot/krl_reader.hpp"
 
 namespace asmplan::cli {
 
@@ -78,7 +79,15 @@ int check_program(const std::string& path, std::ostream& out) {
         }
         return exit_ok;
     }
-    throw UsageError(fmt::format("{}: --check reads INFORM jobs (.JBI); '{}' is not one", path, ext));
+    if (ext == ".src" || ext == ".SRC") {
+        const KrlModule module = read_krl_file(path);
+        out << fmt::format("{}: ok: module {}, {} PTP and {} LIN, {} external axes, tools {}, subprograms {}\n", path, module.name,
+                           module.ptp, module.lin, module.external_axes,
+                           module.tools.empty() ? std::string("none") : fmt::format("{}", fmt::join(module.tools, ",")),
+                           module.subprograms.empty() ? std::string("none") : fmt::format("{}", fmt::join(module.subprograms, ",")));
+        return exit_ok;
+    }
+    throw UsageError(fmt::format("{}: --check reads INFORM jobs (.JBI) and KRL modules (.src); '{}' is neither", path, ext));
 }
 
 int program(const ProgramArgs& a, std::ostream& out) {
@@ -177,12 +186,12 @@ void add_taskplan_command(CLI::App& app, CommandTable& table, Context& context) 
 
 void add_program_command(CLI::App& app, CommandTable& table, Context& context) {
     auto a = std::make_shared<ProgramArgs>();
-    auto* cmd = app.add_subcommand("program", "Write the robot program of a sequence, or check a .JBI job");
+    auto* cmd = app.add_subcommand("program", "Write the robot program of a sequence, or check a job set (.JBI) or a KRL module (.src)");
     add_product_options(cmd, a->source);
     add_sequence_options(cmd, a->sequence);
     add_output_options(cmd, a->output, "directory for the program files");
     cmd->add_option("--rules", a->rules, "task-planning rule file");
-    cmd->add_option("--check", a->check, "validate an INFORM .JBI file instead");
+    cmd->add_option("--check", a->check, "validate an INFORM job set (.JBI) or a KRL module (.src) instead");
     cmd->add_flag("--json", a->json, "machine-readable cycle time");
     cmd->footer("Example: asmplan program data/products/punching_machine.json --plan plan.json --dialect inform --out jobs/");
     table.add(cmd, [a, &context] { return program(*a, context.out); });

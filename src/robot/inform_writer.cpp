@@ -75,19 +75,8 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
                                               "rename the product",
                                               printable_ascii(program.name), name, routine_job_name(name, routine_name)));
     // Tool file numbers: the cell's, else the next free one in the order of first use.
-    std::map<std::string, int> tool_number = cell.tool_numbers;
-    std::set<int> taken;
-    for (const auto& [tool, n] : tool_number) taken.insert(n);
-    auto number_of = [&](const std::string& tool) {
-        if (tool.empty()) return 0;
-        auto it = tool_number.find(tool);
-        if (it != tool_number.end()) return it->second;
-        int n = 1;
-        while (taken.count(n)) ++n;
-        if (n > 63) throw ValidationError(fmt::format("tool '{}': INFORM has tool numbers 1-63 only", printable_ascii(tool)));
-        taken.insert(n);
-        return tool_number[tool] = n;
-    };
+    ToolNumbering tools(cell, 63, "INFORM");
+    auto number_of = [&](const std::string& tool) { return tools.number(tool); };
     // With the rotating fixture as a second group (///GROUP2 ST1) every move is one of both
     // groups: a robot move holds the station where it is (+MOVJ EC with its current angles),
     // a station move holds the robot at its current position, so C and EC positions pair one

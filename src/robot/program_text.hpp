@@ -16,6 +16,8 @@ std::string printable_ascii(const std::string& text);
 std::vector<std::string> wrap_comment(const std::string& text, std::size_t width);
 
 inline constexpr std::size_t inform_comment_width = 32;
+// KRL comments have no fixed limit; the editor of the KUKA smartPAD shows about 70 characters.
+inline constexpr std::size_t krl_comment_width = 70;
 
 // A job date is "YYYY/MM/DD HH:MM" with a real month, day, hour and minute; throws
 // UsageError naming `field` otherwise.

@@ -8,6 +8,8 @@
 
 #include "model/errors.hpp"
 #include "robot/inform_writer.hpp"
+#include "robot/krl_writer.hpp"
+#include "robot/program_text.hpp"
 #include "robot/urscript_writer.hpp"
 
 namespace asmplan {
@@ -16,6 +18,7 @@ const std::vector<DialectInfo>& program_dialects() {
     static const std::vector<DialectInfo> table{
         {"inform", "Yaskawa Motoman INFORM (.JBI jobs)", [] { return std::unique_ptr<ProgramWriter>(new InformWriter); }},
         {"urscript", "Universal Robots URScript (.script)", [] { return std::unique_ptr<ProgramWriter>(new UrScriptWriter); }},
+        {"krl", "KUKA Robot Language (.src)", [] { return std::unique_ptr<ProgramWriter>(new KrlWriter); }},
     };
     return table;
 }
@@ -27,6 +30,27 @@ std::unique_ptr<ProgramWriter> make_program_writer(const std::string& dialect) {
         ids += (ids.empty() ? "" : ", ") + d.id;
     }
     throw UsageError(fmt::format("unknown dialect '{}' (dialects: {})", dialect, ids));
+}
+
+ToolNumbering::ToolNumbering(const Workcell& cell, int highest, std::string dialect)
+    : numbers_(cell.tool_numbers), highest_(highest), dialect_(std::move(dialect)) {
+    for (const auto& [tool, n] : numbers_) {
+        taken_.insert(n);
+        if (n > highest_)
+            throw ValidationError(fmt::format("{}: tool_changer.numbers.{}: tool number {}; {} has tool numbers 1-{}", cell.source,
+                                              printable_ascii(tool), n, dialect_, highest_));
+    }
+}
+
+int ToolNumbering::number(const std::string& tool) {
+    if (tool.empty()) return 0;
+    const auto it = numbers_.find(tool);
+    if (it != numbers_.end()) return it->second;
+    int n = 1;
+    while (taken_.count(n)) ++n;
+    if (n > highest_) throw ValidationError(fmt::format("tool '{}': {} has tool numbers 1-{} only", printable_ascii(tool), dialect_, highest_));
+    taken_.insert(n);
+    return numbers_[tool] = n;
 }
 
 bool valid_job_name(const std::string& name) { return std::regex_match(name, std::regex("[A-Z0-9_]{1,8}")); }

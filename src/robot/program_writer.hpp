@@ -2,7 +2,9 @@
 // URScript for Universal Robots). Each writes the same motion program.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,21 @@ struct DialectInfo {
 const std::vector<DialectInfo>& program_dialects();
 // Throws UsageError listing the dialects.
 std::unique_ptr<ProgramWriter> make_program_writer(const std::string& dialect);
+
+// The controller's tool number of each tool a program holds: the workcell's
+// tool_changer.numbers, else the next free number in the order the program first uses the
+// tool; 0 for no tool. Throws ValidationError when a number is above the dialect's `highest`.
+class ToolNumbering {
+public:
+    ToolNumbering(const Workcell& cell, int highest, std::string dialect);
+    int number(const std::string& tool);
+
+private:
+    std::map<std::string, int> numbers_;
+    std::set<int> taken_;
+    int highest_;
+    std::string dialect_;
+};
 
 // An INFORM job name: upper case letters, digits and '_', at most 8 characters.
 bool valid_job_name(const std::string& name);

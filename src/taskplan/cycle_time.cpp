@@ -68,6 +68,9 @@ CycleTime estimate_cycle_time(const MotionProgram& program, const Workcell& cell
                 const double d = std::sqrt((m.target.x - at.x) * (m.target.x - at.x) + (m.target.y - at.y) * (m.target.y - at.y) +
                                            (m.target.z - at.z) * (m.target.z - at.z));
                 t = trapezoid_time(d, std::min(m.speed, robot.tcp_speed_mm_s), robot.tcp_accel_mm_s2);
+                // With a real arm the joints must keep up along the line: a move whose joints
+                // turn fast (near a singularity, or a wrist flip) is slowed to their limits.
+                t = std::max(t, m.path_joint_s);
                 at = m.target;
                 break;
             }

@@ -50,6 +50,13 @@ void solve_joint_targets(MotionProgram& program, const TaskPlan& plan, const Wor
                                           arm.name, home.failure));
     JointAngles at = *home.joints;
     Pose at_pose = cell.safe_point;
+    // The time the slowest axis needs for the turn from `from` to `to` at its top speed.
+    auto turn_s = [&](const JointAngles& from, const JointAngles& to) {
+        double s = 0;
+        for (std::size_t a = 0; a < static_cast<std::size_t>(robot_axes); ++a)
+            s = std::max(s, std::abs(to[a] - from[a]) / arm.joints[a].max_speed_deg_s);
+        return s;
+    };
     for (Motion& m : program.motions) {
         if (m.kind != Motion::Kind::MoveJoint && m.kind != Motion::Kind::MoveLinear) continue;
         if (m.kind == Motion::Kind::MoveLinear) {
@@ -77,6 +84,7 @@ void solve_joint_targets(MotionProgram& program, const TaskPlan& plan, const Wor
                 if (manipulability(arm, *s.joints) < singular)
                     throw ValidationError(fmt::format("{}: {}: the straight move to {} passes a singularity of the {} near {}",
                                                       cell.source, where(m, plan), point(m.target), arm.name, point(p)));
+                m.path_joint_s += turn_s(at, *s.joints);
                 at = *s.joints;
             }
         }
@@ -84,6 +92,7 @@ void solve_joint_targets(MotionProgram& program, const TaskPlan& plan, const Wor
         if (!s.joints)
             throw ValidationError(fmt::format("{}: {}: the target {} is out of reach of the {}: {}", cell.source, where(m, plan),
                                               point(m.target), arm.name, s.failure));
+        if (m.kind == Motion::Kind::MoveLinear) m.path_joint_s += turn_s(at, *s.joints);
         m.joints = s.joints;
         at = *s.joints;
         at_pose = m.target;

@@ -64,11 +64,11 @@ private:
         m.tool = tool_;
         program_.motions.push_back(std::move(m));
     }
-    void comment(const std::string& text) { add({Motion::Kind::Comment, 0, "", text, {}, 0, 0, 0, 0, 0, {}, {}}); }
-    void joint(const Pose& p) { add({Motion::Kind::MoveJoint, 0, "", "", p, cell_.vj_percent, 0, 0, 0, 0, {}, {}}); }
-    void linear(const Pose& p, double v) { add({Motion::Kind::MoveLinear, 0, "", "", p, v, 0, 0, 0, 0, {}, {}}); }
-    void call(const char* job) { add({Motion::Kind::Call, 0, "", job, {}, 0, 0, 0, 0, 0, {}, {}}); }
-    void timer(double s) { add({Motion::Kind::Timer, 0, "", "", {}, 0, s, 0, 0, 0, {}, {}}); }
+    void comment(const std::string& text) { add({Motion::Kind::Comment, 0, "", text, {}, 0, 0, 0, 0, 0, {}, {}, 0}); }
+    void joint(const Pose& p) { add({Motion::Kind::MoveJoint, 0, "", "", p, cell_.vj_percent, 0, 0, 0, 0, {}, {}, 0}); }
+    void linear(const Pose& p, double v) { add({Motion::Kind::MoveLinear, 0, "", "", p, v, 0, 0, 0, 0, {}, {}, 0}); }
+    void call(const char* job) { add({Motion::Kind::Call, 0, "", job, {}, 0, 0, 0, 0, 0, {}, {}, 0}); }
+    void timer(double s) { add({Motion::Kind::Timer, 0, "", "", {}, 0, s, 0, 0, 0, {}, {}, 0}); }
 
     const Pose& slot(int part) const {
         if (const Pose* p = cell_.rack_slot(part)) return *p;
@@ -164,7 +164,7 @@ public:
 
     void task_reorient_fixture(const Task& t) {
         comment(fmt::format("Reorient the fixture from {} to {}", t.from, t.direction));
-        Motion m{Motion::Kind::Station, 0, "", "", {}, cell_.vj_percent, 0, 0, 0, 0, {}, {}};
+        Motion m{Motion::Kind::Station, 0, "", "", {}, cell_.vj_percent, 0, 0, 0, 0, {}, {}, 0};
         station_angles(t.direction, m.tilt, m.roll);
         add(m);
     }

@@ -28,6 +28,10 @@ struct Motion {
     // from the previous target's, so the program keeps one configuration (joint_targets.hpp).
     std::optional<JointAngles> joints;
     std::string tool;      // the tool the robot holds during the motion ("" before the first)
+    // MoveLinear in a cell with a real arm: the least time the joints need to follow the
+    // straight line at their speed limits (per 10 mm step, the axis slowest to make its turn).
+    // Near a singularity it exceeds the TCP profile's time and sets the move's.
+    double path_joint_s = 0;
 };
 
 // The routines a program calls (one sub-job each in INFORM).

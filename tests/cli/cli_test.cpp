@@ -246,9 +246,9 @@ TEST(Cli, PlanProgramAndTaskplan) {
     r = run({"program", testing::product_path("motor_drive"), "--sequence", "12,11,10,9,8,7,6,5,4,3,2,1", "--out", out_dir});
     EXPECT_EQ(r.code, exit_bad_input);
     EXPECT_NE(r.err.find("the sequence is not feasible"), std::string::npos) << r.err;
-    r = run({"program", testing::product_path("motor_drive"), "--plan", plan, "--dialect", "krl", "--out", out_dir});
+    r = run({"program", testing::product_path("motor_drive"), "--plan", plan, "--dialect", "rapid", "--out", out_dir});
     EXPECT_EQ(r.code, exit_bad_input);
-    EXPECT_NE(r.err.find("unknown dialect 'krl' (dialects: inform, urscript)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unknown dialect 'rapid' (dialects: inform, urscript, krl)"), std::string::npos) << r.err;
     const std::string broken = dir.write("B.JBI", "/JOB\r\n//NAME B\r\n");
     r = run({"program", "--check", broken});
     EXPECT_EQ(r.code, exit_bad_input);

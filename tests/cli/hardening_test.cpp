@@ -96,7 +96,7 @@ TEST(Hardening, NamesWithLineBreaksStayInsideComments) {
     Scratch dir;
     const auto [product, cell] = renamed_tool(dir, "A\r\nDOUT OT#(7) ON\r\nCALL JOB:EVIL", "motor\ndef evil():");
     const std::string sequence = "1,2,3,5,7,8,11,4,9,12,6,10";
-    for (const std::string dialect : {"inform", "urscript"}) {
+    for (const std::string dialect : {"inform", "urscript", "krl"}) {
         const std::string out = dir.path("jobs_" + dialect);
         const CliResult r = run({"program", product, "--sequence", sequence, "--workcell", cell, "--dialect", dialect, "--out", out,
                                  "--date", "2026/01/01 00:00"});
@@ -109,12 +109,13 @@ TEST(Hardening, NamesWithLineBreaksStayInsideComments) {
                 if (!line.empty() && line.back() == '\r') line.pop_back();
                 // The names may be quoted in comments, as text; no other line may carry them.
                 const std::size_t first = line.find_first_not_of(' ');
-                if (first != std::string::npos && (line[first] == '\'' || line[first] == '#')) continue;
+                if (first != std::string::npos && (line[first] == '\'' || line[first] == '#' || line[first] == ';')) continue;
                 EXPECT_EQ(line.find("DOUT OT#(7) ON"), std::string::npos) << e.path() << ": " << line;
+                EXPECT_NE(line.rfind("DEF evil", 0), 0u) << e.path() << ": " << line;
                 EXPECT_NE(line, "CALL JOB:EVIL");
                 EXPECT_NE(line.rfind("def evil", 0), 0u) << e.path() << ": " << line;
             }
-            if (dialect == "inform") {
+            if (dialect == "inform" || dialect == "krl") {
                 const CliResult check = run({"program", "--check", e.path().string()});
                 EXPECT_EQ(check.code, exit_ok) << check.err;
             }

@@ -17,6 +17,8 @@
 #include "taskplan/motion.hpp"
 #include "io/product_json.hpp"
 #include "robot/jbi_reader.hpp"
+#include "robot/krl_reader.hpp"
+#include "robot/krl_writer.hpp"
 #include "robot/program_writer.hpp"
 #include "solvers/operators.hpp"
 #include "solvers/registry.hpp"
@@ -265,7 +267,7 @@ TEST(UrScript, TheSecondDialectWritesTheSameMotions) {
     EXPECT_NE(s.find("\nasmplan_punching()\n"), std::string::npos);
     // A pose down the z axis (rx = 180) is the rotation vector (pi, 0, 0).
     EXPECT_NE(s.find("3.141593, 0.000000, 0.000000]"), std::string::npos);
-    EXPECT_THROW(make_program_writer("krl"), std::exception);
+    EXPECT_THROW(make_program_writer("rapid"), std::exception);
 }
 
 // The controller's standard digital outputs are 0-7: the workcell's signal n is output n - 1,
@@ -335,6 +337,101 @@ TEST(UrScript, MovejTakesTheSolvedJointAngles) {
     const JointAngles& q = *first->joints;
     EXPECT_NE(s.find(fmt::format("  movej([{:.6f}, {:.6f}", q[0] * M_PI / 180, q[1] * M_PI / 180)), std::string::npos);
     EXPECT_EQ(s.find("  movej(p["), std::string::npos) << "no movej leaves the branch to the controller";
+}
+
+TEST(Krl, TheThirdDialectWritesTheSameMotionsAndPassesItsChecker) {
+    for (const std::string name :
+         {"motor_drive", "punching_machine", "fourteen_component", "eccentric_milling", "wall_rack", "rocker_arm"})
+        for (const bool rotating : {true, false}) {
+            const Program p(name, nullptr, rotating, "krl");
+            ASSERT_EQ(p.files.size(), 1u);
+            EXPECT_EQ(p.files[0].name, krl_module_name(p.product.name) + ".src");
+            const KrlModule module = read_krl(p.files[0].content, p.files[0].name);
+            int moves = 0, stations = 0;
+            std::set<std::string> tools, routines;
+            for (const auto& m : p.motions.motions) {
+                moves += m.kind == Motion::Kind::MoveJoint || m.kind == Motion::Kind::MoveLinear;
+                stations += m.kind == Motion::Kind::Station;
+                if ((m.kind == Motion::Kind::MoveJoint || m.kind == Motion::Kind::MoveLinear) && !m.tool.empty()) tools.insert(m.tool);
+                if (m.kind == Motion::Kind::Call) routines.insert(m.text);
+            }
+            // A positioner is the external axes of every position; its turns are PTPs of their own.
+            const bool station = rotating && stations > 0;
+            EXPECT_EQ(module.external_axes, station ? 2 : 0) << name;
+            EXPECT_EQ(module.ptp + module.lin, moves + (station ? stations : 0)) << name;
+            EXPECT_EQ(module.tools.size(), tools.size()) << name;
+            EXPECT_EQ(std::set<std::string>(module.subprograms.begin(), module.subprograms.end()), routines) << name;
+            const std::set<int> signals{p.cell.gripper_open_signal, p.cell.gripper_close_signal, p.cell.fixture_open_signal,
+                                        p.cell.fixture_close_signal, p.cell.tool_lock_signal,    p.cell.fasten_signal,
+                                        p.cell.rivet_signal};
+            for (int o : module.outputs) EXPECT_TRUE(signals.count(o)) << name << ": $OUT[" << o << "]";
+        }
+}
+
+TEST(Krl, PositionsSpeedsAndRoutinesAsKukaWritesThem) {
+    Workcell cell;
+    cell.source = "cell.json";
+    cell.rotating_fixture = false;
+    cell.tool_numbers["socket"] = 7;
+    MotionProgram program;
+    program.name = "bracket";
+    program.motions = {
+        {Motion::Kind::MoveJoint, 1, "move-safe", "", Pose{100, -200, 300.5, 10, 20, 30}, 40, 0, 0, 0, 1, {}, "socket", 0},
+        {Motion::Kind::MoveLinear, 1, "insert", "", Pose{100, -200, 250, 10, 20, 30}, 93, 0, 0, 0, 2, {}, "socket", 0},
+        {Motion::Kind::Call, 1, "fasten", routine::fasten, {}, 0, 0, 0, 0, 3, {}, "socket", 0},
+        {Motion::Kind::Timer, 1, "press", "", {}, 0, 1.25, 0, 0, 4, {}, "socket", 0},
+    };
+    const std::string text = make_program_writer("krl")->write(program, cell, "2026/12/16 09:00").front().content;
+    // KUKA's A, B, C turn about Z, Y, X: the workcell's rz, ry, rx.
+    EXPECT_NE(text.find("\r\nBAS(#VEL_PTP, 40)\r\nPTP {X 100.000, Y -200.000, Z 300.500, A 30.0000, B 20.0000, C 10.0000}\r\n"),
+              std::string::npos) << text;
+    EXPECT_NE(text.find("\r\n$VEL.CP = 0.093\r\nLIN {X 100.000, Y -200.000, Z 250.000, A 30.0000, B 20.0000, C 10.0000}\r\n"),
+              std::string::npos);
+    EXPECT_NE(text.find("$TOOL = TOOL_DATA[7]\r\n$LOAD = LOAD_DATA[7]\r\n"), std::string::npos);
+    EXPECT_NE(text.find("\r\nFASTEN( )\r\nWAIT SEC 1.25\r\nEND\r\n"), std::string::npos);
+    EXPECT_NE(text.find(fmt::format("\r\nDEF FASTEN( )\r\nWAIT SEC 0\r\n$OUT[{0}] = TRUE\r\nWAIT SEC 2.50\r\n$OUT[{0}] = FALSE\r\nEND\r\n",
+                                    cell.fasten_signal)),
+              std::string::npos);
+    EXPECT_EQ(read_krl(text, "bracket.src").tools, (std::set<int>{7}));
+    // Tool numbers beyond the controller's 16 are refused, naming the field.
+    cell.tool_numbers["socket"] = 17;
+    try {
+        make_program_writer("krl")->write(program, cell, "2026/12/16 09:00");
+        ADD_FAILURE() << "tool 17 accepted";
+    } catch (const ValidationError& e) {
+        EXPECT_NE(std::string(e.what()).find("tool_changer.numbers.socket"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Krl, TheCheckerNamesTheLineOfEveryProblem) {
+    const Program p("motor_drive", nullptr, true, "krl");
+    const std::string good = p.files[0].content;
+    const std::string file = p.files[0].name;
+    ASSERT_NO_THROW(read_krl(good, file));
+    auto refused = [&](std::string text, const std::string& what, const std::string& source = "") {
+        try {
+            read_krl(text, source.empty() ? file : source);
+            ADD_FAILURE() << "accepted: " << what;
+        } catch (const ValidationError& e) {
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(":"), std::string::npos);
+        }
+    };
+    auto replaced = [&](const std::string& from, const std::string& to) {
+        std::string t = good;
+        const auto at = t.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return at == std::string::npos ? t : t.replace(at, from.size(), to);
+    };
+    refused(good.substr(0, good.rfind("END")), "no END");
+    refused(replaced("\r\n", "\n"), "LF without CR");
+    refused(replaced("BAS(#VEL_PTP, 50)", "BAS(#VEL_PTP, 150)"), "PTP speed (%) 150");
+    refused(replaced("A 0.0000", "A 200.0000"), "angle A, B or C");
+    refused(replaced(", E2 0.0000}", "}"), "external axes where the module's other positions have");
+    refused(replaced("$TOOL = TOOL_DATA[1]", "$TOOL = TOOL_DATA[17]"), "tools 1-16");
+    refused(replaced("DEF OPENGRP( )", "DEF OPENGRIP( )"), "calls OPENGRP( ), which the module does not define");
+    refused(replaced("WAIT SEC 0\r\n", "WAIT SEC 0\r\nRUN_ANYTHING = 1\r\n"), "not a statement asmplan writes");
+    refused(good, "differs from the file's name", "other.src");
 }
 
 }  // namespace

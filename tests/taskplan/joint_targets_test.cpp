@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "io/product_json.hpp"
+#include "kinematics/kinematics.hpp"
 #include "io/robot_json.hpp"
 #include "io/workcell_json.hpp"
 #include "model/errors.hpp"
@@ -106,6 +107,42 @@ TEST(JointTargets, AJointMoveTakesTheTimeOfItsSlowestAxis) {
     EXPECT_NEAR(c.per_motion[1], 90.0 / 187.5 + 187.5 / 1125.0, 1e-9);
     EXPECT_NEAR(c.per_motion[2], 2 * std::sqrt(30.0 / 1230.0), 1e-9);
     EXPECT_NEAR(c.per_motion[3], 90.0 / 187.5 + 187.5 / 1125.0, 1e-9);
+}
+
+// A straight move is followed in 10 mm steps: its joints need at least the time the slowest axis
+// takes for its net turn (the steps' turns add up to at least the net one), the time scales
+// with the joints' speeds, and a slow arm makes the joints, not the TCP profile, set the time.
+TEST(JointTargets, AStraightMoveIsTimedAlongItsPathWithTheJointLimits) {
+    for (const double slow_down : {1.0, 1000.0}) {
+        Workcell cell;
+        cell.source = "cell.json";
+        cell.arm = bundled_robot("motoman_gp7");
+        for (RobotJoint& j : cell.arm->joints) j.max_speed_deg_s /= slow_down;
+        MotionProgram p;
+        Motion down;
+        down.kind = Motion::Kind::MoveLinear;
+        down.speed = 40;
+        down.target = cell.safe_point;
+        down.target.z -= 150;
+        down.target.x += 100;
+        p.motions.push_back(down);
+        solve_joint_targets(p, TaskPlan{}, cell);
+        const Motion& m = p.motions[0];
+        ASSERT_TRUE(m.joints);
+        const IkSolution start = inverse_kinematics(*cell.arm, frame_from_xyzrpy(as_array(cell.safe_point)), JointAngles{});
+        ASSERT_TRUE(start.joints);
+        double net = 0;
+        for (std::size_t a = 0; a < 6; ++a)
+            net = std::max(net, std::abs((*m.joints)[a] - (*start.joints)[a]) / cell.arm->joints[a].max_speed_deg_s);
+        EXPECT_GT(net, 0);
+        EXPECT_GE(m.path_joint_s, net - 1e-9) << slow_down;
+        EXPECT_LT(m.path_joint_s, 2 * net) << "a straight line with no singularity turns its joints little more than net";
+        const double tcp = trapezoid_time(std::hypot(100.0, 150.0), 40, cell.robot.tcp_accel_mm_s2);
+        const double t = estimate_cycle_time(p, cell).per_motion[0];
+        EXPECT_DOUBLE_EQ(t, std::max(tcp, m.path_joint_s));
+        if (slow_down > 1) EXPECT_GT(m.path_joint_s, tcp) << "the slowed joints set the time";
+        else EXPECT_LT(m.path_joint_s, tcp) << "at the GP7's speeds the TCP profile sets it";
+    }
 }
 
 TEST(JointTargets, ARackFurtherAwayTakesLonger) {
