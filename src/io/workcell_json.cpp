@@ -88,6 +88,24 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
             target[k] = number_field(v[k], source, fmt::format("robot.{}[{}]", key, k), 1e-3, 1e6);
         }
     }
+    if (robot.contains("pulses_per_degree")) {
+        const json& v = robot["pulses_per_degree"];
+        if (!v.is_array() || v.size() != 6) r.fail("robot.pulses_per_degree", "expected six numbers, the controller's pulses per degree of each axis");
+        std::array<double, 6> ppd{};
+        for (std::size_t k = 0; k < 6; ++k) {
+            ppd[k] = number_field(v[k], source, fmt::format("robot.pulses_per_degree[{}]", k), -1e6, 1e6);
+            if (std::abs(ppd[k]) < 1e-3) r.fail(fmt::format("robot.pulses_per_degree[{}]", k), "must not be zero");
+        }
+        c.pulses_per_degree = ppd;
+    }
+    if (robot.contains("positions")) {
+        const std::string kind = string_field(robot["positions"], source, "robot.positions", 20);
+        if (kind != "cartesian" && kind != "pulse") r.fail("robot.positions", fmt::format("expected 'cartesian' or 'pulse', got '{}'", excerpt(kind)));
+        c.pulse_positions = kind == "pulse";
+        if (c.pulse_positions && !c.arm) r.fail("robot.positions", "pulse positions are solved joint angles: name the arm (robot.arm)");
+        if (c.pulse_positions && !c.pulses_per_degree)
+            r.fail("robot.positions", "pulse positions need the controller's pulses per degree of each axis (robot.pulses_per_degree)");
+    }
     c.robot.tcp_speed_mm_s = r.number(robot, "tcp_speed_mm_s", "robot.", c.robot.tcp_speed_mm_s, 1, 1e5);
     c.robot.tcp_accel_mm_s2 = r.number(robot, "tcp_accel_mm_s2", "robot.", c.robot.tcp_accel_mm_s2, 1, 1e7);
     c.robot.base_height_mm = r.number(robot, "base_height_mm", "robot.", c.robot.base_height_mm, 0, 1e4);
@@ -185,6 +203,8 @@ json workcell_to_json(const Workcell& c) {
                   {"upper_arm_mm", c.robot.upper_arm_mm},
                   {"forearm_mm", c.robot.forearm_mm}};
     if (!c.arm_ref.empty()) j["robot"]["arm"] = c.arm_ref;
+    if (c.pulses_per_degree) j["robot"]["pulses_per_degree"] = *c.pulses_per_degree;
+    if (c.pulse_positions) j["robot"]["positions"] = "pulse";
     j["speeds"] = {{"vj_percent", c.vj_percent}, {"v_mm_s", c.v_mm_s}, {"v_insert_mm_s", c.v_insert_mm_s}, {"approach_mm", c.approach_mm}};
     j["safe_point"] = pose_json(c.safe_point);
     j["fixture"] = {{"pose", pose_json(c.fixture)},

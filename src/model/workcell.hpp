@@ -36,6 +36,11 @@ struct Workcell {
     // one: every target is then solved to joint angles, and joint moves are timed with them.
     std::optional<RobotArm> arm;
     std::string arm_ref;          // as the workcell file names it: a bundled robot or a file
+    // INFORM robot positions as joint pulses (///POSTYPE PULSE) from the solved angles instead
+    // of Cartesian ones: needs the arm and the controller's pulses per degree of each axis
+    // (a controller parameter no maker publishes; pulse 0 is the arm's zero angle).
+    bool pulse_positions = false;
+    std::optional<std::array<double, 6>> pulses_per_degree;
     double vj_percent = 50;       // MOVJ speed, % of the joint limits
     double v_mm_s = 93;           // MOVL speed between points (Figure 9: V=93)
     double v_insert_mm_s = 40;    // MOVL speed of approach, insertion and retreat

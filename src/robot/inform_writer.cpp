@@ -12,7 +12,8 @@
 // (as RoboDK's Motoman post writes external axes as a separate unit); the station's positions
 // are pulses at the cell's fixture.pulses_per_degree. Positions are grouped under the ///TOOL
 // number of the tool held when they are reached (the cell's tool_changer.numbers, else numbered
-// in order of first use).
+// in order of first use). With robot.positions "pulse" the robot's positions are the solved
+// joint angles in pulses (///POSTYPE PULSE, the controller's pulses per degree of each axis).
 // Lines end with CR LF, as the controller expects. The structure is checked by the reader of
 // robot/jbi_reader.hpp; it could not be checked on a controller or in MotoSim here.
 #include "robot/inform_writer.hpp"
@@ -97,10 +98,23 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
     Pose robot_at = cell.safe_point;
     std::string robot_tool;
     double tilt = 0, roll = 0;
-    auto robot_position = [&](const Pose& p, const std::string& tool) {
+    // Pulse positions: the solved joint angles times the controller's pulses per degree.
+    const bool pulse = cell.pulse_positions;
+    std::optional<JointAngles> joints_at;
+    auto robot_position = [&](const Pose& p, const std::optional<JointAngles>& q, const std::string& tool) {
         const std::string var = fmt::format("C{:05d}", positions.size());
-        positions.push_back({fmt::format("{}={:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f}", var, p.x, p.y, p.z, p.rx, p.ry, p.rz),
-                             number_of(tool)});
+        if (pulse) {
+            if (!q || !cell.pulses_per_degree)
+                throw ValidationError(fmt::format("{}: robot.positions is 'pulse' but a move has no solved joint angles (robot.arm)",
+                                                  cell.source));
+            std::string values;
+            for (std::size_t k = 0; k < 6; ++k)
+                values += fmt::format("{}{}", k ? "," : "", std::lround((*q)[k] * (*cell.pulses_per_degree)[k]));
+            positions.push_back({var + "=" + values, number_of(tool)});
+        } else {
+            positions.push_back({fmt::format("{}={:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f}", var, p.x, p.y, p.z, p.rx, p.ry, p.rz),
+                                 number_of(tool)});
+        }
         return var;
     };
     auto station_position = [&]() {
@@ -115,8 +129,9 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
                 break;
             case Motion::Kind::MoveJoint:
             case Motion::Kind::MoveLinear: {
-                const std::string var = robot_position(m.target, m.tool);
+                const std::string var = robot_position(m.target, m.joints, m.tool);
                 robot_at = m.target;
+                joints_at = m.joints;
                 robot_tool = m.tool;
                 std::string line = m.kind == Motion::Kind::MoveJoint ? fmt::format("MOVJ {} VJ={:.2f}", var, m.speed)
                                                                      : fmt::format("MOVL {} V={:.1f}", var, std::min(9999.9, m.speed * v_scale));
@@ -133,7 +148,7 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
                 tilt = m.tilt;
                 roll = m.roll;
                 if (station) {
-                    const std::string var = robot_position(robot_at, robot_tool);
+                    const std::string var = robot_position(robot_at, joints_at, robot_tool);
                     body.push_back(fmt::format("MOVJ {} VJ={:.2f} +MOVJ {} VJ={:.2f}", var, m.speed, station_position(), m.speed));
                 }
                 break;
@@ -148,7 +163,10 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
     // Each run of positions taught with one tool is headed by its ///TOOL number.
     for (std::size_t k = 0; k < positions.size(); ++k) {
         if (k == 0 || positions[k].tool != positions[k - 1].tool) main.line(fmt::format("///TOOL {}", positions[k].tool));
-        if (k == 0) {
+        if (k == 0 && pulse) {
+            main.line("///POSTYPE PULSE");
+            main.line("///PULSE");
+        } else if (k == 0) {
             main.line("///POSTYPE ROBOT");
             main.line("///RECTAN");
             main.line("///RCONF 0,0,0,0,0,0,0,0");

@@ -84,9 +84,10 @@ void check_range(Checker& c, int line, double v, const std::string& key, double 
 
 // Reads "PREFIXnnnnn=..." lines, checking that they are numbered first, first + 1, ... without
 // gaps; returns how many.
-int positions(Checker& c, const std::string& prefix, std::set<std::string>& defined, int first = 0) {
+int positions(Checker& c, const std::string& prefix, std::set<std::string>& defined, int first = 0,
+              const std::string& values = ".+") {
     int count = first;
-    const std::regex pattern(prefix + "([0-9]{5})=(.+)");
+    const std::regex pattern(prefix + "([0-9]{5})=(" + values + ")");
     std::smatch m;
     while (!c.done() && std::regex_match(c.peek(), m, pattern)) {
         if (std::stoi(m[1]) != count)
@@ -132,18 +133,31 @@ JbiJob read_jbi(const std::string& text, const std::string& source) {
         if (!std::regex_match(text_line, t, tool) || std::stoi(t[1]) > 63) c.fail(line, fmt::format("'{}' is not ///TOOL 0..63", text_line));
         job.tools.insert(std::stoi(t[1]));
     };
+    // Pulse positions are six whole pulse counts (S, L, U, R, B, T) of at most 9 digits.
+    const std::string pulses = "-?[0-9]{1,9}(,-?[0-9]{1,9}){5}";
     if (c.peek().rfind("///TOOL", 0) == 0) {
         tool_line();
-        c.expect_prefix("///POSTYPE ROBOT");
-        c.expect_prefix("///RECTAN");
-        c.expect_prefix("///RCONF ");
-        job.robot_positions = positions(c, "C", defined);
+        if (c.peek() == "///POSTYPE PULSE") {
+            c.take();
+            c.expect_prefix("///PULSE");
+            job.robot_pulse = true;
+        } else {
+            c.expect_prefix("///POSTYPE ROBOT");
+            c.expect_prefix("///RECTAN");
+            c.expect_prefix("///RCONF ");
+        }
+        const std::string values = job.robot_pulse ? pulses : ".+";
+        job.robot_positions = positions(c, "C", defined, 0, values);
+        if (job.robot_pulse && job.robot_positions == 0 && c.peek().rfind("C", 0) == 0)
+            c.fail(c.line(), "a pulse position is six whole pulse counts S,L,U,R,B,T");
         while (c.peek().rfind("///TOOL", 0) == 0) {
             tool_line();
             const int before = job.robot_positions;
             std::set<std::string> more;
-            const int added = positions(c, "C", more, before);
-            if (added == 0) c.fail(c.line(), "a ///TOOL line heads no position");
+            const int added = positions(c, "C", more, before, values);
+            if (added == 0)
+                c.fail(c.line(), job.robot_pulse ? "a ///TOOL line heads no position (a pulse position is six whole pulse counts)"
+                                                 : "a ///TOOL line heads no position");
             defined.insert(more.begin(), more.end());
             job.robot_positions += added;
         }

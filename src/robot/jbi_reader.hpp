@@ -26,6 +26,7 @@ struct JbiJob {
     int robot_positions = 0;    // C
     int station_positions = 0;  // EC
     bool station_group = false;  // ///GROUP2
+    bool robot_pulse = false;    // robot positions in joint pulses (///POSTYPE PULSE)
     std::set<int> tools;         // the ///TOOL numbers of its positions
     std::vector<JbiInstruction> instructions;  // NOP .. END
     std::vector<std::string> calls;            // CALL JOB: targets, in order

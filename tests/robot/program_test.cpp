@@ -2,10 +2,14 @@
 // rejects hand-broken jobs; the URScript dialect writes the same motions.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <regex>
 #include <set>
@@ -99,6 +103,13 @@ TEST(Inform, TheReaderAcceptsEveryGeneratedJob) {
             // Every called job is written, and the main job's NPOS matches its moves.
             const JbiJob main = read_jbi(p.files.front().content, "main");
             for (const auto& c : main.calls) EXPECT_TRUE(written.count(c)) << c;
+            // As a job set on disk, as `program --check` reads it: every file is one of it.
+            const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                              fmt::format("asmplan_jobset_{}_{}_{}", ::getpid(), name, rotating);
+            std::filesystem::create_directories(dir);
+            for (const auto& f : p.files) std::ofstream(dir / f.name, std::ios::binary) << f.content;
+            EXPECT_EQ(read_jbi_job_set((dir / p.files.front().name).string()).size(), p.files.size()) << name;
+            std::filesystem::remove_all(dir);
             int moves = 0, stations = 0;
             for (const auto& m : p.motions.motions) {
                 moves += m.kind == Motion::Kind::MoveJoint || m.kind == Motion::Kind::MoveLinear;
@@ -337,6 +348,48 @@ TEST(UrScript, MovejTakesTheSolvedJointAngles) {
     const JointAngles& q = *first->joints;
     EXPECT_NE(s.find(fmt::format("  movej([{:.6f}, {:.6f}", q[0] * M_PI / 180, q[1] * M_PI / 180)), std::string::npos);
     EXPECT_EQ(s.find("  movej(p["), std::string::npos) << "no movej leaves the branch to the controller";
+}
+
+// ///POSTYPE PULSE: the controller's pulses per degree are a controller parameter no maker
+// publishes, so the test gives its own (distinct per axis, one negative, to catch a mix-up).
+TEST(Inform, PulsePositionsAreTheSolvedAnglesInPulses) {
+    Program p("punching_machine");
+    p.cell.arm = bundled_robot("motoman_gp7");
+    p.cell.arm_ref = "motoman_gp7";
+    const std::array<double, 6> ppd{1100.5, 1200.25, -950, 800, 700, 450};
+    p.cell.pulses_per_degree = ppd;
+    p.cell.pulse_positions = true;
+    const std::vector<int> seq = run_solver("exact", p.pb, make_objective("lakshman", p.pb), StopCondition{}, SolverOptions{}).best;
+    const MotionProgram motions = build_motions(plan_tasks(p.pb, seq, evaluate(p.pb, seq, true), p.cell), p.cell);
+    const std::string text = make_program_writer("inform")->write(motions, p.cell, "2026/12/16 09:00").front().content;
+    const JbiJob job = read_jbi(text, "PUNCHING.JBI");
+    EXPECT_TRUE(job.robot_pulse);
+    EXPECT_EQ(text.find("///RECTAN"), std::string::npos);
+    // C00000 is the first move's angles; every robot move's angles appear in order.
+    std::vector<std::string> expected;
+    for (const Motion& m : motions.motions) {
+        if (m.kind != Motion::Kind::MoveJoint && m.kind != Motion::Kind::MoveLinear) continue;
+        ASSERT_TRUE(m.joints);
+        std::string values;
+        for (std::size_t k = 0; k < 6; ++k)
+            values += (k ? "," : "") + std::to_string(static_cast<long>(std::lround((*m.joints)[k] * ppd[k])));
+        expected.push_back(values);
+    }
+    ASSERT_FALSE(expected.empty());
+    EXPECT_NE(text.find("\r\nC00000=" + expected.front() + "\r\n"), std::string::npos) << expected.front();
+    std::size_t at = 0, found = 0;
+    for (const std::string& values : expected) {
+        const std::size_t next = text.find("=" + values + "\r\n", at);
+        if (next == std::string::npos) break;
+        at = next + 1;
+        ++found;
+    }
+    EXPECT_EQ(found, expected.size());
+    // A pulse position with a fraction is not one.
+    std::string broken = text;
+    const std::size_t first = broken.find("C00000=");
+    broken.insert(broken.find(',', first), ".5");
+    EXPECT_THROW(read_jbi(broken, "PUNCHING.JBI"), ValidationError);
 }
 
 TEST(Krl, TheThirdDialectWritesTheSameMotionsAndPassesItsChecker) {

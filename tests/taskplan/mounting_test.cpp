@@ -212,6 +212,34 @@ TEST(Mounting, GripperRoutinesRunOnlyWhileAGripperIsHeld) {
     EXPECT_EQ(bolt_inserts, 4 + 3);
 }
 
+TEST(Mounting, PulsePositionsNeedAnArmAndItsPulses) {
+    testing::ScratchDir dir;
+    nlohmann::json cell = nlohmann::json::parse(read_text_file(std::string(ASMPLAN_DATA_DIR) + "/workcells/punching_machine.json"));
+    cell["robot"]["positions"] = "pulse";
+    auto refused = [&](const std::string& what) {
+        try {
+            read_workcell_file(dir.write("cell.json", cell.dump()));
+            ADD_FAILURE() << "accepted: " << what;
+        } catch (const ValidationError& e) {
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    };
+    refused("robot.positions: pulse positions are solved joint angles: name the arm (robot.arm)");
+    cell["robot"]["arm"] = "motoman_gp7";
+    refused("robot.positions: pulse positions need the controller's pulses per degree");
+    cell["robot"]["pulses_per_degree"] = {1, 2, 3};
+    refused("robot.pulses_per_degree: expected six numbers");
+    cell["robot"]["pulses_per_degree"] = {1, 2, 3, 4, 0, 6};
+    refused("robot.pulses_per_degree[4]: must not be zero");
+    cell["robot"]["pulses_per_degree"] = {1, 2, 3, 4, 5, 6};
+    cell["robot"]["positions"] = "joint";
+    refused("robot.positions: expected 'cartesian' or 'pulse'");
+    cell["robot"]["positions"] = "pulse";
+    const Workcell read = read_workcell_file(dir.write("good.json", cell.dump()));
+    EXPECT_TRUE(read.pulse_positions);
+    EXPECT_EQ((*read.pulses_per_degree)[5], 6);
+}
+
 TEST(Mounting, AWorkcellSaysWhichToolsAreGrippers) {
     testing::ScratchDir dir;
     nlohmann::json cell = nlohmann::json::parse(read_text_file(std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json"));
