@@ -215,6 +215,7 @@ TEST(Mounting, GripperRoutinesRunOnlyWhileAGripperIsHeld) {
 TEST(Mounting, PulsePositionsNeedAnArmAndItsPulses) {
     testing::ScratchDir dir;
     nlohmann::json cell = nlohmann::json::parse(read_text_file(std::string(ASMPLAN_DATA_DIR) + "/workcells/punching_machine.json"));
+    cell["robot"].erase("arm");
     cell["robot"]["positions"] = "pulse";
     auto refused = [&](const std::string& what) {
         try {
