@@ -100,6 +100,8 @@ KrlModule read_krl(const std::string& text, const std::string& source) {
         };
         if (std::regex_match(l, m, motion)) {
             if (!initialised) fail(n, "a motion before the INI fold (BAS(#INITMOV, 0))");
+            if (module.ptp + module.lin == 0 && m[1] != "PTP")
+                fail(n, "the first motion must be a PTP: it is the BCO run that brings the arm onto the program's path");
             for (int c = 2; c <= 4; ++c) range(std::stod(m[c]), -1e5, 1e5, "a coordinate (mm)");
             for (int c = 5; c <= 7; ++c) range(std::stod(m[c]), -180, 180, "an angle A, B or C (deg)");
             const std::string axes = m[8];

@@ -3,7 +3,7 @@
 //
 // Checked: CR LF line ends; printable ASCII; the &ACCESS/&REL header; DEF NAME( ) with NAME
 // the file's name (KRL names are not case-sensitive), a letter then letters, digits or '_',
-// at most 24; the INI fold (BAS(#INITMOV, 0)) before any motion; every line one of the
+// at most 24; the INI fold (BAS(#INITMOV, 0)) before any motion, and a PTP first (the BCO run); every line one of the
 // statements asmplan writes (PTP, LIN, $VEL.CP, BAS(#VEL_PTP), $BASE, $TOOL, $LOAD, $OUT,
 // WAIT SEC, a call, a comment) with its values in range (tool and load data 1-16, outputs
 // 1-4096, PTP speed 1-100 %, path speed 0.001-2 m/s, A, B, C in [-180, 180], coordinates

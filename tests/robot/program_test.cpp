@@ -485,6 +485,13 @@ TEST(Krl, TheCheckerNamesTheLineOfEveryProblem) {
     refused(replaced("DEF OPENGRP( )", "DEF OPENGRIP( )"), "calls OPENGRP( ), which the module does not define");
     refused(replaced("WAIT SEC 0\r\n", "WAIT SEC 0\r\nRUN_ANYTHING = 1\r\n"), "not a statement asmplan writes");
     refused(good, "differs from the file's name", "other.src");
+    {
+        // The first motion turned into a LIN: the BCO run must be a PTP.
+        std::string t = good;
+        const auto first = t.find("\r\nPTP {");
+        t.replace(first + 2, 3, "LIN");
+        refused(t, "the first motion must be a PTP");
+    }
 }
 
 }  // namespace
