@@ -147,10 +147,11 @@ KrlModule read_krl(const std::string& text, const std::string& source) {
     }
     if (in_def || !main_done) fail(static_cast<int>(lines.size()), "the module has no END");
     if (module.name.empty()) fail(3, "no DEF");
-    for (const auto& [name, line] : calls) {
+    for (const auto& call_at : calls) {
+        const std::string& name = call_at.first;
         const bool defined = std::any_of(module.subprograms.begin(), module.subprograms.end(),
                                          [&](const std::string& s) { return upper(s) == upper(name); });
-        if (!defined) fail(line, fmt::format("calls {}( ), which the module does not define", name));
+        if (!defined) fail(call_at.second, fmt::format("calls {}( ), which the module does not define", name));
     }
     module.external_axes = std::max(0, external_axes);
     return module;
