@@ -186,23 +186,13 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
     text += instructions.text();
 
     std::vector<ProgramFile> files{{name + ".JBI", text}};
-    auto out = [&](int signal, bool on) { return fmt::format("DOUT OT#({}) {}", signal, on ? "ON" : "OFF"); };
-    const std::map<std::string, std::vector<std::string>> routines{
-        // A part starts with the process tools' drives off; the gripper's valves are left alone,
-        // as the tool on the flange may not be a gripper.
-        {routine::init, {out(cell.fasten_signal, false), out(cell.rivet_signal, false)}},
-        {routine::open_gripper, {out(cell.gripper_close_signal, false), out(cell.gripper_open_signal, true), timer(cell.gripper_s)}},
-        {routine::close_gripper, {out(cell.gripper_open_signal, false), out(cell.gripper_close_signal, true), timer(cell.gripper_s)}},
-        {routine::open_fixture, {out(cell.fixture_close_signal, false), out(cell.fixture_open_signal, true), timer(cell.fixture_s)}},
-        {routine::close_fixture, {out(cell.fixture_open_signal, false), out(cell.fixture_close_signal, true), timer(cell.fixture_s)}},
-        {routine::pick_tool, {out(cell.tool_lock_signal, true), timer(cell.tool_lock_s)}},
-        {routine::release_tool, {out(cell.tool_lock_signal, false), timer(cell.tool_lock_s)}},
-        {routine::fasten, {out(cell.fasten_signal, true), timer(cell.screw_s), out(cell.fasten_signal, false)}},
-        {routine::rivet, {out(cell.rivet_signal, true), timer(cell.rivet_s), out(cell.rivet_signal, false)}},
-    };
+    const auto routines = routine_steps(cell);
     for (const auto& job : called) {
         const std::string job_name = routine_job_name(name, job);
-        files.push_back({job_name + ".JBI", routine_job(job_name, date, routines.at(job))});
+        std::vector<std::string> body_lines;
+        for (const RoutineStep& step : routines.at(job))
+            body_lines.push_back(step.signal ? fmt::format("DOUT OT#({}) {}", step.signal, step.on ? "ON" : "OFF") : timer(step.seconds));
+        files.push_back({job_name + ".JBI", routine_job(job_name, date, body_lines)});
     }
     return files;
 }

@@ -41,8 +41,6 @@ private:
     std::string text_;
 };
 
-std::string subprogram_name(const std::string& routine) { return routine; }
-
 }  // namespace
 
 std::string krl_module_name(const std::string& product) {
@@ -53,8 +51,7 @@ std::string krl_module_name(const std::string& product) {
     }
     if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) name.insert(name.begin(), 'P');
     if (name.size() > 24) {
-        std::uint32_t hash = 2166136261u;  // FNV-1a
-        for (unsigned char c : product) hash = (hash ^ c) * 16777619u;
+        const std::uint32_t hash = name_hash(product);
         name = name.substr(0, 19) + fmt::format("_{:04X}", (hash ^ (hash >> 16)) & 0xffffu);
     }
     return name;
@@ -67,18 +64,10 @@ std::vector<ProgramFile> KrlWriter::write(const MotionProgram& program, const Wo
         if (name == routine)
             throw ValidationError(fmt::format("product '{}': its module {} would have the name of its subprogram {}; rename the product",
                                               printable_ascii(program.name), name, routine));
-    auto output = [&](int signal, const char* field) {
-        if (signal < 1 || signal > 4096)
-            throw ValidationError(fmt::format("{}: {} is signal {}; a KR C4 has outputs $OUT[1]-$OUT[4096]", cell.source, field, signal));
-        return signal;
-    };
-    const int gripper_open = output(cell.gripper_open_signal, "gripper.open_signal");
-    const int gripper_close = output(cell.gripper_close_signal, "gripper.close_signal");
-    const int fixture_open = output(cell.fixture_open_signal, "fixture.open_signal");
-    const int fixture_close = output(cell.fixture_close_signal, "fixture.close_signal");
-    const int tool_lock = output(cell.tool_lock_signal, "tool_changer.lock_signal");
-    const int fasten_out = output(cell.fasten_signal, "process.fasten_signal");
-    const int rivet_out = output(cell.rivet_signal, "process.rivet_signal");
+    for (const OutputSignal& o : output_signals(cell))
+        if (o.signal < 1 || o.signal > 4096)
+            throw ValidationError(
+                fmt::format("{}: {} is signal {}; a KR C4 has outputs $OUT[1]-$OUT[4096]", cell.source, o.field, o.signal));
 
     ToolNumbering tools(cell, 16, "KRL");
     bool has_station = false;
@@ -144,7 +133,7 @@ std::vector<ProgramFile> KrlWriter::write(const MotionProgram& program, const Wo
                 break;
             }
             case Motion::Kind::Call:
-                main.line(subprogram_name(m.text) + "( )");
+                main.line(m.text + "( )");
                 called.insert(m.text);
                 break;
             case Motion::Kind::Timer: main.line(fmt::format("WAIT SEC {:.2f}", m.seconds)); break;
@@ -156,24 +145,14 @@ std::vector<ProgramFile> KrlWriter::write(const MotionProgram& program, const Wo
         }
     }
     main.line("END");
-    auto out = [](int signal, bool on) { return fmt::format("$OUT[{}] = {}", signal, on ? "TRUE" : "FALSE"); };
-    auto wait = [](double s) { return fmt::format("WAIT SEC {:.2f}", s); };
-    const std::map<std::string, std::vector<std::string>> routines{
-        {routine::init, {out(fasten_out, false), out(rivet_out, false)}},
-        {routine::open_gripper, {out(gripper_close, false), out(gripper_open, true), wait(cell.gripper_s)}},
-        {routine::close_gripper, {out(gripper_open, false), out(gripper_close, true), wait(cell.gripper_s)}},
-        {routine::open_fixture, {out(fixture_close, false), out(fixture_open, true), wait(cell.fixture_s)}},
-        {routine::close_fixture, {out(fixture_open, false), out(fixture_close, true), wait(cell.fixture_s)}},
-        {routine::pick_tool, {out(tool_lock, true), wait(cell.tool_lock_s)}},
-        {routine::release_tool, {out(tool_lock, false), wait(cell.tool_lock_s)}},
-        {routine::fasten, {out(fasten_out, true), wait(cell.screw_s), out(fasten_out, false)}},
-        {routine::rivet, {out(rivet_out, true), wait(cell.rivet_s), out(rivet_out, false)}},
-    };
+    const auto routines = routine_steps(cell);
     for (const std::string& routine : called) {
         main.line("");
-        main.line(fmt::format("DEF {}( )", subprogram_name(routine)));
+        main.line(fmt::format("DEF {}( )", routine));
         main.line("WAIT SEC 0");
-        for (const auto& l : routines.at(routine)) main.line(l);
+        for (const RoutineStep& step : routines.at(routine))
+            main.line(step.signal ? fmt::format("$OUT[{}] = {}", step.signal, step.on ? "TRUE" : "FALSE")
+                                  : fmt::format("WAIT SEC {:.2f}", step.seconds));
         main.line("END");
     }
     return {{name + ".src", main.text()}};

@@ -32,6 +32,31 @@ std::unique_ptr<ProgramWriter> make_program_writer(const std::string& dialect) {
     throw UsageError(fmt::format("unknown dialect '{}' (dialects: {})", dialect, ids));
 }
 
+std::map<std::string, std::vector<RoutineStep>> routine_steps(const Workcell& c) {
+    auto out = [](int signal, bool on) { return RoutineStep{signal, on, 0}; };
+    auto wait = [](double seconds) { return RoutineStep{0, false, seconds}; };
+    return {
+        // A part starts with the process tools' drives off; the gripper's valves are left
+        // alone, as the tool on the flange may not be a gripper.
+        {routine::init, {out(c.fasten_signal, false), out(c.rivet_signal, false)}},
+        {routine::open_gripper, {out(c.gripper_close_signal, false), out(c.gripper_open_signal, true), wait(c.gripper_s)}},
+        {routine::close_gripper, {out(c.gripper_open_signal, false), out(c.gripper_close_signal, true), wait(c.gripper_s)}},
+        {routine::open_fixture, {out(c.fixture_close_signal, false), out(c.fixture_open_signal, true), wait(c.fixture_s)}},
+        {routine::close_fixture, {out(c.fixture_open_signal, false), out(c.fixture_close_signal, true), wait(c.fixture_s)}},
+        {routine::pick_tool, {out(c.tool_lock_signal, true), wait(c.tool_lock_s)}},
+        {routine::release_tool, {out(c.tool_lock_signal, false), wait(c.tool_lock_s)}},
+        {routine::fasten, {out(c.fasten_signal, true), wait(c.screw_s), out(c.fasten_signal, false)}},
+        {routine::rivet, {out(c.rivet_signal, true), wait(c.rivet_s), out(c.rivet_signal, false)}},
+    };
+}
+
+std::vector<OutputSignal> output_signals(const Workcell& c) {
+    return {{"gripper.open_signal", c.gripper_open_signal},   {"gripper.close_signal", c.gripper_close_signal},
+            {"fixture.open_signal", c.fixture_open_signal},   {"fixture.close_signal", c.fixture_close_signal},
+            {"tool_changer.lock_signal", c.tool_lock_signal}, {"process.fasten_signal", c.fasten_signal},
+            {"process.rivet_signal", c.rivet_signal}};
+}
+
 ToolNumbering::ToolNumbering(const Workcell& cell, int highest, std::string dialect)
     : numbers_(cell.tool_numbers), highest_(highest), dialect_(std::move(dialect)) {
     for (const auto& [tool, n] : numbers_) {
@@ -53,6 +78,12 @@ int ToolNumbering::number(const std::string& tool) {
     return numbers_[tool] = n;
 }
 
+std::uint32_t name_hash(const std::string& name) {
+    std::uint32_t hash = 2166136261u;
+    for (unsigned char c : name) hash = (hash ^ c) * 16777619u;
+    return hash;
+}
+
 bool valid_job_name(const std::string& name) { return std::regex_match(name, std::regex("[A-Z0-9_]{1,8}")); }
 
 std::string job_name_for(const std::string& product) {
@@ -69,8 +100,7 @@ std::string job_name_for(const std::string& product) {
     if (name.size() > 8) {
         // Cutting a name would let two products share a job name ("cnt100000" and
         // "cnt1000000"): a cut name ends in four hex digits of a hash of the whole name.
-        std::uint32_t hash = 2166136261u;  // FNV-1a
-        for (unsigned char c : product) hash = (hash ^ c) * 16777619u;
+        const std::uint32_t hash = name_hash(product);
         name = name.substr(0, 4) + fmt::format("{:04X}", (hash ^ (hash >> 16)) & 0xffffu);
     }
     while (!name.empty() && name.back() == '_') name.pop_back();
@@ -86,8 +116,7 @@ std::string routine_job_name(const std::string& main_job, const std::string& rou
     if (code == codes.end()) throw ValidationError(fmt::format("no job code for routine '{}'", routine));
     std::string prefix = main_job;
     if (prefix.size() > 5) {
-        std::uint32_t hash = 2166136261u;  // FNV-1a
-        for (unsigned char c : main_job) hash = (hash ^ c) * 16777619u;
+        const std::uint32_t hash = name_hash(main_job);
         prefix = prefix.substr(0, 3) + fmt::format("{:02X}", (hash ^ (hash >> 8) ^ (hash >> 16) ^ (hash >> 24)) & 0xffu);
     }
     return prefix + code->second;

@@ -2,6 +2,7 @@
 // URScript for Universal Robots). Each writes the same motion program.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <set>
@@ -34,6 +35,22 @@ const std::vector<DialectInfo>& program_dialects();
 // Throws UsageError listing the dialects.
 std::unique_ptr<ProgramWriter> make_program_writer(const std::string& dialect);
 
+// What a routine (motion.hpp's routine::) does, the same in every dialect: switch the
+// workcell's outputs and wait. A step with signal 0 is a wait of `seconds`.
+struct RoutineStep {
+    int signal = 0;  // the workcell's output number, from 1
+    bool on = false;
+    double seconds = 0;
+};
+std::map<std::string, std::vector<RoutineStep>> routine_steps(const Workcell& cell);
+
+// The workcell's output signals with their field names, for a dialect to check its range.
+struct OutputSignal {
+    const char* field;
+    int signal;
+};
+std::vector<OutputSignal> output_signals(const Workcell& cell);
+
 // The controller's tool number of each tool a program holds: the workcell's
 // tool_changer.numbers, else the next free number in the order the program first uses the
 // tool; 0 for no tool. Throws ValidationError when a number is above the dialect's `highest`.
@@ -48,6 +65,9 @@ private:
     int highest_;
     std::string dialect_;
 };
+
+// FNV-1a of a name: the digits that keep cut or shortened program names apart.
+std::uint32_t name_hash(const std::string& name);
 
 // An INFORM job name: upper case letters, digits and '_', at most 8 characters.
 bool valid_job_name(const std::string& name);

@@ -64,37 +64,19 @@ std::vector<ProgramFile> UrScriptWriter::write(const MotionProgram& program, con
     const std::string name = "asmplan_" + function_name(job_name_for(program.name));
     check_job_date(date, "the program date (--date)");
     // Standard digital outputs 0-7 for the cell's signals 1-8.
-    auto output = [&](int signal, const char* field) {
-        if (signal < 1 || signal > 8)
+    for (const OutputSignal& o : output_signals(cell))
+        if (o.signal < 1 || o.signal > 8)
             throw ValidationError(fmt::format("{}: {} is signal {}; a Universal Robots controller has standard digital outputs 0-7, "
                                               "which are the workcell's signals 1-8",
-                                              cell.source, field, signal));
-        return signal - 1;
-    };
-    const int gripper_open = output(cell.gripper_open_signal, "gripper.open_signal");
-    const int gripper_close = output(cell.gripper_close_signal, "gripper.close_signal");
-    const int fixture_open = output(cell.fixture_open_signal, "fixture.open_signal");
-    const int fixture_close = output(cell.fixture_close_signal, "fixture.close_signal");
-    const int tool_lock = output(cell.tool_lock_signal, "tool_changer.lock_signal");
-    const int fasten_out = output(cell.fasten_signal, "process.fasten_signal");
-    const int rivet_out = output(cell.rivet_signal, "process.rivet_signal");
+                                              cell.source, o.field, o.signal));
     std::string s = fmt::format("# {} written by asmplan on {}\ndef {}():\n", printable_ascii(program.name), date, name);
-    auto pulse = [&](const char* fn, int on, int off, double seconds) {
-        s += fmt::format("  def {}():\n    set_standard_digital_out({}, False)\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n",
-                         fn, off, on, seconds);
-    };
-    pulse("opengrp", gripper_open, gripper_close, cell.gripper_s);
-    pulse("closegrp", gripper_close, gripper_open, cell.gripper_s);
-    pulse("openfix", fixture_open, fixture_close, cell.fixture_s);
-    pulse("closefix", fixture_close, fixture_open, cell.fixture_s);
-    s += fmt::format("  def init():\n    set_standard_digital_out({}, False)\n    set_standard_digital_out({}, False)\n  end\n",
-                     fasten_out, rivet_out);
-    s += fmt::format("  def toolpick():\n    set_standard_digital_out({}, True)\n    sleep({:.2f})\n  end\n", tool_lock, cell.tool_lock_s);
-    s += fmt::format("  def toolrel():\n    set_standard_digital_out({}, False)\n    sleep({:.2f})\n  end\n", tool_lock, cell.tool_lock_s);
-    s += fmt::format("  def fasten():\n    set_standard_digital_out({0}, True)\n    sleep({1:.2f})\n    set_standard_digital_out({0}, False)\n  end\n",
-                     fasten_out, cell.screw_s);
-    s += fmt::format("  def rivet():\n    set_standard_digital_out({0}, True)\n    sleep({1:.2f})\n    set_standard_digital_out({0}, False)\n  end\n",
-                     rivet_out, cell.rivet_s);
+    for (const auto& [routine, steps] : routine_steps(cell)) {
+        s += "  def " + function_name(routine) + "():\n";
+        for (const RoutineStep& step : steps)
+            s += step.signal ? fmt::format("    set_standard_digital_out({}, {})\n", step.signal - 1, step.on ? "True" : "False")
+                             : fmt::format("    sleep({:.2f})\n", step.seconds);
+        s += "  end\n";
+    }
     s += "  def turn_fixture(tilt, roll, seconds):\n    write_output_float_register(0, tilt)\n"
          "    write_output_float_register(1, roll)\n    sleep(seconds)\n  end\n";
     double tilt = 0, roll = 0;

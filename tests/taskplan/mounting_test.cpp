@@ -162,7 +162,6 @@ TEST(Mounting, PositionsAreCheckedAndKeptInEveryStore) {
 // the gripper's jaws are closed.
 void expect_gripper_calls_only_with_a_gripper(const MotionProgram& program, const Workcell& cell, const std::string& label) {
     bool closed = false;
-    int tool_releases = 0;
     for (const Motion& m : program.motions) {
         if (m.kind != Motion::Kind::Call) continue;
         if (m.text == routine::open_gripper || m.text == routine::close_gripper) {
@@ -170,12 +169,10 @@ void expect_gripper_calls_only_with_a_gripper(const MotionProgram& program, cons
             closed = m.text == routine::close_gripper;
         }
         if (m.text == routine::release_tool) {
-            ++tool_releases;
             EXPECT_FALSE(closed) << label << ": a gripper goes back to the changer closed";
         }
     }
     EXPECT_FALSE(closed) << label << ": the program ends holding the gripper closed";
-    (void)tool_releases;
 }
 
 TEST(Mounting, GripperRoutinesRunOnlyWhileAGripperIsHeld) {
