@@ -70,6 +70,7 @@ add_library(asmplan_lib STATIC
   src/solvers/particle_swarm.cpp
   src/solvers/harmony_search.cpp
   src/solvers/iterated_local_search.cpp
+  src/solvers/sop_exchange.cpp
   src/io/file.cpp
   src/io/json_fields.cpp
   src/io/csv.cpp

@@ -19,6 +19,7 @@ add_executable(asmplan_tests
   solvers/narrow_space_test.cpp
   solvers/scale_test.cpp
   solvers/branch_and_bound_test.cpp
+  solvers/sop_exchange_test.cpp
   cli/cli_test.cpp
   cli/golden_test.cpp
   cli/hardening_test.cpp

@@ -1,28 +1,41 @@
-// Iterated local search in the feasible space, with precedence-preserving Or-opt moves.
+// Iterated local search in the feasible space.
 //
 // A greedy randomised construction (the objective's step weights), then rounds of: local
 // search to a local optimum, a perturbation of `perturbation` random feasible moves, acceptance
-// of the new local optimum when it is no worse than the current one (else back to the best).
-// The neighbourhood moves a segment of 1 to `max_segment` consecutive parts forward or backward
-// to any position where precedence still holds.
+// of the new local optimum, until `iterations` rounds in a row bring no better sequence (or a
+// limit stops it).
 //
-// Reference: the SOP local search of Gambardella and Dorigo 2000 (HAS-SOP; its SOP-3-exchange
-// is a segment move like these) and the iterated local search scheme of Lourenco et al. 2003.
-// Departure: the legality test of a move is incremental (ops::block_move_targets), the way their
-// labelling makes SOP-3-exchange feasibility O(1) per move: moving segment S forward past part b
-// is legal as long as no part of S must precede b and no part of S collides with b along every
-// direction it had left; backward past a as long as a precedes no part of S and a still has a
-// free direction with S placed before it. The scan in one direction stops at the first part that
-// blocks it. When travel alone orders the objective (the SOP), a move is first priced by the
-// change of its three arcs in O(1) and only an improving one is evaluated; each pricing counts
-// as an evaluation. Under every other objective each candidate is a full evaluation (O(n)).
+// Two neighbourhoods:
+// - Under travel alone with precedence alone (the SOP), the SOP-3-exchange of
+//   solvers/sop_exchange.hpp: two adjacent segments of any length swapped, priced in O(1),
+//   rescanned only around each change. The walk accepts a local optimum within `acceptance` of
+//   the best and goes back to the best after `restart` rounds without a better one.
+// - Otherwise, segments of 1 to `max_segment` consecutive parts moved forward or backward to any
+//   position where precedence and interference still hold; a new local optimum is accepted when
+//   it is no worse than the current one (else the walk goes on from the best).
 //
-// Budget: evaluations as counted by the run tracker; `iterations` rounds at most.
+// Reference: the SOP local search of Gambardella and Dorigo 2000 (HAS-SOP, INFORMS Journal on
+// Computing 12(3)) and the iterated local search scheme of Lourenco et al. 2003
+// (Handbook of Metaheuristics). Departures: HAS-SOP restarts its local search from ant
+// solutions; here the restarts are kicks. The legality test of a segment move is incremental
+// (ops::block_move_targets), the way their labelling makes SOP-3-exchange feasibility O(1) per
+// move: moving segment S forward past part b is legal as long as no part of S must precede b and
+// no part of S collides with b along every direction it had left; backward past a as long as a
+// precedes no part of S and a still has a free direction with S placed before it. The scan in
+// one direction stops at the first part that blocks it. When travel alone orders the objective,
+// a move is first priced by the change of its three arcs in O(1) and only an improving one is
+// evaluated; each pricing counts as an evaluation. Under every other objective each candidate
+// is a full evaluation (O(n)). The record-to-record acceptance and the restarts to the best are
+// ours, chosen on prob.100 (docs/sop.md).
+//
+// Budget: evaluations as counted by the run tracker; `iterations` rounds without a better
+// sequence at most.
 #include "solvers/iterated_local_search.hpp"
 
 #include <algorithm>
 
 #include "solvers/operators.hpp"
+#include "solvers/sop_exchange.hpp"
 
 namespace asmplan {
 
@@ -115,6 +128,51 @@ void segment_kick(const Problem& pb, std::vector<int>& seq, Rng& rng) {
     ops::random_feasible_move(pb, seq, rng);
 }
 
+// The SOP case: travel alone orders the objective and precedence alone decides feasibility. The
+// descent is the SOP-3-exchange (solvers/sop_exchange.hpp), which after a kick rescans only
+// around it; a kick is `kick_exchanges` random legal exchanges of segments of 1-2 parts, a share
+// `big_kick` of them of up to n/8 parts. A new local optimum is accepted when it is no worse than
+// the current one or within `acceptance` of the best (a record-to-record walk, which crosses the
+// plateaus of random cost matrices), and after `restart` rounds without a better sequence the
+// walk goes back to the best.
+void travel_search(const Problem& pb, RunTracker& tracker, const ParamValues& params, Rng& rng,
+                   std::vector<int> current) {
+    TravelExchange exchange(pb, int_param(params, "exchange_segment"), int_param(params, "rescan"));
+    const int rounds = int_param(params, "iterations");
+    const int kicks = int_param(params, "kick_exchanges");
+    const int restart = int_param(params, "restart");
+    const double acceptance = param(params, "acceptance");
+    const double big_kick = param(params, "big_kick");
+    const int big = std::max(2, pb.n / 8);
+    double cost = exchange.descend(current, tracker, rng, true);
+    std::vector<int> best = current;
+    double best_cost = cost;
+    tracker.evaluate(best);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int stale = 0, since_best = 0; stale < rounds && !tracker.should_stop(); ++stale, ++since_best) {
+        std::vector<int> trial = current;
+        for (int k = 0; k < kicks; ++k) exchange.random_exchange(trial, unit(rng) < big_kick ? big : 2, rng);
+        const double trial_cost = exchange.descend(trial, tracker, rng, false);
+        const double slack = 1e-9 * (1 + std::abs(best_cost));
+        if (trial_cost <= cost + slack || trial_cost < best_cost + acceptance * std::abs(best_cost)) {
+            current = std::move(trial);
+            cost = trial_cost;
+        }
+        if (cost < best_cost - slack) {
+            best = current;
+            best_cost = cost;
+            tracker.evaluate(best);
+            stale = since_best = 0;
+        } else if (restart > 0 && since_best >= restart) {
+            current = best;
+            cost = best_cost;
+            since_best = 0;
+        }
+        tracker.next_iteration();
+    }
+    tracker.set_final_population({tracker.evaluate(best)});
+}
+
 }  // namespace
 
 SolveResult IteratedLocalSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
@@ -133,13 +191,17 @@ SolveResult IteratedLocalSearch::solve(const Problem& pb, const Objective& obj, 
         current = ops::random_feasible(pb, rng);
         start = tracker.evaluate_metrics(current);
     }
-    double cost = obj.cost(start);
     const bool by_travel = travel_only(pb, obj.weights);
+    if (by_travel && TravelExchange::applies(pb) && start.feasible) {
+        travel_search(pb, tracker, params, rng, std::move(current));
+        return tracker.finish();
+    }
+    double cost = obj.cost(start);
     while (!tracker.should_stop() && improve(pb, tracker, current, cost, max_segment, rng, by_travel)) {
     }
     std::vector<int> best = current;
     double best_cost = cost;
-    for (int round = 0; round < rounds && !tracker.should_stop(); ++round) {
+    for (int round = 0, stale = 0; stale < rounds && !tracker.should_stop(); ++round, ++stale) {
         std::vector<int> trial = best_cost < cost ? best : current;
         for (int k = 0; k < kicks; ++k) segment_kick(pb, trial, rng);
         double trial_cost = tracker.evaluate(trial);
@@ -152,6 +214,7 @@ SolveResult IteratedLocalSearch::solve(const Problem& pb, const Objective& obj, 
         if (cost < best_cost) {
             best = current;
             best_cost = cost;
+            stale = 0;
         }
         tracker.next_iteration();
     }

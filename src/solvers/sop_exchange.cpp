@@ -1,0 +1,134 @@
+#include "solvers/sop_exchange.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+namespace asmplan {
+
+bool TravelExchange::applies(const Problem& pb) { return pb.has_transition && !pb.has_interference; }
+
+TravelExchange::TravelExchange(const Problem& pb, int longest, int rescan)
+    : n_(pb.n),
+      stride_(static_cast<std::size_t>(pb.n) + 2),
+      longest_(std::max(1, longest)),
+      rescan_(std::max(0, rescan)) {
+    cost_.assign(stride_ * stride_, 0.0);
+    for (int a = 0; a < n_; ++a)
+        for (int b = 0; b < n_; ++b)
+            cost_[static_cast<std::size_t>(a) * stride_ + static_cast<std::size_t>(b)] =
+                pb.transition[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
+    const bool whole = std::all_of(cost_.begin(), cost_.end(), [](double c) {
+        return std::abs(c) <= double{1 << 28} && c == std::floor(c);
+    });
+    if (whole)
+        for (const double c : cost_) whole_cost_.push_back(static_cast<std::int32_t>(c));
+    successors_ = pb.successors;
+    successors_.resize(stride_);
+    path_.assign(stride_, 0);
+    mark_.assign(stride_, 0);
+    queued_.assign(stride_, 0);
+}
+
+double TravelExchange::travel(const std::vector<int>& seq) const {
+    double t = 0;
+    for (std::size_t k = 1; k < seq.size(); ++k) t += arc(seq[k - 1], seq[k]);
+    return t;
+}
+
+void TravelExchange::next_epoch() {
+    if (++epoch_ == 0) {
+        std::fill(mark_.begin(), mark_.end(), 0);
+        epoch_ = 1;
+    }
+}
+
+// A move cuts after path positions h < i < j with j <= n: positions 0 and n + 1 hold the
+// sentinels, which never move.
+void TravelExchange::to_scan(int first, int last) {
+    for (int h = std::max(0, first); h <= std::min(last, n_ - 2); ++h)
+        if (!queued_[static_cast<std::size_t>(h)]) {
+            queued_[static_cast<std::size_t>(h)] = 1;
+            pending_.push_back(h);
+        }
+}
+
+template <class Cost>
+bool TravelExchange::scan(const std::vector<Cost>& cost, int h, std::uint64_t& priced) {
+    // Six arcs of at most 2^28 each: the sum of a move's changes stays within 64 bits.
+    using Sum = std::conditional_t<std::is_integral_v<Cost>, std::int64_t, double>;
+    const Sum improvement = std::is_integral_v<Cost> ? Sum{0} : Sum(-1e-9);
+    auto arc_of = [&](int x, int y) {
+        return static_cast<Sum>(cost[static_cast<std::size_t>(x) * stride_ + static_cast<std::size_t>(y)]);
+    };
+    next_epoch();
+    const int a = path_[static_cast<std::size_t>(h)];
+    const int b = path_[static_cast<std::size_t>(h) + 1];
+    for (int i = h + 1; i < n_ && i - h <= longest_; ++i) {
+        const int e = path_[static_cast<std::size_t>(i)];
+        for (const int later : successors_[static_cast<std::size_t>(e)]) mark_[static_cast<std::size_t>(later)] = epoch_;
+        const int f = path_[static_cast<std::size_t>(i) + 1];
+        const Sum kept = arc_of(a, f) - arc_of(a, b) - arc_of(e, f);
+        for (int j = i + 1; j <= n_ && j - i <= longest_; ++j) {
+            const int g = path_[static_cast<std::size_t>(j)];
+            if (mark_[static_cast<std::size_t>(g)] == epoch_) break;  // g must follow a part of the left segment
+            const int k = path_[static_cast<std::size_t>(j) + 1];
+            ++priced;
+            if (kept + arc_of(g, b) + arc_of(e, k) - arc_of(g, k) < improvement) {
+                std::rotate(path_.begin() + h + 1, path_.begin() + i + 1, path_.begin() + j + 1);
+                to_scan(h - rescan_, j);
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+double TravelExchange::descend(std::vector<int>& seq, RunTracker& tracker, Rng& rng, bool everywhere) {
+    path_.front() = n_;
+    std::copy(seq.begin(), seq.end(), path_.begin() + 1);
+    path_.back() = n_ + 1;
+    if (everywhere) to_scan(0, n_);
+    std::uint64_t priced = 0;
+    while (!pending_.empty() && !tracker.should_stop()) {
+        const std::size_t pick = std::uniform_int_distribution<std::size_t>(0, pending_.size() - 1)(rng);
+        const int h = pending_[pick];
+        pending_[pick] = pending_.back();
+        pending_.pop_back();
+        queued_[static_cast<std::size_t>(h)] = 0;
+        if (whole_cost_.empty()) scan(cost_, h, priced);
+        else scan(whole_cost_, h, priced);
+        tracker.count_evaluations(priced);
+        priced = 0;
+    }
+    for (const int h : pending_) queued_[static_cast<std::size_t>(h)] = 0;
+    pending_.clear();
+    std::copy(path_.begin() + 1, path_.end() - 1, seq.begin());
+    return travel(seq);
+}
+
+bool TravelExchange::random_exchange(std::vector<int>& seq, int max_length, Rng& rng) {
+    if (n_ < 2) return false;
+    std::uniform_int_distribution<int> length(1, std::max(1, std::min(max_length, n_ - 1)));
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        const int left = length(rng), right = length(rng);
+        if (left + right > n_) continue;
+        // The left segment is seq[h..h+left-1]; the right one follows it.
+        const int h = std::uniform_int_distribution<int>(0, n_ - left - right)(rng);
+        next_epoch();
+        for (int p = h; p < h + left; ++p)
+            for (const int later : successors_[static_cast<std::size_t>(seq[static_cast<std::size_t>(p)])])
+                mark_[static_cast<std::size_t>(later)] = epoch_;
+        bool legal = true;
+        for (int p = h + left; p < h + left + right && legal; ++p)
+            legal = mark_[static_cast<std::size_t>(seq[static_cast<std::size_t>(p)])] != epoch_;
+        if (!legal) continue;
+        std::rotate(seq.begin() + h, seq.begin() + h + left, seq.begin() + h + left + right);
+        // Sequence position p is path position p + 1; the cuts were after path positions h and h + left + right.
+        to_scan(h - rescan_, h + left + right);
+        return true;
+    }
+    return false;
+}
+
+}  // namespace asmplan

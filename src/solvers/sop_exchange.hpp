@@ -1,0 +1,78 @@
+// The SOP-3-exchange neighbourhood, for sequences whose cost is their travel alone (the SOP).
+//
+// Reference: Gambardella and Dorigo 2000, "An ant colony system hybridized with a new local
+// search for the sequential ordering problem", INFORMS Journal on Computing 12(3), section 4:
+// a move cuts the sequence after positions h < i < j and swaps the two segments between them,
+//   ... s[h] | s[h+1..i] | s[i+1..j] | s[j+1] ...  ->  ... s[h] | s[i+1..j] | s[h+1..i] | s[j+1] ...
+// which keeps every orientation (the only pure 3-opt move of an asymmetric path) and covers
+// Or-opt (one segment of a single part) and every segment length. It changes three arcs, so its
+// price is O(1); it is legal when no part of the left segment must precede a part of the right
+// one. As in their labelling, the scan fixes h, grows the left segment and marks the successors of
+// its parts, then grows the right segment until it meets a marked part: each legality test is O(1)
+// after the marks, and the scan of a right segment stops at the first part that blocks it.
+// Their search order (lexicographic from h, first improvement) is kept; the h to scan are drawn
+// at random from those still to scan.
+// Departures: instead of their don't-push stack, a change of positions h..j puts back only the
+// positions from h - `rescan` to j on the list to scan (a move that starts further back and cuts
+// inside the change is left to a later round); the segments may be bounded (`longest`) so a scan
+// on thousands of parts stays O(longest^2); the ends are two fixed sentinels with zero arcs, so
+// a product without a fixed first or last part is handled the same way.
+// Only precedence is tested: a product with interference uses the segment moves of
+// ops::block_move_targets instead.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "constraints/problem.hpp"
+#include "solvers/run_tracker.hpp"
+
+namespace asmplan {
+
+class TravelExchange {
+public:
+    // `longest`: the longest left or right segment a move may have; `rescan`: how many positions
+    // before a change are scanned again.
+    TravelExchange(const Problem& pb, int longest, int rescan);
+
+    // Whether the neighbourhood applies: precedence is all of the feasibility (no interference)
+    // and the product has transition costs.
+    static bool applies(const Problem& pb);
+
+    // Descends to a local optimum by first improvement from `seq` (feasible): from every
+    // position, or only around the changes the kicks since the last descent made. Returns the
+    // travel of the result. Every priced move counts as one evaluation of `tracker`, and the
+    // descent ends early when the tracker says stop.
+    double descend(std::vector<int>& seq, RunTracker& tracker, Rng& rng, bool everywhere);
+
+    // A kick: one random legal exchange of two adjacent segments of 1 to `max_length` parts
+    // each, remembered for the next descent; false when 100 draws found none.
+    bool random_exchange(std::vector<int>& seq, int max_length, Rng& rng);
+
+    double travel(const std::vector<int>& seq) const;
+
+private:
+    double arc(int a, int b) const { return cost_[static_cast<std::size_t>(a) * stride_ + static_cast<std::size_t>(b)]; }
+    void next_epoch();
+    void to_scan(int first, int last);
+    // Scans the moves cutting after path position h; applies the first improving one. Cost is
+    // the matrix's type: whole costs are scanned as 32-bit integers, half the memory of doubles
+    // and exact, which matters on a matrix larger than the first-level cache.
+    template <class Cost>
+    bool scan(const std::vector<Cost>& cost, int h, std::uint64_t& priced);
+
+    int n_ = 0;
+    std::size_t stride_ = 0;  // n + 2: the parts, then the start and end sentinels
+    int longest_ = 0;
+    int rescan_ = 0;
+    std::vector<double> cost_;
+    std::vector<std::int32_t> whole_cost_;  // the same costs when all are whole numbers of at most 2^28
+    std::vector<std::vector<int>> successors_;
+    std::vector<int> path_;  // sentinel, the sequence, sentinel
+    std::vector<std::uint32_t> mark_;
+    std::uint32_t epoch_ = 0;
+    std::vector<int> pending_;       // path positions h still to scan
+    std::vector<std::uint8_t> queued_;
+};
+
+}  // namespace asmplan
