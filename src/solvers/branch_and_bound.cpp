@@ -512,8 +512,10 @@ SolveResult BranchAndBound::solve(const Problem& pb, const Objective& objective,
         StopCondition warm;
         warm.stop_now = stop.stop_now;
         // Enough for ils to reach a good local optimum on a few hundred parts, and no more than
-        // a share of the time limit.
-        warm.max_evaluations = 20 * static_cast<std::uint64_t>(pb.n) * static_cast<std::uint64_t>(pb.n) + 1000;
+        // a share of the time limit. Its SOP-3-exchange counts every priced move, which costs
+        // far less than evaluating a sequence, so it gets ten times the budget.
+        const std::uint64_t per_square = IteratedLocalSearch::uses_exchange(pb, w) ? 200 : 20;
+        warm.max_evaluations = per_square * static_cast<std::uint64_t>(pb.n) * static_cast<std::uint64_t>(pb.n) + 1000;
         if (stop.max_seconds > 0) warm.max_seconds = std::max(0.01, warm_start_share * stop.max_seconds);
         warm.start();
         const SolveResult start = IteratedLocalSearch{}.solve(pb, objective, warm, ils_settings, nullptr);

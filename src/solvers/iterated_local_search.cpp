@@ -175,6 +175,10 @@ void travel_search(const Problem& pb, RunTracker& tracker, const ParamValues& pa
 
 }  // namespace
 
+bool IteratedLocalSearch::uses_exchange(const Problem& pb, const LinearWeights& w) {
+    return travel_only(pb, w) && TravelExchange::applies(pb);
+}
+
 SolveResult IteratedLocalSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                        const SolverSettings& settings, Observer* observer) const {
     const ParamValues& params = settings.params;
@@ -192,7 +196,7 @@ SolveResult IteratedLocalSearch::solve(const Problem& pb, const Objective& obj, 
         start = tracker.evaluate_metrics(current);
     }
     const bool by_travel = travel_only(pb, obj.weights);
-    if (by_travel && TravelExchange::applies(pb) && start.feasible) {
+    if (uses_exchange(pb, obj.weights) && start.feasible) {
         travel_search(pb, tracker, params, rng, std::move(current));
         return tracker.finish();
     }
