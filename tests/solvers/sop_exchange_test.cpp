@@ -60,7 +60,8 @@ TEST(SopExchange, TheDescentEndsAtALocalOptimumOfTheNeighbourhood) {
         Rng rng(seed);
         std::vector<int> seq = topological_order(pb);
         const double start = travel_of(pb, seq);
-        RunTracker tracker(pb, o, StopCondition{}, nullptr);
+        const StopCondition unlimited;  // the tracker keeps a reference to it
+        RunTracker tracker(pb, o, unlimited, nullptr);
         const double reached = exchange.descend(seq, tracker, rng, true);
         EXPECT_TRUE(is_feasible(pb, seq));
         EXPECT_NEAR(reached, travel_of(pb, seq), 1e-9);
