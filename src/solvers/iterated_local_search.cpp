@@ -205,7 +205,7 @@ SolveResult IteratedLocalSearch::solve(const Problem& pb, const Objective& obj, 
     }
     std::vector<int> best = current;
     double best_cost = cost;
-    for (int round = 0, stale = 0; stale < rounds && !tracker.should_stop(); ++round, ++stale) {
+    for (int stale = 0; stale < rounds && !tracker.should_stop(); ++stale) {
         std::vector<int> trial = best_cost < cost ? best : current;
         for (int k = 0; k < kicks; ++k) segment_kick(pb, trial, rng);
         double trial_cost = tracker.evaluate(trial);
