@@ -47,6 +47,7 @@ add_library(asmplan_lib STATIC
   src/model/resource.cpp
   src/constraints/problem.cpp
   src/constraints/frontier.cpp
+  src/constraints/disassembly.cpp
   src/constraints/feasibility.cpp
   src/constraints/relation_matrix.cpp
   src/constraints/shell.cpp

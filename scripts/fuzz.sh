@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of fuzz/ for a bounded time on a seed corpus made from data/,
-# tests/data/ and the outputs of the built program, and reports the executions run and the
+# tests/data/, ../shared/sop/ (when present) and the outputs of the built program, and reports the executions run and the
 # coverage reached. Any crash, leak, sanitizer report or timeout fails the run and leaves its
 # input in BUILD/fuzz/artifacts/ (turn it into a regression test in tests/cli/hardening_test.cpp).
 #   scripts/fuzz.sh [BUILD_DIR (build-asan)] [SECONDS_PER_TARGET (45)]
@@ -18,7 +18,8 @@ seed_into product_json data/products/*.json tests/data/*.json
 seed_into csv data/products/*.csv
 seed_into workcell data/workcells/*.json
 seed_into catalogue data/resources/*.json
-seed_into sop tests/data/*.sop
+# The public SOP instances stay outside the project, in ../shared/sop when it is there.
+seed_into sop ../shared/sop/*.sop
 asmplan="$build/asmplan"
 out="$work/outputs"
 rm -rf "$out" && mkdir -p "$out"

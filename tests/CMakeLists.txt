@@ -6,6 +6,7 @@ add_executable(asmplan_tests
   constraints/shell_test.cpp
   constraints/rocker_arm_test.cpp
   constraints/part_set_test.cpp
+  constraints/disassembly_test.cpp
   io/product_json_test.cpp
   io/product_store_test.cpp
   io/sop_test.cpp
@@ -39,7 +40,11 @@ target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtes
                                             TKPrim TKBO ${ASMPLAN_OCCT_LIBRARIES})
 # The CAD tests build their assemblies with OpenCASCADE (tests/support/step_builder.hpp).
 target_include_directories(asmplan_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# The public benchmark files (TSPLIB SOP instances) are not part of the project: tests read them
+# from the shared folder beside the clone and skip, saying so, where it is absent.
+set(ASMPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared benchmark folder (sop/)")
+target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  ASMPLAN_SHARED_DIR="${ASMPLAN_SHARED_DIR}")
 add_dependencies(asmplan_tests bundled_db asmplan)
 # A test that hangs (a server that never stops, a browser that never returns) fails rather
 # than stalls the run.

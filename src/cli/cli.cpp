@@ -84,14 +84,14 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     }
     // Every file this command reads is recorded, so no output of it can replace an input.
     InputScope inputs;
-    NotesScope notes(err);
     try {
         return (*action)();
     } catch (const InputError& e) {
         err << "asmplan: " << e.what() << "\n";
         return exit_bad_input;
     } catch (const NoPlan& e) {
-        err << "asmplan: " << e.what();
+        const std::string message = e.what();
+        err << "asmplan: " << message << (message.empty() || message.back() != '\n' ? "\n" : "");
         return exit_no_plan;
     } catch (const nlohmann::json::exception& e) {
         // A reader that let a wrong JSON type through: still bad input, never a crash.

@@ -118,17 +118,8 @@ const CLI::Validator& positive_validator() {
     return check;
 }
 
-namespace {
-thread_local std::ostream* notes = nullptr;
-}
-
-NotesScope::NotesScope(std::ostream& err) { notes = &err; }
-NotesScope::~NotesScope() { notes = nullptr; }
-
 CheckedProduct load(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry) {
-    CheckedProduct checked = check_product(read_product(source, geometry));
-    if (!checked.note.empty() && notes) *notes << "asmplan: note: " << checked.note << "; going on\n";
-    return checked;
+    return check_product(read_product(source, geometry));
 }
 
 std::vector<int> parse_sequence(const std::string& text) {

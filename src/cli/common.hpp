@@ -72,17 +72,8 @@ const CLI::Validator& count_validator();
 const CLI::Validator& seconds_validator();
 const CLI::Validator& positive_validator();
 
-// A product read, compiled and shown to have a feasible sequence. An undecided feasibility
-// check is said on the stream of the NotesScope run_cli holds, and the command goes on.
+// A product read, compiled and shown to have a feasible sequence (else NoFeasibleSequence).
 CheckedProduct load(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry = nullptr);
-
-class NotesScope {
-public:
-    explicit NotesScope(std::ostream& err);
-    ~NotesScope();
-    NotesScope(const NotesScope&) = delete;
-    NotesScope& operator=(const NotesScope&) = delete;
-};
 
 std::vector<int> parse_sequence(const std::string& text);
 // --sequence or the "sequence" of a --plan JSON file (part ids, 1-based).

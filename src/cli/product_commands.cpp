@@ -52,8 +52,10 @@ int check(const ProductSource& source, bool as_json, std::ostream& out) {
         j["tools"] = pb.tool_names;
         j["feasible"] = feasible.witness.has_value();
         if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
-        else j["reason"] = feasible.reason;
-        if (!feasible.decided) j["decided"] = false;
+        else {
+            j["reason"] = feasible.reason;
+            j["blocking_core"] = blocking_core_to_json(feasible.core);
+        }
         j["issues"] = validation_issues_to_json(report);
         out << j.dump(2) << "\n";
     } else {
@@ -72,11 +74,10 @@ int check(const ProductSource& source, bool as_json, std::ostream& out) {
                                          : "";
             out << fmt::format("ok: a feasible sequence exists, e.g. {}{}\n", join_ids(head), more);
         }
-        else if (!feasible.decided) out << fmt::format("{}: undecided: {}\n", path, feasible.reason);
         else out << fmt::format("{}: error: {}\n", path, feasible.reason);
     }
-    // Undecided is not bad input: the solvers may still find a sequence.
-    return report.ok() && (feasible.witness || !feasible.decided) ? exit_ok : exit_bad_input;
+    if (!report.ok()) return exit_bad_input;
+    return feasible.witness ? exit_ok : exit_no_plan;
 }
 
 int eval(const ProductSource& path, const std::string& sequence_text, const std::vector<std::string>& objectives,

@@ -1,35 +1,32 @@
-// Whether any feasible sequence exists, and why not when none does.
+// Whether any feasible sequence exists, and why not when none does: decided exactly, in
+// polynomial time, by greedy disassembly (constraints/disassembly.hpp). Every constraint of the
+// model is monotone under removal, so no search and no budget is needed.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "constraints/disassembly.hpp"
 #include "constraints/problem.hpp"
 
 namespace asmplan {
 
 struct FeasibilityReport {
     std::optional<std::vector<int>> witness;  // a feasible sequence (0-based), when one exists
-    std::string reason;                       // when none exists: the deepest dead end, explained
-    bool decided = true;                      // false: the budget ran out before an answer
+    BlockingCore core;                        // when none exists: a minimal set of parts that block each other
+    std::string reason;                       // when none exists: the core, explained
 };
 
-// The dead ends the search may remember (about 40 bytes each) before it gives up undecided.
-inline constexpr std::size_t feasibility_state_budget = 2'000'000;
+FeasibilityReport find_feasible_sequence(const Problem& problem);
 
-// Depth-first search over assembled sets with memoised dead ends: first forward (assembly),
-// then, when that meets `state_budget` dead ends, backward from the whole product (assembly by
-// disassembly, whose every state can still be completed) with the same budget. Exact when
-// either search ends within its budget, else undecided (witness empty, decided false). For
-// products over 64 parts the budget shrinks in proportion to the sets' words, so the memory
-// it allows stays the same.
-FeasibilityReport find_feasible_sequence(const Problem& problem, std::size_t state_budget = feasibility_state_budget);
+// The reason of a blocking core in words, with 1-based part ids: what holds each part.
+std::string explain_core(const BlockingCore& core);
 
-// find_feasible_sequence's witness, searched for once per problem (thread-safe) and cached in
-// it; std::nullopt when there is none or it is undecided.
+// find_feasible_sequence's witness, found once per problem (thread-safe) and cached in it;
+// std::nullopt when there is none.
 const std::optional<std::vector<int>>& find_witness(const Problem& problem);
-// Records a witness found elsewhere (the planner's check), so no search runs again.
+// Records a witness found elsewhere (the planner's check), so none is computed again.
 void remember_witness(const Problem& problem, const std::vector<int>& witness);
 
 }  // namespace asmplan

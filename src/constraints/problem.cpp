@@ -63,6 +63,9 @@ void index_part_sets(Problem& pb) {
     pb.narrow = NarrowSets{};
     if (pb.n > 64) return;
     pb.narrow.predecessors = narrow(pb.predecessors);
+    pb.narrow.successors.assign(n, 0);
+    for (std::size_t q = 0; q < n; ++q)
+        for (int p : pb.successors[q]) pb.narrow.successors[q] |= bit_of(p);
     for (std::size_t d = 0; d < pb.blockers.size(); ++d) pb.narrow.blockers[d] = narrow(pb.blockers[d]);
     pb.narrow.subassembly_mask = narrow(pb.subassembly_mask);
     pb.narrow.all = narrow(pb.all);

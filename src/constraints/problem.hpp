@@ -46,6 +46,7 @@ inline void set_insert(PartSet& s, int p) { s.insert(p); }
 // The problem's part sets in one-word form, filled only for products of at most 64 parts.
 struct NarrowSets {
     std::vector<PartMask> predecessors;
+    std::vector<PartMask> successors;  // the parts that need part i before them
     std::array<std::vector<PartMask>, direction_count> blockers;
     std::vector<PartMask> subassembly_mask;
     PartMask all = 0;

@@ -179,4 +179,14 @@ nlohmann::json parse_comparison(const std::string& text, const std::string& sour
     return doc;
 }
 
+nlohmann::json blocking_core_to_json(const BlockingCore& core) {
+    nlohmann::json parts = nlohmann::json::array();
+    for (const CorePart& c : core.parts) {
+        nlohmann::json blocked = nlohmann::json::object();
+        for (const auto& [d, hits] : c.blocked) blocked[std::string(to_string(d))] = ids_from_sequence(hits);
+        parts.push_back({{"part", c.part + 1}, {"needed_before", ids_from_sequence(c.needed_by)}, {"blocked", blocked}});
+    }
+    return parts;
+}
+
 }  // namespace asmplan

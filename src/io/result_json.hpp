@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "constraints/disassembly.hpp"
 #include "model/validation.hpp"
 #include "objective/objective.hpp"
 #include "solvers/solver.hpp"
@@ -16,6 +17,9 @@ nlohmann::json count_to_json(const Count& count);
 
 // The issues of `check`: [{severity, field, message}].
 nlohmann::json validation_issues_to_json(const ValidationReport& report);
+
+// A blocking core: [{part, needed_before, blocked: {direction: [part ids]}}], 1-based ids.
+nlohmann::json blocking_core_to_json(const BlockingCore& core);
 
 // What `--plan FILE` reads: the part ids of the "sequence" of a solve or plan JSON output, and
 // its objective spec ("" when absent). Throws ParseError / ValidationError naming the field.

@@ -14,11 +14,10 @@ namespace asmplan {
 CheckedProduct check_product(Product product) {
     CheckedProduct c;
     c.problem = compile_problem(product);
-    const FeasibilityReport feasible = find_feasible_sequence(c.problem);
-    if (!feasible.decided) c.note = fmt::format("{}: {}", product.source, feasible.reason);
-    else if (!feasible.witness) throw ValidationError(fmt::format("{}: {}", product.source, feasible.reason));
-    else c.witness = *feasible.witness;
-    if (!c.witness.empty()) remember_witness(c.problem, c.witness);
+    FeasibilityReport feasible = find_feasible_sequence(c.problem);
+    if (!feasible.witness) throw NoFeasibleSequence(fmt::format("{}: {}", product.source, feasible.reason));
+    c.witness = std::move(*feasible.witness);
+    remember_witness(c.problem, c.witness);
     c.product = std::move(product);
     return c;
 }

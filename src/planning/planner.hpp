@@ -49,13 +49,11 @@ struct NoFeasibleSequence : NoPlan {
 struct CheckedProduct {
     Product product;
     Problem problem;
-    std::vector<int> witness;  // a feasible sequence, 0-based; empty when undecided
-    std::string note;          // why feasibility is undecided (the search's budget ran out)
+    std::vector<int> witness;  // a feasible sequence, 0-based
 };
 
-// Compiles the product and searches for a feasible sequence; none is a ValidationError that
-// names the deepest dead end. A search that runs out of budget is no error: the product goes on
-// to planning undecided, with a note saying so.
+// Compiles the product and decides whether a feasible sequence exists (exactly, by greedy
+// disassembly); none is NoFeasibleSequence naming the parts that block each other.
 CheckedProduct check_product(Product product);
 
 // --- objective ------------------------------------------------------------------------------

@@ -127,9 +127,11 @@ py::dict check(const PyProduct& p) {
     j["shell"] = p.problem->is_shell();
     j["tools"] = p.problem->tool_names;
     j["feasible"] = feasible.witness.has_value();
-    j["decided"] = feasible.decided;
     if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
-    else j["reason"] = feasible.reason;
+    else {
+        j["reason"] = feasible.reason;
+        j["blocking_core"] = blocking_core_to_json(feasible.core);
+    }
     j["issues"] = validation_issues_to_json(report);
     return to_python(j);
 }

@@ -13,7 +13,12 @@
 // disassembly sequence. Constructing forward over the same feasibility (a part can join the
 // assembled set along d when nothing there blocks it, or when its predecessors are placed)
 // gives the same sequences in assembly order; asmplan builds forward, so one colony serves
-// interference-based and precedence-based products.
+// interference-based and precedence-based products. Disassembly never gets stuck where a
+// feasible sequence exists (removal is monotone, docs/feasibility.md), so an ant building forward
+// only takes an operation whose part leaves a completion (CompletionGuard): the same space of
+// sequences as the paper's ants, with no dead end (before, an ant at a dead end took one fixed
+// fallback sequence and deposited nothing). On products beyond ops::exact_guard_parts the guard
+// costs too much per step, and ants walk unguarded as before.
 //
 // Departures in the defaults (tools = 1): eta also counts tool changes (eta_changed per kind of
 // change) and R counts direction plus tool changes, so the ants see the whole objective of
@@ -28,6 +33,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "constraints/disassembly.hpp"
 #include "constraints/frontier.hpp"
 #include "solvers/operators.hpp"
 
@@ -113,64 +119,79 @@ SolveResult AntColony::solve(const Problem& pb, const Objective& obj, const Stop
     for (int it = 0; it < iterations && !tracker.should_stop(); ++it) {
         std::vector<Ant> colony;
         for (int a = 0; a < ants && !tracker.should_stop(); ++a) {
-            Ant ant;
             ++ants_run;
-            Frontier frontier(pb);
-            int node = start;
-            int dir = -1;
-            std::uint64_t tool_run = 0;
-            std::vector<std::pair<int, double>> options_list;
-            while (static_cast<int>(ant.sequence.size()) < pb.n) {
-                options_list.clear();
-                double total = 0;
-                frontier.ready().for_each([&](int p) {
-                    const std::uint8_t dirs = frontier.free_directions(p);
-                    const bool tool_change =
-                        with_tools && tool_run && !(tool_run & pb.tool_mask[static_cast<std::size_t>(p)]);
-                    for (int d = 0; d < direction_count; ++d) {
-                        if (!(dirs >> d & 1u)) continue;
-                        const bool same = dir < 0 || d == dir;
-                        const double eta_weight = tool_change ? (same ? weight_same_tool : weight_changed_tool)
-                                                              : (same ? weight_same : weight_changed);
-                        const int to = p * direction_count + d;
-                        const double w = tau.get(node, to) * eta_weight;
-                        options_list.emplace_back(to, w);
-                        total += w;
+            Ant ant;
+            // Guarded on products of up to ops::exact_guard_parts parts (its rule).
+            {
+                const bool exact = pb.n <= ops::exact_guard_parts;
+                Frontier frontier(pb);
+                CompletionGuard guard(pb, exact);
+                int node = start;
+                int dir = -1;
+                std::uint64_t tool_run = 0;
+                std::vector<std::pair<int, double>> options_list;
+                while (static_cast<int>(ant.sequence.size()) < pb.n) {
+                    options_list.clear();
+                    double total = 0;
+                    frontier.ready().for_each([&](int p) {
+                        const std::uint8_t dirs = frontier.free_directions(p);
+                        const bool tool_change =
+                            with_tools && tool_run && !(tool_run & pb.tool_mask[static_cast<std::size_t>(p)]);
+                        for (int d = 0; d < direction_count; ++d) {
+                            if (!(dirs >> d & 1u)) continue;
+                            const bool same = dir < 0 || d == dir;
+                            const double eta_weight = tool_change ? (same ? weight_same_tool : weight_changed_tool)
+                                                                  : (same ? weight_same : weight_changed);
+                            const int to = p * direction_count + d;
+                            const double w = tau.get(node, to) * eta_weight;
+                            options_list.emplace_back(to, w);
+                            total += w;
+                        }
+                    });
+                    // Roulette wheel over the operations whose part leaves a completion: a part the
+                    // guard refuses is taken out with all its directions and the wheel turns again,
+                    // which is the same draw as over the allowed operations alone.
+                    int chosen = -1;
+                    while (!options_list.empty()) {
+                        double r = unit(rng) * total;
+                        chosen = options_list.back().first;
+                        for (const auto& [to, w] : options_list) {
+                            r -= w;
+                            if (r <= 0) {
+                                chosen = to;
+                                break;
+                            }
+                        }
+                        const int part = chosen / direction_count;
+                        if (guard.allows(part)) break;
+                        std::erase_if(options_list, [&](const std::pair<int, double>& o) { return o.first / direction_count == part; });
+                        total = 0;
+                        for (const auto& o : options_list) total += o.second;
+                        chosen = -1;
                     }
-                });
-                if (options_list.empty()) break;  // an interference dead end
-                // Roulette wheel.
-                double r = unit(rng) * total;
-                int chosen = options_list.back().first;
-                for (const auto& [to, w] : options_list) {
-                    r -= w;
-                    if (r <= 0) {
-                        chosen = to;
-                        break;
+                    if (chosen < 0) break;  // an infeasible product
+                    tau.set(node, chosen, (1 - rho) * tau.get(node, chosen) + rho * tau0);
+                    const int p = chosen / direction_count;
+                    const int d = chosen % direction_count;
+                    if (dir >= 0 && d != dir) ++ant.changes;
+                    dir = d;
+                    const std::uint64_t tools = pb.tool_mask[static_cast<std::size_t>(p)];
+                    if (tool_run && !(tool_run & tools)) {
+                        if (with_tools) ++ant.changes;
+                        tool_run = tools;
+                    } else {
+                        tool_run = tool_run ? (tool_run & tools) : tools;
                     }
+                    ant.sequence.push_back(p);
+                    ant.path.push_back(chosen);
+                    frontier.add(p);
+                    guard.add(p);
+                    node = chosen;
                 }
-                tau.set(node, chosen, (1 - rho) * tau.get(node, chosen) + rho * tau0);
-                const int p = chosen / direction_count;
-                const int d = chosen % direction_count;
-                if (dir >= 0 && d != dir) ++ant.changes;
-                dir = d;
-                const std::uint64_t tools = pb.tool_mask[static_cast<std::size_t>(p)];
-                if (tool_run && !(tool_run & tools)) {
-                    if (with_tools) ++ant.changes;
-                    tool_run = tools;
-                } else {
-                    tool_run = tool_run ? (tool_run & tools) : tools;
-                }
-                ant.sequence.push_back(p);
-                ant.path.push_back(chosen);
-                frontier.add(p);
-                node = chosen;
             }
             if (static_cast<int>(ant.sequence.size()) < pb.n) {
-                // An interference dead end: the ant takes a feasible sequence instead (found
-                // once per run, ops::random_feasible, which ends in the feasibility search's
-                // witness), so the colony never ends infeasible when a feasible sequence
-                // exists. Its broken path deposits no pheromone.
+                // Only unguarded (a large product) or on an infeasible one: the ant takes the
+                // fallback, and its broken path deposits no pheromone.
                 if (!fallback) fallback = ops::random_feasible(pb, rng);
                 ant.sequence = *fallback;
                 ++dead_ends;

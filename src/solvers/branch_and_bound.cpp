@@ -20,9 +20,9 @@
 // Dominance: two prefixes with the same set, the same last part and the same run state have the
 // same completions, so a prefix that reaches a state no cheaper than one reached before is cut
 // (a memo of the best cost per state, held within a memory budget in MB). Under interference a
-// prefix after which some part can no longer go in along any direction is cut at once, and a
-// set proven to have no feasible completion is remembered, so the search only grows prefixes
-// that can still be completed.
+// prefix that no feasible sequence starts with is cut at once: the test is exact (greedy
+// disassembly, constraints/disassembly.hpp), and the sets it refutes are remembered, so the
+// search only grows prefixes that can still be completed.
 //
 // Reference: the branch and bound for the sequential ordering problem of Gonggiatgul, Shobaki and
 // Muyan-Ozcelik 2023 (history-based dominance, in/out-arc and assignment bounds, threads), here
@@ -48,6 +48,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "constraints/disassembly.hpp"
 #include "constraints/feasibility.hpp"
 #include "constraints/frontier.hpp"
 #include "objective/step_cost.hpp"
@@ -417,10 +418,11 @@ private:
             }
             place(c.part);
             bool alive = true;
-            if (pb_.has_interference && stuck_ > 0) {
-                alive = false;  // a part left with no free direction: no completion
-            } else if (pb_.has_interference && dead_.count(assembled_)) {
+            if (pb_.has_interference && (stuck_ > 0 || dead_.count(assembled_))) {
+                alive = false;  // a part left with no free direction, or a set proven dead
+            } else if (pb_.has_interference && !can_complete(pb_, assembled_)) {
                 alive = false;
+                dead_.insert(assembled_);
             } else {
                 StateKey key{assembled_, c.part, c.run.dir_run, c.run.tool_run};
                 auto [it, inserted] = memo_.try_emplace(std::move(key), c.cost);

@@ -15,9 +15,10 @@
 // 27.68 min for 12 parts); this is the classic Held-Karp style DP over subsets, with the
 // choice state added.
 //
-// Dead ends: a set after which some part can no longer go in along any direction is never
-// kept (it has no feasible completion), so a product whose parts block each other does not fill
-// the layers with sets that lead nowhere.
+// Dead ends: a set that no feasible sequence starts with is never kept. The test is exact and
+// polynomial (greedy disassembly, constraints/disassembly.hpp), made once per new set, so every
+// state kept lies on a feasible sequence and a product whose parts block each other does not
+// fill the layers with sets that lead nowhere.
 //
 // Budget: every state is expanded once per remaining part. The memory budget (max_memory_mb, the
 // layers' bytes as counted by memory_bytes; max_states for a budget independent of the machine)
@@ -32,6 +33,7 @@
 #include <cmath>
 #include <limits>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "constraints/feasibility.hpp"
 #include "model/errors.hpp"
@@ -93,7 +95,7 @@ public:
         layers_.assign(static_cast<std::size_t>(pb_.n + 1), Layer{});
         for (int p = 0; p < pb_.n; ++p) {
             const auto s = step(pb_, w_, 0, nullptr, p);
-            if (!s) continue;
+            if (!s || !completable(layers_[1], bit_of(p))) continue;
             insert(layers_[1], bit_of(p), static_cast<std::uint8_t>(p), *s, Count(1), Count(1));
         }
         for (int k = 1; k < pb_.n; ++k) {
@@ -107,7 +109,7 @@ public:
                     for (int p = 0; p < pb_.n; ++p) {
                         if (assembled & bit_of(p)) continue;
                         const auto s = step(pb_, w_, assembled, &from, p);
-                        if (!s || !can_complete(assembled | bit_of(p))) continue;
+                        if (!s || !completable(next, assembled | bit_of(p))) continue;
                         insert(next, assembled | bit_of(p), static_cast<std::uint8_t>(p), *s, from.optimal,
                                from.feasible);
                         if ((++work_ & 4095) == 0 && (stop_.reached(0, 0, std::numeric_limits<double>::infinity()) ||
@@ -119,6 +121,7 @@ public:
                 }
             }
             if (next.empty()) break;  // no feasible continuation: nothing reaches the end
+            dead_.clear();
         }
         return true;
     }
@@ -160,13 +163,14 @@ public:
     }
 
 private:
-    // False when some part not yet placed collides along every candidate direction: such a set
-    // has no feasible completion, and the layers keep only sets that may have one.
-    bool can_complete(PartMask assembled) const {
-        if (!pb_.has_interference) return true;
-        for (int r = 0; r < pb_.n; ++r)
-            if (!(assembled & bit_of(r)) && !pb_.free_directions(r, assembled)) return false;
-        return true;
+    // Whether `assembled` has a feasible completion: a set already in the layer being built was
+    // tested when it entered, a set found dead is remembered for the rest of the layer.
+    bool completable(const Layer& next, PartMask assembled) {
+        if (!pb_.has_interference || next.count(assembled)) return true;
+        if (dead_.count(assembled)) return false;
+        if (can_complete(pb_, assembled)) return true;
+        dead_.insert(assembled);
+        return false;
     }
 
     void insert(Layer& layer, PartMask assembled, std::uint8_t last, const Step& s, const Count& optimal,
@@ -193,6 +197,7 @@ private:
     const StopCondition& stop_;
     double max_states_;
     std::vector<Layer> layers_;
+    std::unordered_set<PartMask> dead_;
     std::uint64_t states_ = 0;
     std::uint64_t sets_ = 0;
     std::uint64_t work_ = 0;
@@ -200,46 +205,35 @@ private:
     int open_layer_ = -1;
 };
 
-// Extends `prefix` to a full feasible sequence, cheapest step first, backtracking on dead ends.
+// Extends `prefix` to a full feasible sequence, cheapest step first among the parts after which
+// a completion still exists: no dead end is ever entered, so no backtracking.
 std::optional<std::vector<int>> complete_greedily(const Problem& pb, const LinearWeights& w, std::vector<int> prefix) {
-    PartMask assembled = 0;
-    for (int p : prefix) assembled |= bit_of(p);
-    std::unordered_map<PartMask, bool> dead;
-    std::function<bool(State&)> extend = [&](State& from) -> bool {
-        if (assembled == pb.narrow.all) return true;
-        if (dead.count(assembled)) return false;
-        std::vector<std::pair<double, int>> options;
-        for (int p = 0; p < pb.n; ++p)
-            if (!(assembled & bit_of(p)))
-                if (const auto s = step(pb, w, assembled, &from, p)) options.emplace_back(s->cost, p);
-        std::sort(options.begin(), options.end());
-        for (const auto& [cost, p] : options) {
-            const auto s = step(pb, w, assembled, &from, p);
-            State next{static_cast<std::uint8_t>(p), s->dir_run, s->tool_run, s->cost, {}, {}};
-            prefix.push_back(p);
-            assembled |= bit_of(p);
-            if (extend(next)) return true;
-            assembled &= ~bit_of(p);
-            prefix.pop_back();
-        }
-        dead[assembled] = true;
-        return false;
-    };
-    // Rebuild the state at the end of the prefix.
+    if (prefix.empty()) return find_witness(pb);
     State state{};
-    PartMask replay = 0;
+    PartMask assembled = 0;
     for (std::size_t k = 0; k < prefix.size(); ++k) {
-        const auto s = step(pb, w, replay, k == 0 ? nullptr : &state, prefix[k]);
+        const auto s = step(pb, w, assembled, k == 0 ? nullptr : &state, prefix[k]);
         if (!s) return std::nullopt;
         state = State{static_cast<std::uint8_t>(prefix[k]), s->dir_run, s->tool_run, s->cost, {}, {}};
-        replay |= bit_of(prefix[k]);
+        assembled |= bit_of(prefix[k]);
     }
-    if (prefix.empty()) {
-        const auto found = find_feasible_sequence(pb);
-        return found.witness;
+    if (!can_complete(pb, assembled)) return std::nullopt;
+    while (assembled != pb.narrow.all) {
+        std::optional<Step> best;
+        int chosen = -1;
+        for (int p = 0; p < pb.n; ++p) {
+            if (assembled & bit_of(p)) continue;
+            const auto s = step(pb, w, assembled, &state, p);
+            if (!s || (best && s->cost >= best->cost) || !can_complete(pb, assembled | bit_of(p))) continue;
+            best = s;
+            chosen = p;
+        }
+        if (chosen < 0) return std::nullopt;  // cannot happen: the set was completable
+        state = State{static_cast<std::uint8_t>(chosen), best->dir_run, best->tool_run, best->cost, {}, {}};
+        assembled |= bit_of(chosen);
+        prefix.push_back(chosen);
     }
-    if (extend(state)) return prefix;
-    return std::nullopt;
+    return prefix;
 }
 
 }  // namespace

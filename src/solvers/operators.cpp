@@ -1,8 +1,10 @@
 #include "solvers/operators.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <numeric>
 
+#include "constraints/disassembly.hpp"
 #include "constraints/feasibility.hpp"
 #include "constraints/frontier.hpp"
 #include "objective/step_cost.hpp"
@@ -36,77 +38,133 @@ std::vector<int> fallback_witness(const Problem& pb) {
 
 }  // namespace
 
-std::vector<int> random_feasible(const Problem& pb, Rng& rng) {
-    std::vector<int> candidates;
-    for (int attempt = 0; attempt < 100; ++attempt) {
-        std::vector<int> seq;
-        Frontier frontier(pb);
-        while (static_cast<int>(seq.size()) < pb.n) {
-            candidates.clear();
-            // Parts whose placement leaves every other part a free direction first: under
-            // interference the others lead into dead ends.
-            frontier.ready().for_each([&](int p) {
-                if (frontier.free_directions(p) && frontier.leaves_all_free(p)) candidates.push_back(p);
-            });
-            if (candidates.empty())
-                frontier.ready().for_each([&](int p) {
-                    if (frontier.free_directions(p)) candidates.push_back(p);
-                });
-            if (candidates.empty()) break;
-            const int p = candidates[static_cast<std::size_t>(pick(rng, candidates.size()))];
-            seq.push_back(p);
-            frontier.add(p);
-        }
-        if (static_cast<int>(seq.size()) == pb.n) return seq;
+namespace {
+
+// Draws from `options` (by `draw`, which returns an index into it) until the guard allows the
+// part drawn, taking each refused one out: the draw is then the same as among the allowed parts
+// alone. -1 when none is allowed (an infeasible product).
+template <class Option, class Draw, class PartOf>
+int draw_allowed(std::vector<Option>& options, CompletionGuard& guard, Draw draw, PartOf part_of) {
+    while (!options.empty()) {
+        const std::size_t k = draw();
+        const int p = part_of(options[k]);
+        if (guard.allows(p)) return p;
+        options.erase(options.begin() + static_cast<std::ptrdiff_t>(k));
     }
-    return fallback_witness(pb);
+    return -1;
+}
+
+}  // namespace
+
+std::vector<int> construct(const Problem& pb, int attempts, const std::function<std::vector<int>(bool exact)>& build) {
+    if (pb.n <= exact_guard_parts) return build(true);
+    std::vector<int> seq;
+    for (int attempt = 0; attempt < attempts; ++attempt) {
+        seq = build(false);
+        if (is_feasible(pb, seq)) break;
+    }
+    return seq;
+}
+
+namespace {
+
+// A construction that met dead ends in all its attempts takes the product's witness.
+std::vector<int> whole_or_witness(const Problem& pb, std::vector<int> seq) {
+    return static_cast<int>(seq.size()) == pb.n ? seq : fallback_witness(pb);
+}
+
+// Beyond exact_guard_parts, the cheap look-ahead of the unguarded attempts: parts whose
+// placement leaves every other part a free direction first, since the others lead into dead ends.
+template <class Option, class PartOf>
+void prefer_look_ahead(const Frontier& frontier, std::vector<Option>& options, PartOf part_of) {
+    std::vector<Option> ahead;
+    for (const Option& o : options)
+        if (frontier.leaves_all_free(part_of(o))) ahead.push_back(o);
+    if (!ahead.empty()) options = std::move(ahead);
+}
+
+}  // namespace
+
+std::vector<int> random_feasible(const Problem& pb, Rng& rng) {
+    return whole_or_witness(pb, construct(pb, 100, [&](bool exact) { return random_feasible(pb, rng, exact); }));
+}
+
+std::vector<int> random_feasible(const Problem& pb, Rng& rng, bool exact) {
+    std::vector<int> candidates;
+    std::vector<int> seq;
+    Frontier frontier(pb);
+    CompletionGuard guard(pb, exact);
+    while (static_cast<int>(seq.size()) < pb.n) {
+        candidates.clear();
+        frontier.ready().for_each([&](int p) {
+            if (frontier.free_directions(p)) candidates.push_back(p);
+        });
+        if (!exact) prefer_look_ahead(frontier, candidates, [](int q) { return q; });
+        const int p = draw_allowed(candidates, guard, [&] { return static_cast<std::size_t>(pick(rng, candidates.size())); },
+                                   [](int q) { return q; });
+        if (p < 0) return exact ? fallback_witness(pb) : seq;
+        seq.push_back(p);
+        frontier.add(p);
+        guard.add(p);
+    }
+    return seq;
 }
 
 std::vector<int> greedy_feasible(const Problem& pb, const LinearWeights& w, Rng& rng, double greediness) {
-    for (int attempt = 0; attempt < 100; ++attempt) {
-        std::vector<int> seq;
-        Frontier frontier(pb);
-        RunState run;
-        std::vector<std::pair<double, int>> options;
-        std::vector<RunState> next_runs(static_cast<std::size_t>(pb.n));
-        while (static_cast<int>(seq.size()) < pb.n) {
-            options.clear();
-            for (const bool look_ahead : {true, false}) {
-                // Parts that leave every other part a free direction first (see random_feasible).
-                frontier.ready().for_each([&](int p) {
-                    const std::uint8_t dirs = frontier.free_directions(p);
-                    if (!dirs || (look_ahead && !frontier.leaves_all_free(p))) return;
-                    const StepOutcome a = step_after(pb, w, run, p, dirs, frontier.assembled());
-                    options.emplace_back(a.cost, p);
-                    next_runs[static_cast<std::size_t>(p)] = a.after;
-                });
-                if (!options.empty()) break;
-            }
-            if (options.empty()) break;
-            int chosen;
-            if (coin(rng, greediness)) {
+    return whole_or_witness(pb, construct(pb, 100, [&](bool exact) { return greedy_feasible(pb, w, rng, greediness, exact); }));
+}
+
+std::vector<int> greedy_feasible(const Problem& pb, const LinearWeights& w, Rng& rng, double greediness, bool exact) {
+    std::vector<int> seq;
+    Frontier frontier(pb);
+    CompletionGuard guard(pb, exact);
+    RunState run;
+    std::vector<std::pair<double, int>> options;
+    std::vector<RunState> next_runs(static_cast<std::size_t>(pb.n));
+    std::vector<std::size_t> best;
+    while (static_cast<int>(seq.size()) < pb.n) {
+        options.clear();
+        frontier.ready().for_each([&](int p) {
+            const std::uint8_t dirs = frontier.free_directions(p);
+            if (!dirs) return;
+            const StepOutcome a = step_after(pb, w, run, p, dirs, frontier.assembled());
+            options.emplace_back(a.cost, p);
+            next_runs[static_cast<std::size_t>(p)] = a.after;
+        });
+        if (!exact) prefer_look_ahead(frontier, options, [](const std::pair<double, int>& o) { return o.second; });
+        const bool greedy = coin(rng, greediness);
+        const int chosen = draw_allowed(
+            options, guard,
+            [&] {
+                if (!greedy) return static_cast<std::size_t>(pick(rng, options.size()));
                 double least = options.front().first;
                 for (const auto& o : options) least = std::min(least, o.first);
-                std::vector<int> best;
-                for (const auto& o : options)
-                    if (o.first <= least + 1e-12) best.push_back(o.second);
-                chosen = best[static_cast<std::size_t>(pick(rng, best.size()))];
-            } else {
-                chosen = options[static_cast<std::size_t>(pick(rng, options.size()))].second;
-            }
-            seq.push_back(chosen);
-            frontier.add(chosen);
-            run = next_runs[static_cast<std::size_t>(chosen)];
-        }
-        if (static_cast<int>(seq.size()) == pb.n) return seq;
+                best.clear();
+                for (std::size_t k = 0; k < options.size(); ++k)
+                    if (options[k].first <= least + 1e-12) best.push_back(k);
+                return best[static_cast<std::size_t>(pick(rng, best.size()))];
+            },
+            [](const std::pair<double, int>& o) { return o.second; });
+        if (chosen < 0) return exact ? fallback_witness(pb) : seq;
+        seq.push_back(chosen);
+        frontier.add(chosen);
+        guard.add(chosen);
+        run = next_runs[static_cast<std::size_t>(chosen)];
     }
-    return fallback_witness(pb);
+    return seq;
 }
 
 std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool feasible_only) {
+    if (!feasible_only) return least_precedences(pb, rng, p, false, false);
+    return whole_or_witness(pb, construct(pb, 1, [&](bool exact) { return least_precedences(pb, rng, p, true, exact); }));
+}
+
+std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool feasible_only, bool exact) {
     std::vector<int> seq;
     Frontier frontier(pb);
+    CompletionGuard guard(pb, exact && feasible_only);
     std::vector<int> pool;
+    std::vector<std::size_t> ties;
     while (static_cast<int>(seq.size()) < pb.n) {
         pool.clear();
         if (feasible_only) {
@@ -117,24 +175,29 @@ std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool f
             for (int q = 0; q < pb.n; ++q)
                 if (!frontier.assembled().contains(q)) pool.push_back(q);
         }
-        if (pool.empty())  // an interference dead end: continue with any part left
-            for (int q = 0; q < pb.n; ++q)
-                if (!frontier.assembled().contains(q)) pool.push_back(q);
-        int chosen;
-        if (coin(rng, p)) {
+        const bool fewest_first = coin(rng, p);
+        auto draw = [&] {
+            if (!fewest_first) return static_cast<std::size_t>(pick(rng, pool.size()));
             int fewest = pb.n + 1;
-            std::vector<int> ties;
-            for (int q : pool) {
-                const int k = static_cast<int>(pb.predecessors[static_cast<std::size_t>(q)].count());
-                if (k < fewest) {
-                    fewest = k;
+            ties.clear();
+            for (std::size_t k = 0; k < pool.size(); ++k) {
+                const int count = pb.predecessors[static_cast<std::size_t>(pool[k])].count();
+                if (count < fewest) {
+                    fewest = count;
                     ties.clear();
                 }
-                if (k == fewest) ties.push_back(q);
+                if (count == fewest) ties.push_back(k);
             }
-            chosen = ties[static_cast<std::size_t>(pick(rng, ties.size()))];
+            return ties[static_cast<std::size_t>(pick(rng, ties.size()))];
+        };
+        int chosen;
+        if (feasible_only) {
+            // Only parts after which the sequence can still be completed: no dead end.
+            chosen = draw_allowed(pool, guard, draw, [](int q) { return q; });
+            if (chosen < 0) return exact ? fallback_witness(pb) : seq;
+            guard.add(chosen);
         } else {
-            chosen = pool[static_cast<std::size_t>(pick(rng, pool.size()))];
+            chosen = pool[draw()];
         }
         seq.push_back(chosen);
         frontier.add(chosen);
@@ -159,16 +222,26 @@ void repair_permutation(std::vector<int>& seq, int n) {
 }
 
 void repair_precedence(const Problem& pb, std::vector<int>& seq) {
+    const std::vector<int> given = seq;
+    seq = construct(pb, 1, [&](bool exact) {
+        std::vector<int> attempt = given;
+        repair_precedence(pb, attempt, exact);
+        return attempt;
+    });
+}
+
+void repair_precedence(const Problem& pb, std::vector<int>& seq, bool exact) {
     std::vector<int> out;
     out.reserve(seq.size());
     std::vector<char> used(seq.size(), 0);
     Frontier frontier(pb);
+    CompletionGuard guard(pb, exact);
     std::size_t first_unused = 0;
     for (std::size_t placed = 0; placed < seq.size(); ++placed) {
         while (first_unused < seq.size() && used[first_unused]) ++first_unused;
         std::size_t chosen = seq.size();
         for (std::size_t k = first_unused; k < seq.size(); ++k)
-            if (!used[k] && frontier.insertion_directions(seq[k])) {
+            if (!used[k] && frontier.insertion_directions(seq[k]) && guard.allows(seq[k])) {
                 chosen = k;
                 break;
             }
@@ -180,6 +253,7 @@ void repair_precedence(const Problem& pb, std::vector<int>& seq) {
         used[chosen] = 1;
         out.push_back(seq[chosen]);
         frontier.add(seq[chosen]);
+        guard.add(seq[chosen]);
     }
     seq = std::move(out);
 }

@@ -2,6 +2,7 @@
 // Sequences hold 0-based part indices.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,18 +14,37 @@ namespace asmplan::ops {
 std::vector<int> identity(int n);
 std::vector<int> random_permutation(int n, Rng& rng);
 
-// A random feasible sequence: each step picks uniformly among the parts that can be added.
-// Under interference a dead end restarts the construction (then falls back to a witness).
+// Up to this many parts every construction step is guarded (CompletionGuard): a refused part
+// costs a disassembly of one-word sets, and no construction meets a dead end. Beyond it a guard
+// costs a millisecond per refused part on thousands of parts, more than a run's time limit
+// allows per construction: constructions run unguarded with a cheap look-ahead, up to
+// `attempts` times, and one that still meets a dead end ends as it did before (the witness,
+// or an infeasible sequence from the repair).
+inline constexpr int exact_guard_parts = 64;
+
+// Runs `build(exact)` as that rule says and returns the last attempt; `build` returns a
+// sequence, feasible when `exact`.
+std::vector<int> construct(const Problem& pb, int attempts, const std::function<std::vector<int>(bool exact)>& build);
+
+// A random feasible sequence: each step picks uniformly among the parts that can be added and
+// leave a completion (CompletionGuard, constraints/disassembly.hpp), so no construction meets a
+// dead end.
 std::vector<int> random_feasible(const Problem& pb, Rng& rng);
+// One attempt: guarded at every step when `exact`, else possibly a dead end (then shorter than n).
+std::vector<int> random_feasible(const Problem& pb, Rng& rng, bool exact);
 
 // GRASP-style construction: with probability `greediness` the next part is drawn among the
-// feasible parts of least step cost (LinearWeights), otherwise among all feasible parts.
+// feasible parts of least step cost (LinearWeights), otherwise among all feasible parts; in
+// both cases only among those that leave a completion.
 std::vector<int> greedy_feasible(const Problem& pb, const LinearWeights& w, Rng& rng, double greediness);
+std::vector<int> greedy_feasible(const Problem& pb, const LinearWeights& w, Rng& rng, double greediness, bool exact);
 
 // Mishra and Deb 2017 section 2.2, new eggs: with probability p the next part is the one (not yet placed)
 // with the fewest precedences, otherwise a random part not yet placed. With
-// `feasible_only`, both draws are limited to the parts that can be added now.
+// `feasible_only`, both draws are limited to the parts that can be added now and leave a
+// completion.
 std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool feasible_only);
+std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool feasible_only, bool exact);
 
 // Turns a vector of part indices with repeats or gaps into a permutation: the first occurrence
 // of each part stays, repeated positions take the missing parts in increasing order
@@ -33,11 +53,13 @@ std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool f
 void repair_permutation(std::vector<int>& seq, int n);
 
 // Moves a permutation into the feasible space while keeping its order where it can: at each
-// step the earliest part of `seq` that can be added is placed next (a stable topological
-// order). Under interference a dead end leaves the rest in its order (the result is then
-// infeasible and evaluated as such).
+// step the earliest part of `seq` that can be added and leaves a completion is placed next (a
+// stable topological order that never enters a dead end), so the result is feasible whenever
+// the product is.
 //   with 4 before 2 required:  2 4 1 3  ->  4 2 1 3
 void repair_precedence(const Problem& pb, std::vector<int>& seq);
+// One attempt: guarded at every step when `exact`, else a dead end leaves the rest in its order.
+void repair_precedence(const Problem& pb, std::vector<int>& seq, bool exact);
 
 // swap: 1 2 3 4 5 (i=1, j=3) -> 1 4 3 2 5
 void swap_move(std::vector<int>& seq, int i, int j);

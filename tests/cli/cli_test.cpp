@@ -107,10 +107,6 @@ TEST(Cli, EveryBadInputGivesExitCode2AndAMessage) {
         {"cycle.json", R"({"parts": [{"id": 1}, {"id": 2}], "precedence": [[0,1],[1,0]]})", "cycle 1 -> 2 -> 1"},
         {"range.json", R"({"parts": [{"id": 1}, {"id": 2}], "precedence": [[0,0],[3,0]]})", "value 3 out of range"},
         {"syntax.json", "{\"parts\": [\n{\"id\": 1\n]}", "syntax.json:3:1: malformed JSON"},
-        {"blocked.json",
-         R"({"parts": [{"id": 1, "directions": ["+z"]}, {"id": 2, "directions": ["+z"]}], "precedence": [[0,0],[0,0]],
-             "interference": {"+z": [[0,1],[1,0]]}})",
-         "no feasible sequence: after assembling {1} no remaining part can be added: part 2 collides along every candidate direction (+z by 1)"},
     };
     for (const auto& c : cases) {
         const std::string path = dir.write(c.file, c.text);
@@ -124,9 +120,25 @@ TEST(Cli, EveryBadInputGivesExitCode2AndAMessage) {
     }
 }
 
+// No feasible sequence is no bad input: exit code 1 (README), with the parts that block each
+// other, from every command.
+TEST(Cli, NoFeasibleSequenceIsExitOneWithTheBlockingParts) {
+    TempDir dir;
+    const std::string path = dir.write("blocked.json", R"({"parts": [{"id": 1, "directions": ["+z"]}, {"id": 2, "directions": ["+z"]}],
+        "precedence": [[0,0],[0,0]], "interference": {"+z": [[0,1],[1,0]]}})");
+    for (const std::string cmd : {"check", "solve"}) {
+        const CliRun r = run({cmd, path});
+        EXPECT_EQ(r.code, exit_no_plan) << cmd;
+        const std::string all = r.out + r.err;
+        EXPECT_NE(all.find("blocked.json"), std::string::npos) << all;
+        EXPECT_NE(all.find("no feasible sequence: parts 1, 2 cannot all go in"), std::string::npos) << all;
+        EXPECT_NE(all.find("part 1 collides along +z by 2; part 2 collides along +z by 1"), std::string::npos) << all;
+    }
+}
+
 TEST(Cli, WallRackAsPrintedHasNoFeasibleSequence) {
     const CliRun r = run({"check", std::string(ASMPLAN_DATA_DIR) + "/../tests/data/wall_rack_as_printed.json"});
-    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_EQ(r.code, exit_no_plan);
     EXPECT_NE(r.out.find("no feasible sequence"), std::string::npos);
 }
 

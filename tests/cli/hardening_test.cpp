@@ -2,6 +2,7 @@
 // failure found in the review has a test here, written from its description. The promise held:
 // exit code 2 with a message naming the file, the field and the problem; no crash, no hang;
 // nothing an input names is overwritten or left half-written.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -301,14 +302,13 @@ TEST(Hardening, SizesAreCheckedBeforeAllocation) {
     expect_bad_input(run({"check", fasteners}), {fasteners, "parts[0].count", "must lie in [1, 10000]"});
 }
 
-// 64 parts where the last needs all others before it and collides with each of them along
-// every direction: every one of the 2^63 subsets of the others is a dead end.
-TEST(Hardening, TheFeasibilityCheckIsBounded) {
+// 64 parts where one needs a group of others before it and collides with each of them along its
+// only direction. The old depth-first check met 2^31 dead ends in the second product and gave up
+// undecided; greedy disassembly decides both exactly, names the parts that block each other, and
+// every command says "no feasible sequence" with exit code 1.
+TEST(Hardening, TheFeasibilityCheckAlwaysDecides) {
     Scratch dir;
     const int n = 64;
-    // Part 64 needs the 63 others first and is blocked by them along its only direction: no
-    // feasible sequence. Forward that takes 2^63 sets to see; backward (by disassembly) at
-    // once, since only part 64 could go in last and it cannot.
     auto dead_end_product = [&](int needy, int group) {
         json product = {{"name", "dead_ends"}, {"parts", json::array()}};
         std::vector<std::vector<int>> precedence(n, std::vector<int>(n, 0)), blocked(n, std::vector<int>(n, 0));
@@ -318,23 +318,27 @@ TEST(Hardening, TheFeasibilityCheckIsBounded) {
         product["interference"] = {{"-z", blocked}};
         return product;
     };
-    const std::string proven = dir.write("proven.json", dead_end_product(n - 1, n - 1).dump());
-    const CliResult decided = run({"check", proven});
-    EXPECT_EQ(decided.code, exit_bad_input) << decided.out;
-    EXPECT_NE(decided.out.find("no feasible sequence"), std::string::npos) << decided.out;
-    // Part 32 needs parts 1-31 and is blocked by them, and parts 33-64 are free: both searches
-    // wander through 2^31 or 2^32 sets, so the check stops at its budget and says so.
-    const std::string path = dir.write("dead_ends.json", dead_end_product(31, 31).dump());
-    const CliResult check = run({"check", path});
-    EXPECT_EQ(check.code, exit_ok) << check.err;
-    EXPECT_NE(check.out.find("undecided: feasibility not decided"), std::string::npos) << check.out;
-    // Every other command goes on, saying so.
-    std::string sequence;
-    for (int k = 1; k <= n; ++k) sequence += (k > 1 ? "," : "") + std::to_string(k);
-    const CliResult eval = run({"eval", path, "--sequence", sequence, "--objective", "lakshman"});
-    EXPECT_EQ(eval.code, exit_no_plan) << eval.err;  // this sequence is infeasible
-    EXPECT_NE(eval.err.find("note: " + path + ": feasibility not decided"), std::string::npos) << eval.err;
-    EXPECT_NE(eval.out.find("INFEASIBLE"), std::string::npos);
+    for (const auto& [needy, group] : {std::pair{n - 1, n - 1}, std::pair{31, 31}}) {
+        const std::string path = dir.write(fmt::format("dead_ends_{}.json", needy), dead_end_product(needy, group).dump());
+        const CliResult check = run({"check", path});
+        EXPECT_EQ(check.code, exit_no_plan) << check.out;
+        // Part `needy` with the first of its predecessors that the deletion keeps.
+        EXPECT_NE(check.out.find("no feasible sequence: parts"), std::string::npos) << check.out;
+        EXPECT_NE(check.out.find(fmt::format("part {} collides along -z by", needy + 1)), std::string::npos) << check.out;
+        const CliResult as_json = run({"check", path, "--json"});
+        EXPECT_EQ(as_json.code, exit_no_plan);
+        const json j = json::parse(as_json.out);
+        EXPECT_FALSE(j["feasible"].get<bool>());
+        ASSERT_EQ(j["blocking_core"].size(), 2u) << as_json.out;
+        EXPECT_EQ(j["blocking_core"][1]["part"], needy + 1);
+        std::string sequence;
+        for (int k = 1; k <= n; ++k) sequence += (k > 1 ? "," : "") + std::to_string(k);
+        const CliResult eval = run({"eval", path, "--sequence", sequence, "--objective", "lakshman"});
+        EXPECT_EQ(eval.code, exit_no_plan) << eval.err;
+        EXPECT_NE(eval.err.find("no feasible sequence"), std::string::npos) << eval.err;
+        const CliResult solve = run({"solve", path, "--algo", "ga", "--time-limit", "5"});
+        EXPECT_EQ(solve.code, exit_no_plan) << solve.err;
+    }
 }
 
 TEST(Hardening, HugeAnglesInAWorkcellAreOutOfRange) {

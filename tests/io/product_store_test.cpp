@@ -253,7 +253,7 @@ TEST_F(StoreTest, DuplicateNamesAndUnknownToolsAreRefused) {
     EXPECT_NE(err.find("no product named 'nosuch' (products: motor_drive)"), std::string::npos) << err;
     // A product with no feasible sequence is refused with the reason.
     EXPECT_EQ(cli({"db", "import", db_, std::string(ASMPLAN_DATA_DIR) + "/../tests/data/wall_rack_as_printed.json"}, &err),
-              exit_bad_input);
+              exit_no_plan);
     EXPECT_NE(err.find("no feasible sequence"), std::string::npos) << err;
 }
 

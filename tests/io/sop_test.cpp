@@ -1,11 +1,14 @@
 // TSPLIB SOP files as products: both file forms, the precedence and costs they carry, the path
 // cost in the TSPLIB convention, and the instances the exact solver proves today, against the
-// proven optima the literature reports (tests/data/SOP.md).
+// proven optima the literature reports (../shared/sop/README.md). The instances are public
+// TSPLIB files, not the project's: they are read from the shared benchmark folder beside the
+// clone (ASMPLAN_SHARED_DIR), and the tests that need them skip, saying so, where it is absent.
 #include "io/sop.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -18,7 +21,17 @@
 namespace asmplan {
 namespace {
 
-std::string sop_path(const std::string& name) { return std::string(ASMPLAN_DATA_DIR) + "/../tests/data/" + name + ".sop"; }
+// br17.10 and br17.12 in the form TSPLIB distributes them (18 nodes, with their header) are in
+// the shared folder's tsplib/; the copy of br17.10 in the benchmark set itself is garbled.
+std::string sop_path(const std::string& name) {
+    const std::string folder = std::string(ASMPLAN_SHARED_DIR) + "/sop/";
+    return folder + (name.rfind("br17", 0) == 0 ? "tsplib/" : "") + name + ".sop";
+}
+
+#define REQUIRE_SHARED_SOP(name)                                                                                 \
+    if (!std::filesystem::is_regular_file(sop_path(name)))                                                        \
+    GTEST_SKIP() << sop_path(name) << " is absent: the public SOP instances are read from the shared benchmark " \
+                    "folder beside the clone, not shipped with the project"
 
 // The matrix as plain numbers, read here without the library, for an independent path cost.
 std::vector<std::vector<long long>> raw_matrix(const std::string& path) {
@@ -33,6 +46,7 @@ std::vector<std::vector<long long>> raw_matrix(const std::string& path) {
 }
 
 TEST(Sop, TheBareMatrixBecomesAProductWithItsPrecedenceAndCosts) {
+    REQUIRE_SHARED_SOP("ESC07");
     const Product p = read_sop_file(sop_path("ESC07"));
     const auto raw = raw_matrix(sop_path("ESC07"));
     ASSERT_EQ(p.size(), 9);
@@ -53,6 +67,7 @@ TEST(Sop, TheBareMatrixBecomesAProductWithItsPrecedenceAndCosts) {
 }
 
 TEST(Sop, TheTsplibHeaderFormReadsTheSame) {
+    REQUIRE_SHARED_SOP("ESC07");
     const std::string matrix = testing::file_text(sop_path("ESC07"));
     const std::string text = "NAME: ESC07.sop\nTYPE: SOP\nCOMMENT: Received by Norbert Ascheuer\nDIMENSION: 9\n"
                              "EDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\nEDGE_WEIGHT_SECTION\n9\n" + matrix + "EOF\n";
@@ -94,6 +109,7 @@ TEST(Sop, BadFilesNameTheLineAndTheProblem) {
 // SOP literature, e.g. Gambardella, Montemanni and Weyland 2012), found and proven by `solve`,
 // which picks the travel objective for an SOP file by itself.
 TEST(Sop, TheExactSolverProvesTheSmallInstancesAtTheirKnownOptima) {
+    REQUIRE_SHARED_SOP("ESC12");
     for (const auto& [name, optimum] : std::vector<std::pair<std::string, long long>>{{"ESC07", 2125}, {"ESC11", 2075}, {"ESC12", 1675}}) {
         const testing::CliResult r = testing::run({"solve", sop_path(name), "--json"});
         ASSERT_EQ(r.code, 0) << name << r.err;
@@ -108,6 +124,7 @@ TEST(Sop, TheExactSolverProvesTheSmallInstancesAtTheirKnownOptima) {
 
 // The branch and bound proves ESC25 too, and the smaller ones, at the same known optima.
 TEST(Sop, TheBranchAndBoundProvesEsc07ToEsc25AtTheirKnownOptima) {
+    REQUIRE_SHARED_SOP("ESC25");
     for (const auto& [name, optimum] : std::vector<std::pair<std::string, long long>>{
              {"ESC07", 2125}, {"ESC11", 2075}, {"ESC12", 1675}, {"ESC25", 1681}}) {
         const testing::CliResult r = testing::run({"solve", sop_path(name), "--algo", "bnb", "--json"});
@@ -120,10 +137,11 @@ TEST(Sop, TheBranchAndBoundProvesEsc07ToEsc25AtTheirKnownOptima) {
     }
 }
 
-// br17.10 and br17.12 as TSPLIB distributes them (18 nodes, with their header; tests/data/SOP.md):
+// br17.10 and br17.12 as TSPLIB distributes them (18 nodes, with their header; ../shared/sop/README.md):
 // both are read in the header form, carry the -1 entries of their matrices as precedence, and
 // both the DP and the branch and bound prove the literature's optimum of 55.
 TEST(Sop, TheOriginalBr17FilesAreReadWithTheirHeaderAndProvenAt55) {
+    REQUIRE_SHARED_SOP("br17.10");
     for (const std::string name : {"br17.10", "br17.12"}) {
         std::istringstream in(testing::file_text(sop_path(name)));
         std::vector<std::string> words;
@@ -164,8 +182,9 @@ namespace {
 
 // The iterated local search on two instances beyond the exact DP, with a fixed evaluation budget
 // (not a time; under the travel objective each priced move counts as one evaluation): it reaches their proven optima, 1681 and 83005 (the SOP
-// literature's values, tests/data/SOP.md), and the same seed gives the same sequence.
+// literature's values, ../shared/sop/README.md), and the same seed gives the same sequence.
 TEST(Sop, TheLocalSearchReachesTheProvenOptimaOfEsc25AndP43) {
+    REQUIRE_SHARED_SOP("p43.4");
     for (const auto& [name, optimum] : std::vector<std::pair<std::string, long long>>{{"ESC25", 1681}, {"p43.4", 83005}}) {
         const std::vector<std::string> args{"solve", sop_path(name), "--algo", "ils", "--seed", "1", "--max-evaluations", "3000000", "--json"};
         const testing::CliResult r = testing::run(args);
