@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "constraints/feasibility.hpp"
+#include "experiments/product_generator.hpp"
 #include "io/product_json.hpp"
 #include "solvers/registry.hpp"
 
@@ -77,12 +79,35 @@ void BM_ShellAntColony(benchmark::State& state) {
     state.SetItemsProcessed(static_cast<std::int64_t>(evaluations));
 }
 
+// find_feasible_sequence (greedy disassembly, and on an infeasible product the minimal blocking
+// core) on generated products of state.range(0) parts with sparse interference: with
+// keep_feasible (feasible) and without (here always infeasible), as `check` runs it.
+void BM_Feasibility(benchmark::State& state, bool feasible) {
+    GeneratorOptions o;
+    o.parts = static_cast<int>(state.range(0));
+    o.precedence_density = 3.0 / o.parts;
+    o.stability_density = 4.0 / o.parts;
+    o.interference = true;
+    o.interference_density = 4.0 / o.parts;
+    o.keep_feasible = feasible;
+    const Problem pb = compile_problem(generate_product(5, o));
+    bool found = false;
+    for (auto _ : state) {
+        const FeasibilityReport r = find_feasible_sequence(pb);
+        found = r.witness.has_value();
+        benchmark::DoNotOptimize(r.core.parts.size());
+    }
+    if (found != feasible) state.SkipWithError("the generated product's feasibility is not the expected one");
+}
+
 void BM_CompileShell(benchmark::State& state) {
     const Product product = read_product_file(path_of("rocker_arm"));
     for (auto _ : state) benchmark::DoNotOptimize(compile_problem(product).blockers[2][0]);
 }
 
 BENCHMARK(BM_ShellAntColony)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Feasibility, feasible, true)->Arg(200)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Feasibility, infeasible, false)->Arg(200)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CompileShell)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ExactSolve, rocker_arm, std::string("rocker_arm"), std::string("song"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Solver, ga, std::string("ga"))->Unit(benchmark::kMillisecond);
