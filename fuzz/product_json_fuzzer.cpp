@@ -1,6 +1,7 @@
 // The product reader, and what every command does next with an accepted product: compile it
-// and look for a feasible sequence (with a small budget).
+// and decide feasibility (greedy disassembly): a witness that is feasible, or a nonempty core.
 #include "constraints/feasibility.hpp"
+#include "constraints/frontier.hpp"
 #include "constraints/problem.hpp"
 #include "fuzz_input.hpp"
 #include "io/product_json.hpp"
@@ -9,6 +10,11 @@
 ASMPLAN_FUZZ_TARGET({
     const asmplan::Product product = asmplan::parse_product(text, "fuzz.json", "/nonexistent-asmplan-fuzz");
     const asmplan::Problem problem = asmplan::compile_problem(product);
-    const auto feasible = asmplan::find_feasible_sequence(problem, 20000);
-    if (feasible.witness) asmplan::evaluate(problem, *feasible.witness, true);
+    const auto feasible = asmplan::find_feasible_sequence(problem);
+    if (feasible.witness) {
+        if (!asmplan::is_feasible(problem, *feasible.witness)) __builtin_trap();
+        asmplan::evaluate(problem, *feasible.witness, true);
+    } else if (feasible.core.empty()) {
+        __builtin_trap();
+    }
 })
