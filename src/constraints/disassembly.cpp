@@ -29,7 +29,6 @@ Disassembly disassemble(const Problem& pb, const PartSet& fixed, const PartSet& 
         movable[p] = 1;
         for (int s : pb.successors[p])
             if (universe.contains(s)) ++needed_by[p];
-        blocked[p].fill(0);
         if (pb.has_interference)
             for (int d = 0; d < direction_count; ++d) {
                 if (!(pb.direction_mask[p] >> d & 1u)) continue;
@@ -134,6 +133,7 @@ bool CompletionGuard::allows(int p) {
     checked_ = -1;
     const auto at = static_cast<std::size_t>(std::find(completion_.begin(), completion_.end(), p) - completion_.begin());
     if (at == completion_.size()) return false;  // placed already
+    checked_at_ = at;
     bool front = true;
     for (std::size_t k = 0; k < at && front; ++k)
         front = (free_[k] & ~pb_->collision_directions(completion_[k], p)) != 0;
@@ -160,7 +160,7 @@ void CompletionGuard::add(int p) {
     }
     checked_ = -1;
     if (moved_to_front_) {
-        const auto at = static_cast<std::size_t>(std::find(completion_.begin(), completion_.end(), p) - completion_.begin());
+        const std::size_t at = checked_at_;
         for (std::size_t k = 0; k < at; ++k)
             free_[k] = static_cast<std::uint8_t>(free_[k] & ~pb_->collision_directions(completion_[k], p));
         completion_.erase(completion_.begin() + static_cast<std::ptrdiff_t>(at));

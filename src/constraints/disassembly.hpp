@@ -82,6 +82,7 @@ private:
     bool feasible_ = true;
     bool trivial_ = false;            // no interference, or not exact: every part that can go in now is allowed
     int checked_ = -1;                // the part allows() last accepted
+    std::size_t checked_at_ = 0;      // ... and its position in completion_
     bool moved_to_front_ = false;     // ... by moving it to the front, else by `replacement_`
     std::vector<int> replacement_;
 };

@@ -61,7 +61,7 @@ std::vector<int> construct(const Problem& pb, int attempts, const std::function<
     std::vector<int> seq;
     for (int attempt = 0; attempt < attempts; ++attempt) {
         seq = build(false);
-        if (is_feasible(pb, seq)) break;
+        if (static_cast<int>(seq.size()) == pb.n) break;
     }
     return seq;
 }
@@ -102,7 +102,7 @@ std::vector<int> random_feasible(const Problem& pb, Rng& rng, bool exact) {
         if (!exact) prefer_look_ahead(frontier, candidates, [](int q) { return q; });
         const int p = draw_allowed(candidates, guard, [&] { return static_cast<std::size_t>(pick(rng, candidates.size())); },
                                    [](int q) { return q; });
-        if (p < 0) return exact ? fallback_witness(pb) : seq;
+        if (p < 0) return seq;
         seq.push_back(p);
         frontier.add(p);
         guard.add(p);
@@ -145,7 +145,7 @@ std::vector<int> greedy_feasible(const Problem& pb, const LinearWeights& w, Rng&
                 return best[static_cast<std::size_t>(pick(rng, best.size()))];
             },
             [](const std::pair<double, int>& o) { return o.second; });
-        if (chosen < 0) return exact ? fallback_witness(pb) : seq;
+        if (chosen < 0) return seq;
         seq.push_back(chosen);
         frontier.add(chosen);
         guard.add(chosen);
@@ -194,7 +194,7 @@ std::vector<int> least_precedences(const Problem& pb, Rng& rng, double p, bool f
         if (feasible_only) {
             // Only parts after which the sequence can still be completed: no dead end.
             chosen = draw_allowed(pool, guard, draw, [](int q) { return q; });
-            if (chosen < 0) return exact ? fallback_witness(pb) : seq;
+            if (chosen < 0) return seq;
             guard.add(chosen);
         } else {
             chosen = pool[draw()];

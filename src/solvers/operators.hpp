@@ -22,15 +22,17 @@ std::vector<int> random_permutation(int n, Rng& rng);
 // or an infeasible sequence from the repair).
 inline constexpr int exact_guard_parts = 64;
 
-// Runs `build(exact)` as that rule says and returns the last attempt; `build` returns a
-// sequence, feasible when `exact`.
+// Runs `build(exact)` as that rule says and returns the last attempt. `build` returns a feasible
+// sequence, or at a dead end a shorter one (the repair, run with one attempt, returns the rest
+// in its order instead), so the length alone says whether an attempt got through.
 std::vector<int> construct(const Problem& pb, int attempts, const std::function<std::vector<int>(bool exact)>& build);
 
 // A random feasible sequence: each step picks uniformly among the parts that can be added and
 // leave a completion (CompletionGuard, constraints/disassembly.hpp), so no construction meets a
 // dead end.
 std::vector<int> random_feasible(const Problem& pb, Rng& rng);
-// One attempt: guarded at every step when `exact`, else possibly a dead end (then shorter than n).
+// One attempt: guarded at every step when `exact`; shorter than n at a dead end (unguarded, or
+// an infeasible product).
 std::vector<int> random_feasible(const Problem& pb, Rng& rng, bool exact);
 
 // GRASP-style construction: with probability `greediness` the next part is drawn among the
