@@ -41,7 +41,7 @@ const std::string& hundred_part_file() {
 void BM_ImportAs1(benchmark::State& state) {
     CadImportOptions options;
     options.threads = static_cast<int>(state.range(0));
-    for (auto _ : state) benchmark::DoNotOptimize(import_cad(std::string(ASMPLAN_DATA_DIR) + "/cad/as1-oc-214.stp", options));
+    for (auto _ : state) benchmark::DoNotOptimize(import_cad(std::string(ASMPLAN_DATA_DIR) + "/../../shared/cad/as1-oc-214.stp", options));
 }
 BENCHMARK(BM_ImportAs1)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 

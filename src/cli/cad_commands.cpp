@@ -79,7 +79,7 @@ void add_import_cad_command(CLI::App& app, CommandTable& table, Context& context
         ->capture_default_str();
     cmd->add_flag("--json", a->json, "machine-readable summary");
     cmd->footer("plan, solve, check and report take a STEP file directly, with these defaults (docs/cad-import.md).\n"
-                "Example: asmplan import-cad data/cad/as1-oc-214.stp --out as1.json");
+                "Example: asmplan import-cad assembly.step --out assembly.json");
     table.add(cmd, [a, &context] { return import_cad_command(*a, context.out); });
 }
 

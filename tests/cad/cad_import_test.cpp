@@ -1,7 +1,9 @@
 // The CAD import against hand-built assemblies with known answers and against AS1 (the CAx-IF
-// test assembly, data/cad/README.md), whose expected facts are read off its drawing: nuts
+// test assembly, read from ../shared/cad), whose expected facts are read off its drawing: nuts
 // under the plate and on the rod's ends, two bolts under the rod.
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include <algorithm>
 #include <map>
@@ -27,7 +29,14 @@ using testing::cylinder_z;
 using testing::fuse;
 using testing::ScratchDir;
 
-const std::string as1_path = std::string(ASMPLAN_DATA_DIR) + "/cad/as1-oc-214.stp";
+// AS1 is the CAx-IF's public test assembly, not the project's: it is read from the shared folder
+// beside the clone (ASMPLAN_SHARED_DIR/cad), and the tests that need it skip where it is absent.
+const std::string as1_path = std::string(ASMPLAN_SHARED_DIR) + "/cad/as1-oc-214.stp";
+
+#define REQUIRE_AS1()                                                                                      \
+    if (!std::filesystem::is_regular_file(as1_path))                                                        \
+    GTEST_SKIP() << as1_path << " is absent: the CAx-IF AS1 assembly is read from the shared folder beside " \
+                    "the clone, not shipped with the project"
 
 // The removal directions along which part k leaves the assembled product.
 std::set<Direction> free_directions_of(const CadImport& c, int k) {
@@ -183,7 +192,7 @@ TEST(CadImport, BadFilesAreRefusedWithTheirReason) {
     EXPECT_FALSE(std::filesystem::exists(dir.path("out.json")));
     CadImportOptions bad;
     bad.base_part = "no such part";
-    EXPECT_THROW(import_cad(as1_path, bad), UsageError);
+    if (std::filesystem::is_regular_file(as1_path)) EXPECT_THROW(import_cad(as1_path, bad), UsageError);
 }
 
 TEST(CadImport, AFileInMetresIsReadInMillimetres) {
@@ -250,6 +259,7 @@ TEST(CadImport, TheFilesPartOrderDoesNotChangeTheRelations) {
 // Corrupt files make OpenCASCADE's translators dereference missing entities; each must end in
 // a clear error with exit code 2, never a crash of the process (this test would not return).
 TEST(CadImport, ACorruptFileIsAnErrorNotACrash) {
+    REQUIRE_AS1();
     ScratchDir dir;
     const std::string as1_text = read_text_file(as1_path);
     const std::vector<std::pair<std::string, std::string>> edits{
@@ -292,6 +302,7 @@ Vec3 centre(const CadPart& p) {
 std::string parent_path(const std::string& path) { return path.substr(0, path.rfind('/')); }
 
 TEST(CadImportAs1, EighteenPartsWithTheFilesNamesAndItsProductTree) {
+    REQUIRE_AS1();
     const CadImport& c = as1();
     ASSERT_EQ(c.product.size(), 18);
     EXPECT_EQ(c.assembly.root_name, "as1");
@@ -327,6 +338,7 @@ TEST(CadImportAs1, EighteenPartsWithTheFilesNamesAndItsProductTree) {
 }
 
 TEST(CadImportAs1, EachNutLeavesAlongItsShaftAwayFromTheHeadOrTheRodsMiddle) {
+    REQUIRE_AS1();
     const CadImport& c = as1();
     const std::vector<int> nuts = parts_of(c, "nut");
     ASSERT_EQ(nuts.size(), 8u);
@@ -368,6 +380,7 @@ TEST(CadImportAs1, EachNutLeavesAlongItsShaftAwayFromTheHeadOrTheRodsMiddle) {
 }
 
 TEST(CadImportAs1, TheTwoBoltsUnderTheRodAreHeldByTheRodAlone) {
+    REQUIRE_AS1();
     const CadImport& c = as1();
     const std::vector<int> bolts = parts_of(c, "bolt");
     ASSERT_EQ(bolts.size(), 6u);
@@ -389,6 +402,7 @@ TEST(CadImportAs1, TheTwoBoltsUnderTheRodAreHeldByTheRodAlone) {
 }
 
 TEST(CadImportAs1, ThePlateIsTheBaseAndAFeasibleSequenceExists) {
+    REQUIRE_AS1();
     const CadImport& c = as1();
     const int plate = part_index(c, "plate_1");
     EXPECT_TRUE(c.product.parts[static_cast<std::size_t>(plate)].base);
@@ -403,6 +417,7 @@ TEST(CadImportAs1, ThePlateIsTheBaseAndAFeasibleSequenceExists) {
 }
 
 TEST(CadImportAs1, TheMatricesDoNotDependOnThreadsOrPartOrder) {
+    REQUIRE_AS1();
     const CadImport& c = as1();
     std::vector<TriangleMesh> meshes;
     for (const CadPart& p : c.assembly.parts) meshes.push_back(p.mesh);
@@ -438,6 +453,7 @@ namespace asmplan {
 namespace {
 
 TEST(CadImportCli, ImportCadWritesAProductThatChecksAndPlans) {
+    REQUIRE_AS1();
     testing::ScratchDir dir;
     const std::string product = dir.path("as1.json");
     const auto imported = testing::run({"import-cad", as1_path, "--out", product, "--tolerance", "0.1"});
@@ -479,6 +495,7 @@ namespace {
 // each plain-headed bolt is held across its 10 mm shank; the 4.2 kg plate and the 60 mm wide
 // brackets exceed the bundled grippers, and the output says why.
 TEST(CadImportCli, SelectToolsWorksOnTheImportedProduct) {
+    REQUIRE_AS1();
     const auto r = testing::run({"select-tools", as1_path, "--json"});
     EXPECT_EQ(r.code, 1) << "not every part has a resource (the plate and brackets)";
     const nlohmann::json j = nlohmann::json::parse(r.out);

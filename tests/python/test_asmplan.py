@@ -26,7 +26,10 @@ class CadImport(unittest.TestCase):
     """A STEP assembly in (docs/cad-import.md): AS1, the CAx-IF test assembly."""
 
     def test_as1_imports_and_plans(self):
-        step = os.path.join(SOURCE, "data", "cad", "as1-oc-214.stp")
+        # AS1 is the CAx-IF's public test assembly: read from the shared folder beside the clone.
+        step = os.path.join(SOURCE, "..", "shared", "cad", "as1-oc-214.stp")
+        if not os.path.isfile(step):
+            self.skipTest(step + " is absent (the shared folder beside the clone)")
         product = asmplan.import_cad(step, tolerance=0.1, threads=1)
         self.assertEqual(len(product), 18)
         self.assertIn("plate_1", product.part_names)

@@ -233,7 +233,9 @@ TEST(Graph, FiftyPartsAreDrawnWithoutOverlapsAndWithAPortPerArrow) {
 // network), the meshes embedded, and the sequence played step by step in a browser.
 TEST_F(Report, AStepAssemblyIsShownIn3DAndPlaysItsSequence) {
     ASSERT_EQ(std::system("command -v chromium > /dev/null 2>&1"), 0) << "chromium is not installed";
-    const std::string step = std::string(ASMPLAN_DATA_DIR) + "/cad/as1-oc-214.stp";
+    // AS1 (the CAx-IF test assembly) is read from the shared folder, not shipped with the project.
+    const std::string step = std::string(ASMPLAN_SHARED_DIR) + "/cad/as1-oc-214.stp";
+    if (!std::filesystem::is_regular_file(step)) GTEST_SKIP() << step << " is absent (the shared folder beside the clone)";
     std::string json;
     cli({"solve", step, "--json"}, &json);
     std::ofstream(path("as1.json")) << json;
