@@ -76,8 +76,9 @@ Disassembly disassemble(const Problem& pb, const PartSet& fixed, const PartSet& 
 
 Disassembly disassemble(const Problem& pb, const PartSet& fixed) { return disassemble(pb, fixed, pb.all); }
 
-bool can_complete(const Problem& pb, PartMask assembled) {
+bool can_complete(const Problem& pb, PartMask assembled, std::vector<int>* completion) {
     const NarrowSets& w = pb.narrow;
+    if (completion) completion->clear();
     PartMask in_place = w.all;
     PartMask left = w.all & ~assembled;
     while (left) {
@@ -97,9 +98,11 @@ bool can_complete(const Problem& pb, PartMask assembled) {
             in_place = others;
             left &= ~bit_of(p);
             removed_any = true;
+            if (completion) completion->push_back(p);
         }
         if (!removed_any) return false;
     }
+    if (completion) std::reverse(completion->begin(), completion->end());
     return true;
 }
 
@@ -142,11 +145,16 @@ bool CompletionGuard::allows(int p) {
         moved_to_front_ = true;
         return true;
     }
-    Disassembly rest = disassemble(*pb_, placed_.with(p));
-    if (!rest.completable()) return false;
+    // On one-word sets the word version decides and gives the completion, without allocating.
+    if (pb_->n <= 64) {
+        if (!can_complete(*pb_, placed_.word(0) | bit_of(p), &replacement_)) return false;
+    } else {
+        Disassembly rest = disassemble(*pb_, placed_.with(p));
+        if (!rest.completable()) return false;
+        replacement_ = std::move(rest.completion);
+    }
     checked_ = p;
     moved_to_front_ = false;
-    replacement_ = std::move(rest.completion);
     return true;
 }
 

@@ -50,7 +50,9 @@ Disassembly disassemble(const Problem& pb, const PartSet& fixed);
 // Whether some feasible sequence starts with the parts of `assembled` (in any feasible order of
 // them): the exact dead-end test of every construction and exact search.
 bool can_complete(const Problem& pb, const PartSet& assembled);
-bool can_complete(const Problem& pb, PartMask assembled);  // products of at most 64 parts
+// Products of at most 64 parts; with `completion`, also the order in which the parts outside
+// `assembled` can then go in.
+bool can_complete(const Problem& pb, PartMask assembled, std::vector<int>* completion = nullptr);
 
 // The exact dead-end test of a construction that adds parts one at a time: whether adding a part
 // to those placed so far still leaves a feasible completion. It keeps one completion of the

@@ -232,6 +232,12 @@ TEST(Disassembly, DecidesWhetherAPartialAssemblyCanBeCompleted) {
         std::vector<int> whole = prefix.completion;
         whole.insert(whole.end(), d.completion.begin(), d.completion.end());
         EXPECT_TRUE(feasible_by_definition(pb, whole)) << "problem " << k;
+        if (n > 64) continue;
+        std::vector<int> word_completion;
+        ASSERT_TRUE(can_complete(pb, assembled.word(0), &word_completion));
+        whole.assign(prefix.completion.begin(), prefix.completion.end());
+        whole.insert(whole.end(), word_completion.begin(), word_completion.end());
+        EXPECT_TRUE(feasible_by_definition(pb, whole)) << "problem " << k;
     }
 }
 
