@@ -72,8 +72,8 @@ add_library(asmplan_lib STATIC
   src/solvers/harmony_search.cpp
   src/solvers/iterated_local_search.cpp
   src/solvers/sop_exchange.cpp
-  src/io/file.cpp
-  src/io/json_fields.cpp
+  src/util/file.cpp
+  src/util/json_fields.cpp
   src/io/csv.cpp
   src/io/product_json.cpp
   src/io/result_json.cpp
@@ -116,8 +116,12 @@ add_library(asmplan_lib STATIC
   src/report/html_report.cpp
   src/experiments/compare.cpp
   src/experiments/product_generator.cpp
+  src/planning/defaults.cpp
   src/planning/sources.cpp
   src/planning/planner.cpp
+  src/planning/database.cpp
+  src/planning/program_check.cpp
+  src/planning/cad_import.cpp
   src/planning/report.cpp
   src/server/server.cpp
 )
@@ -155,6 +159,10 @@ add_library(asmplan_cli STATIC
 )
 target_link_libraries(asmplan_cli PUBLIC asmplan_lib CLI11::CLI11)
 target_compile_options(asmplan_cli PRIVATE -Wall -Wextra -Wpedantic -Werror)
+# CLI11 and nlohmann/json are header-only and every command file includes them: parsed once for
+# the target, not once per file (the build CI does twice, Release and ASan, takes minutes less).
+target_precompile_headers(asmplan_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h> <string> <vector> <map> <optional>
+                                              <memory> <functional>)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(asmplan_cli PRIVATE -Wno-restrict)
 endif()

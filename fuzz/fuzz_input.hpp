@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 // Variadic, so that a body with commas outside parentheses (declarations of several names) is
 // one argument.

@@ -13,7 +13,7 @@
 #include "cad/contact.hpp"
 #include "cad/shape_analysis.hpp"
 #include "cad/sweep_interference.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 
@@ -90,9 +90,9 @@ double round_to(double x, double step) { return std::round(x / step) * step; }
 }  // namespace
 
 CadImport import_cad(const std::string& path, const CadImportOptions& options) {
-    if (!(options.tolerance > 0) || options.tolerance > 100) throw UsageError("--tolerance must be in (0, 100] mm");
-    if (!(options.default_density > 0)) throw UsageError("--density must be positive");
-    if (options.directions.empty()) throw UsageError("--directions needs at least one direction");
+    if (!(options.tolerance > 0) || options.tolerance > 100) throw RequestError("tolerance", "must be in (0, 100] mm");
+    if (!(options.default_density > 0)) throw RequestError("density", "must be positive");
+    if (options.directions.empty()) throw RequestError("directions", "needs at least one direction");
     CadImport out;
     auto t0 = std::chrono::steady_clock::now();
     StepReadOptions mesh = options.mesh;
@@ -136,7 +136,7 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
         if (base < 0) {
             std::vector<std::string> names;
             for (const CadPart& p : assembly.parts) names.push_back(p.name);
-            throw UsageError(fmt::format("--base '{}' is not a part of {} (its parts: {})", options.base_part, path, fmt::join(names, ", ")));
+            throw RequestError("base", fmt::format("'{}' is not a part of {} (its parts: {})", options.base_part, path, fmt::join(names, ", ")));
         }
     } else {
         for (int k = 1; k < n; ++k)
@@ -278,7 +278,7 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
             "diameter); geometry alone lets a nut slide along an unthreaded shaft",
             "directions: those along which a part goes in past the base and its predecessors",
             "attributes: mass from volume and density, shape class, sizes and fastener data guessed from the faces and names",
-            fmt::format("base: {}", options.base_part.empty() ? "the part of largest volume" : "named by --base"),
+            fmt::format("base: {}", options.base_part.empty() ? "the part of largest volume" : "named by the import's base option"),
             fmt::format("subassemblies: the product tree, level '{}'", to_string(options.subassemblies)),
             "mounting: each part's bounding-box centre from the base's, in the file's axes"}},
         {"gaps", {"stability: not derived from the geometry (all zero)",

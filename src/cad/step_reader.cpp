@@ -50,8 +50,8 @@
 #include <XCAFDoc_MaterialTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
-#include "io/file.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 
@@ -283,7 +283,7 @@ std::mutex& reader_mutex() {
 
 CadAssembly read_step_file(const std::string& path, const StepReadOptions& options) {
     // Through the guarded reader: a regular file of bounded size, recorded as an input so that
-    // no output of the command can replace it (io/file.hpp).
+    // no output of the command can replace it (util/file.hpp).
     const std::string text = read_text_file(path);
     if (text.substr(0, 256).find("ISO-10303-21") == std::string::npos)
         throw ParseError(fmt::format("{}: not a STEP file (a STEP file starts with 'ISO-10303-21;')", path));

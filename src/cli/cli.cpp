@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 
 #include "cli/common.hpp"
-#include "io/file.hpp"
-#include "io/json_fields.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/json_fields.hpp"
+#include "util/errors.hpp"
 #include "util/data_paths.hpp"
 
 namespace asmplan {
@@ -86,11 +86,14 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     InputScope inputs;
     try {
         return (*action)();
+    } catch (const RequestError& e) {
+        err << "asmplan: " << e.message().render(option_spelling) << "\n";
+        return exit_bad_input;
     } catch (const InputError& e) {
         err << "asmplan: " << e.what() << "\n";
         return exit_bad_input;
     } catch (const NoPlan& e) {
-        const std::string message = e.what();
+        const std::string message = e.message.empty() ? e.what() : e.message.render(option_spelling);
         err << "asmplan: " << message << (message.empty() || message.back() != '\n' ? "\n" : "");
         return exit_no_plan;
     } catch (const nlohmann::json::exception& e) {

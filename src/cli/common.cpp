@@ -3,15 +3,16 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "constraints/shell.hpp"
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "io/result_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "util/text_table.hpp"
 
 namespace asmplan::cli {
@@ -32,6 +33,15 @@ const std::function<int()>* CommandTable::parsed(const CLI::App& app) const {
     return found;
 }
 
+std::string option_spelling(const std::string& field) {
+    static const std::map<std::string, std::string> options{
+        {"path", "a PRODUCT file"}, {"name", "--product"}, {"algorithms", "--algos"}, {"params", "--param"}};
+    if (const auto it = options.find(field); it != options.end()) return it->second;
+    std::string option = "--" + field;
+    std::replace(option.begin(), option.end(), '_', '-');
+    return option;
+}
+
 void add_product_options(CLI::App* cmd, ProductSource& source) {
     cmd->add_option("PRODUCT", source.path, "product JSON file (or use --db and --product)");
     cmd->add_option("--db", source.db, "product database (SQLite) instead of a JSON file");
@@ -41,9 +51,9 @@ void add_product_options(CLI::App* cmd, ProductSource& source) {
 void add_tool_options(CLI::App* cmd, ToolArgs& tools, bool with_rules) {
     cmd->add_flag("--select-tools", tools.select, "choose grippers and tools with the CLIPS rules first");
     cmd->add_option("--catalogue", tools.catalogue, "resource catalogue for --select-tools");
-    if (with_rules) cmd->add_option("--rules", tools.rules, "rule file for --select-tools (default rules/resource-selection.clp)");
-    cmd->add_flag("--allow-unassigned", tools.allow_unassigned, "plan even if a part has no fitting resource");
-    cmd->add_option("--mu", tools.mu, "friction coefficient for --select-tools")->capture_default_str()->check(positive_validator());
+    if (with_rules) cmd->add_option("--rules", tools.request.rules, "rule file for --select-tools (default rules/resource-selection.clp)");
+    cmd->add_flag("--allow-unassigned", tools.request.allow_unassigned, "plan even if a part has no fitting resource");
+    cmd->add_option("--mu", tools.request.mu, "for --select-tools: " + describe_mu())->check(positive_validator());
 }
 
 void add_sequence_options(CLI::App* cmd, SequenceArgs& sequence) {
@@ -53,9 +63,7 @@ void add_sequence_options(CLI::App* cmd, SequenceArgs& sequence) {
 
 void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& out_help) {
     cmd->add_option("--workcell", output.workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
-    cmd->add_option("--dialect", output.dialect,
-                    "inform (Yaskawa), urscript (Universal Robots) or krl (KUKA); default: the one the cell's arm speaks "
-                    "(inform for a cell without an arm)");
+    cmd->add_option("--dialect", output.dialect, describe_default_dialect());
     cmd->add_option("--out", output.out_dir, out_help);
     cmd->add_option("--date", output.date, "the ///DATE to write (default: now)");
 }

@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
-#include "io/file.hpp"
-#include "io/product_store.hpp"
+#include "util/file.hpp"
+#include "planning/database.hpp"
 #include "planning/planner.hpp"
 #include "planning/sources.hpp"
 
@@ -41,14 +41,17 @@ private:
     std::map<const CLI::App*, std::function<int()>> actions_;
 };
 
+// How the command line spells a field of a request (util/errors.hpp's FieldMessage): its
+// option, "--time-limit" for time_limit.
+std::string option_spelling(const std::string& field);
+
 // The shared option groups.
 void add_product_options(CLI::App* cmd, ProductSource& source);
 
 struct ToolArgs {
-    bool select = false, allow_unassigned = false;
-    std::string catalogue, rules;
-    double mu = 0.3;
-    ToolSelectionRequest request() const { return {rules, mu, allow_unassigned}; }
+    bool select = false;
+    std::string catalogue;
+    ToolSelectionRequest request;
 };
 // --select-tools, --catalogue, [--rules], --allow-unassigned, --mu (solve and plan).
 void add_tool_options(CLI::App* cmd, ToolArgs& tools, bool with_rules);

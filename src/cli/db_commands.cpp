@@ -8,12 +8,12 @@
 
 #include "constraints/feasibility.hpp"
 #include "constraints/shell.hpp"
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "io/product_store.hpp"
 #include "io/resource_json.hpp"
 #include "io/workcell_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "util/text_table.hpp"
 
 namespace asmplan::cli {
@@ -24,9 +24,9 @@ namespace {
 
 struct SelectArgs {
     ProductSource source;
-    std::string catalogue, rules, write;
-    double mu = 0.3;
-    bool write_db = false, allow_unassigned = false, json = false;
+    std::string catalogue, write;
+    ToolSelectionRequest request;  // allow_unassigned: exit 0 with unassigned parts
+    bool write_db = false, json = false;
 };
 
 struct DbArgs {
@@ -38,14 +38,13 @@ int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
     const Product product = read_product(a.source);
     const ResourceCatalogue catalogue = find_catalogue(a.source, a.catalogue);
     // Unassigned parts are reported below, with the table; the exit code follows from them.
-    const ToolSelection chosen = select_tools(product, catalogue, {a.rules, a.mu, true});
+    ToolSelectionRequest request = a.request;
+    request.allow_unassigned = true;
+    const ToolSelection chosen = select_tools(product, catalogue, request);
     const SelectionResult& selection = chosen.selection;
     const Product& selected = chosen.product;
     if (a.json) {
-        out << json{{"product", product.name}, {"catalogue", catalogue.source}, {"all_assigned", selection.all_assigned()},
-                    {"parts", selection_to_json(selection)}}
-                   .dump(2)
-            << "\n";
+        out << to_json(chosen).dump(2) << "\n";
     } else {
         TextTable t({"part", "name", "chosen", "rule", "other candidates"});
         for (const auto& sel : selection.parts) {
@@ -58,7 +57,7 @@ int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
     }
     if (!selection.all_assigned()) {
         err << "asmplan: " << selection.unassigned_report();
-        if (!a.allow_unassigned) return exit_no_plan;
+        if (!a.request.allow_unassigned) return exit_no_plan;
     }
     if (!a.write.empty()) {
         write_product_file(a.write, selected);
@@ -66,16 +65,7 @@ int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
     }
     if (a.write_db) {
         if (a.source.db.empty()) throw UsageError("--write-db needs --db FILE --product NAME");
-        ProductStore store(a.source.db, true);
-        // The chosen resources must exist in the database with their attributes.
-        ResourceCatalogue used;
-        for (const auto& sel : selection.parts)
-            for (const auto& c : sel.candidates)
-                if (const Resource* r = catalogue.find(c.resource); r && !used.find(r->name)) used.resources.push_back(*r);
-        store.import_resources(used, true);
-        std::vector<std::vector<std::string>> tools;
-        for (const Part& p : selected.parts) tools.push_back(p.tools);
-        store.set_part_tools(a.source.name, tools);
+        store_selected_tools(a.source.db, a.source.name, chosen, catalogue);
         out << fmt::format("updated the tools of '{}' in {}\n", a.source.name, a.source.db);
     }
     return exit_ok;
@@ -83,48 +73,40 @@ int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
 
 int db(const DbArgs& a, const std::string& which, std::ostream& out) {
     if (which == "init") {
-        ProductStore::init(a.file);
+        create_database(a.file);
         out << fmt::format("{}: created (schema version {})\n", a.file, store_schema_version);
         return exit_ok;
     }
     // Reading subcommands open the database read-only, so a read-only file can be listed.
-    const bool writes = which == "import" || which == "import-workcell" || which == "import-resources";
-    ProductStore store(a.file, writes);
     if (which == "import") {
         // A STEP assembly is imported first (planning/sources.hpp); its provenance says how.
-        const Product product = check_product(read_product(ProductSource{a.input, {}, {}})).product;
         ImportOptions options;
         options.replace = a.replace;
         options.drop_plans = a.drop_plans;
         options.add_tools = a.add_tools;
-        store.import_product(product, options);
+        const Product product = import_product_file(a.file, a.input, options);
         out << fmt::format("{}: imported '{}' ({} parts)\n", a.file, product.name, product.size());
     } else if (which == "import-workcell") {
-        const Workcell cell = read_workcell_file(a.input);
-        store.save_workcell(a.name, cell);
+        const Workcell cell = import_workcell_file(a.file, a.name, a.input);
         out << fmt::format("{}: workcell '{}' stored for '{}'\n", a.file, cell.name, a.name);
     } else if (which == "import-resources") {
-        const ResourceCatalogue c = read_catalogue_file(a.input);
-        store.import_resources(c, a.replace);
-        out << fmt::format("{}: imported {} resources\n", a.file, c.resources.size());
+        const std::size_t count = import_resources_file(a.file, a.input, a.replace);
+        out << fmt::format("{}: imported {} resources\n", a.file, count);
     } else if (which == "export") {
-        const std::string text = product_to_json(store.load_product(a.name)).dump(2) + "\n";
+        const std::string text = product_to_json(load_stored_product(a.file, a.name)).dump(2) + "\n";
         if (a.out.empty()) out << text;
         else write_text_file_atomic(a.out, text);
     } else if (which == "list") {
-        const auto products = store.list_products();
+        const auto products = list_products(a.file);
         if (a.json) {
-            json list = json::array();
-            for (const auto& p : products)
-                list.push_back({{"name", p.name}, {"description", p.description}, {"parts", p.parts}, {"plans", p.plans}});
-            out << list.dump(2) << "\n";
+            out << to_json(products).dump(2) << "\n";
         } else {
             TextTable t({"product", "parts", "plans", "description"});
             for (const auto& p : products) t.add({p.name, std::to_string(p.parts), std::to_string(p.plans), p.description});
             out << t.render();
         }
     } else if (which == "show") {
-        const Product p = store.load_product(a.name);
+        const Product p = load_stored_product(a.file, a.name);
         if (a.json) {
             out << product_to_json(p).dump(2) << "\n";
         } else {
@@ -150,14 +132,9 @@ int db(const DbArgs& a, const std::string& which, std::ostream& out) {
             }
         }
     } else if (which == "plans") {
-        const auto plans = store.list_plans(a.name);
+        const auto plans = list_plans(a.file, a.name);
         if (a.json) {
-            json list = json::array();
-            for (const auto& p : plans)
-                list.push_back({{"id", p.id}, {"created", p.created}, {"algorithm", p.algorithm}, {"objective", p.objective},
-                                {"seed", p.seed}, {"options", p.options}, {"sequence", p.sequence}, {"value", p.value},
-                                {"status", p.status}, {"metrics", p.metrics}, {"seconds", p.seconds}});
-            out << list.dump(2) << "\n";
+            out << to_json(plans).dump(2) << "\n";
         } else {
             TextTable t({"plan", "created", "algorithm", "objective", "seed", "value", "dir.", "tools", "status", "sequence"});
             for (const auto& p : plans)
@@ -178,11 +155,11 @@ void add_select_tools_command(CLI::App& app, CommandTable& table, Context& conte
     add_product_options(cmd, a->source);
     cmd->add_option("--catalogue", a->catalogue,
                     "resource catalogue JSON (default: the database's resources, else data/resources/catalogue.json)");
-    cmd->add_option("--rules", a->rules, "rule file (default rules/resource-selection.clp)");
-    cmd->add_option("--mu", a->mu, "friction coefficient in m*g/(2*mu)")->capture_default_str()->check(positive_validator());
+    cmd->add_option("--rules", a->request.rules, "rule file (default rules/resource-selection.clp)");
+    cmd->add_option("--mu", a->request.mu, describe_mu())->check(positive_validator());
     cmd->add_option("--write", a->write, "write the product with the selected tools to this JSON file");
     cmd->add_flag("--write-db", a->write_db, "store the selected tools in the database given by --db");
-    cmd->add_flag("--allow-unassigned", a->allow_unassigned, "exit 0 even if a part has no fitting resource");
+    cmd->add_flag("--allow-unassigned", a->request.allow_unassigned, "exit 0 even if a part has no fitting resource");
     cmd->add_flag("--json", a->json, "machine-readable output");
     cmd->footer("Example: asmplan select-tools data/products/punching_machine.json --catalogue data/resources/catalogue.json");
     table.add(cmd, [a, &context] { return select(*a, context.out, context.err); });

@@ -9,11 +9,11 @@
 
 #include "constraints/feasibility.hpp"
 #include "experiments/product_generator.hpp"
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "io/result_json.hpp"
 #include "kbs/resource_selection.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "model/validation.hpp"
 #include "planning/report.hpp"
 #include "report/graphviz.hpp"
@@ -32,36 +32,17 @@ struct ReportArgs {
 };
 
 int check(const ProductSource& source, bool as_json, std::ostream& out) {
-    Product product = read_product(source);
-    const std::string path = product.source;
-    ValidationReport report = validate(product);
-    // The attribute values resource selection would refuse, named here with the allowed list.
-    for (auto& issue : attribute_issues(product)) report.issues.push_back(std::move(issue));
-    const Problem pb = compile_problem(product);
-    const FeasibilityReport feasible = find_feasible_sequence(pb);
-    int edges = 0;
-    for (const auto& row : product.precedence)
-        for (int v : row) edges += v;
+    const CheckReport checked = check_report(read_product(source));
+    const std::string& path = checked.file;
+    const ValidationReport& report = checked.validation;
+    const FeasibilityReport& feasible = checked.feasibility;
     if (as_json) {
-        json j;
-        j["file"] = path;
-        j["product"] = product.name;
-        j["parts"] = product.size();
-        j["precedence_relations"] = edges;
-        j["interference"] = pb.has_interference;
-        j["tools"] = pb.tool_names;
-        j["feasible"] = feasible.witness.has_value();
-        if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
-        else {
-            j["reason"] = feasible.reason;
-            j["blocking_core"] = blocking_core_to_json(feasible.core);
-        }
-        j["issues"] = validation_issues_to_json(report);
-        out << j.dump(2) << "\n";
+        out << to_json(checked).dump(2) << "\n";
     } else {
-        out << fmt::format("{}: product '{}', {} parts, {} precedence relations, {} tools, {}\n", path, product.name,
-                           product.size(), edges, pb.tool_names.size(),
-                           pb.is_shell() ? "enclosed shell (Song et al. 2014 relation model)" : pb.has_interference ? "interference matrices given" : "precedence only");
+        out << fmt::format("{}: product '{}', {} parts, {} precedence relations, {} tools, {}\n", path, checked.product,
+                           checked.parts, checked.precedence_relations, checked.tools.size(),
+                           checked.shell ? "enclosed shell (Song et al. 2014 relation model)"
+                                         : checked.interference ? "interference matrices given" : "precedence only");
         out << report.format(path);
         if (feasible.witness) {
             // A long product's sequence would fill the screen: its first parts say enough here
@@ -84,27 +65,14 @@ int eval(const ProductSource& path, const std::string& sequence_text, const std:
          bool as_json, std::ostream& out) {
     const CheckedProduct loaded = load(path);
     const Problem& pb = loaded.problem;
-    const std::vector<int> seq = sequence_from_ids(pb, parse_sequence(sequence_text));
-    const Metrics m = evaluate(pb, seq, true);
-    std::vector<std::string> specs = objectives;
-    if (specs.empty())
-        for (const auto& p : objective_presets()) specs.push_back(p.id);
-    json values = json::array();
+    const Evaluation e = evaluate_sequence(pb, {parse_sequence(sequence_text), objectives});
+    const Metrics& m = e.metrics;
+    const std::vector<int>& seq = e.sequence;
     TextTable t({"objective", "value", "sense", "formula"});
-    for (const auto& spec : specs) {
-        const Objective o = make_objective(spec, pb);
-        const double v = o.value(m);
-        values.push_back({{"id", o.id}, {"spec", o.spec}, {"value", v}, {"formula", o.formula},
-                          {"sense", o.sense == Sense::Minimize ? "minimize" : "maximize"}});
+    for (const auto& [o, v] : e.objectives)
         t.add({o.spec, fmt::format("{:.6f}", v), o.sense == Sense::Minimize ? "min" : "max", o.formula});
-    }
     if (as_json) {
-        json j;
-        j["product"] = loaded.product.name;
-        j["sequence"] = ids_from_sequence(seq);
-        j["metrics"] = metrics_to_json(pb, m);
-        j["objectives"] = values;
-        out << j.dump(2) << "\n";
+        out << to_json(pb, e).dump(2) << "\n";
     } else {
         out << fmt::format("product '{}', sequence {}\n\n", loaded.product.name, join_ids(seq));
         out << metrics_table(pb, m) << "\n" << t.render();

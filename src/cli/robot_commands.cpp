@@ -10,15 +10,10 @@
 #include <sstream>
 
 #include "constraints/shell.hpp"
-#include "io/file.hpp"
-#include "io/product_store.hpp"
+#include "util/file.hpp"
 #include "io/result_json.hpp"
-#include "io/workcell_json.hpp"
-#include "model/errors.hpp"
-#include "robot/jbi_reader.hpp"
-#include "robot/jbi_arm_check.hpp"
-#include "robot/krl_reader.hpp"
-#include "robot/urscript_reader.hpp"
+#include "util/errors.hpp"
+#include "planning/program_check.hpp"
 
 namespace asmplan::cli {
 
@@ -43,8 +38,7 @@ struct ProgramArgs {
 
 struct PlanArgs {
     ProductSource source;
-    std::string algo = "auto", objective = "auto";
-    std::uint64_t seed = 1;
+    SolveRequest solve;
     ToolArgs tools;
     OutputArgs output;
     bool json = false, save = false;
@@ -66,60 +60,13 @@ int taskplan(const TaskplanArgs& a, std::ostream& out) {
     return exit_ok;
 }
 
-// The checker of the file's dialect, by its extension.
-int check_program(const std::string& path, const std::string& workcell, std::ostream& out) {
-    const std::string ext = std::filesystem::path(path).extension().string();
-    if (!workcell.empty() && ext != ".JBI" && ext != ".jbi")
-        throw UsageError(fmt::format("{}: --check with --workcell checks INFORM jobs against the cell's arm; a {} file carries its "
-                                     "joints or configurations itself",
-                                     path, ext));
-    if (ext == ".JBI" || ext == ".jbi") {
-        const std::vector<JbiJob> jobs = read_jbi_job_set(path);
-        if (!workcell.empty()) {
-            const Workcell cell = read_workcell_file(workcell);
-            const int checked = check_jbi_against_arm(jobs.front(), cell, path);
-            out << fmt::format("{}: ok: {} robot positions reachable by the {} in the configuration written\n", path, checked,
-                               cell.arm->name);
-        }
-        for (std::size_t k = 0; k < jobs.size(); ++k) {
-            const JbiJob& job = jobs[k];
-            const std::string file =
-                k == 0 ? path : (std::filesystem::path(path).parent_path() / (job.name + ".JBI")).string();
-            const std::set<std::string> called(job.calls.begin(), job.calls.end());
-            out << fmt::format("{}: ok: job {}, {} robot and {} station positions, {} instructions, calls {}\n", file, job.name,
-                               job.robot_positions, job.station_positions, job.instructions.size(),
-                               called.empty() ? std::string("none") : fmt::format("{}", fmt::join(called, ",")));
-        }
-        return exit_ok;
-    }
-    if (ext == ".src" || ext == ".SRC" || ext == ".dat" || ext == ".DAT") {
-        // A module and its data list are checked as the pair the controller loads, from either file.
-        std::filesystem::path src(path);
-        if (ext == ".dat" || ext == ".DAT") src.replace_extension(ext == ".dat" ? ".src" : ".SRC");
-        const KrlModule module = read_krl_file(src.string());
-        out << fmt::format("{}: ok: module {} with its .dat, {} points, {} PTP and {} LIN, {} external axes, {} tool frames set, "
-                           "subprograms {}\n",
-                           src.string(), module.name, module.points.size(), module.ptp, module.lin, module.external_axes, module.tools.size(),
-                           module.subprograms.empty() ? std::string("none") : fmt::format("{}", fmt::join(module.subprograms, ",")));
-        return exit_ok;
-    }
-    if (ext == ".script") {
-        const UrScriptProgram program = read_urscript_file(path);
-        out << fmt::format("{}: ok: program {}, {} movej ({} to joint angles) and {} movel, {} TCP and {} payload settings, "
-                           "functions {}\n",
-                           path, program.name, program.movej, program.joint_targets, program.movel, program.tcp_sets,
-                           program.payload_sets,
-                           program.functions.empty() ? std::string("none") : fmt::format("{}", fmt::join(program.functions, ",")));
-        return exit_ok;
-    }
-    throw UsageError(fmt::format("{}: --check reads INFORM jobs (.JBI), KRL modules (.src with its .dat) and URScript programs (.script); '{}' "
-                                 "is none of them",
-                                 path, ext));
-}
-
 int program(const ProgramArgs& a, std::ostream& out) {
     if (!a.check.empty()) {
-        return check_program(a.check, a.output.workcell, out);
+        const ProgramCheck check = check_program({a.check, a.output.workcell});
+        if (a.json) out << to_json(check).dump(2) << "\n";
+        else
+            for (const auto& f : check.files) out << fmt::format("{}: ok: {}\n", f.file, f.summary);
+        return exit_ok;
     }
     const CheckedProduct loaded = load(a.source);
     const Problem& pb = loaded.problem;
@@ -139,11 +86,9 @@ int plan(const PlanArgs& a, std::ostream& out) {
     PlanRequest request;
     if (a.tools.select) {
         request.catalogue = find_catalogue(a.source, a.tools.catalogue);
-        request.tools = a.tools.request();
+        request.tools = a.tools.request;
     }
-    request.solve.algorithm = a.algo;
-    request.solve.objective = a.objective;
-    request.solve.options.seed = a.seed;
+    request.solve = a.solve;
     // The workcell is looked up before the search, so a missing one fails fast.
     request.program = {require_workcell(loaded.product, a.output.workcell, a.source), a.output.dialect, a.output.date, ""};
     PlanResult p;
@@ -163,11 +108,7 @@ int plan(const PlanArgs& a, std::ostream& out) {
                               {{"taskplan.json", task_plan_to_json(e.tasks).dump(2) + "\n"}});
     }
     if (a.save) {
-        ProductStore store(a.source.db, true);
-        SavedPlan saved = saved_plan(a.source.name, pb, p.solve,
-                                     {{"select_tools", a.tools.select}, {"dialect", e.dialect}, {"cycle_time_s", e.cycle.total}});
-        saved.program = e.files.front().content;
-        store.save_plan(saved);
+        save_plan(a.source.db, saved_plan(a.source.name, p, {{"select_tools", a.tools.select}}));
     }
     if (a.json) {
         nlohmann::json j = plan_result_to_json(p);
@@ -219,7 +160,7 @@ void add_program_command(CLI::App& app, CommandTable& table, Context& context) {
     add_output_options(cmd, a->output, "directory for the program files");
     cmd->add_option("--rules", a->rules, "task-planning rule file");
     cmd->add_option("--check", a->check, "validate an INFORM job set (.JBI), a KRL module (.src) or a URScript program (.script) instead");
-    cmd->add_flag("--json", a->json, "machine-readable cycle time");
+    cmd->add_flag("--json", a->json, "machine-readable cycle time (or, with --check, what was checked)");
     cmd->footer("Example: asmplan program data/products/punching_machine.json --plan plan.json --dialect inform --out jobs/");
     table.add(cmd, [a, &context] { return program(*a, context.out); });
 }
@@ -228,9 +169,9 @@ void add_plan_command(CLI::App& app, CommandTable& table, Context& context) {
     auto a = std::make_shared<PlanArgs>();
     auto* cmd = app.add_subcommand("plan", "The whole pipeline: tools, sequence, task plan, robot program, cycle time");
     add_product_options(cmd, a->source);
-    cmd->add_option("--algo,-a", a->algo, "sequencing algorithm, or auto: exact up to 20 parts, ils beyond")->capture_default_str();
-    cmd->add_option("--objective,-o", a->objective, "objective spec; auto: song for a shell product, else lakshman")->capture_default_str();
-    cmd->add_option("--seed", a->seed, "random seed")->capture_default_str()->check(seed_validator());
+    cmd->add_option("--algo,-a", a->solve.algorithm, "sequencing algorithm, or " + describe_auto_algorithm())->capture_default_str();
+    cmd->add_option("--objective,-o", a->solve.objective, "objective spec; " + describe_auto_objective())->capture_default_str();
+    cmd->add_option("--seed", a->solve.options.seed, "random seed")->capture_default_str()->check(seed_validator());
     add_tool_options(cmd, a->tools, false);
     add_output_options(cmd, a->output, "directory for the program files and taskplan.json");
     cmd->add_flag("--save", a->save, "save the plan (with its program) in the database given by --db");

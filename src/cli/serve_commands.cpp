@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "server/server.hpp"
 
 namespace asmplan::cli {

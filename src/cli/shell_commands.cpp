@@ -11,7 +11,7 @@
 #include "constraints/shell.hpp"
 #include "constraints/subassembly_identification.hpp"
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "util/text_table.hpp"
 
 namespace asmplan::cli {

@@ -11,7 +11,7 @@
 #include "io/references_json.hpp"
 #include "io/result_json.hpp"
 #include "io/sop.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "solvers/registry.hpp"
 
 namespace asmplan::cli {
@@ -37,57 +37,32 @@ private:
     const StopCondition& stop_;
 };
 
+// The options bind to the request itself; what is left here is the command line's own.
 struct SolveArgs {
     ProductSource source;
     ToolArgs tools;
-    std::string algo = "auto", objective = "auto", preset;
-    std::vector<std::string> params;
-    std::uint64_t seed = 1;
-    int list = 0;
-    double seconds = 0;
-    std::uint64_t evaluations = 0, iterations = 0;
+    SolveRequest request;
+    std::vector<std::string> params;  // key=value, as --param gives them
     bool json = false, history = false, save = false;
 };
 
 struct CompareArgs {
     ProductSource source;
-    std::string algos = "cs,ihs,ga", objective = "auto", preset, sweep;
-    std::vector<std::string> params;
-    int runs = 30, threads = 1;
-    std::uint64_t seed = 1;
-    double seconds = 0;
-    std::uint64_t evaluations = 0;
+    CompareRequest request;
+    std::string algos = "cs,ihs,ga", sweep;
     bool json = false, history = false;
 };
-
-SolverOptions solver_options(const SolveArgs& a) {
-    SolverOptions o;
-    o.seed = a.seed;
-    o.preset = a.preset;
-    o.max_solutions = a.list;
-    for (const auto& kv : a.params) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0) throw UsageError(fmt::format("--param '{}' is not key=value", kv));
-        o.params[kv.substr(0, eq)] = kv.substr(eq + 1);
-    }
-    return o;
-}
 
 int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
     CheckedProduct loaded = load(a.source);
     if (a.tools.select) {
-        loaded.product = select_tools(loaded.product, find_catalogue(a.source, a.tools.catalogue), a.tools.request()).product;
+        loaded.product = select_tools(loaded.product, find_catalogue(a.source, a.tools.catalogue), a.tools.request).product;
         loaded.problem = compile_problem(loaded.product);
     }
     const Problem& pb = loaded.problem;
-    SolveRequest request;
-    request.algorithm = a.algo;
-    request.objective = a.objective;
-    request.options = solver_options(a);
-    request.stop.max_seconds = a.seconds;
-    request.stop.max_evaluations = a.evaluations;
-    request.stop.max_iterations = a.iterations;
+    SolveRequest request = a.request;
+    request.options.params = parse_params(a.params);
     ProgressBar bar(err, show_progress && !a.json);
     SolveProgress progress(bar, request.stop);
     request.observer = &progress;
@@ -97,18 +72,14 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
     bar.finish();
     std::int64_t saved = 0;
     if (a.save && !r.best.empty()) {
-        ProductStore store(a.source.db, true);
         const SavedPlan plan = saved_plan(a.source.name, pb, outcome,
-                                          {{"preset", a.preset}, {"params", a.params}, {"time_limit", a.seconds},
-                                           {"max_evaluations", a.evaluations}, {"max_iterations", a.iterations}});
-        saved = store.save_plan(plan);
+                                          {{"preset", request.options.preset}, {"params", a.params}, {"time_limit", request.stop.max_seconds},
+                                           {"max_evaluations", request.stop.max_evaluations}, {"max_iterations", request.stop.max_iterations}});
+        saved = save_plan(a.source.db, plan);
     }
     const bool sop = is_sop_product(loaded.product) && !r.best.empty();
     if (a.json) {
-        nlohmann::json j = result_to_json(pb, objective, outcome.algorithm, r, a.history);
-        if (!outcome.note.empty()) j["note"] = outcome.note;
-        if (sop) j["tsplib_cost"] = sop_path_cost(loaded.product, ids_from_sequence(r.best));
-        out << j.dump(2) << "\n";
+        out << to_json(pb, outcome, a.history).dump(2) << "\n";
     } else {
         out << fmt::format("product '{}', algorithm {}, objective {} ({})\n", loaded.product.name, outcome.algorithm,
                            objective.spec, objective.formula);
@@ -143,35 +114,24 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
 int compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
     const CheckedProduct loaded = load(a.source);
     const Problem& pb = loaded.problem;
-    CompareRequest request;
-    request.objective = a.objective;
+    CompareRequest request = a.request;
     CompareConfig& config = request.config;
     std::stringstream list(a.algos);
     std::string id;
     while (std::getline(list, id, ',')) config.algorithms.push_back(id);
-    config.runs = a.runs;
-    config.base_seed = a.seed;
-    config.threads = a.threads;
-    config.preset = a.preset;
-    config.params = a.params;
-    config.stop.max_seconds = a.seconds;
-    config.stop.max_evaluations = a.evaluations;
     ProgressBar bar(err, show_progress && !a.json);
     request.progress = [&](int done, int total, double best) {
         bar.update(static_cast<double>(done) / total, fmt::format("{:.6g} ({}/{} runs)", best, done, total));
     };
     if (!a.sweep.empty()) {
-        for (const auto& algo : config.algorithms) find_solver(algo);
-        if (config.algorithms.empty()) throw UsageError("--algos: no algorithm given");
-        const Objective objective = make_objective(resolve_objective_spec(a.objective, pb), pb);
-        const auto rows = run_sweep(pb, objective, config, a.sweep, request.progress);
+        const SweepOutcome outcome = asmplan::sweep(pb, request, a.sweep);
         bar.finish();
-        out << (a.json ? sweep_to_json(a.sweep, rows).dump(2) + "\n" : format_sweep(a.sweep, objective, rows));
+        out << (a.json ? sweep_to_json(a.sweep, outcome.rows).dump(2) + "\n" : format_sweep(a.sweep, outcome.objective, outcome.rows));
         return exit_ok;
     }
     const CompareOutcome outcome = asmplan::compare(pb, request);
     bar.finish();
-    out << (a.json ? comparison_to_json(pb, outcome.report, a.history).dump(2) + "\n" : format_comparison(outcome.report));
+    out << (a.json ? to_json(pb, outcome, a.history).dump(2) + "\n" : format_comparison(outcome.report));
     return exit_ok;
 }
 
@@ -244,16 +204,17 @@ void add_solve_command(CLI::App& app, CommandTable& table, Context& context) {
     add_product_options(cmd, a->source);
     cmd->add_flag("--save", a->save, "save the plan in the database given by --db");
     add_tool_options(cmd, a->tools, true);
-    cmd->add_option("--algo,-a", a->algo, "algorithm id (see `asmplan algorithms`), or auto: exact up to 20 parts, ils beyond")->capture_default_str();
-    cmd->add_option("--objective,-o", a->objective, "objective spec NAME[:key=value,...]; auto: song for a shell product, else lakshman")
+    SolveRequest& r = a->request;
+    cmd->add_option("--algo,-a", r.algorithm, "algorithm id (see `asmplan algorithms`), or " + describe_auto_algorithm())->capture_default_str();
+    cmd->add_option("--objective,-o", r.objective, "objective spec NAME[:key=value,...]; " + describe_auto_objective())
         ->capture_default_str();
     cmd->add_option("--param,-p", a->params, "algorithm parameter key=value (repeatable)");
-    cmd->add_option("--preset", a->preset, "named parameter preset, e.g. paper");
-    cmd->add_option("--seed", a->seed, "random seed")->capture_default_str()->check(seed_validator());
-    cmd->add_option("--list", a->list, "exact: list up to N optimal sequences")->check(CLI::Range(0, 1000000));
-    cmd->add_option("--time-limit", a->seconds, "stop after this many seconds (0: none)")->check(seconds_validator());
-    cmd->add_option("--max-evaluations", a->evaluations, "stop after this many evaluations (0: none)")->check(count_validator());
-    cmd->add_option("--max-iterations", a->iterations, "stop after this many iterations (0: none)")->check(count_validator());
+    cmd->add_option("--preset", r.options.preset, "named parameter preset, e.g. paper");
+    cmd->add_option("--seed", r.options.seed, "random seed")->capture_default_str()->check(seed_validator());
+    cmd->add_option("--list", r.options.max_solutions, "exact: list up to N optimal sequences")->check(CLI::Range(0, 1000000));
+    cmd->add_option("--time-limit", r.stop.max_seconds, "stop after this many seconds (0: none)")->check(seconds_validator());
+    cmd->add_option("--max-evaluations", r.stop.max_evaluations, "stop after this many evaluations (0: none)")->check(count_validator());
+    cmd->add_option("--max-iterations", r.stop.max_iterations, "stop after this many iterations (0: none)")->check(count_validator());
     cmd->add_flag("--history", a->history, "include the convergence history in --json output");
     cmd->add_flag("--json", a->json, "machine-readable output");
     cmd->footer("Example: asmplan solve data/products/punching_machine.json --algo exact --objective lakshman --list 5");
@@ -264,17 +225,18 @@ void add_compare_command(CLI::App& app, CommandTable& table, Context& context) {
     auto a = std::make_shared<CompareArgs>();
     auto* cmd = app.add_subcommand("compare", "Run several algorithms many times: the table of Mishra and Deb 2017 Table 2");
     add_product_options(cmd, a->source);
+    CompareConfig& c = a->request.config;
     cmd->add_option("--algos", a->algos, "comma-separated algorithm ids")->capture_default_str();
-    cmd->add_option("--objective,-o", a->objective, "objective spec NAME[:key=value,...]; auto: song for a shell product, else lakshman")
+    cmd->add_option("--objective,-o", a->request.objective, "objective spec NAME[:key=value,...]; " + describe_auto_objective())
         ->capture_default_str();
-    cmd->add_option("--runs", a->runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));
-    cmd->add_option("--seed", a->seed, "seed of run 0; run r uses seed + r")->capture_default_str()->check(seed_validator());
-    cmd->add_option("--threads", a->threads, "worker threads (results do not depend on it)")->check(CLI::Range(1, 256));
-    cmd->add_option("--param,-p", a->params, "key=value for every algorithm that has it, or algo.key=value");
-    cmd->add_option("--preset", a->preset, "preset for every algorithm that has it, e.g. paper");
+    cmd->add_option("--runs", c.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));
+    cmd->add_option("--seed", c.base_seed, "seed of run 0; run r uses seed + r")->capture_default_str()->check(seed_validator());
+    cmd->add_option("--threads", c.threads, "worker threads (results do not depend on it)")->check(CLI::Range(1, 256));
+    cmd->add_option("--param,-p", c.params, "key=value for every algorithm that has it, or algo.key=value");
+    cmd->add_option("--preset", c.preset, "preset for every algorithm that has it, e.g. paper");
     cmd->add_option("--sweep", a->sweep, "key=v1,v2,...: a parameter sweep (Mishra and Deb 2017 Table 1)");
-    cmd->add_option("--time-limit", a->seconds, "per run, seconds (0: none)")->check(seconds_validator());
-    cmd->add_option("--max-evaluations", a->evaluations, "per run (0: none)")->check(count_validator());
+    cmd->add_option("--time-limit", c.stop.max_seconds, "per run, seconds (0: none)")->check(seconds_validator());
+    cmd->add_option("--max-evaluations", c.stop.max_evaluations, "per run (0: none)")->check(count_validator());
     cmd->add_flag("--history", a->history, "include convergence histories in --json output");
     cmd->add_flag("--json", a->json, "machine-readable output with every run");
     cmd->footer("Example: asmplan compare data/products/punching_machine.json --algos cs,ihs,ga --runs 30 --threads 2");

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <sstream>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

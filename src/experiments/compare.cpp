@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "io/result_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "util/text_table.hpp"
 
 namespace asmplan {
@@ -27,7 +27,7 @@ SolverOptions options_for(const SolverInfo& info, const CompareConfig& config) {
             if (p.name == config.preset) o.preset = config.preset;
     for (const auto& kv : config.params) {
         const auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0) throw UsageError(fmt::format("--param '{}' is not key=value", kv));
+        if (eq == std::string::npos || eq == 0) throw RequestError("params", fmt::format("'{}' is not key=value", kv));
         std::string key = kv.substr(0, eq);
         const std::string value = kv.substr(eq + 1);
         const auto dot = key.find('.');
@@ -151,7 +151,7 @@ void check_shared_params(const CompareConfig& config) {
         bool used = false;
         for (const auto& algo : config.algorithms)
             for (const auto& p : find_solver(algo).params) used = used || p.name == key;
-        if (!used) throw UsageError(fmt::format("--param '{}': none of the algorithms has a parameter '{}'", kv, key));
+        if (!used) throw RequestError("params", fmt::format("'{}': none of the algorithms has a parameter '{}'", kv, key));
     }
 }
 
@@ -244,7 +244,7 @@ std::vector<SweepRow> run_sweep(const Problem& pb, const Objective& objective, c
                                 const std::string& sweep, const CompareProgress& progress) {
     const auto eq = sweep.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == sweep.size())
-        throw UsageError(fmt::format("--sweep '{}' must be key=v1,v2,...", sweep));
+        throw RequestError("sweep", fmt::format("'{}' must be key=v1,v2,...", sweep));
     const std::string key = sweep.substr(0, eq);
     std::vector<std::string> values;
     std::stringstream in(sweep.substr(eq + 1));
@@ -256,7 +256,7 @@ std::vector<SweepRow> run_sweep(const Problem& pb, const Objective& objective, c
     for (const auto& algo : config.algorithms) {
         const SolverInfo& info = find_solver(algo);
         const bool has = std::any_of(info.params.begin(), info.params.end(), [&](const ParamSpec& p) { return p.name == key; });
-        if (!has) throw UsageError(fmt::format("--sweep: algorithm '{}' has no parameter '{}'", algo, key));
+        if (!has) throw RequestError("sweep", fmt::format("algorithm '{}' has no parameter '{}'", algo, key));
         for (const auto& value : values) {
             SolverOptions o = options_for(info, config);
             o.params[key] = value;

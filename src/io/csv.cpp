@@ -5,9 +5,9 @@
 #include <charconv>
 #include <sstream>
 
-#include "io/file.hpp"
-#include "io/json_fields.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/json_fields.hpp"
+#include "util/errors.hpp"
 #include "model/product.hpp"
 
 namespace asmplan {

@@ -11,9 +11,9 @@
 
 #include "constraints/relation_matrix.hpp"
 #include "io/csv.hpp"
-#include "io/file.hpp"
-#include "io/json_fields.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/json_fields.hpp"
+#include "util/errors.hpp"
 #include "model/validation.hpp"
 
 namespace asmplan {

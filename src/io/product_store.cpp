@@ -7,9 +7,10 @@
 #include <filesystem>
 #include <map>
 
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "io/workcell_json.hpp"
+#include "util/errors.hpp"
 #include "model/validation.hpp"
 
 namespace asmplan {
@@ -310,8 +311,8 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
     bool keep_plans = true;
     if (has_product(product.name)) {
         if (!options.replace)
-            throw DatabaseError(fmt::format("{}: a product named '{}' already exists (use --replace to overwrite it)",
-                                            db_.path(), product.name));
+            throw RequestError(FieldMessage({fmt::format("{}: a product named '{}' already exists (set ", db_.path(), product.name),
+                                             FieldName{"replace"}, " to overwrite it)"}));
         replaced = product_id(product.name);
         Statement count_parts = db_.prepare("SELECT COUNT(*) FROM parts WHERE product_id = ?");
         count_parts.bind(1, replaced);
@@ -324,9 +325,10 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
         // A saved plan is a sequence of the old parts: it still fits a product of as many parts.
         keep_plans = old_parts == product.size();
         if (plans && !keep_plans && !options.drop_plans)
-            throw DatabaseError(fmt::format("{}: replacing '{}' would lose its {} saved plan(s): they order {} parts, the new "
-                                            "product has {} (pass --drop-plans to replace it and delete them)",
-                                            db_.path(), product.name, plans, old_parts, product.size()));
+            throw RequestError(FieldMessage({fmt::format("{}: replacing '{}' would lose its {} saved plan(s): they order {} parts, the new "
+                                                         "product has {} (set ",
+                                                         db_.path(), product.name, plans, old_parts, product.size()),
+                                             FieldName{"drop_plans"}, " to replace it and delete them)"}));
         Statement aside = db_.prepare("UPDATE products SET name = ? WHERE id = ?");
         aside.bind(1, fmt::format("{} (being replaced {})", product.name, replaced)).bind(2, replaced).run();
     }

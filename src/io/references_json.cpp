@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
-#include "io/file.hpp"
-#include "io/json_fields.hpp"
+#include "util/file.hpp"
+#include "util/json_fields.hpp"
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "util/data_paths.hpp"
 
 namespace asmplan {

@@ -5,10 +5,10 @@
 #include <cstdlib>
 #include <set>
 
-#include "io/file.hpp"
-#include "io/json_fields.hpp"
+#include "util/file.hpp"
+#include "util/json_fields.hpp"
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

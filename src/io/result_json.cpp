@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "constraints/shell.hpp"
-#include "io/json_fields.hpp"
+#include "util/json_fields.hpp"
 #include "io/product_json.hpp"
 
 namespace asmplan {

@@ -9,9 +9,9 @@
 #include <map>
 #include <sstream>
 
-#include "io/file.hpp"
-#include "io/json_fields.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/json_fields.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

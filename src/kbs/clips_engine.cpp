@@ -9,7 +9,7 @@ extern "C" {
 #include <mutex>
 #include <regex>
 
-#include "io/file.hpp"
+#include "util/file.hpp"
 
 namespace asmplan {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

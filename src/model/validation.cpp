@@ -8,7 +8,7 @@
 #include <functional>
 #include <set>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "constraints/frontier.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

@@ -6,7 +6,7 @@
 
 #include "io/result_json.hpp"
 #include "io/sop.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "solvers/registry.hpp"
 
 namespace asmplan {
@@ -22,10 +22,66 @@ CheckedProduct check_product(Product product) {
     return c;
 }
 
-std::string resolve_objective_spec(const std::string& spec, const Problem& problem) {
-    if (spec != "auto") return spec;
-    if (is_sop_product(*problem.product)) return sop_objective;
-    return problem.is_shell() ? "song" : "lakshman";
+CheckReport check_report(const Product& product) {
+    CheckReport r;
+    r.file = product.source;
+    r.product = product.name;
+    r.parts = product.size();
+    for (const auto& row : product.precedence)
+        for (int v : row) r.precedence_relations += v;
+    r.validation = validate(product);
+    for (auto& issue : attribute_issues(product)) r.validation.issues.push_back(std::move(issue));
+    const Problem problem = compile_problem(product);
+    r.interference = problem.has_interference;
+    r.shell = problem.is_shell();
+    r.tools = problem.tool_names;
+    r.feasibility = find_feasible_sequence(problem);
+    return r;
+}
+
+nlohmann::json to_json(const CheckReport& r) {
+    nlohmann::json j;
+    j["file"] = r.file;
+    j["product"] = r.product;
+    j["parts"] = r.parts;
+    j["precedence_relations"] = r.precedence_relations;
+    j["interference"] = r.interference;
+    j["shell"] = r.shell;
+    j["tools"] = r.tools;
+    j["feasible"] = r.feasible();
+    if (r.feasibility.witness) {
+        j["witness"] = ids_from_sequence(*r.feasibility.witness);
+    } else {
+        j["reason"] = r.feasibility.reason;
+        j["blocking_core"] = blocking_core_to_json(r.feasibility.core);
+    }
+    j["issues"] = validation_issues_to_json(r.validation);
+    return j;
+}
+
+Evaluation evaluate_sequence(const Problem& problem, const EvaluateRequest& request) {
+    Evaluation e;
+    e.product = problem.product->name;
+    e.sequence = sequence_from_ids(problem, request.sequence);
+    e.metrics = evaluate(problem, e.sequence, true);
+    std::vector<std::string> specs = request.objectives;
+    if (specs.empty())
+        for (const auto& preset : objective_presets()) specs.push_back(preset.id);
+    for (const auto& spec : specs) {
+        Objective objective = make_objective(spec, problem);
+        const double value = objective.value(e.metrics);
+        e.objectives.push_back({std::move(objective), value});
+    }
+    return e;
+}
+
+nlohmann::json to_json(const Problem& problem, const Evaluation& e) {
+    nlohmann::json values = nlohmann::json::array();
+    for (const auto& [o, v] : e.objectives)
+        values.push_back({{"id", o.id}, {"spec", o.spec}, {"value", v}, {"formula", o.formula},
+                          {"sense", o.sense == Sense::Minimize ? "minimize" : "maximize"}});
+    return {{"product", e.product}, {"sequence", ids_from_sequence(e.sequence)}, {"metrics", metrics_to_json(problem, e.metrics)},
+            {"objectives", values}};
 }
 
 ToolSelection select_tools(const Product& product, const ResourceCatalogue& catalogue, const ToolSelectionRequest& request) {
@@ -35,10 +91,18 @@ ToolSelection select_tools(const Product& product, const ResourceCatalogue& cata
     ToolSelection out;
     out.selection = select_resources(product, catalogue, options);
     if (!out.selection.all_assigned() && !request.allow_unassigned)
-        throw NoPlan(fmt::format("{}: resource selection failed (use --allow-unassigned to plan anyway):\n{}", product.source,
-                                 out.selection.unassigned_report()));
+        throw NoPlan(FieldMessage({fmt::format("{}: resource selection failed (set ", product.source), FieldName{"allow_unassigned"},
+                                   fmt::format(" to plan anyway):\n{}", out.selection.unassigned_report())}));
     out.product = apply_selection(product, out.selection);
+    out.catalogue = catalogue.source;
     return out;
+}
+
+nlohmann::json to_json(const ToolSelection& chosen) {
+    return {{"product", chosen.product.name},
+            {"catalogue", chosen.catalogue},
+            {"all_assigned", chosen.selection.all_assigned()},
+            {"parts", selection_to_json(chosen.selection)}};
 }
 
 SavedPlan saved_plan(const std::string& product, const Problem& pb, const SolveOutcome& outcome, nlohmann::json options) {
@@ -57,22 +121,6 @@ SavedPlan saved_plan(const std::string& product, const Problem& pb, const SolveO
     return plan;
 }
 
-AlgorithmChoice resolve_algorithm(const std::string& id, const Problem& problem, const StopCondition& stop) {
-    AlgorithmChoice choice{id, stop, ""};
-    if (id != "auto") return choice;
-    if (problem.n <= auto_exact_parts) {
-        choice.algorithm = "exact";
-        choice.note = fmt::format("auto: the exact DP ({} parts, at most {})", problem.n, auto_exact_parts);
-        return choice;
-    }
-    choice.algorithm = "ils";
-    const bool limited = stop.max_seconds > 0 || stop.max_evaluations > 0 || stop.max_iterations > 0 || stop.target_cost;
-    if (!limited) choice.stop.max_seconds = auto_heuristic_seconds;
-    choice.note = fmt::format("auto: ils ({} parts, beyond the exact DP's {}){}", problem.n, auto_exact_parts,
-                              limited ? "" : fmt::format(" for {:g} s; --time-limit sets another limit", auto_heuristic_seconds));
-    return choice;
-}
-
 SolveOutcome solve(const Problem& problem, const SolveRequest& request) {
     SolveOutcome out;
     const AlgorithmChoice choice = resolve_algorithm(request.algorithm, problem, request.stop);
@@ -83,11 +131,47 @@ SolveOutcome solve(const Problem& problem, const SolveRequest& request) {
     return out;
 }
 
-CompareOutcome compare(const Problem& problem, const CompareRequest& request) {
+nlohmann::json to_json(const Problem& problem, const SolveOutcome& outcome, bool history) {
+    nlohmann::json j = result_to_json(problem, outcome.objective, outcome.algorithm, outcome.result, history);
+    if (!outcome.note.empty()) j["note"] = outcome.note;
+    if (is_sop_product(*problem.product) && !outcome.result.best.empty())
+        j["tsplib_cost"] = sop_path_cost(*problem.product, ids_from_sequence(outcome.result.best));
+    return j;
+}
+
+std::map<std::string, std::string> parse_params(const std::vector<std::string>& key_values) {
+    std::map<std::string, std::string> params;
+    for (const auto& kv : key_values) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0) throw RequestError("params", fmt::format("'{}' is not key=value", kv));
+        params[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    return params;
+}
+
+namespace {
+
+Objective compared_objective(const Problem& problem, const CompareRequest& request) {
     for (const auto& id : request.config.algorithms) find_solver(id);
-    if (request.config.algorithms.empty()) throw UsageError("--algos: no algorithm given");
-    CompareOutcome out{make_objective(resolve_objective_spec(request.objective, problem), problem), {}};
+    if (request.config.algorithms.empty()) throw RequestError("algorithms", "no algorithm given");
+    return make_objective(resolve_objective_spec(request.objective, problem), problem);
+}
+
+}  // namespace
+
+CompareOutcome compare(const Problem& problem, const CompareRequest& request) {
+    CompareOutcome out{compared_objective(problem, request), {}};
     out.report = run_comparison(problem, out.objective, request.config, request.progress);
+    return out;
+}
+
+nlohmann::json to_json(const Problem& problem, const CompareOutcome& outcome, bool history) {
+    return comparison_to_json(problem, outcome.report, history);
+}
+
+SweepOutcome sweep(const Problem& problem, const CompareRequest& request, const std::string& spec) {
+    SweepOutcome out{compared_objective(problem, request), {}};
+    out.rows = run_sweep(problem, out.objective, request.config, spec, request.progress);
     return out;
 }
 
@@ -135,13 +219,14 @@ PlanResult plan(const Product& product, const PlanRequest& request) {
 }
 
 nlohmann::json plan_result_to_json(const PlanResult& plan) {
-    nlohmann::json j = result_to_json(plan.problem, plan.solve.objective, plan.solve.algorithm, plan.solve.result, false);
+    nlohmann::json j = to_json(plan.problem, plan.solve, false);
     j["tasks"] = task_plan_to_json(plan.execution.tasks)["tasks"];
     j["cycle_time"] = cycle_time_to_json(plan.execution.cycle);
     nlohmann::json files = nlohmann::json::array();
     for (const auto& f : plan.execution.files) files.push_back(f.name);
     j["program_files"] = files;
     j["dialect"] = plan.execution.dialect;
+    j["tools_selected"] = plan.selection.has_value();
     return j;
 }
 

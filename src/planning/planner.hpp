@@ -9,6 +9,7 @@
 //   plan.solve.result.best, plan.execution.cycle.total, plan.execution.files ...
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,11 +21,14 @@
 #include "experiments/compare.hpp"
 #include "io/product_store.hpp"
 #include "kbs/resource_selection.hpp"
+#include "util/errors.hpp"
 #include "model/product.hpp"
 #include "model/resource.hpp"
+#include "model/validation.hpp"
 #include "model/workcell.hpp"
 #include "objective/metrics.hpp"
 #include "objective/objective.hpp"
+#include "planning/defaults.hpp"
 #include "robot/program_writer.hpp"
 #include "solvers/solver.hpp"
 #include "taskplan/cycle_time.hpp"
@@ -36,6 +40,9 @@ namespace asmplan {
 // No plan can be made (exit code 1): a part that no resource fits, no feasible sequence found.
 struct NoPlan : std::runtime_error {
     using std::runtime_error::runtime_error;
+    // A message naming request fields, which each face spells its own way (util/errors.hpp).
+    explicit NoPlan(FieldMessage m) : std::runtime_error(m.render()), message(std::move(m)) {}
+    FieldMessage message;
 };
 
 // The search ended without a feasible sequence.
@@ -56,41 +63,71 @@ struct CheckedProduct {
 // disassembly); none is NoFeasibleSequence naming the parts that block each other.
 CheckedProduct check_product(Product product);
 
-// --- objective ------------------------------------------------------------------------------
+// What `check` tells a user about a product: every validation issue (the model's rules and
+// the attribute values resource selection would refuse) and whether a feasible sequence exists.
+struct CheckReport {
+    std::string file;
+    std::string product;
+    int parts = 0;
+    int precedence_relations = 0;
+    bool interference = false;
+    bool shell = false;
+    std::vector<std::string> tools;
+    ValidationReport validation;
+    FeasibilityReport feasibility;
+    bool feasible() const { return feasibility.witness.has_value(); }
+};
 
-// "auto" is `song` (Song et al. 2014 eq. 5) for an enclosed-shell product and `lakshman` otherwise.
-std::string resolve_objective_spec(const std::string& spec, const Problem& problem);
+// Never throws for a product that parsed: a product with errors is a report with errors.
+CheckReport check_report(const Product& product);
+// The JSON of `check --json`, Python's check() and the server's /api/check (docs/json-output.md).
+nlohmann::json to_json(const CheckReport& report);
+
+// --- evaluate a sequence ----------------------------------------------------------------------
+
+struct EvaluateRequest {
+    std::vector<int> sequence;            // part ids, 1-based
+    std::vector<std::string> objectives;  // specs; empty: every preset
+};
+
+struct ObjectiveValue {
+    Objective objective;
+    double value = 0;
+};
+
+struct Evaluation {
+    std::string product;
+    std::vector<int> sequence;  // 0-based
+    Metrics metrics;
+    std::vector<ObjectiveValue> objectives;
+};
+
+// Throws UsageError for a sequence that is not a permutation of the parts; an infeasible one
+// is an evaluation with `metrics.feasible` false.
+Evaluation evaluate_sequence(const Problem& problem, const EvaluateRequest& request);
+// The JSON of `eval --json` and Python's evaluate() (docs/json-output.md).
+nlohmann::json to_json(const Problem& problem, const Evaluation& evaluation);
 
 // --- tool selection -------------------------------------------------------------------------
 
 struct ToolSelectionRequest {
     std::string rules;  // empty: the bundled rules/resource-selection.clp
-    double mu = 0.3;
+    double mu = default_mu();
     bool allow_unassigned = false;
 };
 
 struct ToolSelection {
     Product product;  // with every assigned part's tools replaced by its ranked candidates
     SelectionResult selection;
+    std::string catalogue;  // where the catalogue came from
 };
+// The JSON of `select-tools --json` and Python's select_tools() (docs/json-output.md).
+nlohmann::json to_json(const ToolSelection& chosen);
 
 // Throws NoPlan when a part has no fitting resource and that is not allowed.
 ToolSelection select_tools(const Product& product, const ResourceCatalogue& catalogue, const ToolSelectionRequest& request);
 
 // --- solve ----------------------------------------------------------------------------------
-
-// "auto" is the exact DP up to `auto_exact_parts` parts (it proves them in well under a second
-// and counts the optimal sequences), and the iterated local search beyond, for
-// `auto_heuristic_seconds` when the request sets no limit of its own.
-inline constexpr int auto_exact_parts = 20;
-inline constexpr double auto_heuristic_seconds = 10;
-
-struct AlgorithmChoice {
-    std::string algorithm;
-    StopCondition stop;
-    std::string note;  // what "auto" chose and why; empty for an explicit algorithm
-};
-AlgorithmChoice resolve_algorithm(const std::string& id, const Problem& problem, const StopCondition& stop);
 
 struct SolveRequest {
     std::string algorithm = "auto";
@@ -99,6 +136,10 @@ struct SolveRequest {
     StopCondition stop;
     Observer* observer = nullptr;
 };
+
+// Solver parameters given as "key=value" texts (a command line's --param): the map of
+// SolverOptions::params; a text without '=' is a RequestError naming `params`.
+std::map<std::string, std::string> parse_params(const std::vector<std::string>& key_values);
 
 struct SolveOutcome {
     std::string algorithm;  // the one that ran ("auto" resolved)
@@ -109,6 +150,10 @@ struct SolveOutcome {
 };
 
 SolveOutcome solve(const Problem& problem, const SolveRequest& request);
+
+// The JSON of `solve --json`, Python's solve() and a server job's result (docs/json-output.md):
+// the result, what "auto" chose, and the TSPLIB path cost of a .sop instance.
+nlohmann::json to_json(const Problem& problem, const SolveOutcome& outcome, bool history);
 
 // The record of a solve that the product database keeps (ProductStore::save_plan).
 SavedPlan saved_plan(const std::string& product, const Problem& problem, const SolveOutcome& outcome, nlohmann::json options);
@@ -127,6 +172,16 @@ struct CompareOutcome {
 };
 
 CompareOutcome compare(const Problem& problem, const CompareRequest& request);
+// The JSON of `compare --json` and Python's compare() (docs/json-output.md).
+nlohmann::json to_json(const Problem& problem, const CompareOutcome& outcome, bool history);
+
+// A parameter sweep (Mishra and Deb 2017 Table 1): `spec` is "key=v1,v2,..."; the request's
+// algorithms each run at every value.
+struct SweepOutcome {
+    Objective objective;
+    std::vector<SweepRow> rows;
+};
+SweepOutcome sweep(const Problem& problem, const CompareRequest& request, const std::string& spec);
 
 // --- from a sequence to a robot program -------------------------------------------------------
 
@@ -177,8 +232,9 @@ struct PlanResult {
 // Throws NoFeasibleSequence when the search finds no feasible sequence.
 PlanResult plan(const Product& product, const PlanRequest& request);
 
-// The JSON of `asmplan plan --json` (docs/json-output.md): the solve result with the tasks,
-// the cycle time, the program file names and the dialect.
+// The JSON of `asmplan plan --json`, Python's Plan.to_dict() and a server plan job
+// (docs/json-output.md): the solve result with the tasks, the cycle time, the program file
+// names, the dialect and whether the rules chose the tools.
 nlohmann::json plan_result_to_json(const PlanResult& plan);
 
 // The date written into robot programs when none is given: local time, "YYYY/MM/DD HH:MM".

@@ -10,11 +10,14 @@ std::string report_html(const Problem& problem, const ReportRequest& request) {
     in.problem = &problem;
     in.comparison = request.comparison;
     in.geometry = request.geometry.get();
-    in.objective = make_objective(request.objective.empty() ? "lakshman" : request.objective, problem);
+    in.objective = make_objective(resolve_objective_spec(request.objective.empty() ? "auto" : request.objective, problem), problem);
     in.sequence = request.sequence;
     if (!in.sequence && !in.comparison) {
-        const SolveResult r = run_solver("exact", problem, *in.objective, StopCondition{}, SolverOptions{});
-        if (!r.best.empty()) in.sequence = r.best;
+        // The sequence `solve` would give with the same objective: "auto" bounds its time.
+        SolveRequest solve_request;
+        solve_request.objective = in.objective->spec;
+        const SolveOutcome outcome = solve(problem, solve_request);
+        if (outcome.feasible()) in.sequence = outcome.result.best;
     }
     if (in.sequence) {
         in.metrics = evaluate(problem, *in.sequence, true);

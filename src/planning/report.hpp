@@ -17,9 +17,10 @@
 namespace asmplan {
 
 struct ReportRequest {
-    // The sequence to show (0-based); none: the exact optimum, unless a comparison is given.
+    // The sequence to show (0-based); none: what `solve` finds with the automatic algorithm
+    // (planning/defaults.hpp), unless a comparison is given.
     std::optional<std::vector<int>> sequence;
-    std::string objective;                     // empty: lakshman
+    std::string objective;                     // empty: the automatic objective
     std::optional<Workcell> workcell;          // for the task plan and cycle time
     std::optional<nlohmann::json> comparison;  // the JSON of `compare --json --history`
     std::shared_ptr<const CadAssembly> geometry;  // a CAD product's meshes: the report shows it in 3D

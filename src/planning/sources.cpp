@@ -10,7 +10,7 @@
 #include "io/resource_json.hpp"
 #include "io/sop.hpp"
 #include "io/workcell_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "model/validation.hpp"
 #include "util/data_paths.hpp"
 
@@ -19,13 +19,13 @@ namespace asmplan {
 Product read_product(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry) {
     const bool from_db = !source.db.empty() || !source.name.empty();
     if (from_db && !source.path.empty())
-        throw UsageError("give either a PRODUCT file or --db FILE --product NAME, not both");
+        throw RequestError(FieldMessage({"give either ", FieldName{"path"}, " or ", FieldName{"db"}, " with ", FieldName{"name"}, ", not both"}));
     if (from_db) {
-        if (source.db.empty() || source.name.empty()) throw UsageError("--db and --product go together");
+        if (source.db.empty() || source.name.empty()) throw RequestError(FieldMessage({FieldName{"db"}, " and ", FieldName{"name"}, " go together"}));
         ProductStore store(source.db, false);
         return store.load_product(source.name);
     }
-    if (source.path.empty()) throw UsageError("no product given: pass a PRODUCT file, or --db FILE --product NAME");
+    if (source.path.empty()) throw RequestError(FieldMessage({"no product given: give ", FieldName{"path"}, ", or ", FieldName{"db"}, " with ", FieldName{"name"}}));
     // A TSPLIB sequential ordering problem reads as a product too (io/sop.hpp).
     if (std::filesystem::path(source.path).extension() == ".sop") {
         Product p = read_sop_file(source.path);
@@ -67,7 +67,7 @@ std::optional<Workcell> find_workcell(const Product& product, const std::string&
 
 Workcell require_workcell(const Product& product, const std::string& path, const ProductSource& source) {
     if (auto cell = find_workcell(product, path, source)) return *cell;
-    throw UsageError(fmt::format("no workcell for product '{}': pass --workcell FILE (docs/workcell.md)", product.name));
+    throw RequestError(FieldMessage({fmt::format("no workcell for product '{}': give ", product.name), FieldName{"workcell"}, " (docs/workcell.md)"}));
 }
 
 }  // namespace asmplan

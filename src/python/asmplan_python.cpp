@@ -13,16 +13,17 @@
 #include <mutex>
 #include <optional>
 
-#include "cad/cad_import.hpp"
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "io/product_store.hpp"
 #include "io/resource_json.hpp"
 #include "io/result_json.hpp"
 #include "io/workcell_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "model/validation.hpp"
+#include "planning/cad_import.hpp"
 #include "planning/planner.hpp"
+#include "planning/program_check.hpp"
 #include "planning/report.hpp"
 #include "planning/sources.hpp"
 #include "solvers/registry.hpp"
@@ -32,6 +33,10 @@ using nlohmann::json;
 
 namespace asmplan {
 namespace {
+
+// How Python spells a field of a request (util/errors.hpp's FieldMessage): the keyword
+// argument itself, `time_limit`: the request fields are named as the keywords are.
+std::string keyword_spelling(const std::string& field) { return field; }
 
 py::object to_python(const json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
@@ -58,17 +63,14 @@ PyProduct load_product(const std::string& path) { return PyProduct(read_product(
 // A STEP assembly with the import's options (docs/cad-import.md).
 PyProduct import_cad_file(const std::string& path, double tolerance, const std::string& base, double density, int threads,
                           const std::string& subassemblies) {
-    CadImportOptions o;
-    o.tolerance = tolerance;
-    o.base_part = base;
-    o.default_density = density;
-    o.threads = threads;
-    const auto level = parse_subassembly_level(subassemblies);
-    if (!level) throw UsageError(fmt::format("subassemblies: '{}' is not top, lowest or none", subassemblies));
-    o.subassemblies = *level;
-    Product p = import_cad(path, o).product;
-    require_valid(p);
-    return PyProduct(std::move(p));
+    CadImportRequest request;
+    request.path = path;
+    request.options.tolerance = tolerance;
+    request.options.base_part = base;
+    request.options.default_density = density;
+    request.options.threads = threads;
+    request.subassemblies = subassemblies;
+    return PyProduct(import_cad_product(request).product);
 }
 
 PyProduct load_product_from_db(const std::string& db, const std::string& name) {
@@ -117,38 +119,10 @@ PyProduct product_from_arrays(const std::string& name, const py::object& precede
     return PyProduct(parse_product(doc.dump(), name, "."));
 }
 
-py::dict check(const PyProduct& p) {
-    const ValidationReport report = validate(p.product);
-    const FeasibilityReport feasible = find_feasible_sequence(*p.problem);
-    json j;
-    j["product"] = p.product.name;
-    j["parts"] = p.product.size();
-    j["interference"] = p.problem->has_interference;
-    j["shell"] = p.problem->is_shell();
-    j["tools"] = p.problem->tool_names;
-    j["feasible"] = feasible.witness.has_value();
-    if (feasible.witness) j["witness"] = ids_from_sequence(*feasible.witness);
-    else {
-        j["reason"] = feasible.reason;
-        j["blocking_core"] = blocking_core_to_json(feasible.core);
-    }
-    j["issues"] = validation_issues_to_json(report);
-    return to_python(j);
-}
+py::dict check(const PyProduct& p) { return to_python(to_json(check_report(p.product))); }
 
-py::dict evaluate_sequence(const PyProduct& p, const std::vector<int>& ids, const std::vector<std::string>& objectives) {
-    const Problem& pb = *p.problem;
-    const std::vector<int> seq = sequence_from_ids(pb, ids);
-    const Metrics m = evaluate(pb, seq, true);
-    json values = json::object();
-    std::vector<std::string> specs = objectives;
-    if (specs.empty())
-        for (const auto& preset : objective_presets()) specs.push_back(preset.id);
-    for (const auto& spec : specs) values[spec] = make_objective(spec, pb).value(m);
-    json j = metrics_to_json(pb, m);
-    j["objectives"] = values;
-    j["sequence"] = ids;
-    return to_python(j);
+py::dict py_evaluate(const PyProduct& p, const std::vector<int>& ids, const std::vector<std::string>& objectives) {
+    return to_python(to_json(*p.problem, evaluate_sequence(*p.problem, {ids, objectives})));
 }
 
 // Calls a Python function on every improvement; a Python error stops the run and is raised
@@ -182,6 +156,7 @@ SolverOptions solver_options(std::uint64_t seed, const std::map<std::string, py:
     o.seed = seed;
     o.preset = preset;
     o.max_solutions = list;
+    // A value is given as Python writes it (str(0.5) is "0.5"); the registry checks it.
     for (const auto& [key, value] : params) o.params[key] = py::str(value).cast<std::string>();
     return o;
 }
@@ -206,7 +181,7 @@ py::dict py_solve(const PyProduct& p, const std::string& algorithm, const std::s
         outcome = asmplan::solve(*p.problem, request);
     }
     observer.rethrow();
-    return to_python(result_to_json(*p.problem, outcome.objective, outcome.algorithm, outcome.result, history));
+    return to_python(to_json(*p.problem, outcome, history));
 }
 
 py::dict py_compare(const PyProduct& p, const std::vector<std::string>& algorithms, const std::string& objective, int runs,
@@ -241,7 +216,7 @@ py::dict py_compare(const PyProduct& p, const std::vector<std::string>& algorith
         outcome = asmplan::compare(*p.problem, request);
     }
     if (error) std::rethrow_exception(error);
-    return to_python(comparison_to_json(*p.problem, outcome.report, history));
+    return to_python(to_json(*p.problem, outcome, history));
 }
 
 ResourceCatalogue catalogue_from(const std::optional<std::string>& path) {
@@ -251,19 +226,14 @@ ResourceCatalogue catalogue_from(const std::optional<std::string>& path) {
 py::tuple select_tools_for(const PyProduct& p, const std::optional<std::string>& catalogue, double mu, bool allow_unassigned,
                            const std::string& rules) {
     const ToolSelection chosen = select_tools(p.product, catalogue_from(catalogue), {rules, mu, allow_unassigned});
-    return py::make_tuple(PyProduct(chosen.product),
-                          to_python({{"all_assigned", chosen.selection.all_assigned()}, {"parts", selection_to_json(chosen.selection)}}));
+    return py::make_tuple(PyProduct(chosen.product), to_python(to_json(chosen)));
 }
 
 // A finished plan: its pieces as Python values, its programs and report as files on request.
 struct PyPlan {
     PlanResult result;
 
-    py::dict to_dict() const {
-        json j = plan_result_to_json(result);
-        j["tools_selected"] = result.selection.has_value();
-        return to_python(j);
-    }
+    py::dict to_dict() const { return to_python(plan_result_to_json(result)); }
     std::map<std::string, std::string> programs() const {
         std::map<std::string, std::string> files;
         for (const auto& f : result.execution.files) files[f.name] = f.content;
@@ -309,6 +279,10 @@ std::string py_report(const PyProduct& p, const std::optional<std::vector<int>>&
     return report_html(*p.problem, request);
 }
 
+py::dict py_check_program(const std::string& path, const std::optional<std::string>& workcell) {
+    return to_python(to_json(check_program({path, workcell.value_or("")})));
+}
+
 }  // namespace
 }  // namespace asmplan
 
@@ -333,12 +307,14 @@ PYBIND11_MODULE(asmplan, m) {
             validation_error(e.what());
         } catch (const IoError& e) {
             io_error(e.what());
+        } catch (const RequestError& e) {
+            usage_error(e.message().render(keyword_spelling).c_str());
         } catch (const UsageError& e) {
             usage_error(e.what());
         } catch (const InputError& e) {
             input_error(e.what());
         } catch (const NoPlan& e) {
-            no_plan(e.what());
+            no_plan(e.message.empty() ? e.what() : e.message.render(keyword_spelling).c_str());
         }
     });
 
@@ -369,8 +345,10 @@ PYBIND11_MODULE(asmplan, m) {
         .def("write_report", &PyPlan::write_report, py::arg("path"));
 
     m.def("load_product", &load_product, py::arg("path"), "read and validate a product JSON file (or a .sop or STEP file)");
-    m.def("import_cad", &import_cad_file, py::arg("path"), py::arg("tolerance") = 0.1, py::arg("base") = "",
-          py::arg("density") = 7.85e-6, py::arg("threads") = 0, py::arg("subassemblies") = "top",
+    const CadImportRequest cad_defaults;
+    m.def("import_cad", &import_cad_file, py::arg("path"), py::arg("tolerance") = cad_defaults.options.tolerance, py::arg("base") = "",
+          py::arg("density") = cad_defaults.options.default_density, py::arg("threads") = cad_defaults.options.threads,
+          py::arg("subassemblies") = cad_defaults.subassemblies,
           "a product derived from a STEP assembly: interference, contact, fastening, attributes (docs/cad-import.md)");
     m.def("load_product_from_db", &load_product_from_db, py::arg("db"), py::arg("name"), "a product from an asmplan database");
     m.def("product_from_dict", &product_from_dict, py::arg("document"), py::arg("source") = "<dict>", py::arg("base_dir") = ".",
@@ -381,26 +359,38 @@ PYBIND11_MODULE(asmplan, m) {
           py::arg("transition_cost") = py::none(),
           "a product from lists or numpy arrays: precedence[i][j] = 1 when part j+1 comes before part i+1");
     m.def("check", &check, py::arg("product"), "validation issues and a feasible sequence (or why none exists)");
-    m.def("evaluate", &evaluate_sequence, py::arg("product"), py::arg("sequence"), py::arg("objectives") = std::vector<std::string>{},
+    m.def("evaluate", &py_evaluate, py::arg("product"), py::arg("sequence"), py::arg("objectives") = std::vector<std::string>{},
           "the metrics of a sequence (part ids) and the value of each objective");
-    m.def("solve", &py_solve, py::arg("product"), py::arg("algorithm") = "auto", py::arg("objective") = "auto", py::arg("seed") = 1,
+    // The defaults are the request's own (planning/planner.hpp, planning/defaults.hpp).
+    const SolveRequest solve_defaults;
+    const CompareConfig compare_defaults;
+    static const std::string solve_doc =
+        "the best sequence found by an algorithm; progress(evaluations, seconds, best_cost) on each improvement. algorithm " +
+        describe_auto_algorithm() + "; objective " + describe_auto_objective();
+    static const std::string plan_doc = "the whole pipeline: tools, sequence, task plan, robot program, cycle time. algorithm " +
+                                        describe_auto_algorithm() + "; objective " + describe_auto_objective() + "; dialect " +
+                                        describe_default_dialect() + "; mu: " + describe_mu();
+    m.def("solve", &py_solve, py::arg("product"), py::arg("algorithm") = solve_defaults.algorithm,
+          py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,
           py::arg("params") = std::map<std::string, py::object>{}, py::arg("preset") = "", py::arg("time_limit") = 0.0,
           py::arg("max_evaluations") = 0, py::arg("max_iterations") = 0, py::arg("list") = 0, py::arg("history") = true,
-          py::arg("progress") = py::none(),
-          "the best sequence found by an algorithm; progress(evaluations, seconds, best_cost) on each improvement");
-    m.def("compare", &py_compare, py::arg("product"), py::arg("algorithms"), py::arg("objective") = "auto", py::arg("runs") = 30,
-          py::arg("seed") = 1, py::arg("threads") = 1, py::arg("params") = std::vector<std::string>{}, py::arg("preset") = "",
+          py::arg("progress") = py::none(), solve_doc.c_str());
+    m.def("compare", &py_compare, py::arg("product"), py::arg("algorithms"), py::arg("objective") = solve_defaults.objective,
+          py::arg("runs") = compare_defaults.runs, py::arg("seed") = compare_defaults.base_seed, py::arg("threads") = compare_defaults.threads, py::arg("params") = std::vector<std::string>{}, py::arg("preset") = "",
           py::arg("time_limit") = 0.0, py::arg("max_evaluations") = 0, py::arg("history") = false, py::arg("progress") = py::none(),
           "independent seeded runs of several algorithms; progress(runs_done, runs_total, best_cost)");
-    m.def("select_tools", &select_tools_for, py::arg("product"), py::arg("catalogue") = py::none(), py::arg("mu") = 0.3,
+    m.def("select_tools", &select_tools_for, py::arg("product"), py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(),
           py::arg("allow_unassigned") = false, py::arg("rules") = "",
           "(product with the chosen tools, selection report) by the CLIPS rules");
-    m.def("plan", &py_plan, py::arg("product"), py::arg("algorithm") = "auto", py::arg("objective") = "auto", py::arg("seed") = 1,
-          py::arg("select_tools") = false, py::arg("catalogue") = py::none(), py::arg("mu") = 0.3, py::arg("allow_unassigned") = false,
-          py::arg("workcell") = py::none(), py::arg("dialect") = "", py::arg("date") = "",
-          "the whole pipeline: tools, sequence, task plan, robot program, cycle time");
+    m.def("plan", &py_plan, py::arg("product"), py::arg("algorithm") = solve_defaults.algorithm,
+          py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,
+          py::arg("select_tools") = false, py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(), py::arg("allow_unassigned") = false,
+          py::arg("workcell") = py::none(), py::arg("dialect") = "", py::arg("date") = "", plan_doc.c_str());
     m.def("report", &py_report, py::arg("product"), py::arg("sequence") = py::none(), py::arg("objective") = "",
           py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), "the HTML report as a string");
+    m.def("check_program", &py_check_program, py::arg("path"), py::arg("workcell") = py::none(),
+          "a robot program checked by its controller's rules: an INFORM job set (.JBI, against the cell's arm when a workcell "
+          "is given), a KRL module (.src with its .dat) or a URScript program (.script)");
     m.def("algorithms", []() -> std::vector<std::string> {
         std::vector<std::string> ids;
         for (const auto& info : solver_registry()) ids.push_back(info.id);

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "report/precedence_graph.hpp"
 
 namespace asmplan {

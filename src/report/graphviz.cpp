@@ -16,7 +16,7 @@
 #include <sstream>
 #include <vector>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 extern char** environ;
 

@@ -28,7 +28,7 @@
 #include <map>
 #include <set>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "robot/yaskawa_type.hpp"
 
 namespace asmplan {
@@ -76,7 +76,7 @@ std::vector<ProgramFile> InformWriter::write(const MotionProgram& program, const
     const std::string name = job_name_for(program.name);
     if (!valid_job_name(name))
         throw ValidationError(fmt::format("job name '{}' is not a valid INFORM job name (A-Z, 0-9, _, at most 8)", name));
-    check_job_date(date, "the job date (--date)");
+    check_job_date(date, "date");
     for (const char* routine_name : routine::all)
         if (name == routine_job_name(name, routine_name))
             throw ValidationError(fmt::format("product '{}': its main job {} would have the name of its routine job {}.JBI; "

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "kinematics/kinematics.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "robot/yaskawa_type.hpp"
 #include "taskplan/tool_frames.hpp"
 

@@ -11,8 +11,8 @@
 #include <set>
 #include <sstream>
 
-#include "io/file.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/errors.hpp"
 #include "robot/program_text.hpp"
 #include "robot/program_writer.hpp"
 

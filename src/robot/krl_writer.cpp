@@ -35,7 +35,7 @@
 #include <optional>
 #include <set>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "robot/kuka_status_turn.hpp"
 #include "taskplan/tool_frames.hpp"
 
@@ -69,7 +69,7 @@ std::string krl_module_name(const std::string& product) {
 }
 
 std::vector<ProgramFile> KrlWriter::write(const MotionProgram& program, const Workcell& cell, const std::string& date) const {
-    check_job_date(date, "the program date (--date)");
+    check_job_date(date, "date");
     const std::string name = krl_module_name(program.name);
     for (const char* routine : routine::all)
         if (name == routine)

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 
@@ -47,7 +47,7 @@ void check_job_date(const std::string& date, const std::string& field) {
                     digits(0, 4, 1970, 9999) && digits(5, 2, 1, 12) && digits(8, 2, 1, 31) && digits(11, 2, 0, 23) &&
                     digits(14, 2, 0, 59);
     if (!ok)
-        throw UsageError(fmt::format("{}: '{}' is not a date of the form YYYY/MM/DD HH:MM", field, printable_ascii(date.substr(0, 40))));
+        throw RequestError(field, fmt::format("'{}' is not a date of the form YYYY/MM/DD HH:MM", printable_ascii(date.substr(0, 40))));
 }
 
 }  // namespace asmplan

@@ -21,6 +21,6 @@ inline constexpr std::size_t krl_comment_width = 70;
 
 // A job date is "YYYY/MM/DD HH:MM" with a real month, day, hour and minute; throws
 // UsageError naming `field` otherwise.
-void check_job_date(const std::string& date, const std::string& field = "--date");
+void check_job_date(const std::string& date, const std::string& field = "date");
 
 }  // namespace asmplan

@@ -6,7 +6,7 @@
 #include <map>
 #include <regex>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "robot/inform_writer.hpp"
 #include "robot/krl_writer.hpp"
 #include "robot/program_text.hpp"

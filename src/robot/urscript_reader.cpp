@@ -8,8 +8,8 @@
 #include <regex>
 #include <set>
 
-#include "io/file.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

@@ -21,7 +21,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "robot/program_text.hpp"
 #include "taskplan/cycle_time.hpp"
 #include "taskplan/tool_frames.hpp"
@@ -75,7 +75,7 @@ std::string payload_function(const Workcell& cell) {
 
 std::vector<ProgramFile> UrScriptWriter::write(const MotionProgram& program, const Workcell& cell, const std::string& date) const {
     const std::string name = "asmplan_" + function_name(job_name_for(program.name));
-    check_job_date(date, "the program date (--date)");
+    check_job_date(date, "date");
     // Standard digital outputs 0-7 for the cell's signals 1-8.
     for (const OutputSignal& o : output_signals(cell))
         if (o.signal < 1 || o.signal > 8)

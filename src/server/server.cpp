@@ -18,10 +18,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/file.hpp"
-#include "io/product_store.hpp"
+#include "util/file.hpp"
 #include "io/result_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
+#include "planning/database.hpp"
 #include "planning/planner.hpp"
 #include "planning/report.hpp"
 #include "planning/sources.hpp"
@@ -44,9 +44,10 @@ struct HttpError : std::runtime_error {
 
 struct Job {
     std::uint64_t id = 0;
+    bool plan = false;  // the whole plan (tools as given, task plan, program), not the solve alone
     std::string product, algorithm, objective;
     std::uint64_t seed = 1;
-    double seconds = 1;
+    double seconds = serve_default_seconds;
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     std::atomic<bool> stop{false};
     std::thread thread;
@@ -100,7 +101,7 @@ double number_field(const json& body, const std::string& key, double fallback, d
 class Service {
 public:
     explicit Service(ServeOptions options) : options_(std::move(options)) {
-        ProductStore probe(options_.db, false);  // refuses a missing or foreign file now, not per request
+        list_products(options_.db);  // refuses a missing or foreign file now, not per request
         page_ = read_text_file(default_data_dir() + "/web/serve.html");
     }
 
@@ -123,17 +124,19 @@ public:
         server.Get("/", [this](const httplib::Request&, httplib::Response& res) { res.set_content(page_, "text/html; charset=utf-8"); });
         server.Get("/api/products", [this](const httplib::Request&, httplib::Response& res) { guarded(res, [&] { products(res); }); });
         server.Get("/api/algorithms", [](const httplib::Request&, httplib::Response& res) {
-            json list = json::array({{{"id", "auto"}, {"name", "exact DP up to 20 parts, iterated local search beyond"}, {"reference", ""}}});
+            json list = json::array({{{"id", "auto"}, {"name", describe_auto_algorithm()}, {"reference", ""}}});
             for (const auto& s : solver_registry()) list.push_back({{"id", s.id}, {"name", s.name}, {"reference", s.reference}});
             send_json(res, list);
         });
         server.Get("/api/objectives", [](const httplib::Request&, httplib::Response& res) {
-            json list = json::array({{{"id", "auto"}, {"description", "lakshman, or song for enclosed-shell products"}}});
+            json list = json::array({{{"id", "auto"}, {"description", describe_auto_objective()}}});
             for (const auto& p : objective_presets()) list.push_back({{"id", p.id}, {"description", p.description}});
             send_json(res, list);
         });
         server.Get("/api/plans", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { plans(req, res); }); });
-        server.Post("/api/solve", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res); }); });
+        server.Get("/api/check", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { check(req, res); }); });
+        server.Post("/api/solve", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res, false); }); });
+        server.Post("/api/plan", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res, true); }); });
         server.Get(R"(/api/jobs/(\d{1,18}))", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { job(req, res); }); });
         server.Get("/report", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { report(req, res); }); });
         server.Get("/compare", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { compare(req, res); }); });
@@ -143,6 +146,9 @@ public:
     }
 
 private:
+    // How the server spells a field of a request (util/errors.hpp's FieldMessage): the JSON field.
+    static std::string json_spelling(const std::string& field) { return "'" + field + "'"; }
+
     static std::string excerpt_path(const std::string& path) { return path.size() > 100 ? path.substr(0, 100) + "..." : path; }
 
     template <class F>
@@ -151,6 +157,8 @@ private:
             body();
         } catch (const HttpError& e) {
             send_json(res, {{"error", e.what()}}, e.status);
+        } catch (const RequestError& e) {
+            send_json(res, {{"error", e.message().render(json_spelling)}}, 400);
         } catch (const InputError& e) {
             send_json(res, {{"error", e.what()}}, 400);
         } catch (const json::exception& e) {
@@ -159,54 +167,47 @@ private:
     }
 
     Product load(const std::string& name) {
-        ProductStore store(options_.db, false);
-        if (!store.has_product(name)) throw HttpError(404, fmt::format("no product named '{}' in {}", name, options_.db));
-        return store.load_product(name);
+        if (!has_product(options_.db, name)) throw HttpError(404, fmt::format("no product named '{}' in {}", name, options_.db));
+        return load_stored_product(options_.db, name);
     }
 
-    void products(httplib::Response& res) {
-        ProductStore store(options_.db, false);
-        json list = json::array();
-        for (const auto& p : store.list_products())
-            list.push_back({{"name", p.name}, {"description", p.description}, {"parts", p.parts}, {"plans", p.plans}});
-        send_json(res, list);
-    }
-
-    json plan_json(const SavedPlan& p) {
-        return {{"id", p.id},          {"created", p.created}, {"algorithm", p.algorithm}, {"objective", p.objective},
-                {"seed", p.seed},      {"value", p.value},     {"status", p.status},       {"sequence", p.sequence},
-                {"seconds", p.seconds}, {"metrics", p.metrics}};
-    }
+    void products(httplib::Response& res) { send_json(res, to_json(list_products(options_.db))); }
 
     std::vector<SavedPlan> saved(const std::string& product) {
         load(product);  // 404 for an unknown product
-        ProductStore store(options_.db, false);
-        return store.list_plans(product);
+        return list_plans(options_.db, product);
     }
 
     void plans(const httplib::Request& req, httplib::Response& res) {
         if (!req.has_param("product")) throw HttpError(400, "'product' is required");
-        json list = json::array();
-        for (const auto& p : saved(req.get_param_value("product"))) list.push_back(plan_json(p));
-        send_json(res, list);
+        send_json(res, to_json(saved(req.get_param_value("product"))));
     }
 
-    void start(const httplib::Request& req, httplib::Response& res) {
+    void check(const httplib::Request& req, httplib::Response& res) {
+        if (!req.has_param("product")) throw HttpError(400, "'product' is required");
+        send_json(res, to_json(check_report(load(req.get_param_value("product")))));
+    }
+
+    void start(const httplib::Request& req, httplib::Response& res, bool plan) {
         const json body = json::parse(req.body, nullptr, false);
         if (body.is_discarded() || !body.is_object()) throw HttpError(400, "the request body must be a JSON object");
         for (const auto& [key, v] : body.items())
             if (key != "product" && key != "algorithm" && key != "objective" && key != "seed" && key != "seconds")
                 throw HttpError(400, fmt::format("unknown field '{}' (product, algorithm, objective, seed, seconds)", key.substr(0, 60)));
         auto job = std::make_shared<Job>();
+        job->plan = plan;
         job->product = text_field(body, "product", true);
         job->algorithm = text_field(body, "algorithm", false, "auto");
         job->objective = text_field(body, "objective", false, "auto");
-        job->seconds = number_field(body, "seconds", 2, 0.01, options_.max_seconds);
+        job->seconds = number_field(body, "seconds", serve_default_seconds, 0.01, options_.max_seconds);
         job->seed = static_cast<std::uint64_t>(number_field(body, "seed", 1, 0, 9007199254740991.0));
         if (job->algorithm != "auto") find_solver(job->algorithm);  // an unknown id is an InputError naming the known ones
         // Checked here, so that a bad objective is this request's 400 and not a failed job.
         const CheckedProduct checked = check_product(load(job->product));
         make_objective(resolve_objective_spec(job->objective, checked.problem), checked.problem);
+        // A plan needs the product's cell: its layout in the database, else the bundled one.
+        std::optional<Workcell> cell;
+        if (plan) cell = require_workcell(checked.product, "", ProductSource{"", options_.db, job->product});
         std::lock_guard lock(mutex_);
         int running = 0;
         for (const auto& [id, j] : jobs_) {
@@ -216,11 +217,11 @@ private:
         if (running >= options_.max_jobs) throw HttpError(503, fmt::format("{} solves are running; try again when one ends", running));
         job->id = ++last_id_;
         jobs_[job->id] = job;
-        job->thread = std::thread([this, job, checked] { run(*job, checked); });
+        job->thread = std::thread([this, job, checked, cell] { run(*job, checked, cell); });
         send_json(res, {{"job", job->id}}, 202);
     }
 
-    void run(Job& job, const CheckedProduct& checked) {
+    void run(Job& job, const CheckedProduct& checked, const std::optional<Workcell>& cell) {
         try {
             JobObserver observer(job);
             SolveRequest request;
@@ -230,19 +231,42 @@ private:
             request.stop.max_seconds = job.seconds;
             request.stop.stop_now = &job.stop;
             request.observer = &observer;
-            const SolveOutcome outcome = solve(checked.problem, request);
-            json result = result_to_json(checked.problem, outcome.objective, outcome.algorithm, outcome.result, false);
+            json result;
+            std::optional<SavedPlan> record;
+            std::uint64_t evaluations = 0;
+            if (job.plan) {
+                PlanRequest plan_request;
+                plan_request.solve = request;
+                plan_request.program.workcell = *cell;
+                const PlanResult planned = plan(checked.product, plan_request);
+                result = plan_result_to_json(planned);
+                evaluations = planned.solve.result.evaluations;
+                record = saved_plan(job.product, planned, {{"source", "serve"}, {"seconds", job.seconds}});
+            } else {
+                const SolveOutcome outcome = solve(checked.problem, request);
+                result = to_json(checked.problem, outcome, false);
+                evaluations = outcome.result.evaluations;
+                if (outcome.feasible())
+                    record = saved_plan(job.product, checked.problem, outcome, {{"source", "serve"}, {"seconds", job.seconds}});
+            }
             std::int64_t plan_id = 0;
-            if (outcome.feasible()) {
+            if (record) {
                 std::lock_guard write(write_mutex_);  // one writer at a time
-                ProductStore store(options_.db, true);
-                plan_id = store.save_plan(saved_plan(job.product, checked.problem, outcome, {{"source", "serve"}, {"seconds", job.seconds}}));
+                plan_id = save_plan(options_.db, *record);
             }
             std::lock_guard lock(job.mutex);
             job.result = std::move(result);
             job.plan_id = plan_id;
-            job.evaluations = outcome.result.evaluations;
+            job.evaluations = evaluations;
             job.status = "done";
+        } catch (const RequestError& e) {
+            std::lock_guard lock(job.mutex);
+            job.error = e.message().render(json_spelling);
+            job.status = "failed";
+        } catch (const NoPlan& e) {
+            std::lock_guard lock(job.mutex);
+            job.error = e.message.empty() ? e.what() : e.message.render(json_spelling);
+            job.status = "failed";
         } catch (const std::exception& e) {
             std::lock_guard lock(job.mutex);
             job.error = e.what();
@@ -261,6 +285,7 @@ private:
         std::lock_guard lock(job->mutex);
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - job->started).count();
         json j{{"job", job->id},
+               {"kind", job->plan ? "plan" : "solve"},
                {"product", job->product},
                {"algorithm", job->algorithm},
                {"status", job->status},

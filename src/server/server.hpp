@@ -2,7 +2,8 @@
 //
 // One page (data/web/serve.html) picks a product, an algorithm and an objective and runs the
 // solve as a job with a live progress bar; each finished job is saved as a plan in the
-// database, its report is shown, and saved plans are compared side by side. The JSON API the
+// database, its report is shown, and saved plans are compared side by side. /api/check and
+// /api/plan give what `check --json` and `plan --json` give (planning/planner.hpp's to_json). The JSON API the
 // page uses is the server's whole surface; every request is validated and a bad one gets a
 // 4xx status with {"error": message}. It listens on 127.0.0.1 unless told otherwise, and stops
 // cleanly on SIGINT or SIGTERM: running jobs are stopped, their threads joined.
@@ -12,14 +13,16 @@
 #include <ostream>
 #include <string>
 
+#include "planning/defaults.hpp"
+
 namespace asmplan {
 
 struct ServeOptions {
     std::string db;                 // the product database
     std::string host = "127.0.0.1";
     int port = 8080;                // 0: any free port (the one chosen is printed)
-    double max_seconds = 60;        // the longest solve a request may ask for
-    int max_jobs = 2;               // solves running at once; more get 503
+    double max_seconds = serve_max_seconds;  // the longest solve a request may ask for
+    int max_jobs = serve_max_jobs;           // solves and plans running at once; more get 503
 };
 
 // Serves until SIGINT or SIGTERM (or until `stop` is set from the ready callback's caller).

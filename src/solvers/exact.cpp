@@ -36,7 +36,7 @@
 #include <unordered_set>
 
 #include "constraints/feasibility.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "objective/step_cost.hpp"
 
 namespace asmplan {

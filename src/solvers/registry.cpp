@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "solvers/ant_colony.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cuckoo_search.hpp"

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "taskplan/tool_frames.hpp"
 
 namespace asmplan {

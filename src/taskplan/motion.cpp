@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "model/direction.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "taskplan/joint_targets.hpp"
 #include "taskplan/tool_frames.hpp"
 

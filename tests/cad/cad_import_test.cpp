@@ -15,8 +15,8 @@
 #include "constraints/frontier.hpp"
 #include "constraints/problem.hpp"
 #include "io/product_json.hpp"
-#include "io/file.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/errors.hpp"
 #include "../support/cli_run.hpp"
 #include "../support/step_builder.hpp"
 

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "../support/paths.hpp"
 
 namespace asmplan {

@@ -19,9 +19,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "io/sqlite.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "robot/program_writer.hpp"
 #include "../support/paths.hpp"
 

@@ -13,7 +13,7 @@
 #include "constraints/relation_matrix.hpp"
 #include "constraints/subassembly_identification.hpp"
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "objective/objective.hpp"
 #include "solvers/registry.hpp"
 #include "solvers/shell_ant_colony.hpp"

@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "io/csv.hpp"
-#include "io/file.hpp"
-#include "model/errors.hpp"
+#include "util/file.hpp"
+#include "util/errors.hpp"
 #include "../support/paths.hpp"
 
 namespace asmplan {

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "constraints/problem.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "../support/cli_run.hpp"
 
 namespace asmplan {

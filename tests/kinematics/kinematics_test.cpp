@@ -7,7 +7,7 @@
 
 #include "io/robot_json.hpp"
 #include "kinematics/kinematics.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 namespace {

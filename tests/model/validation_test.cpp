@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "../support/paths.hpp"
 
 namespace asmplan {

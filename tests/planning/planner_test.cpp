@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "planning/report.hpp"
 #include "planning/sources.hpp"
 #include "solvers/registry.hpp"

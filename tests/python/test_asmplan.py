@@ -6,9 +6,13 @@ ASMPLAN_SOURCE at the source tree.
 import itertools
 import json
 import os
+import shutil
 import subprocess
 import tempfile
+import time
 import unittest
+import urllib.parse
+import urllib.request
 
 import numpy as np
 
@@ -107,6 +111,15 @@ class SameAsTheCommandLine(unittest.TestCase):
             asmplan.solve(product, "ga", params={"population": 1})
         with self.assertRaisesRegex(asmplan.UsageError, "unknown objective"):
             asmplan.solve(product, objective="fastest")
+        # A message about a request field names it as the keyword argument, where the command
+        # line names its option (util/errors.hpp's FieldMessage).
+        with self.assertRaisesRegex(asmplan.UsageError, "^algorithms: no algorithm given$"):
+            asmplan.compare(product, [])
+        with self.assertRaisesRegex(asmplan.UsageError, "^date: 'tomorrow' is not a date of the form YYYY/MM/DD HH:MM$"):
+            asmplan.plan(product, date="tomorrow")
+        cli = subprocess.run([CLI, "compare", product_path("motor_drive"), "--algos", ""], capture_output=True, text=True)
+        self.assertEqual(cli.returncode, 2)
+        self.assertIn("asmplan: --algos: no algorithm given", cli.stderr)
 
 
 def brute_force_changes(precedence, tools):
@@ -210,6 +223,107 @@ class Pipeline(unittest.TestCase):
         self.assertEqual(product.size, 12)
         with self.assertRaises(asmplan.InputError):
             asmplan.load_product_from_db(db, "no_such_product")
+
+
+def without_clock(value):
+    """A result without its wall-clock fields, which no two runs share."""
+    if isinstance(value, dict):
+        return {k: without_clock(v) for k, v in value.items() if k not in ("seconds", "seconds_to_best")}
+    if isinstance(value, list):
+        return [without_clock(v) for v in value]
+    return value
+
+
+class ThreeFaces(unittest.TestCase):
+    """The command line, Python and the server are faces of one planning layer: the same
+    product gives the same JSON for check, solve and plan through each (docs/design.md)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        cls.db = os.path.join(cls.tmp, "asmplan.db")
+        shutil.copy(os.path.join(os.environ["ASMPLAN_BINARY_DIR"], "asmplan.db"), cls.db)
+        cls.server = subprocess.Popen([CLI, "serve", "--db", cls.db, "--port", "0"], stdout=subprocess.PIPE, text=True)
+        line = cls.server.stdout.readline()
+        cls.url = line.split()[1].rstrip("/")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.terminate()
+        cls.server.wait(timeout=30)
+        cls.server.stdout.close()
+        shutil.rmtree(cls.tmp)
+
+    def cli(self, *args):
+        done = subprocess.run([CLI, *args, "--db", self.db, "--product", "punching_machine", "--json"], capture_output=True, text=True)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        return json.loads(done.stdout)
+
+    def get(self, path):
+        with urllib.request.urlopen(self.url + path, timeout=60) as response:
+            return json.load(response)
+
+    def job(self, route, body):
+        request = urllib.request.Request(self.url + route, data=json.dumps(body).encode(), method="POST",
+                                         headers={"Content-Type": "application/json"})
+        with urllib.request.urlopen(request, timeout=60) as response:
+            job = json.load(response)["job"]
+        for _ in range(600):
+            state = self.get("/api/jobs/%d" % job)
+            if state["status"] != "running":
+                self.assertEqual(state["status"], "done", state.get("error"))
+                return state["result"]
+            time.sleep(0.1)
+        self.fail("the job did not end")
+
+    def product(self):
+        return asmplan.load_product_from_db(self.db, "punching_machine")
+
+    def test_check(self):
+        python = asmplan.check(self.product())
+        self.assertTrue(python["feasible"])
+        self.assertEqual(self.cli("check"), python)
+        self.assertEqual(self.get("/api/check?product=punching_machine"), python)
+
+    def test_solve(self):
+        python = without_clock(asmplan.solve(self.product(), history=False))
+        # 16 parts: "auto" is the exact DP, which proves its sequence (planning/defaults.hpp).
+        self.assertEqual(python["status"], "optimal")
+        self.assertIn("auto: the exact DP", python["note"])
+        self.assertEqual(without_clock(self.cli("solve")), python)
+        self.assertEqual(without_clock(self.job("/api/solve", {"product": "punching_machine", "seconds": 30})), python)
+
+    def test_evaluate(self):
+        sequence = [1, 3, 4, 10, 9, 6, 7, 8, 5, 16, 15, 2, 13, 14, 12, 11]
+        python = asmplan.evaluate(self.product(), sequence)
+        # The GA sequence of Lakshman and Yatindra 2017: 3 direction and 6 tool changes.
+        self.assertEqual((python["metrics"]["direction_changes"], python["metrics"]["tool_changes"]), (3, 6))
+        self.assertEqual(self.cli("eval", "--sequence", ",".join(map(str, sequence))), python)
+
+    def test_program_check(self):
+        plan = asmplan.plan(self.product(), date="2026/01/01 00:00")
+        with tempfile.TemporaryDirectory() as tmp:
+            plan.write_programs(tmp)
+            job = os.path.join(tmp, "PUNCHING.JBI")
+            python = asmplan.check_program(job)
+            self.assertEqual(python["dialect"], "inform")
+            self.assertEqual(len(python["files"]), len(plan.programs))
+            done = subprocess.run([CLI, "program", "--check", job, "--json"], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            self.assertEqual(json.loads(done.stdout), python)
+            with open(job, "rb") as f:
+                text = f.read()
+            with open(job, "wb") as f:
+                f.write(text.replace(b"///DATE 2026/01/01 00:00", b"///DATE 2026/13/01 00:00"))
+            with self.assertRaisesRegex(asmplan.InputError, "PUNCHING.JBI:[0-9]+: .*is not a date"):
+                asmplan.check_program(job)
+
+    def test_plan(self):
+        python = without_clock(asmplan.plan(self.product()).to_dict())
+        self.assertEqual(python["dialect"], "inform")
+        self.assertFalse(python["tools_selected"])
+        self.assertEqual(without_clock(self.cli("plan")), python)
+        self.assertEqual(without_clock(self.job("/api/plan", {"product": "punching_machine", "seconds": 30})), python)
 
 
 if __name__ == "__main__":

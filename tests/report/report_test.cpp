@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "cli/cli.hpp"
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "report/precedence_graph.hpp"
 #include "taskplan/task_plan.hpp"

@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "robot/jbi_reader.hpp"
 #include "robot/krl_reader.hpp"
 #include "robot/krl_writer.hpp"

@@ -14,7 +14,7 @@
 #include "io/robot_json.hpp"
 #include "io/workcell_json.hpp"
 #include "kinematics/kinematics.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "objective/metrics.hpp"
 #include "robot/jbi_arm_check.hpp"
 #include "robot/jbi_reader.hpp"

@@ -17,7 +17,7 @@
 
 #include "io/robot_json.hpp"
 #include "io/workcell_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "taskplan/motion.hpp"
 #include "io/product_json.hpp"
 #include "robot/jbi_reader.hpp"

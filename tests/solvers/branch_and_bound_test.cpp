@@ -32,7 +32,8 @@ TEST(BranchAndBound, AgreesWithBruteForceAndTheDpOnRandomProductsOfEveryObjectiv
                                               "lexicographic:order=tool_changes>-stability_index>direction_changes",
                                               "song"};
     int checked = 0;
-    for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const int cases = testing::random_cases(60);
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(cases); ++seed) {
         testing::RandomProductOptions opt;
         opt.parts = 3 + static_cast<int>(seed % 6);  // 3..8
         opt.interference = seed % 2 == 0;
@@ -57,7 +58,7 @@ TEST(BranchAndBound, AgreesWithBruteForceAndTheDpOnRandomProductsOfEveryObjectiv
             ++checked;
         }
     }
-    EXPECT_GT(checked, 300);
+    EXPECT_GT(checked, 5 * cases);
 }
 
 TEST(BranchAndBound, AStoppedSearchNeverBoundsAboveTheOptimum) {

@@ -7,7 +7,7 @@
 
 #include "constraints/frontier.hpp"
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "solvers/registry.hpp"
 #include "../support/paths.hpp"
 

@@ -97,7 +97,8 @@ TEST(Exact, AgreesWithBruteForceOnRandomProducts) {
                                               "lexicographic:order=tool_changes>-stability_index>direction_changes",
                                               "song"};
     int checked = 0;
-    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const int cases = testing::random_cases(100);
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(cases); ++seed) {
         testing::RandomProductOptions opt;
         opt.parts = 3 + static_cast<int>(seed % 7);  // 3..9
         if (opt.parts > 8 && seed % 3) opt.parts = 8;  // keep the 9! enumerations few
@@ -123,7 +124,7 @@ TEST(Exact, AgreesWithBruteForceOnRandomProducts) {
             ++checked;
         }
     }
-    EXPECT_GT(checked, 400);
+    EXPECT_GT(checked, 4 * cases);
 }
 
 TEST(Exact, CountsBeyond64BitsExactly) {

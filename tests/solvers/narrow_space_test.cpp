@@ -10,6 +10,7 @@
 #include "constraints/feasibility.hpp"
 #include "constraints/problem.hpp"
 #include "solvers/registry.hpp"
+#include "../support/random_product.hpp"
 
 namespace asmplan {
 namespace {
@@ -58,7 +59,9 @@ TEST(NarrowSpace, EveryHeuristicReturnsTheOneFeasibleSequenceOfTenParts) {
 }
 
 TEST(NarrowSpace, LargerOnesAreFoundByEveryAlgorithmAndProvenByTheExactOnes) {
-    for (int n : {25, 40}) {
+    // The sanitizer run takes the smaller product alone (tests/support/random_product.hpp).
+    const std::vector<int> sizes = testing::sanitizer_subset() ? std::vector<int>{25} : std::vector<int>{25, 40};
+    for (int n : sizes) {
         std::vector<int> order;
         const Problem pb = compile_problem(one_way_product(n, 9, order));
         const FeasibilityReport check = find_feasible_sequence(pb);

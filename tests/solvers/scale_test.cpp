@@ -9,7 +9,7 @@
 #include "constraints/feasibility.hpp"
 #include "constraints/frontier.hpp"
 #include "io/product_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "model/validation.hpp"
 #include "solvers/exact.hpp"
 #include "solvers/registry.hpp"

@@ -1,9 +1,18 @@
 // Random products for property tests: the library's generator (experiments/product_generator).
 #pragma once
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "experiments/product_generator.hpp"
 
 namespace asmplan::testing {
+
+// The sanitizer run (CMakePresets.json's asan test preset sets ASMPLAN_SANITIZER_SUBSET) checks
+// the same properties on a quarter of the random cases: the instrumented code runs ten times
+// slower, and the Release run checks them all.
+inline bool sanitizer_subset() { return std::getenv("ASMPLAN_SANITIZER_SUBSET") != nullptr; }
+inline int random_cases(int full) { return sanitizer_subset() ? std::max(1, full / 4) : full; }
 
 using RandomProductOptions = GeneratorOptions;
 

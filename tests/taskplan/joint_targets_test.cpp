@@ -11,7 +11,7 @@
 #include "kinematics/kinematics.hpp"
 #include "io/robot_json.hpp"
 #include "io/workcell_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "objective/metrics.hpp"
 #include "solvers/operators.hpp"
 #include "taskplan/cycle_time.hpp"

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <map>
 
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "io/product_store.hpp"
 #include "io/workcell_json.hpp"
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 #include "objective/metrics.hpp"
 #include "solvers/operators.hpp"
 #include "taskplan/task_plan.hpp"

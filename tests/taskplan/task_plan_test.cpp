@@ -15,7 +15,7 @@
 #include "kbs/resource_selection.hpp"
 #include "solvers/operators.hpp"
 #include "solvers/registry.hpp"
-#include "io/file.hpp"
+#include "util/file.hpp"
 #include "util/data_paths.hpp"
 #include "taskplan/cycle_time.hpp"
 #include "taskplan/motion.hpp"

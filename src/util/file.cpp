@@ -1,4 +1,4 @@
-#include "io/file.hpp"
+#include "util/file.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -17,7 +17,7 @@
 #include <set>
 #include <utility>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

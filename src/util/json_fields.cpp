@@ -1,11 +1,11 @@
-#include "io/json_fields.hpp"
+#include "util/json_fields.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <limits>
 
-#include "model/errors.hpp"
+#include "util/errors.hpp"
 
 namespace asmplan {
 

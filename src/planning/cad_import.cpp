@@ -1,0 +1,46 @@
+#include "planning/cad_import.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "model/validation.hpp"
+#include "util/errors.hpp"
+
+namespace asmplan {
+
+CadImportOutcome import_cad_product(const CadImportRequest& request) {
+    CadImportOptions options = request.options;
+    if (!request.directions.empty()) {
+        options.directions.clear();
+        for (const std::string& text : request.directions) {
+            const auto d = parse_direction(text);
+            if (!d) throw RequestError("directions", fmt::format("'{}' is not one of +x -x +y -y +z -z", text));
+            if (std::find(options.directions.begin(), options.directions.end(), *d) == options.directions.end())
+                options.directions.push_back(*d);
+        }
+    }
+    const auto level = parse_subassembly_level(request.subassemblies);
+    if (!level) throw RequestError("subassemblies", fmt::format("'{}' is not top, lowest or none", request.subassemblies));
+    options.subassemblies = *level;
+    CadImport imported = import_cad(request.path, options);
+    require_valid(imported.product);
+    CadImportOutcome out;
+    out.file = request.path;
+    out.fastening_precedences = imported.threaded.size();
+    out.read_seconds = imported.read_seconds;
+    out.sweep_seconds = imported.sweep_seconds;
+    out.contact_seconds = imported.contact_seconds;
+    out.product = std::move(imported.product);
+    return out;
+}
+
+nlohmann::json to_json(const CadImportOutcome& o) {
+    return {{"file", o.file},
+            {"parts", o.product.size()},
+            {"subassemblies", o.product.subassemblies.size()},
+            {"fastening_precedences", o.fastening_precedences},
+            {"seconds", {{"read_and_mesh", o.read_seconds}, {"interference", o.sweep_seconds}, {"contact", o.contact_seconds}}}};
+}
+
+}  // namespace asmplan

@@ -1,0 +1,35 @@
+// A STEP assembly in, a product out (cad/cad_import.hpp): the options as a user gives them
+// (names and words, checked here once), for the command line's `import-cad` and Python's
+// import_cad(). plan, solve, check and report read a STEP file with these defaults
+// (planning/sources.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cad/cad_import.hpp"
+
+namespace asmplan {
+
+struct CadImportRequest {
+    std::string path;
+    CadImportOptions options;
+    std::vector<std::string> directions;  // "+x" ...; empty: the options' (all six)
+    std::string subassemblies = "top";    // top, lowest or none: which level of the product tree
+};
+
+struct CadImportOutcome {
+    std::string file;
+    Product product;  // valid (require_valid)
+    std::size_t fastening_precedences = 0;
+    double read_seconds = 0, sweep_seconds = 0, contact_seconds = 0;
+};
+
+// Throws RequestError naming `directions`, `subassemblies`, `tolerance`, `density` or `base`
+// for a bad option, and the STEP reader's errors for a bad file.
+CadImportOutcome import_cad_product(const CadImportRequest& request);
+nlohmann::json to_json(const CadImportOutcome& outcome);
+
+}  // namespace asmplan

@@ -1,0 +1,49 @@
+// The product database (io/product_store.hpp) as the faces use it: create, import, export and
+// list products, workcells, resources and saved plans. The command line's `db` commands, the
+// `--save` options, the Python module and the server all come through here, so a listing is
+// one JSON document wherever it is shown (docs/database.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/product_store.hpp"
+#include "planning/planner.hpp"
+
+namespace asmplan {
+
+// A new empty database; refuses a path that exists.
+void create_database(const std::string& path);
+
+// The product file (JSON, .sop or STEP, planning/sources.hpp) checked feasible and stored.
+Product import_product_file(const std::string& db, const std::string& path, const ImportOptions& options);
+// The workcell file stored as the product's layout; returns the cell.
+Workcell import_workcell_file(const std::string& db, const std::string& product, const std::string& path);
+// The catalogue file's resources stored; returns how many.
+std::size_t import_resources_file(const std::string& db, const std::string& path, bool replace);
+
+bool has_product(const std::string& db, const std::string& name);
+Product load_stored_product(const std::string& db, const std::string& name);
+
+std::vector<ProductSummary> list_products(const std::string& db);
+nlohmann::json to_json(const std::vector<ProductSummary>& products);
+
+std::vector<SavedPlan> list_plans(const std::string& db, const std::string& product);
+nlohmann::json to_json(const SavedPlan& plan);
+nlohmann::json to_json(const std::vector<SavedPlan>& plans);
+
+// Stores a plan; returns its id.
+std::int64_t save_plan(const std::string& db, const SavedPlan& plan);
+
+// A finished plan as the database keeps it: the solve with `options`, the dialect, the cycle
+// time and the main program file.
+SavedPlan saved_plan(const std::string& product, const PlanResult& plan, nlohmann::json options);
+
+// The tools the rules chose, stored for the product with the resources they name.
+void store_selected_tools(const std::string& db, const std::string& product, const ToolSelection& chosen,
+                          const ResourceCatalogue& catalogue);
+
+}  // namespace asmplan

@@ -1,0 +1,54 @@
+#include "planning/defaults.hpp"
+
+#include <fmt/format.h>
+
+#include "io/sop.hpp"
+#include "kbs/resource_selection.hpp"
+
+namespace asmplan {
+
+AlgorithmChoice resolve_algorithm(const std::string& id, const Problem& problem, const StopCondition& stop) {
+    AlgorithmChoice choice{id, stop, ""};
+    if (id != "auto") return choice;
+    if (problem.n <= auto_exact_parts) {
+        choice.algorithm = "exact";
+        choice.note = fmt::format("auto: the exact DP ({} parts, at most {})", problem.n, auto_exact_parts);
+        return choice;
+    }
+    choice.algorithm = auto_heuristic;
+    const bool limited = stop.max_seconds > 0 || stop.max_evaluations > 0 || stop.max_iterations > 0 || stop.target_cost;
+    if (!limited) choice.stop.max_seconds = auto_heuristic_seconds;
+    choice.note = fmt::format("auto: {} ({} parts, beyond the exact DP's {}){}", auto_heuristic, problem.n, auto_exact_parts,
+                              limited ? "" : fmt::format(" for {:g} s, as no limit was set", auto_heuristic_seconds));
+    return choice;
+}
+
+std::string describe_auto_algorithm() {
+    return fmt::format("auto: exact up to {} parts, {} beyond (for {:g} s unless a limit is set)", auto_exact_parts,
+                       auto_heuristic, auto_heuristic_seconds);
+}
+
+std::string resolve_objective_spec(const std::string& spec, const Problem& problem) {
+    if (spec != "auto") return spec;
+    if (is_sop_product(*problem.product)) return sop_objective;
+    return problem.is_shell() ? "song" : "lakshman";
+}
+
+std::string describe_auto_objective() {
+    return "auto: the TSPLIB path cost for a .sop instance, song for an enclosed-shell product, else lakshman";
+}
+
+double default_mu() { return SelectionOptions{}.mu; }
+
+std::string describe_mu() { return fmt::format("friction coefficient of the grip-force rule m g / (2 mu), default {:g}", default_mu()); }
+
+std::string describe_default_dialect() {
+    return "inform (Yaskawa), urscript (Universal Robots) or krl (KUKA); default: the one the cell's arm speaks "
+           "(inform for a cell without an arm)";
+}
+
+std::string describe_serve_seconds(double max_seconds) {
+    return fmt::format("search time of a job, default {:g} s, at most {:g} s", serve_default_seconds, max_seconds);
+}
+
+}  // namespace asmplan
