@@ -122,6 +122,9 @@ add_library(asmplan_lib STATIC
   src/planning/database.cpp
   src/planning/program_check.cpp
   src/planning/cad_import.cpp
+  src/planning/shell_views.cpp
+  src/planning/product_views.cpp
+  src/planning/listings.cpp
   src/planning/report.cpp
   src/server/server.cpp
 )

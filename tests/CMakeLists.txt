@@ -65,6 +65,11 @@ add_test(NAME Architecture.CheckRefusesAnUpwardInclude
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers.cmake)
 set_tests_properties(Architecture.CheckRefusesAnUpwardInclude PROPERTIES
                      PASS_REGULAR_EXPRESSION "model may not include planning")
+add_test(NAME Architecture.CheckRefusesAFaceAroundThePlanningLayer
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/architecture/face
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers.cmake)
+set_tests_properties(Architecture.CheckRefusesAFaceAroundThePlanningLayer PROPERTIES
+                     PASS_REGULAR_EXPRESSION "cli is a face: it includes only planning/ and util/")
 
 # The Python module (docs/python.md), against the papers' optima, the CLI and brute force.
 if(TARGET asmplan_python)

@@ -6,7 +6,6 @@
 
 #include <memory>
 
-#include "io/product_json.hpp"
 #include "planning/cad_import.hpp"
 #include "util/errors.hpp"
 
@@ -22,7 +21,7 @@ struct ImportArgs {
 
 int import_cad_command(const ImportArgs& a, std::ostream& out) {
     const CadImportOutcome imported = import_cad_product(a.request);
-    write_product_file(a.out_file, imported.product);
+    write_product(a.out_file, imported.product);
     if (a.json) {
         nlohmann::json j = to_json(imported);
         j["out"] = a.out_file;

@@ -8,11 +8,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "constraints/shell.hpp"
-#include "util/file.hpp"
-#include "io/product_json.hpp"
-#include "io/result_json.hpp"
+#include "planning/shell_views.hpp"
 #include "util/errors.hpp"
+#include "util/file.hpp"
 #include "util/text_table.hpp"
 
 namespace asmplan::cli {
@@ -153,7 +151,7 @@ std::vector<int> sequence_argument(const SequenceArgs& args) {
     if (!args.sequence.empty()) return parse_sequence(args.sequence);
     if (args.plan_file.empty())
         throw UsageError("no sequence: pass --sequence 1,2,... or --plan FILE (the JSON of `solve --json`)");
-    return parse_plan_file(read_text_file(args.plan_file), args.plan_file).sequence;
+    return read_plan_file(args.plan_file).sequence;
 }
 
 std::string join_ids(const std::vector<int>& seq) { return fmt::format("{}", fmt::join(ids_from_sequence(seq), ",")); }
@@ -175,12 +173,10 @@ std::string metrics_table(const Problem& pb, const Metrics& m) {
         if (s.missing_predecessors) feasible += fmt::format(" ({} missing)", s.missing_predecessors);
         const int index = s.part - 1;
         if (shell) {
-            if (!s.feasible) blocked.push_back(fmt::format("step {}: part {} {}", k + 1, s.part,
-                                                           explain_blocked(pb, index, assembled)));
+            if (!s.feasible) blocked.push_back(fmt::format("step {}: part {} {}", k + 1, s.part, explain_blocked_step(pb, s, assembled)));
             assembled.insert(index);
-            t.add({std::to_string(k + 1), std::to_string(s.part), pb.product->part(s.part).name,
-                   shell_direction_notation(pb, index, direction_bit(s.direction), k == 0),
-                   shell_direction_notation(pb, index, s.free_directions, k == 0),
+            t.add({std::to_string(k + 1), std::to_string(s.part), pb.product->part(s.part).name, step_direction_notation(pb, s, k == 0),
+                   step_free_notation(pb, s, k == 0),
                    fmt::format("{}", fmt::join(changes, "+")), feasible});
             continue;
         }

@@ -6,13 +6,8 @@
 
 #include <memory>
 
-#include "constraints/feasibility.hpp"
-#include "constraints/shell.hpp"
+#include "planning/shell_views.hpp"
 #include "util/file.hpp"
-#include "io/product_json.hpp"
-#include "io/product_store.hpp"
-#include "io/resource_json.hpp"
-#include "io/workcell_json.hpp"
 #include "util/errors.hpp"
 #include "util/text_table.hpp"
 
@@ -60,7 +55,7 @@ int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
         if (!a.request.allow_unassigned) return exit_no_plan;
     }
     if (!a.write.empty()) {
-        write_product_file(a.write, selected);
+        write_product(a.write, selected);
         out << fmt::format("wrote {}\n", a.write);
     }
     if (a.write_db) {
@@ -93,7 +88,7 @@ int db(const DbArgs& a, const std::string& which, std::ostream& out) {
         const std::size_t count = import_resources_file(a.file, a.input, a.replace);
         out << fmt::format("{}: imported {} resources\n", a.file, count);
     } else if (which == "export") {
-        const std::string text = product_to_json(load_stored_product(a.file, a.name)).dump(2) + "\n";
+        const std::string text = product_document(load_stored_product(a.file, a.name)).dump(2) + "\n";
         if (a.out.empty()) out << text;
         else write_text_file_atomic(a.out, text);
     } else if (which == "list") {
@@ -108,7 +103,7 @@ int db(const DbArgs& a, const std::string& which, std::ostream& out) {
     } else if (which == "show") {
         const Product p = load_stored_product(a.file, a.name);
         if (a.json) {
-            out << product_to_json(p).dump(2) << "\n";
+            out << product_document(p).dump(2) << "\n";
         } else {
             out << fmt::format("product '{}': {}\n\n", p.name, p.description);
             TextTable t({"part", "name", "type", "count", "base", "tools", "directions", "operation"});
@@ -118,7 +113,7 @@ int db(const DbArgs& a, const std::string& which, std::ostream& out) {
                 for (Direction d : part.directions) dirs.emplace_back(to_string(d));
                 std::string shown = dirs.empty() ? "any" : fmt::format("{}", fmt::join(dirs, " "));
                 if (pb.is_shell())
-                    shown = fmt::format("±Y ({})", to_string(pb.shell_role[static_cast<std::size_t>(part.id - 1)]));
+                    shown = fmt::format("±Y ({})", shell_role_name(pb, part.id - 1));
                 t.add({std::to_string(part.id), part.name, std::string(to_string(part.type)), std::to_string(part.count),
                        part.base ? "yes" : "", fmt::format("{}", fmt::join(part.tools, " | ")), shown, part.operation});
             }

@@ -7,17 +7,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "constraints/feasibility.hpp"
-#include "experiments/product_generator.hpp"
 #include "util/file.hpp"
-#include "io/product_json.hpp"
-#include "io/result_json.hpp"
-#include "kbs/resource_selection.hpp"
 #include "util/errors.hpp"
-#include "model/validation.hpp"
+#include "planning/product_views.hpp"
 #include "planning/report.hpp"
-#include "report/graphviz.hpp"
-#include "report/precedence_graph.hpp"
 #include "util/text_table.hpp"
 
 namespace asmplan::cli {
@@ -91,11 +84,11 @@ int report(const ReportArgs& a, std::ostream& out) {
     const CheckedProduct loaded = load(a.source, &request.geometry);
     const Problem& pb = loaded.problem;
     if (!a.compare_file.empty()) {
-        request.comparison = parse_comparison(read_text_file(a.compare_file), a.compare_file);
+        request.comparison = read_comparison_file(a.compare_file);
         if ((*request.comparison)["objective"].contains("spec")) request.objective = (*request.comparison)["objective"]["spec"];
     }
     if (!a.plan_file.empty()) {
-        const PlanFile plan = parse_plan_file(read_text_file(a.plan_file), a.plan_file);
+        const PlanFile plan = read_plan_file(a.plan_file);
         request.sequence = sequence_from_ids(pb, plan.sequence);
         if (request.objective.empty()) request.objective = plan.objective;
     }
@@ -108,26 +101,7 @@ int report(const ReportArgs& a, std::ostream& out) {
 }
 
 int graph(const ReportArgs& a, std::ostream& out) {
-    const CheckedProduct loaded = load(a.source);
-    GraphKind kind;
-    if (a.kind == "precedence") kind = GraphKind::Precedence;
-    else if (a.kind == "liaison") kind = GraphKind::Liaison;
-    else throw UsageError(fmt::format("--kind '{}' must be precedence or liaison", a.kind));
-    if (kind == GraphKind::Liaison && loaded.product.contact.empty())
-        throw ValidationError(fmt::format("{}: contact: the product has no contact (liaison) matrix", loaded.product.source));
-    std::string text;
-    if (a.format == "dot") {
-        text = graph_dot(loaded.product, loaded.problem, kind);
-    } else if (a.format == "svg") {
-        const bool use_dot = a.layout == "graphviz" || (a.layout == "auto" && find_graphviz().has_value());
-        if (a.layout == "graphviz" && !find_graphviz().has_value()) throw UsageError("--layout graphviz: `dot` is not installed (Debian package graphviz)");
-        if (a.layout != "auto" && a.layout != "graphviz" && a.layout != "builtin")
-            throw UsageError(fmt::format("--layout '{}' must be auto, graphviz or builtin", a.layout));
-        text = use_dot ? run_graphviz(graph_dot(loaded.product, loaded.problem, kind))
-                       : graph_svg(loaded.product, loaded.problem, kind);
-    } else {
-        throw UsageError(fmt::format("--format '{}' must be dot or svg", a.format));
-    }
+    const std::string text = product_graph(load(a.source), {a.kind, a.format, a.layout});
     if (a.out_file.empty()) out << text;
     else {
         write_text_file_atomic(a.out_file, text);
@@ -136,39 +110,23 @@ int graph(const ReportArgs& a, std::ostream& out) {
     return exit_ok;
 }
 
-struct GenerateArgs {
-    GeneratorOptions options;
-    std::uint64_t seed = 1;
-    std::string out_file;
-};
-
-int generate(const GenerateArgs& a, std::ostream& out) {
-    Product product = generate_product(a.seed, a.options);
-    product.name = fmt::format("random-{}-{}", a.options.parts, a.seed);
-    const GeneratorOptions& o = a.options;
-    product.description = fmt::format("A random product of {} parts made by asmplan generate", o.parts);
-    product.provenance = {{"generated_by", "asmplan generate"},
-                          {"seed", a.seed},
-                          {"parts", o.parts},
-                          {"precedence_density", o.precedence_density},
-                          {"interference", o.interference},
-                          {"interference_density", o.interference_density},
-                          {"keep_feasible", o.keep_feasible},
-                          {"transition", o.transition},
-                          {"tools", o.tools},
-                          {"stability_density", o.stability_density}};
-    require_valid(product);
-    write_product_file(a.out_file, product);
-    out << fmt::format("wrote {} ({} parts)\n", a.out_file, product.size());
+int generate(const GenerateRequest& request, const std::string& out_file, std::ostream& out) {
+    const Product product = generate_random_product(request);
+    write_product(out_file, product);
+    out << fmt::format("wrote {} ({} parts)\n", out_file, product.size());
     return exit_ok;
 }
 
 }  // namespace
 
 void add_generate_command(CLI::App& app, CommandTable& table, Context& context) {
-    auto a = std::make_shared<GenerateArgs>();
+    struct Args {
+        GenerateRequest request;
+        std::string out_file;
+    };
+    auto a = std::make_shared<Args>();
     auto* cmd = app.add_subcommand("generate", "Write a random product: for experiments, benchmarks and scale tests");
-    GeneratorOptions& o = a->options;
+    GeneratorOptions& o = a->request.options;
     cmd->add_option("--parts,-n", o.parts, "number of parts")->check(CLI::Range(1, max_supported_parts))->required();
     cmd->add_option("--precedence-density", o.precedence_density, "probability of a precedence per pair of a hidden order")
         ->check(CLI::Range(0.0, 1.0))
@@ -186,12 +144,12 @@ void add_generate_command(CLI::App& app, CommandTable& table, Context& context) 
     cmd->add_option("--stability-density", o.stability_density, "probability that a pair has a stability value")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
-    cmd->add_option("--seed", a->seed, "random seed")->check(seed_validator())->capture_default_str();
+    cmd->add_option("--seed", a->request.seed, "random seed")->check(seed_validator())->capture_default_str();
     cmd->add_option("--out", a->out_file, "the product JSON to write")->required();
     cmd->footer("The same seed and options give the same product. Matrices of products over 64 parts are written as "
                 "their non-zero cells when fewer than a third of the cells are non-zero.\n"
                 "Example: asmplan generate --parts 500 --precedence-density 0.004 --stability-density 0.01 --out p500.json");
-    table.add(cmd, [a, &context] { return generate(*a, context.out); });
+    table.add(cmd, [a, &context] { return generate(a->request, a->out_file, context.out); });
 }
 
 void add_check_command(CLI::App& app, CommandTable& table, Context& context) {

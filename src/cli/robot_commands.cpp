@@ -9,11 +9,10 @@
 #include <set>
 #include <sstream>
 
-#include "constraints/shell.hpp"
 #include "util/file.hpp"
-#include "io/result_json.hpp"
 #include "util/errors.hpp"
 #include "planning/program_check.hpp"
+#include "planning/shell_views.hpp"
 
 namespace asmplan::cli {
 
@@ -126,7 +125,7 @@ int plan(const PlanArgs& a, std::ostream& out) {
         std::vector<std::string> steps;
         for (std::size_t k = 0; k < m.steps.size(); ++k)
             steps.push_back(fmt::format("{} {}", m.steps[k].part,
-                                        shell_direction_notation(pb, m.steps[k].part - 1, direction_bit(m.steps[k].direction), k == 0)));
+                                        step_direction_notation(pb, m.steps[k], k == 0)));
         out << fmt::format("  directions (Song et al. 2014): {}\n  redirections D {}, subassembly separations G {}\n", fmt::join(steps, ", "),
                            m.direction_changes, m.separations);
     }

@@ -8,11 +8,8 @@
 #include <sstream>
 
 #include "cli/progress.hpp"
-#include "io/references_json.hpp"
-#include "io/result_json.hpp"
-#include "io/sop.hpp"
+#include "planning/listings.hpp"
 #include "util/errors.hpp"
-#include "solvers/registry.hpp"
 
 namespace asmplan::cli {
 
@@ -77,7 +74,6 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
                                            {"max_evaluations", request.stop.max_evaluations}, {"max_iterations", request.stop.max_iterations}});
         saved = save_plan(a.source.db, plan);
     }
-    const bool sop = is_sop_product(loaded.product) && !r.best.empty();
     if (a.json) {
         out << to_json(pb, outcome, a.history).dump(2) << "\n";
     } else {
@@ -88,7 +84,7 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
         if (!r.best.empty()) {
             out << fmt::format("best sequence: {}\nobjective value: {:.6f}\n", join_ids(r.best), r.value);
             // The TSPLIB convention: the path from node 1 to node n, the sum of its arc costs.
-            if (sop) out << fmt::format("TSPLIB path cost: {}\n", sop_path_cost(loaded.product, ids_from_sequence(r.best)));
+            if (outcome.tsplib_cost) out << fmt::format("TSPLIB path cost: {}\n", *outcome.tsplib_cost);
             out << "\n" << metrics_table(pb, r.metrics);
         }
         if (r.exact) {
@@ -138,61 +134,40 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool sho
 // The papers a listing cites, in full: a user has the citation, not our copies of the papers.
 std::string references_text(const std::string& listing) {
     std::string out = "\nreferences (docs/references.md):\n";
-    for (const auto& r : cited_in(listing, bundled_references())) out += fmt::format("  [{}] {}\n", r.key, format_reference(r));
+    for (const auto& line : cited_references(listing)) out += "  " + line + "\n";
     return out;
 }
 
-int algorithms(bool as_json, std::ostream& out) {
-    json list = json::array();
+int algorithms_command(bool as_json, std::ostream& out) {
+    if (as_json) {
+        out << algorithms_to_json().dump(2) << "\n";
+        return exit_ok;
+    }
     std::string text;
-    for (const auto& info : solver_registry()) {
-        json params = json::array();
-        text += fmt::format("{}  {}\n    {}\n    reference: {}\n    traits: {}{}{}\n", info.id, info.name,
-                            info.description, info.reference, info.traits.exact ? "exact" : "heuristic",
+    for (const auto& info : algorithms()) {
+        text += fmt::format("{}  {}\n    {}\n    reference: {}\n    traits: {}{}{}\n", info.id, info.name, info.description,
+                            info.reference, info.traits.exact ? "exact" : "heuristic",
                             info.traits.stochastic ? ", stochastic (takes --seed)" : "",
                             info.traits.handles_interference ? ", handles interference" : "");
-        for (const auto& p : info.params) {
-            params.push_back({{"name", p.name}, {"default", p.default_value}, {"min", p.min}, {"max", p.max},
-                              {"integer", p.integer}, {"meaning", p.meaning}});
+        for (const auto& p : info.params)
             text += fmt::format("    --param {}={} [{}, {}]  {}\n", p.name, p.default_value, p.min, p.max, p.meaning);
-        }
-        json presets = json::array();
-        for (const auto& p : info.presets) {
-            presets.push_back({{"name", p.name}, {"values", p.values}, {"note", p.note}});
-            text += fmt::format("    --preset {}: {}\n", p.name, p.note);
-        }
-        list.push_back({{"id", info.id},
-                        {"name", info.name},
-                        {"description", info.description},
-                        {"reference", info.reference},
-                        {"traits",
-                         {{"exact", info.traits.exact},
-                          {"proves_optimality", info.traits.proves_optimality},
-                          {"stochastic", info.traits.stochastic},
-                          {"handles_interference", info.traits.handles_interference},
-                          {"thread_safe", info.traits.thread_safe}}},
-                        {"params", params},
-                        {"presets", presets}});
+        for (const auto& p : info.presets) text += fmt::format("    --preset {}: {}\n", p.name, p.note);
     }
-    if (!as_json) text += references_text(text);
-    out << (as_json ? list.dump(2) + "\n" : text);
+    out << text << references_text(text);
     return exit_ok;
 }
 
-int objectives(bool as_json, std::ostream& out) {
-    json list = json::array();
+int objectives_command(bool as_json, std::ostream& out) {
+    if (as_json) {
+        out << objectives_to_json().dump(2) << "\n";
+        return exit_ok;
+    }
     std::string text;
     for (const auto& p : objective_presets()) {
-        json params = json::array();
         text += fmt::format("{}  {}\n    {}\n", p.id, p.reference, p.description);
-        for (const auto& q : p.params) {
-            params.push_back({{"name", q.name}, {"default", q.default_value}, {"meaning", q.meaning}});
-            text += fmt::format("    {}={}  {}\n", q.name, q.default_value, q.meaning);
-        }
-        list.push_back({{"id", p.id}, {"reference", p.reference}, {"description", p.description}, {"params", params}});
+        for (const auto& q : p.params) text += fmt::format("    {}={}  {}\n", q.name, q.default_value, q.meaning);
     }
-    if (!as_json) text += references_text(text);
-    out << (as_json ? list.dump(2) + "\n" : text);
+    out << text << references_text(text);
     return exit_ok;
 }
 
@@ -248,7 +223,7 @@ void add_algorithms_command(CLI::App& app, CommandTable& table, Context& context
     auto* cmd = app.add_subcommand("algorithms", "List the algorithms, their parameters and papers");
     cmd->add_flag("--json", *json_out, "machine-readable output");
     cmd->footer("Example: asmplan algorithms --json");
-    table.add(cmd, [json_out, &context] { return algorithms(*json_out, context.out); });
+    table.add(cmd, [json_out, &context] { return algorithms_command(*json_out, context.out); });
 }
 
 void add_objectives_command(CLI::App& app, CommandTable& table, Context& context) {
@@ -256,7 +231,7 @@ void add_objectives_command(CLI::App& app, CommandTable& table, Context& context
     auto* cmd = app.add_subcommand("objectives", "List the objective presets and their parameters");
     cmd->add_flag("--json", *json_out, "machine-readable output");
     cmd->footer("Example: asmplan objectives");
-    table.add(cmd, [json_out, &context] { return objectives(*json_out, context.out); });
+    table.add(cmd, [json_out, &context] { return objectives_command(*json_out, context.out); });
 }
 
 }  // namespace asmplan::cli

@@ -128,14 +128,16 @@ SolveOutcome solve(const Problem& problem, const SolveRequest& request) {
     out.note = choice.note;
     out.objective = make_objective(resolve_objective_spec(request.objective, problem), problem);
     out.result = run_solver(choice.algorithm, problem, out.objective, choice.stop, request.options, request.observer);
+    // The TSPLIB convention: the path from node 1 to node n, the sum of its arc costs.
+    if (is_sop_product(*problem.product) && !out.result.best.empty())
+        out.tsplib_cost = sop_path_cost(*problem.product, ids_from_sequence(out.result.best));
     return out;
 }
 
 nlohmann::json to_json(const Problem& problem, const SolveOutcome& outcome, bool history) {
     nlohmann::json j = result_to_json(problem, outcome.objective, outcome.algorithm, outcome.result, history);
     if (!outcome.note.empty()) j["note"] = outcome.note;
-    if (is_sop_product(*problem.product) && !outcome.result.best.empty())
-        j["tsplib_cost"] = sop_path_cost(*problem.product, ids_from_sequence(outcome.result.best));
+    if (outcome.tsplib_cost) j["tsplib_cost"] = *outcome.tsplib_cost;
     return j;
 }
 

@@ -146,6 +146,7 @@ struct SolveOutcome {
     std::string note;       // what "auto" chose, for the user
     Objective objective;
     SolveResult result;
+    std::optional<long long> tsplib_cost;  // a TSPLIB .sop instance's path cost (io/sop.hpp)
     bool feasible() const { return !result.best.empty() && result.metrics.feasible; }
 };
 

@@ -1,6 +1,13 @@
 #include "planning/report.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <map>
+
+#include "report/charts.hpp"
 #include "report/html_report.hpp"
+#include "report/precedence_graph.hpp"
 #include "solvers/registry.hpp"
 
 namespace asmplan {
@@ -41,6 +48,39 @@ std::string report_html(const PlanResult& plan, const std::optional<nlohmann::js
     in.motions = plan.execution.motions;
     in.cycle = plan.execution.cycle;
     return html_report(in);
+}
+
+std::string saved_plans_html(const std::string& name, const Problem& problem, const std::vector<SavedPlan>& plans) {
+    std::string head = "<tr><th></th>", rows;
+    std::vector<std::string> timelines;
+    const std::vector<std::pair<std::string, std::string>> metrics{
+        {"direction_changes", "direction changes"}, {"tool_changes", "tool changes"}, {"stability_index", "stability index"}};
+    std::map<std::string, std::string> row_html;
+    for (const auto& p : plans) {
+        head += fmt::format("<th class=\"plan\" data-plan=\"{}\">plan {}</th>", p.id, p.id);
+        row_html["algorithm"] += "<td>" + xml_escape(p.algorithm) + "</td>";
+        row_html["objective"] += "<td>" + xml_escape(p.objective) + "</td>";
+        row_html["value"] += fmt::format("<td>{:.6g}</td>", p.value);
+        row_html["status"] += "<td>" + xml_escape(p.status) + "</td>";
+        row_html["seed"] += fmt::format("<td>{}</td>", p.seed);
+        for (const auto& [key, label] : metrics)
+            row_html[label] += fmt::format("<td>{}</td>", p.metrics.contains(key) ? p.metrics[key].dump() : "-");
+        row_html["sequence"] += "<td>" + xml_escape(fmt::format("{}", fmt::join(p.sequence, ","))) + "</td>";
+        const Metrics m = evaluate(problem, sequence_from_ids(problem, p.sequence), true);
+        std::string svg = timeline_svg(problem, m);
+        svg.replace(svg.find("id=\"timeline\""), 13, fmt::format("id=\"timeline-{}\"", p.id));
+        timelines.push_back(fmt::format("<div class=\"column\"><h3>plan {}</h3>{}</div>", p.id, svg));
+    }
+    for (const char* key : {"algorithm", "objective", "value", "status", "seed", "direction changes", "tool changes",
+                            "stability index", "sequence"})
+        rows += fmt::format("<tr><th>{}</th>{}</tr>\n", key, row_html[key]);
+    return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>asmplan: compare plans of " +
+                        xml_escape(name) +
+                        "</title><style>body{font-family:Helvetica,Arial,sans-serif;margin:1em}table{border-collapse:collapse}"
+                        "th,td{border:1px solid #ccc;padding:3px 8px;font-size:13px;text-align:left}"
+                        ".columns{display:flex;gap:1em}.column{flex:1;min-width:0}svg{width:100%;height:auto}</style></head><body>"
+                        "<h1>" + xml_escape(name) + ": saved plans side by side</h1><table id=\"comparison\">" + head + "</tr>\n" + rows +
+                        "</table><div class=\"columns\">" + fmt::format("{}", fmt::join(timelines, "")) + "</div></body></html>\n";
 }
 
 }  // namespace asmplan

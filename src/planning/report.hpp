@@ -12,6 +12,7 @@
 #include "cad/cad_model.hpp"
 #include "constraints/problem.hpp"
 #include "model/workcell.hpp"
+#include "io/product_store.hpp"
 #include "planning/planner.hpp"
 
 namespace asmplan {
@@ -30,5 +31,9 @@ std::string report_html(const Problem& problem, const ReportRequest& request);
 
 // The report of a finished plan: its sequence, task plan and cycle time as planned.
 std::string report_html(const PlanResult& plan, const std::optional<nlohmann::json>& comparison = std::nullopt);
+
+// Saved plans of one product side by side (the server's /compare): algorithm, objective,
+// value, status, seed, the changes, the stability index, the sequence, and each one's timeline.
+std::string saved_plans_html(const std::string& product_name, const Problem& problem, const std::vector<SavedPlan>& plans);
 
 }  // namespace asmplan

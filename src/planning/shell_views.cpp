@@ -95,6 +95,10 @@ std::string step_free_notation(const Problem& problem, const StepChoice& step, b
     return shell_direction_notation(problem, step.part - 1, step.free_directions, first_step);
 }
 
+std::string shell_role_name(const Problem& problem, int part_index) {
+    return std::string(to_string(problem.shell_role[static_cast<std::size_t>(part_index)]));
+}
+
 std::string explain_blocked_step(const Problem& problem, const StepChoice& step, const PartSet& assembled) {
     return explain_blocked(problem, step.part - 1, assembled);
 }

@@ -57,5 +57,7 @@ std::string relation_table_text(const RelationReport& report);
 std::string step_direction_notation(const Problem& problem, const StepChoice& step, bool first_step);
 std::string step_free_notation(const Problem& problem, const StepChoice& step, bool first_step);
 std::string explain_blocked_step(const Problem& problem, const StepChoice& step, const PartSet& assembled);
+// A part's role in the shell model: foundation, axial or radial (0-based index).
+std::string shell_role_name(const Problem& problem, int part_index);
 
 }  // namespace asmplan

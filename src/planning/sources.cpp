@@ -6,6 +6,7 @@
 
 #include "cad/cad_import.hpp"
 #include "io/product_json.hpp"
+#include "util/file.hpp"
 #include "io/product_store.hpp"
 #include "io/resource_json.hpp"
 #include "io/sop.hpp"
@@ -69,5 +70,19 @@ Workcell require_workcell(const Product& product, const std::string& path, const
     if (auto cell = find_workcell(product, path, source)) return *cell;
     throw RequestError(FieldMessage({fmt::format("no workcell for product '{}': give ", product.name), FieldName{"workcell"}, " (docs/workcell.md)"}));
 }
+
+Product parse_product_document(const std::string& text, const std::string& source, const std::string& base_dir) {
+    return parse_product(text, source, base_dir);
+}
+
+int product_document_version() { return product_format_version; }
+
+nlohmann::json product_document(const Product& product) { return product_to_json(product); }
+
+void write_product(const std::string& path, const Product& product) { write_product_file(path, product); }
+
+PlanFile read_plan_file(const std::string& path) { return parse_plan_file(read_text_file(path), path); }
+
+nlohmann::json read_comparison_file(const std::string& path) { return parse_comparison(read_text_file(path), path); }
 
 }  // namespace asmplan

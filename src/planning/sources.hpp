@@ -6,7 +6,10 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cad/cad_model.hpp"
+#include "io/result_json.hpp"
 #include "model/product.hpp"
 #include "model/resource.hpp"
 #include "model/workcell.hpp"
@@ -35,5 +38,19 @@ std::optional<Workcell> find_workcell(const Product& product, const std::string&
 
 // As find_workcell, but a missing workcell is a UsageError that says how to give one.
 Workcell require_workcell(const Product& product, const std::string& path, const ProductSource& source = {});
+
+// A product document (docs/product-format.md) parsed and validated; `source` names it in
+// errors, `base_dir` resolves the CSV files it names.
+Product parse_product_document(const std::string& text, const std::string& source, const std::string& base_dir);
+// The version of the product format this build writes and reads.
+int product_document_version();
+// The product as its file holds it, and the file written whole or not at all.
+nlohmann::json product_document(const Product& product);
+void write_product(const std::string& path, const Product& product);
+
+// A plan file (the JSON of `solve --json` or `plan --json`, or {"sequence": [ids]}).
+PlanFile read_plan_file(const std::string& path);
+// A comparison file (the JSON of `compare --json`).
+nlohmann::json read_comparison_file(const std::string& path);
 
 }  // namespace asmplan

@@ -14,19 +14,13 @@
 #include <optional>
 
 #include "util/file.hpp"
-#include "io/product_json.hpp"
-#include "io/product_store.hpp"
-#include "io/resource_json.hpp"
-#include "io/result_json.hpp"
-#include "io/workcell_json.hpp"
 #include "util/errors.hpp"
-#include "model/validation.hpp"
 #include "planning/cad_import.hpp"
+#include "planning/listings.hpp"
 #include "planning/planner.hpp"
 #include "planning/program_check.hpp"
 #include "planning/report.hpp"
 #include "planning/sources.hpp"
-#include "solvers/registry.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;
@@ -78,7 +72,7 @@ PyProduct load_product_from_db(const std::string& db, const std::string& name) {
 }
 
 PyProduct product_from_dict(const py::dict& document, const std::string& source, const std::string& base_dir) {
-    return PyProduct(parse_product(from_python(document).dump(), source, base_dir));
+    return PyProduct(parse_product_document(from_python(document).dump(), source, base_dir));
 }
 
 // A product from lists or numpy arrays: the same reader and checks as a product file.
@@ -86,7 +80,7 @@ PyProduct product_from_arrays(const std::string& name, const py::object& precede
                               const py::object& directions, const py::object& names, const py::object& base,
                               const py::object& stability, const py::object& interference, const py::object& contact,
                               const py::object& transition_cost) {
-    json doc = {{"format", "asmplan-product"}, {"version", product_format_version}, {"name", name}};
+    json doc = {{"format", "asmplan-product"}, {"version", product_document_version()}, {"name", name}};
     doc["precedence"] = from_python(precedence);
     if (!doc["precedence"].is_array()) throw ValidationError("precedence: expected an n x n matrix (a list of lists or a numpy array)");
     const std::size_t n = doc["precedence"].size();
@@ -116,7 +110,7 @@ PyProduct product_from_arrays(const std::string& name, const py::object& precede
     if (!contact.is_none()) doc["contact"] = from_python(contact);
     if (!transition_cost.is_none()) doc["transition_cost"] = from_python(transition_cost);
     doc["provenance"] = {{"source", "built in Python with asmplan.product_from_arrays"}};
-    return PyProduct(parse_product(doc.dump(), name, "."));
+    return PyProduct(parse_product_document(doc.dump(), name, "."));
 }
 
 py::dict check(const PyProduct& p) { return to_python(to_json(check_report(p.product))); }
@@ -220,7 +214,7 @@ py::dict py_compare(const PyProduct& p, const std::vector<std::string>& algorith
 }
 
 ResourceCatalogue catalogue_from(const std::optional<std::string>& path) {
-    return path ? read_catalogue_file(*path) : find_catalogue({}, "");
+    return find_catalogue({}, path.value_or(""));
 }
 
 py::tuple select_tools_for(const PyProduct& p, const std::optional<std::string>& catalogue, double mu, bool allow_unassigned,
@@ -328,8 +322,8 @@ PYBIND11_MODULE(asmplan, m) {
             return names;
         })
         .def_property_readonly("is_shell", [](const PyProduct& p) { return p.problem->is_shell(); })
-        .def("to_dict", [](const PyProduct& p) { return to_python(product_to_json(p.product)); }, "the product file as a dict")
-        .def("write", [](const PyProduct& p, const std::string& path) { write_product_file(path, p.product); }, py::arg("path"))
+        .def("to_dict", [](const PyProduct& p) { return to_python(product_document(p.product)); }, "the product file as a dict")
+        .def("write", [](const PyProduct& p, const std::string& path) { write_product(path, p.product); }, py::arg("path"))
         .def("__len__", [](const PyProduct& p) { return p.product.size(); })
         .def("__repr__", [](const PyProduct& p) { return fmt::format("<asmplan.Product '{}', {} parts>", p.product.name, p.product.size()); });
 
@@ -393,7 +387,7 @@ PYBIND11_MODULE(asmplan, m) {
           "is given), a KRL module (.src with its .dat) or a URScript program (.script)");
     m.def("algorithms", []() -> std::vector<std::string> {
         std::vector<std::string> ids;
-        for (const auto& info : solver_registry()) ids.push_back(info.id);
+        for (const auto& info : algorithms()) ids.push_back(info.id);
         return ids;
     });
     m.def("objectives", []() -> std::vector<std::string> {

@@ -18,17 +18,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "util/file.hpp"
-#include "io/result_json.hpp"
 #include "util/errors.hpp"
 #include "planning/database.hpp"
+#include "planning/listings.hpp"
 #include "planning/planner.hpp"
 #include "planning/report.hpp"
 #include "planning/sources.hpp"
-#include "report/charts.hpp"
-#include "report/precedence_graph.hpp"
-#include "solvers/registry.hpp"
 #include "util/data_paths.hpp"
+#include "util/file.hpp"
 
 namespace asmplan {
 
@@ -125,7 +122,7 @@ public:
         server.Get("/api/products", [this](const httplib::Request&, httplib::Response& res) { guarded(res, [&] { products(res); }); });
         server.Get("/api/algorithms", [](const httplib::Request&, httplib::Response& res) {
             json list = json::array({{{"id", "auto"}, {"name", describe_auto_algorithm()}, {"reference", ""}}});
-            for (const auto& s : solver_registry()) list.push_back({{"id", s.id}, {"name", s.name}, {"reference", s.reference}});
+            for (const auto& s : algorithms()) list.push_back({{"id", s.id}, {"name", s.name}, {"reference", s.reference}});
             send_json(res, list);
         });
         server.Get("/api/objectives", [](const httplib::Request&, httplib::Response& res) {
@@ -201,7 +198,7 @@ private:
         job->objective = text_field(body, "objective", false, "auto");
         job->seconds = number_field(body, "seconds", serve_default_seconds, 0.01, options_.max_seconds);
         job->seed = static_cast<std::uint64_t>(number_field(body, "seed", 1, 0, 9007199254740991.0));
-        if (job->algorithm != "auto") find_solver(job->algorithm);  // an unknown id is an InputError naming the known ones
+        if (job->algorithm != "auto") find_algorithm(job->algorithm);  // an unknown id is an InputError naming the known ones
         // Checked here, so that a bad objective is this request's 400 and not a failed job.
         const CheckedProduct checked = check_product(load(job->product));
         make_objective(resolve_objective_spec(job->objective, checked.problem), checked.problem);
@@ -341,38 +338,7 @@ private:
             at = comma + 1;
         }
         const CheckedProduct checked = check_product(load(name));
-        const Problem& pb = checked.problem;
-        std::string head = "<tr><th></th>", rows;
-        std::vector<std::string> timelines;
-        const std::vector<std::pair<std::string, std::string>> metrics{
-            {"direction_changes", "direction changes"}, {"tool_changes", "tool changes"}, {"stability_index", "stability index"}};
-        std::map<std::string, std::string> row_html;
-        for (const auto& p : chosen) {
-            head += fmt::format("<th class=\"plan\" data-plan=\"{}\">plan {}</th>", p.id, p.id);
-            row_html["algorithm"] += "<td>" + xml_escape(p.algorithm) + "</td>";
-            row_html["objective"] += "<td>" + xml_escape(p.objective) + "</td>";
-            row_html["value"] += fmt::format("<td>{:.6g}</td>", p.value);
-            row_html["status"] += "<td>" + xml_escape(p.status) + "</td>";
-            row_html["seed"] += fmt::format("<td>{}</td>", p.seed);
-            for (const auto& [key, label] : metrics)
-                row_html[label] += fmt::format("<td>{}</td>", p.metrics.contains(key) ? p.metrics[key].dump() : "-");
-            row_html["sequence"] += "<td>" + xml_escape(fmt::format("{}", fmt::join(p.sequence, ","))) + "</td>";
-            const Metrics m = evaluate(pb, sequence_from_ids(pb, p.sequence), true);
-            std::string svg = timeline_svg(pb, m);
-            svg.replace(svg.find("id=\"timeline\""), 13, fmt::format("id=\"timeline-{}\"", p.id));
-            timelines.push_back(fmt::format("<div class=\"column\"><h3>plan {}</h3>{}</div>", p.id, svg));
-        }
-        for (const char* key : {"algorithm", "objective", "value", "status", "seed", "direction changes", "tool changes",
-                                "stability index", "sequence"})
-            rows += fmt::format("<tr><th>{}</th>{}</tr>\n", key, row_html[key]);
-        res.set_content("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>asmplan: compare plans of " +
-                            xml_escape(name) +
-                            "</title><style>body{font-family:Helvetica,Arial,sans-serif;margin:1em}table{border-collapse:collapse}"
-                            "th,td{border:1px solid #ccc;padding:3px 8px;font-size:13px;text-align:left}"
-                            ".columns{display:flex;gap:1em}.column{flex:1;min-width:0}svg{width:100%;height:auto}</style></head><body>"
-                            "<h1>" + xml_escape(name) + ": saved plans side by side</h1><table id=\"comparison\">" + head + "</tr>\n" + rows +
-                            "</table><div class=\"columns\">" + fmt::format("{}", fmt::join(timelines, "")) + "</div></body></html>\n",
-                        "text/html; charset=utf-8");
+        res.set_content(saved_plans_html(name, checked.problem, chosen), "text/html; charset=utf-8");
     }
 
     ServeOptions options_;
