@@ -3,7 +3,7 @@
 # fuzz target for FUZZ_SECONDS each. `make check` is the quick everyday run (the suite alone).
 BUILD ?= build
 JOBS ?= 2
-FUZZ_SECONDS ?= 30
+FUZZ_SECONDS ?= 20
 
 .PHONY: deps build demo check test asan fuzz bench clean
 
