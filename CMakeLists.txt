@@ -77,6 +77,7 @@ add_library(asmplan_lib STATIC
   src/io/csv.cpp
   src/io/product_json.cpp
   src/io/result_json.cpp
+  src/solvers/result_json.cpp
   src/io/resource_json.cpp
   src/io/workcell_json.cpp
   src/io/references_json.cpp

@@ -53,8 +53,7 @@ int taskplan(const TaskplanArgs& a, std::ostream& out) {
     if (a.json) out << task_plan_to_json(plan).dump(2) << "\n";
     else
         out << fmt::format("product '{}', sequence {}: {} tasks, {} tool changes, {} reorientations\n\n", plan.product,
-                           join_ids(seq), plan.tasks.size(), plan.count("tool-change"),
-                           plan.count("reorient-fixture") + plan.count("reorient-wrist"))
+                           join_ids(seq), plan.tasks.size(), count_changes(plan).tool_changes, count_changes(plan).reorientations)
             << task_plan_table(plan);
     return exit_ok;
 }
@@ -130,7 +129,7 @@ int plan(const PlanArgs& a, std::ostream& out) {
                            m.direction_changes, m.separations);
     }
     out << fmt::format("task plan: {} tasks, {} tool changes, {} fixture reorientations\n", e.tasks.tasks.size(),
-                       e.tasks.count("tool-change"), e.tasks.count("reorient-fixture") + e.tasks.count("reorient-wrist"));
+                       count_changes(e.tasks).tool_changes, count_changes(e.tasks).reorientations);
     out << fmt::format("robot program ({}): {} file(s), main job {}\n", e.dialect, e.files.size(), e.files.front().name);
     out << cycle_time_report(e.cycle);
     return exit_ok;

@@ -20,18 +20,14 @@ namespace {
 // Progress for one solve: the best so far, with a bar when the budget is known.
 class SolveProgress final : public Observer {
 public:
-    SolveProgress(ProgressBar& bar, const StopCondition& stop) : bar_(bar), stop_(stop) {}
-    void on_improvement(const HistoryPoint& h) override {
-        double fraction = -1;
-        if (stop_.max_evaluations) fraction = static_cast<double>(h.evaluations) / static_cast<double>(stop_.max_evaluations);
-        else if (stop_.max_seconds > 0) fraction = h.seconds / stop_.max_seconds;
-        bar_.set_label(fmt::format("evaluations {}", h.evaluations));
-        bar_.update(fraction, fmt::format("{:.6g}", h.best_cost));
+    explicit SolveProgress(ProgressBar& bar) : bar_(bar) {}
+    void on_progress(const Progress& p) override {
+        bar_.set_label(fmt::format("evaluations {}", p.evaluations));
+        bar_.update(p.fraction, fmt::format("{:.6g}", p.best_cost));
     }
 
 private:
     ProgressBar& bar_;
-    const StopCondition& stop_;
 };
 
 // The options bind to the request itself; what is left here is the command line's own.
@@ -61,7 +57,7 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
     SolveRequest request = a.request;
     request.options.params = parse_params(a.params);
     ProgressBar bar(err, show_progress && !a.json);
-    SolveProgress progress(bar, request.stop);
+    SolveProgress progress(bar);
     request.observer = &progress;
     const SolveOutcome outcome = asmplan::solve(pb, request);
     const SolveResult& r = outcome.result;
@@ -145,10 +141,9 @@ int algorithms_command(bool as_json, std::ostream& out) {
     }
     std::string text;
     for (const auto& info : algorithms()) {
-        text += fmt::format("{}  {}\n    {}\n    reference: {}\n    traits: {}{}{}\n", info.id, info.name, info.description,
+        text += fmt::format("{}  {}\n    {}\n    reference: {}\n    traits: {}{}\n", info.id, info.name, info.description,
                             info.reference, info.traits.exact ? "exact" : "heuristic",
-                            info.traits.stochastic ? ", stochastic (takes --seed)" : "",
-                            info.traits.handles_interference ? ", handles interference" : "");
+                            info.traits.stochastic ? ", stochastic (takes --seed)" : "");
         for (const auto& p : info.params)
             text += fmt::format("    --param {}={} [{}, {}]  {}\n", p.name, p.default_value, p.min, p.max, p.meaning);
         for (const auto& p : info.presets) text += fmt::format("    --preset {}: {}\n", p.name, p.note);

@@ -169,4 +169,9 @@ std::vector<PartSet> ancestor_sets(const Problem& pb);
 // sets of a compiled problem calls it.
 void index_part_sets(Problem& pb);
 
+// Part ids (1..n, as files and users give them) from and to the problem's 0-based indices.
+// sequence_from_ids throws UsageError when `ids` is not a permutation of 1..n.
+std::vector<int> sequence_from_ids(const Problem& problem, const std::vector<int>& ids);
+std::vector<int> ids_from_sequence(const std::vector<int>& sequence);
+
 }  // namespace asmplan

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <thread>
 
-#include "io/result_json.hpp"
+#include "solvers/result_json.hpp"
 #include "util/errors.hpp"
 #include "util/text_table.hpp"
 

@@ -1,19 +1,13 @@
-// JSON forms of metrics and solver results (schema in docs/json-output.md).
+// JSON of a product's check (issues, blocking cores) and the plan and comparison files a user
+// gives back (schema in docs/json-output.md). Solver results are solvers/result_json.hpp.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include "constraints/disassembly.hpp"
 #include "model/validation.hpp"
-#include "objective/objective.hpp"
-#include "solvers/solver.hpp"
 
 namespace asmplan {
-
-nlohmann::json metrics_to_json(const Problem& problem, const Metrics& metrics);
-nlohmann::json result_to_json(const Problem& problem, const Objective& objective, const std::string& algorithm,
-                              const SolveResult& result, bool with_history);
-nlohmann::json count_to_json(const Count& count);
 
 // The issues of `check`: [{severity, field, message}].
 nlohmann::json validation_issues_to_json(const ValidationReport& report);

@@ -1,35 +1,8 @@
 #include "objective/metrics.hpp"
 
-#include <fmt/format.h>
-
 #include "constraints/frontier.hpp"
-#include "util/errors.hpp"
 
 namespace asmplan {
-
-std::vector<int> sequence_from_ids(const Problem& problem, const std::vector<int>& ids) {
-    if (static_cast<int>(ids.size()) != problem.n)
-        throw UsageError(fmt::format("sequence has {} parts; the product has {}", ids.size(), problem.n));
-    std::vector<int> seq;
-    std::vector<char> seen(static_cast<std::size_t>(problem.n), 0);
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-        const int id = ids[k];
-        if (id < 1 || id > problem.n)
-            throw UsageError(fmt::format("sequence position {}: part {} does not exist (1..{})", k + 1, id, problem.n));
-        if (seen[static_cast<std::size_t>(id - 1)])
-            throw UsageError(fmt::format("sequence position {}: part {} appears twice", k + 1, id));
-        seen[static_cast<std::size_t>(id - 1)] = 1;
-        seq.push_back(id - 1);
-    }
-    return seq;
-}
-
-std::vector<int> ids_from_sequence(const std::vector<int>& sequence) {
-    std::vector<int> ids;
-    ids.reserve(sequence.size());
-    for (int p : sequence) ids.push_back(p + 1);
-    return ids;
-}
 
 Metrics evaluate(const Problem& pb, const std::vector<int>& seq, bool with_steps) {
     Metrics m;

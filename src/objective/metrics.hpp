@@ -48,9 +48,6 @@ struct Metrics {
 // `sequence` holds 0-based part indices and must be a permutation of 0..n-1.
 Metrics evaluate(const Problem& problem, const std::vector<int>& sequence, bool with_steps = false);
 
-// Throws UsageError naming the problem when `sequence` is not a permutation of 1..n.
-std::vector<int> sequence_from_ids(const Problem& problem, const std::vector<int>& ids);
-std::vector<int> ids_from_sequence(const std::vector<int>& sequence);
 
 // The greedy run rule shared by the evaluator and the exact solver: given the running
 // intersection `current` (0 at the start) and the next step's candidates, returns the new

@@ -16,7 +16,7 @@ AlgorithmChoice resolve_algorithm(const std::string& id, const Problem& problem,
         return choice;
     }
     choice.algorithm = auto_heuristic;
-    const bool limited = stop.max_seconds > 0 || stop.max_evaluations > 0 || stop.max_iterations > 0 || stop.target_cost;
+    const bool limited = stop.limited();
     if (!limited) choice.stop.max_seconds = auto_heuristic_seconds;
     choice.note = fmt::format("auto: {} ({} parts, beyond the exact DP's {}){}", auto_heuristic, problem.n, auto_exact_parts,
                               limited ? "" : fmt::format(" for {:g} s, as no limit was set", auto_heuristic_seconds));

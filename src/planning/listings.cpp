@@ -27,9 +27,7 @@ nlohmann::json algorithms_to_json() {
                         {"traits",
                          {{"exact", info.traits.exact},
                           {"proves_optimality", info.traits.proves_optimality},
-                          {"stochastic", info.traits.stochastic},
-                          {"handles_interference", info.traits.handles_interference},
-                          {"thread_safe", info.traits.thread_safe}}},
+                          {"stochastic", info.traits.stochastic}}},
                         {"params", params},
                         {"presets", presets}});
     }

@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "io/result_json.hpp"
+#include "solvers/result_json.hpp"
 #include "io/sop.hpp"
 #include "util/errors.hpp"
 #include "solvers/registry.hpp"

@@ -198,8 +198,8 @@ std::string gantt_svg(const Problem& pb, const TaskPlan& plan, const MotionProgr
                            t->n, xml_escape(t->type), t->part, xml_escape(part_name), x0, y + 2, x1 - x0, row - 4, colour_of[category], t->n,
                            xml_escape(t->type), t->part ? fmt::format(", part {} {}", t->part, xml_escape(part_name)) : std::string(),
                            span.start, span.end, xml_escape(category));
-        if (t->type == "tool-change" || t->type == "reorient-fixture" || t->type == "reorient-wrist") {
-            const bool tool = t->type == "tool-change";
+        if (const TaskTypeInfo* type = find_task_type_info(t->type); type && type->change) {
+            const bool tool = type->category == TaskCategory::ToolChange;
             out += fmt::format("<line class=\"gantt-marker {}\" x1=\"{:.2f}\" y1=\"{:.0f}\" x2=\"{:.2f}\" y2=\"{:.0f}\" stroke=\"{}\" "
                                "stroke-dasharray=\"{}\"><title>{} at {:.2f} s</title></line>\n",
                                tool ? "tool-change" : "reorientation", x0, top, x0, axis_y, tool ? "#c00" : "#333", tool ? "4 2" : "1 2",

@@ -131,8 +131,9 @@ std::string html_report(const ReportInput& in) {
             body += fmt::format("<h2>Cycle time: {:.2f} s</h2>\n", c.total) + table("cycle", {"time in", "seconds", "share"}, kinds, "cycle");
             if (in.motions) body += chart(gantt_svg(pb, plan, *in.motions, c), "gantt", "The robot's cycle: a bar per task from its start to its end, coloured by what the time is spent on.");
             body += chart(cycle_steps_svg(pb, plan, c), "cycle-steps", "Seconds per step.");
+            const TaskChanges changes = count_changes(plan);
             body += fmt::format("<h2>Task plan ({} tasks, {} tool changes, {} reorientations)</h2>\n", plan.tasks.size(),
-                                plan.count("tool-change"), plan.count("reorient-fixture") + plan.count("reorient-wrist")) +
+                                changes.tool_changes, changes.reorientations) +
                     "<details><summary>all tasks</summary>\n" + table("tasks", {"task", "step", "type", "part", "name", "target", "tool / direction"}, tasks, "tasks") +
                     "</details>\n";
         }

@@ -60,6 +60,19 @@
 namespace asmplan {
 
 namespace {
+namespace parameters {
+const ParamSpec max_memory_mb{.name = "max_memory_mb", .default_value = 2048, .min = 1, .max = 1e6,
+                    .meaning = "memory budget of the dominance memo, in MB"};
+const ParamSpec warm_start{.name = "warm_start", .default_value = 0.05, .min = 0, .max = 0.9,
+                    .meaning = "share of the time limit given to ils for the first incumbent"};
+const ParamSpec polish{.name = "polish", .default_value = 0.2, .min = 0, .max = 0.9,
+                    .meaning = "share of the time limit left to ils when the search cannot prove the optimum"};
+const ParamSpec max_nodes{.name = "max_nodes", .default_value = 0, .min = 0, .max = 1e15, .integer = true,
+                    .meaning = "nodes searched at most (0: no limit)"};
+}  // namespace parameters
+}  // namespace
+
+namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
@@ -353,9 +366,9 @@ private:
         if (max_nodes_ && nodes_ >= max_nodes_) {
             stopped_ = true;
             stop_reason_ = "node budget";
-        } else if (stop_.reached(0, 0, upper_)) {
+        } else if (const std::string_view reason = stop_.reason(0, 0, upper_); !reason.empty()) {
             stopped_ = true;
-            stop_reason_ = stop_.max_seconds > 0 && stop_.elapsed() >= stop_.max_seconds ? "time limit" : "stop request";
+            stop_reason_ = reason;
         } else if (static_cast<double>(memo_bytes()) > memory_budget_) {
             stopped_ = true;
             stop_reason_ = "memory budget";
@@ -393,7 +406,7 @@ private:
             // is read between them there.
             if (pb_.n > 128 && (k & 15) == 15 && stop_.reached(0, 0, upper_)) {
                 stopped_ = true;
-                stop_reason_ = stop_.max_seconds > 0 && stop_.elapsed() >= stop_.max_seconds ? "time limit" : "stop request";
+                stop_reason_ = stop_.reason(0, 0, upper_);
                 open_bound_ = std::min(open_bound_, node_bound);
                 return true;
             }
@@ -490,10 +503,9 @@ double weighted_cost(const Problem& pb, const LinearWeights& w, const std::vecto
 
 SolveResult BranchAndBound::solve(const Problem& pb, const Objective& objective, const StopCondition& stop,
                                   const SolverSettings& settings, Observer* observer) const {
-    const ParamValues& params = settings.params;
-    const double memory_mb = params.count("max_memory_mb") ? params.at("max_memory_mb") : 2048;
-    const double warm_start_share = params.count("warm_start") ? params.at("warm_start") : 0.05;
-    const double polish_share = params.count("polish") ? params.at("polish") : 0.2;
+    const double memory_mb = settings.value(parameters::max_memory_mb);
+    const double warm_start_share = settings.value(parameters::warm_start);
+    const double polish_share = settings.value(parameters::polish);
     SolveResult result;
     result.seed = settings.seed;
     const LinearWeights& w = objective.weights;
@@ -503,12 +515,8 @@ SolveResult BranchAndBound::solve(const Problem& pb, const Objective& objective,
     if (stop.max_seconds > 0) search_stop.max_seconds = stop.max_seconds * (1 - polish_share);
     Search search(pb, w, search_stop, memory_mb * 1024 * 1024);
     // ils with its registered defaults; its own round budget would end it before the time does.
-    SolverSettings ils_settings;
-    ils_settings.seed = settings.seed;
-    SolverOptions ils_options;
-    ils_options.params["iterations"] = "1e9";
-    ils_settings.params = resolve_params(find_solver("ils"), ils_options);
-    if (params.count("max_nodes")) search.set_node_budget(static_cast<std::uint64_t>(params.at("max_nodes")));
+    const SolverSettings ils_settings = without_round_limit(settings.seed);
+    if (settings.value(parameters::max_nodes) > 0) search.set_node_budget(static_cast<std::uint64_t>(settings.value(parameters::max_nodes)));
     // The first incumbent: a short iterated local search.
     {
         StopCondition warm;
@@ -584,6 +592,16 @@ SolveResult BranchAndBound::solve(const Problem& pb, const Objective& objective,
     result.seconds = stop.elapsed();
     finish_result(result, pb, objective);
     return result;
+}
+
+SolverInfo branch_and_bound_info() {
+    return {.id = "bnb",
+            .name = "Branch and bound",
+            .description = "depth-first branch and bound: admissible bounds for every objective term, dominance between prefixes with the same set and state, dead ends pruned; proves the optimum or reports a bound and the gap",
+            .reference = "Gonggiatgul et al. 2023 (branch and bound for the sequential ordering problem)",
+            .traits = {.exact = true, .proves_optimality = true},
+            .params = {parameters::max_memory_mb, parameters::warm_start, parameters::polish, parameters::max_nodes},
+            .factory = [] { return std::make_unique<BranchAndBound>(); }};
 }
 
 }  // namespace asmplan

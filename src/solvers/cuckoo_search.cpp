@@ -33,6 +33,23 @@
 
 namespace asmplan {
 
+namespace cuckoo_parameters {
+const ParamSpec nests{.name = "nests", .default_value = 10, .min = 1, .max = 10000, .integer = true, .meaning = "number of nests"};
+const ParamSpec iterations{.name = "iterations", .default_value = 5000, .min = 0, .max = 1e9, .integer = true,
+                           .meaning = "iterations (one cuckoo each)"};
+const ParamSpec p_w{.name = "p_w", .default_value = 0.1, .min = 0, .max = 1, .meaning = "fraction of worst nests abandoned per iteration"};
+const ParamSpec p{.name = "p", .default_value = 0.9, .min = 0, .max = 1,
+                  .meaning = "probability of the least-precedences rule in new eggs"};
+const ParamSpec alpha{.name = "alpha", .default_value = 1, .min = 0, .max = 1000, .meaning = "Levy step scale"};
+const ParamSpec beta{.name = "beta", .default_value = 1.5, .min = 0.3, .max = 1.99, .meaning = "Levy exponent (Mantegna)"};
+const ParamSpec levy{.name = "levy", .default_value = 1, .min = 0, .max = 1, .integer = true,
+                     .meaning = "1: Levy-distributed number of feasible insert moves; 0: the paper's elementwise step"};
+const ParamSpec polish_every{.name = "polish_every", .default_value = 50, .min = 0, .max = 1e9, .integer = true,
+                             .meaning = "insertion descent on the best nest every k iterations (0: never)"};
+}  // namespace cuckoo_parameters
+
+namespace parameters = cuckoo_parameters;
+
 double levy_step(double beta, Rng& rng) {
     const double sigma = std::pow(std::tgamma(1 + beta) * std::sin(std::numbers::pi * beta / 2) /
                                       (std::tgamma((1 + beta) / 2) * beta * std::pow(2.0, (beta - 1) / 2)),
@@ -43,15 +60,15 @@ double levy_step(double beta, Rng& rng) {
     return u / std::pow(std::fabs(v), 1 / beta);
 }
 
-SolveResult cuckoo_search_from(const Problem& pb, const ParamValues& params, Rng& rng, RunTracker& tracker,
+SolveResult cuckoo_search_from(const Problem& pb, const SolverSettings& settings, Rng& rng, RunTracker& tracker,
                                std::vector<std::vector<int>> nests, std::vector<double> costs) {
     const int size = static_cast<int>(nests.size());
-    const int iterations = int_param(params, "iterations");
-    const double pw = param(params, "p_w"), p = param(params, "p");
-    const double alpha = param(params, "alpha"), beta = param(params, "beta");
-    const bool feasible_space = param(params, "feasible_space") != 0;
-    const bool levy_moves = param(params, "levy") != 0;
-    const int polish_every = int_param(params, "polish_every");
+    const int iterations = settings.integer(parameters::iterations);
+    const double pw = settings.value(parameters::p_w), p = settings.value(parameters::p);
+    const double alpha = settings.value(parameters::alpha), beta = settings.value(parameters::beta);
+    const bool feasible_space = settings.flag(ops::feasible_space);
+    const bool levy_moves = settings.flag(parameters::levy);
+    const int polish_every = settings.integer(parameters::polish_every);
     const int abandon = size > 1 ? std::max(1, static_cast<int>(std::ceil(pw * size))) : 0;
     std::uniform_int_distribution<int> member(0, std::max(0, size - 1));
     auto best_index = [&] {
@@ -101,15 +118,29 @@ SolveResult cuckoo_search_from(const Problem& pb, const ParamValues& params, Rng
 
 SolveResult CuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                 const SolverSettings& settings, Observer* observer) const {
-    const ParamValues& params = settings.params;
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
-    const bool feasible_space = param(params, "feasible_space") != 0;
+    const bool feasible_space = settings.flag(ops::feasible_space);
     std::vector<std::vector<int>> nests;
     std::vector<double> costs;
     // Mishra and Deb 2017 starts from a random population, feasible or not.
-    ops::initial_population(pb, tracker, rng, int_param(params, "nests"), feasible_space, nests, costs);
-    return cuckoo_search_from(pb, params, rng, tracker, std::move(nests), std::move(costs));
+    ops::initial_population(pb, tracker, rng, settings.integer(parameters::nests), feasible_space, nests, costs);
+    return cuckoo_search_from(pb, settings, rng, tracker, std::move(nests), std::move(costs));
+}
+
+SolverInfo cuckoo_search_info() {
+    using namespace cuckoo_parameters;
+    return {.id = "cs",
+            .name = "Discrete cuckoo search",
+            .description = "Levy-flight eggs, abandonment of worst nests, least-precedences new eggs",
+            .reference = "Mishra and Deb 2017 section 2.2",
+            .traits = {.stochastic = true},
+            .params = {nests, iterations, p_w, p, alpha, beta, levy, polish_every, ops::feasible_space},
+            .presets = {{.name = "paper",
+                         .values = {{nests.name, 10}, {iterations.name, 5000}, {p_w.name, 0.1}, {p.name, 0.9}, {alpha.name, 1},
+                                    {beta.name, 1.5}, {levy.name, 0}, {polish_every.name, 0}, {ops::feasible_space.name, 0}},
+                         .note = "Mishra and Deb 2017: 10 nests, p_w 0.1, p 0.9, elementwise Levy step with repair, raw permutations"}},
+            .factory = [] { return std::make_unique<CuckooSearch>(); }};
 }
 
 }  // namespace asmplan

@@ -42,6 +42,15 @@
 namespace asmplan {
 
 namespace {
+namespace parameters {
+const ParamSpec max_memory_mb{.name = "max_memory_mb", .default_value = 2048, .min = 1, .max = 1e6,
+                    .meaning = "memory budget of the DP layers, in MB"};
+const ParamSpec max_states{.name = "max_states", .default_value = 1e10, .min = 1, .max = 1e10, .integer = true,
+                    .meaning = "states kept at most (a budget that does not depend on the machine)"};
+}  // namespace parameters
+}  // namespace
+
+namespace {
 
 struct State {
     std::uint8_t last = 0;
@@ -87,8 +96,9 @@ double least_step_cost(const Problem& pb, const LinearWeights& w) {
 
 class Search {
 public:
-    Search(const Problem& pb, const Objective& obj, const StopCondition& stop, double max_states, double max_memory_bytes)
-        : pb_(pb), w_(obj.weights), stop_(stop), max_states_(max_states), max_memory_(max_memory_bytes) {}
+    Search(const Problem& pb, const Objective& obj, const StopCondition& stop, double max_states, double max_memory_bytes,
+           Observer* observer)
+        : pb_(pb), w_(obj.weights), stop_(stop), max_states_(max_states), max_memory_(max_memory_bytes), observer_(observer) {}
 
     // Returns false when stopped by the budget.
     bool run() {
@@ -99,6 +109,11 @@ public:
             insert(layers_[1], bit_of(p), static_cast<std::uint8_t>(p), *s, Count(1), Count(1));
         }
         for (int k = 1; k < pb_.n; ++k) {
+            // Progress is the share of layers done: the middle layers hold the most states, so
+            // the bar slows there.
+            if (observer_)
+                observer_->on_progress(Progress{static_cast<double>(k) / pb_.n, states(),
+                                                stop_.elapsed(), std::numeric_limits<double>::infinity()});
             if (stop_.reached(0, 0, std::numeric_limits<double>::infinity())) {
                 open_layer_ = k;
                 return false;
@@ -202,6 +217,7 @@ private:
     std::uint64_t sets_ = 0;
     std::uint64_t work_ = 0;
     double max_memory_;
+    Observer* observer_;
     int open_layer_ = -1;
 };
 
@@ -239,17 +255,16 @@ std::optional<std::vector<int>> complete_greedily(const Problem& pb, const Linea
 }  // namespace
 
 SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, const StopCondition& stop,
-                               const SolverSettings& settings, Observer*) const {
+                               const SolverSettings& settings, Observer* observer) const {
     if (pb.n > exact_max_parts)
         throw UsageError(fmt::format("the exact solver handles at most {} parts (a state's set is one 64-bit word); "
                                      "this product has {}: use a heuristic such as ils",
                                      exact_max_parts, pb.n));
-    const ParamValues& params = settings.params;
     SolveResult result;
     result.seed = settings.seed;
-    const double max_states = params.count("max_states") ? params.at("max_states") : 1e10;
-    const double max_memory_mb = params.count("max_memory_mb") ? params.at("max_memory_mb") : 2048;
-    Search search(pb, objective, stop, max_states, max_memory_mb * 1024 * 1024);
+    const double max_states = settings.value(parameters::max_states);
+    const double max_memory_mb = settings.value(parameters::max_memory_mb);
+    Search search(pb, objective, stop, max_states, max_memory_mb * 1024 * 1024, observer);
     const bool complete = search.run();
     ExactSummary summary;
     summary.complete = complete;
@@ -313,8 +328,8 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
         result.status = Status::Timeout;
         const char* limit = search.over_memory() ? "memory budget"
                             : search.over_states() ? "state budget"
-                            : stop.max_seconds > 0 && stop.elapsed() >= stop.max_seconds ? "time limit"
-                                                                                         : "stop request";
+                            : stop.time_is_up()     ? "time limit"
+                                                    : "stop request";
         result.message = fmt::format("stopped by the {} at layer {} of {} after {} states ({:.0f} MB); lower bound "
                                      "{:.6g} on the weighted cost",
                                      limit, k, pb.n, search.states(), search.memory_bytes() / 1048576.0,
@@ -324,6 +339,16 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
     result.seconds = stop.elapsed();
     finish_result(result, pb, objective);
     return result;
+}
+
+SolverInfo exact_info() {
+    return {.id = "exact",
+            .name = "Exact dynamic programme",
+            .description = "DP over feasible partial sequences: proven optimum, number of optimal and feasible sequences",
+            .reference = "beyond the papers (replaces the brute force of Lakshman and Yatindra 2017 Appendix [2])",
+            .traits = {.exact = true, .proves_optimality = true},
+            .params = {parameters::max_memory_mb, parameters::max_states},
+            .factory = [] { return std::make_unique<ExactSolver>(); }};
 }
 
 }  // namespace asmplan

@@ -14,4 +14,8 @@ public:
                       const SolverSettings& settings, Observer* observer) const override;
 };
 
+
+// Its registry row: traits, parameters, presets, paper.
+SolverInfo exact_info();
+
 }  // namespace asmplan

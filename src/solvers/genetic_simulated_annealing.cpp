@@ -30,6 +30,28 @@
 namespace asmplan {
 
 namespace {
+namespace parameters {
+const ParamSpec population{.name = "population", .default_value = 8, .min = 2, .max = 1e6, .integer = true,
+                    .meaning = "population size"};
+const ParamSpec generations{.name = "generations", .default_value = 500, .min = 0, .max = 1e9, .integer = true,
+                    .meaning = "generations"};
+const ParamSpec crossover_rate{.name = "crossover_rate", .default_value = 0.5, .min = 0, .max = 1,
+                    .meaning = "cut-and-crossfill probability"};
+const ParamSpec mutation_rate{.name = "mutation_rate", .default_value = 0.1, .min = 0, .max = 1,
+                    .meaning = "swap probability per gene"};
+const ParamSpec initial_temperature{.name = "initial_temperature", .default_value = 0, .min = 0, .max = 1e12,
+                    .meaning = "T0; 0: from the objective's scale"};
+const ParamSpec cooling{.name = "cooling", .default_value = 0.75, .min = 0.01, .max = 0.9999,
+                    .meaning = "T <- cooling * T per generation"};
+const ParamSpec markov_length{.name = "markov_length", .default_value = 5, .min = 0, .max = 1e9, .integer = true,
+                    .meaning = "annealing moves per child"};
+const ParamSpec cooling_steps{.name = "cooling_steps", .default_value = 65, .min = 0, .max = 1e9, .integer = true,
+                    .meaning = "coolings before the chains turn greedy"};
+const ParamSpec& feasible_space = ops::feasible_space;
+}  // namespace parameters
+}  // namespace
+
+namespace {
 
 void subsequence_move(std::vector<int>& seq, Rng& rng) {
     const int n = static_cast<int>(seq.size());
@@ -67,23 +89,22 @@ void feasible_subsequence_move(const Problem& pb, std::vector<int>& seq, Rng& rn
 SolveResult GeneticSimulatedAnnealing::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                              const SolverSettings& settings,
                                              Observer* observer) const {
-    const ParamValues& params = settings.params;
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
-    const int size = std::max(2, int_param(params, "population"));
-    const int generations = int_param(params, "generations");
-    const double pc = param(params, "crossover_rate"), pm = param(params, "mutation_rate");
-    const int chain = int_param(params, "markov_length");
-    const int coolings = int_param(params, "cooling_steps");
-    const double cooling = param(params, "cooling");
-    const bool feasible_space = param(params, "feasible_space") != 0;
+    const int size = std::max(2, settings.integer(parameters::population));
+    const int generations = settings.integer(parameters::generations);
+    const double pc = settings.value(parameters::crossover_rate), pm = settings.value(parameters::mutation_rate);
+    const int chain = settings.integer(parameters::markov_length);
+    const int coolings = settings.integer(parameters::cooling_steps);
+    const double cooling = settings.value(parameters::cooling);
+    const bool feasible_space = settings.flag(parameters::feasible_space);
     std::uniform_real_distribution<double> unit(0, 1);
     std::uniform_int_distribution<int> member(0, size - 1);
 
     std::vector<std::vector<int>> pop;
     std::vector<double> cost;
     ops::initial_population(pb, tracker, rng, size, feasible_space, pop, cost);
-    double temperature = param(params, "initial_temperature");
+    double temperature = settings.value(parameters::initial_temperature);
     if (temperature <= 0 && !pop.empty())
         temperature = annealing::adaptive_temperature(pb, tracker, pop.front(), cost.front(), rng, 20);
     for (int g = 0; g < generations && static_cast<int>(pop.size()) == size && !tracker.should_stop(); ++g) {
@@ -125,6 +146,19 @@ SolveResult GeneticSimulatedAnnealing::solve(const Problem& pb, const Objective&
     }
     tracker.set_final_population(cost);
     return tracker.finish();
+}
+
+SolverInfo genetic_simulated_annealing_info() {
+    return {.id = "gsa",
+            .name = "Genetic simulated annealing",
+            .description = "GA whose children are refined by annealing chains of sub-sequence moves",
+            .reference = "Shan et al. 2006 section 3",
+            .traits = {.stochastic = true},
+            .params = {parameters::population, parameters::generations, parameters::crossover_rate, parameters::mutation_rate, parameters::initial_temperature, parameters::cooling, parameters::markov_length, parameters::cooling_steps, parameters::feasible_space},
+            .presets = {{.name = "paper",
+                  .values = {{parameters::population.name, 24}, {parameters::generations.name, 500}, {parameters::crossover_rate.name, 0.5}, {parameters::mutation_rate.name, 0.1}, {parameters::initial_temperature.name, 100}, {parameters::cooling.name, 0.75}, {parameters::markov_length.name, 40}, {parameters::cooling_steps.name, 65}, {parameters::feasible_space.name, 0}},
+                  .note = "Shan et al. 2006 4.5 schedule 2: population 24, pc 0.5, pm 0.1, T0 100, C 0.75, L 40, 65 coolings, 500 generations"}},
+            .factory = [] { return std::make_unique<GeneticSimulatedAnnealing>(); }};
 }
 
 }  // namespace asmplan

@@ -25,17 +25,34 @@
 
 namespace asmplan {
 
+namespace {
+namespace parameters {
+const ParamSpec hms{.name = "hms", .default_value = 10, .min = 1, .max = 1e6, .integer = true,
+                    .meaning = "harmony memory size"};
+const ParamSpec iterations{.name = "iterations", .default_value = 5000, .min = 0, .max = 1e9, .integer = true,
+                    .meaning = "improvisations"};
+const ParamSpec hmcr{.name = "hmcr", .default_value = 0.9, .min = 0, .max = 1,
+                    .meaning = "memory consideration rate"};
+const ParamSpec par{.name = "par", .default_value = 0.3, .min = 0, .max = 1,
+                    .meaning = "pitch adjustment rate"};
+const ParamSpec opposition{.name = "opposition", .default_value = 1, .min = 0, .max = 1, .integer = true,
+                    .meaning = "opposition-based initial memory"};
+const ParamSpec local_search_every{.name = "local_search_every", .default_value = 50, .min = 0, .max = 1e9, .integer = true,
+                    .meaning = "insertion descent on the best harmony every k iterations (0: never)"};
+const ParamSpec& feasible_space = ops::feasible_space;
+}  // namespace parameters
+}  // namespace
+
 SolveResult HarmonySearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                  const SolverSettings& settings, Observer* observer) const {
-    const ParamValues& params = settings.params;
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
-    const int hms = std::max(1, int_param(params, "hms"));
-    const int iterations = int_param(params, "iterations");
-    const double hmcr = param(params, "hmcr"), par = param(params, "par");
-    const bool feasible_space = param(params, "feasible_space") != 0;
-    const bool opposition = param(params, "opposition") != 0;
-    const int ls_every = int_param(params, "local_search_every");
+    const int hms = std::max(1, settings.integer(parameters::hms));
+    const int iterations = settings.integer(parameters::iterations);
+    const double hmcr = settings.value(parameters::hmcr), par = settings.value(parameters::par);
+    const bool feasible_space = settings.flag(parameters::feasible_space);
+    const bool opposition = settings.flag(parameters::opposition);
+    const int ls_every = settings.integer(parameters::local_search_every);
     std::uniform_real_distribution<double> unit(0, 1);
     std::uniform_int_distribution<int> value(0, std::max(0, pb.n - 1));
     std::uniform_int_distribution<int> member(0, hms - 1);
@@ -89,6 +106,19 @@ SolveResult HarmonySearch::solve(const Problem& pb, const Objective& obj, const 
     }
     tracker.set_final_population(cost);
     return tracker.finish();
+}
+
+SolverInfo harmony_search_info() {
+    return {.id = "ihs",
+            .name = "Improved harmony search",
+            .description = "opposition-based initial memory, pitch adjustment, local search",
+            .reference = "Li et al. 2016 (Mishra and Deb 2017 ref. [12], its comparator)",
+            .traits = {.stochastic = true},
+            .params = {parameters::hms, parameters::iterations, parameters::hmcr, parameters::par, parameters::opposition, parameters::local_search_every, parameters::feasible_space},
+            .presets = {{.name = "paper",
+                  .values = {{parameters::hms.name, 10}, {parameters::iterations.name, 5000}, {parameters::hmcr.name, 0.9}, {parameters::par.name, 0.3}, {parameters::opposition.name, 1}, {parameters::local_search_every.name, 50}, {parameters::feasible_space.name, 0}},
+                  .note = "features named in Mishra and Deb 2017 (OBL memory, local search); common HS values; raw permutations"}},
+            .factory = [] { return std::make_unique<HarmonySearch>(); }};
 }
 
 }  // namespace asmplan

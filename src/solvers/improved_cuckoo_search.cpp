@@ -18,18 +18,24 @@
 
 namespace asmplan {
 
+namespace {
+const ParamSpec random_samples{.name = "random_samples", .default_value = 20, .min = 1, .max = 1e6, .integer = true,
+                               .meaning = "random feasible sequences per nest before its descent"};
+// Murali et al. 2018 runs 300 iterations.
+const double paper_iterations = 300;
+}  // namespace
+
 SolveResult ImprovedCuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                         const SolverSettings& settings,
                                         Observer* observer) const {
-    const ParamValues& params = settings.params;
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     std::vector<std::vector<int>> nests;
     std::vector<double> costs;
-    for (int k = 0; k < int_param(params, "nests") && !tracker.should_stop(); ++k) {
+    for (int k = 0; k < settings.integer(cuckoo_parameters::nests) && !tracker.should_stop(); ++k) {
         std::vector<int> best;
         double best_cost = 0;
-        for (int s = 0; s < std::max(1, int_param(params, "random_samples")) && !tracker.should_stop(); ++s) {
+        for (int s = 0; s < std::max(1, settings.integer(random_samples)) && !tracker.should_stop(); ++s) {
             std::vector<int> seq = ops::random_feasible(pb, rng);
             const double c = tracker.evaluate(seq);
             if (best.empty() || c < best_cost) {
@@ -42,7 +48,26 @@ SolveResult ImprovedCuckooSearch::solve(const Problem& pb, const Objective& obj,
         nests.push_back(std::move(best));
         costs.push_back(best_cost);
     }
-    return cuckoo_search_from(pb, params, rng, tracker, std::move(nests), std::move(costs));
+    return cuckoo_search_from(pb, settings, rng, tracker, std::move(nests), std::move(costs));
+}
+
+SolverInfo improved_cuckoo_search_info() {
+    using namespace cuckoo_parameters;
+    SolverInfo cuckoo = cuckoo_search_info();
+    SolverPreset paper = cuckoo.presets.at(0);
+    paper.values[iterations.name] = paper_iterations;
+    paper.values[random_samples.name] = random_samples.default_value;
+    paper.values[ops::feasible_space.name] = 1;  // the random search of Murali et al. 2018 yields feasible sequences
+    paper.note = "Murali et al. 2018: 300 iterations; cuckoo settings of Mishra and Deb 2017";
+    return {.id = "ics",
+            .name = "Improved cuckoo search",
+            .description = "cuckoo search started from random-search local optima",
+            .reference = "Murali et al. 2018 section 2",
+            .traits = {.stochastic = true},
+            .params = {nests, random_samples, with_default(iterations, paper_iterations), p_w, p, alpha, beta, levy, polish_every,
+                       ops::feasible_space},
+            .presets = {paper},
+            .factory = [] { return std::make_unique<ImprovedCuckooSearch>(); }};
 }
 
 }  // namespace asmplan

@@ -10,4 +10,12 @@ public:
     SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverSettings&,
                       Observer*) const override;
 };
+
+// ils with its defaults and as many rounds as it may run: a time or evaluation limit ends it
+// (branch and bound's incumbent and polish).
+SolverSettings without_round_limit(std::uint64_t seed);
+
+// Its registry row: traits, parameters, presets, paper.
+SolverInfo iterated_local_search_info();
+
 }  // namespace asmplan

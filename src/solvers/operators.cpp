@@ -11,6 +11,9 @@
 
 namespace asmplan::ops {
 
+const ParamSpec feasible_space{.name = "feasible_space", .default_value = 1, .min = 0, .max = 1, .integer = true,
+                               .meaning = "1: construct and repair into the feasible space; 0: raw permutations as in the paper"};
+
 std::vector<int> identity(int n) {
     std::vector<int> s(static_cast<std::size_t>(n));
     std::iota(s.begin(), s.end(), 0);

@@ -11,6 +11,10 @@
 
 namespace asmplan::ops {
 
+// Whether a metaheuristic works in the feasible space (constructions and repairs) or on raw
+// permutations as its paper does; declared by every solver that offers the choice.
+extern const ParamSpec feasible_space;
+
 std::vector<int> identity(int n);
 std::vector<int> random_permutation(int n, Rng& rng);
 

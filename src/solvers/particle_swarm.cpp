@@ -26,6 +26,25 @@
 namespace asmplan {
 
 namespace {
+namespace parameters {
+const ParamSpec particles{.name = "particles", .default_value = 20, .min = 1, .max = 1e6, .integer = true,
+                    .meaning = "swarm size"};
+const ParamSpec iterations{.name = "iterations", .default_value = 200, .min = 0, .max = 1e9, .integer = true,
+                    .meaning = "iterations"};
+const ParamSpec w{.name = "w", .default_value = 0.5, .min = 0, .max = 1,
+                    .meaning = "probability of keeping each old swap"};
+const ParamSpec c1{.name = "c1", .default_value = 0.5, .min = 0, .max = 1,
+                    .meaning = "probability of each swap towards the personal best"};
+const ParamSpec c2{.name = "c2", .default_value = 0.5, .min = 0, .max = 1,
+                    .meaning = "probability of each swap towards the swarm best"};
+const ParamSpec max_velocity{.name = "max_velocity", .default_value = 16, .min = 1, .max = 1e6, .integer = true,
+                    .meaning = "longest velocity (swaps)"};
+const ParamSpec swap_velocity{.name = "swap_velocity", .default_value = 1, .min = 0, .max = 1, .integer = true,
+                    .meaning = "1: swap sequences with repair; 0: the paper's integer update"};
+}  // namespace parameters
+}  // namespace
+
+namespace {
 
 using Swaps = std::vector<std::pair<int, int>>;
 
@@ -48,14 +67,13 @@ Swaps swaps_to(std::vector<int> x, const std::vector<int>& target) {
 
 SolveResult ParticleSwarm::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                  const SolverSettings& settings, Observer* observer) const {
-    const ParamValues& params = settings.params;
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
-    const int size = std::max(1, int_param(params, "particles"));
-    const int iterations = int_param(params, "iterations");
-    const double w = param(params, "w"), c1 = param(params, "c1"), c2 = param(params, "c2");
-    const bool paper = param(params, "swap_velocity") == 0;
-    const auto max_velocity = static_cast<std::size_t>(std::max(1, int_param(params, "max_velocity")));
+    const int size = std::max(1, settings.integer(parameters::particles));
+    const int iterations = settings.integer(parameters::iterations);
+    const double w = settings.value(parameters::w), c1 = settings.value(parameters::c1), c2 = settings.value(parameters::c2);
+    const bool paper = !settings.flag(parameters::swap_velocity);
+    const auto max_velocity = static_cast<std::size_t>(std::max(1, settings.integer(parameters::max_velocity)));
     std::uniform_real_distribution<double> unit(0, 1);
 
     std::vector<std::vector<int>> x, pbest;
@@ -106,6 +124,19 @@ SolveResult ParticleSwarm::solve(const Problem& pb, const Objective& obj, const 
     }
     tracker.set_final_population(cost);
     return tracker.finish();
+}
+
+SolverInfo particle_swarm_info() {
+    return {.id = "pso",
+            .name = "Discrete particle swarm",
+            .description = "swap-sequence velocities towards personal and swarm bests",
+            .reference = "Lakshman and Yatindra 2017 'Particle swarm optimization' (made convergent)",
+            .traits = {.stochastic = true},
+            .params = {parameters::particles, parameters::iterations, parameters::w, parameters::c1, parameters::c2, parameters::max_velocity, parameters::swap_velocity},
+            .presets = {{.name = "paper",
+                  .values = {{parameters::particles.name, 20}, {parameters::iterations.name, 200}, {parameters::w.name, 1}, {parameters::c1.name, 1}, {parameters::c2.name, 1}, {parameters::max_velocity.name, 16}, {parameters::swap_velocity.name, 0}},
+                  .note = "Lakshman and Yatindra 2017: omega = phi_p = phi_g = 1 on integer positions, repeats repaired"}},
+            .factory = [] { return std::make_unique<ParticleSwarm>(); }};
 }
 
 }  // namespace asmplan

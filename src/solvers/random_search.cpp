@@ -12,12 +12,18 @@
 
 namespace asmplan {
 
+namespace {
+namespace parameters {
+const ParamSpec samples{.name = "samples", .default_value = 10000, .min = 0, .max = 1e12, .integer = true,
+                    .meaning = "sequences drawn"};
+}  // namespace parameters
+}  // namespace
+
 SolveResult RandomSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                 const SolverSettings& settings, Observer* observer) const {
-    const ParamValues& params = settings.params;
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
-    const auto samples = static_cast<std::uint64_t>(param(params, "samples"));
+    const auto samples = static_cast<std::uint64_t>(settings.value(parameters::samples));
     double sum = 0;
     for (std::uint64_t k = 0; k < samples && !tracker.should_stop(); ++k) {
         sum += tracker.evaluate(ops::random_feasible(pb, rng));
@@ -25,6 +31,16 @@ SolveResult RandomSearch::solve(const Problem& pb, const Objective& obj, const S
     }
     if (tracker.evaluations()) tracker.set_final_population({sum / static_cast<double>(tracker.evaluations())});
     return tracker.finish();
+}
+
+SolverInfo random_search_info() {
+    return {.id = "random",
+            .name = "Random search",
+            .description = "independent random feasible sequences: the baseline",
+            .reference = "the control of every comparison",
+            .traits = {.stochastic = true},
+            .params = {parameters::samples},
+            .factory = [] { return std::make_unique<RandomSearch>(); }};
 }
 
 }  // namespace asmplan

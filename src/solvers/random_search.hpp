@@ -6,4 +6,8 @@ public:
     SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverSettings&,
                       Observer*) const override;
 };
+
+// Its registry row: traits, parameters, presets, paper.
+SolverInfo random_search_info();
+
 }  // namespace asmplan

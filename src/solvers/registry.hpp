@@ -1,5 +1,5 @@
-// The registry: one static table of every solver, its traits, parameters, presets and paper.
-// No self-registering statics: adding a solver is one row here (docs/adding-a-solver.md).
+// The registry: the list of every solver's row (SolverInfo), each defined in the solver's own file.
+// No self-registering statics: adding a solver is one line here (docs/adding-a-solver.md).
 #pragma once
 
 #include <functional>
@@ -10,31 +10,6 @@
 #include "solvers/solver.hpp"
 
 namespace asmplan {
-
-struct SolverTraits {
-    bool exact = false;
-    bool proves_optimality = false;
-    bool stochastic = false;
-    bool handles_interference = true;
-    bool thread_safe = true;
-};
-
-struct SolverPreset {
-    std::string name;  // "paper"
-    std::map<std::string, double> values;
-    std::string note;  // where the values come from
-};
-
-struct SolverInfo {
-    std::string id;
-    std::string name;
-    std::string description;
-    std::string reference;
-    SolverTraits traits;
-    std::vector<ParamSpec> params;
-    std::vector<SolverPreset> presets;
-    std::function<std::unique_ptr<Solver>()> factory;
-};
 
 const std::vector<SolverInfo>& solver_registry();
 

@@ -40,7 +40,10 @@ public:
     // Counts `k` evaluations done outside evaluate(): the cost differences of moves a local
     // search computes without evaluating the whole sequence.
     void count_evaluations(std::uint64_t k) { evaluations_ += k; }
-    void next_iteration() { ++iterations_; }
+    void next_iteration() {
+        ++iterations_;
+        if (observer_) report_progress();
+    }
     bool should_stop() const { return stop_.reached(evaluations_, iterations_, best_cost_); }
     double best_cost() const { return best_cost_; }
     const Objective& objective() const { return obj_; }
@@ -71,6 +74,18 @@ public:
     }
 
 private:
+    void report_progress() {
+        const double fraction = stop_.fraction_used(evaluations_, iterations_);
+        if (fraction < 0) {
+            if (iterations_ % 1024 != 0) return;
+        } else {
+            const bool finished = fraction >= 1 && reported_fraction_ < 1;
+            if (fraction < reported_fraction_ + 0.01 && !finished) return;
+            reported_fraction_ = fraction;
+        }
+        observer_->on_progress(Progress{fraction, evaluations_, stop_.elapsed(), best_cost_});
+    }
+
     const Problem& pb_;
     const Objective& obj_;
     // A copy (its clock included), so a tracker built from a temporary condition stays valid.
@@ -80,12 +95,9 @@ private:
     double best_cost_ = std::numeric_limits<double>::infinity();
     std::uint64_t evaluations_ = 0, iterations_ = 0, evaluations_to_best_ = 0;
     double seconds_to_best_ = 0;
+    double reported_fraction_ = -1;
     std::vector<HistoryPoint> history_;
     std::vector<double> final_costs_;
 };
-
-// A parameter the registry resolved; every declared parameter is present.
-inline double param(const ParamValues& p, const std::string& name) { return p.at(name); }
-inline int int_param(const ParamValues& p, const std::string& name) { return static_cast<int>(p.at(name)); }
 
 }  // namespace asmplan

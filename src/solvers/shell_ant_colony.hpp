@@ -8,4 +8,8 @@ public:
 };
 // The relation guidance factor rc of Song et al. 2014 equation 4 for a cell's (l, n).
 double relation_guidance(int l, int n);
+
+// Its registry row: traits, parameters, presets, paper.
+SolverInfo shell_ant_colony_info();
+
 }  // namespace asmplan

@@ -21,18 +21,31 @@
 
 namespace asmplan {
 
+namespace {
+namespace parameters {
+const ParamSpec initial_temperature{.name = "initial_temperature", .default_value = 0, .min = 0, .max = 1e12,
+                    .meaning = "T0; 0: from the objective's scale"};
+const ParamSpec cooling{.name = "cooling", .default_value = 0.9, .min = 0.01, .max = 0.9999,
+                    .meaning = "T <- cooling * T per step"};
+const ParamSpec markov_length{.name = "markov_length", .default_value = 25, .min = 1, .max = 1e9, .integer = true,
+                    .meaning = "moves per temperature"};
+const ParamSpec cooling_steps{.name = "cooling_steps", .default_value = 150, .min = 0, .max = 1e9, .integer = true,
+                    .meaning = "number of temperatures"};
+const ParamSpec& feasible_space = ops::feasible_space;
+}  // namespace parameters
+}  // namespace
+
 SolveResult SimulatedAnnealing::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                       const SolverSettings& settings, Observer* observer) const {
-    const ParamValues& params = settings.params;
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
-    const bool feasible_space = param(params, "feasible_space") != 0;
-    const int chain = int_param(params, "markov_length");
-    const int steps = int_param(params, "cooling_steps");
-    const double cooling = param(params, "cooling");
+    const bool feasible_space = settings.flag(parameters::feasible_space);
+    const int chain = settings.integer(parameters::markov_length);
+    const int steps = settings.integer(parameters::cooling_steps);
+    const double cooling = settings.value(parameters::cooling);
     std::vector<int> current = feasible_space ? ops::random_feasible(pb, rng) : ops::random_permutation(pb.n, rng);
     double cost = tracker.evaluate(current);
-    double temperature = param(params, "initial_temperature");
+    double temperature = settings.value(parameters::initial_temperature);
     if (temperature <= 0) temperature = annealing::adaptive_temperature(pb, tracker, current, cost, rng, 20);
     std::uniform_int_distribution<int> position(0, std::max(0, pb.n - 1));
     for (int s = 0; s < steps && !tracker.should_stop(); ++s) {
@@ -54,6 +67,19 @@ SolveResult SimulatedAnnealing::solve(const Problem& pb, const Objective& obj, c
     }
     tracker.set_final_population({cost});
     return tracker.finish();
+}
+
+SolverInfo simulated_annealing_info() {
+    return {.id = "sa",
+            .name = "Simulated annealing",
+            .description = "Metropolis acceptance of moves under geometric cooling",
+            .reference = "Shan et al. 2006 section 4.4",
+            .traits = {.stochastic = true},
+            .params = {parameters::initial_temperature, parameters::cooling, parameters::markov_length, parameters::cooling_steps, parameters::feasible_space},
+            .presets = {{.name = "paper",
+                  .values = {{parameters::initial_temperature.name, 1000}, {parameters::cooling.name, 0.85}, {parameters::markov_length.name, 500}, {parameters::cooling_steps.name, 150}, {parameters::feasible_space.name, 0}},
+                  .note = "Shan et al. 2006: T0 1000, Markov chain 500, 150 coolings, swap moves; cooling 0.85 assumed (not given)"}},
+            .factory = [] { return std::make_unique<SimulatedAnnealing>(); }};
 }
 
 }  // namespace asmplan

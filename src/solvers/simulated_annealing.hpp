@@ -6,4 +6,8 @@ public:
     SolveResult solve(const Problem&, const Objective&, const StopCondition&, const SolverSettings&,
                       Observer*) const override;
 };
+
+// Its registry row: traits, parameters, presets, paper.
+SolverInfo simulated_annealing_info();
+
 }  // namespace asmplan

@@ -1,5 +1,7 @@
 #include "solvers/solver.hpp"
 
+#include <stdexcept>
+
 namespace asmplan {
 
 std::string_view to_string(Status s) {
@@ -11,6 +13,12 @@ std::string_view to_string(Status s) {
         case Status::Stopped: return "stopped";
     }
     return "unknown";
+}
+
+double SolverSettings::value(const ParamSpec& spec) const {
+    const auto it = params.find(spec.name);
+    if (it == params.end()) throw std::logic_error("solver parameter '" + spec.name + "' was not declared in its row");
+    return it->second;
 }
 
 void finish_result(SolveResult& result, const Problem& problem, const Objective& objective) {

@@ -5,6 +5,7 @@
 // the same result whatever the thread count.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -32,7 +33,8 @@ enum class Status {
 
 std::string_view to_string(Status s);
 
-// Stopping is an object every solver polls. Zero means "no limit".
+// When a run ends: limits a user sets (the command line binds its options to them), polled by
+// every solver against the run's own clock. Zero means "no limit".
 class StopCondition {
 public:
     std::uint64_t max_evaluations = 0;
@@ -45,13 +47,29 @@ public:
     double elapsed() const {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     }
+    // Whether any limit is set; a run without one ends only when its algorithm does.
+    bool limited() const { return max_seconds > 0 || max_evaluations > 0 || max_iterations > 0 || target_cost.has_value(); }
     bool reached(std::uint64_t evaluations, std::uint64_t iterations, double best_cost) const {
-        if (stop_now && stop_now->load(std::memory_order_relaxed)) return true;
-        if (max_evaluations && evaluations >= max_evaluations) return true;
-        if (max_iterations && iterations >= max_iterations) return true;
-        if (target_cost && best_cost <= *target_cost + 1e-12) return true;
-        if (max_seconds > 0 && elapsed() >= max_seconds) return true;
-        return false;
+        return !reason(evaluations, iterations, best_cost).empty();
+    }
+    // Which limit ended the run ("" while none has): the words a result's message uses.
+    std::string_view reason(std::uint64_t evaluations, std::uint64_t iterations, double best_cost) const {
+        if (stop_now && stop_now->load(std::memory_order_relaxed)) return "stop request";
+        if (max_evaluations && evaluations >= max_evaluations) return "evaluation limit";
+        if (max_iterations && iterations >= max_iterations) return "iteration limit";
+        if (target_cost && best_cost <= *target_cost + 1e-12) return "target cost";
+        if (time_is_up()) return "time limit";
+        return "";
+    }
+    bool time_is_up() const { return max_seconds > 0 && elapsed() >= max_seconds; }
+    // How much of the budget is spent, in [0, 1]: the largest share of any limit set; -1 when
+    // no evaluation, iteration or time limit is set.
+    double fraction_used(std::uint64_t evaluations, std::uint64_t iterations) const {
+        double fraction = -1;
+        if (max_evaluations) fraction = std::max(fraction, static_cast<double>(evaluations) / static_cast<double>(max_evaluations));
+        if (max_iterations) fraction = std::max(fraction, static_cast<double>(iterations) / static_cast<double>(max_iterations));
+        if (max_seconds > 0) fraction = std::max(fraction, elapsed() / max_seconds);
+        return fraction < 0 ? -1 : std::min(1.0, fraction);
     }
 
 private:
@@ -103,13 +121,24 @@ struct SolverOptions {
     int max_solutions = 0;                      // exact: how many optimal sequences to list
 };
 
+// Where a run stands, for a progress display; it never changes the run.
+struct Progress {
+    double fraction = -1;  // StopCondition::fraction_used; -1 when the budget is unknown
+    std::uint64_t evaluations = 0;
+    double seconds = 0;
+    double best_cost = 0;
+};
+
+// What a caller hears during a run: every improvement, and progress at least every 1% of the
+// budget (every 1024 iterations when no budget is set). Called from the solving thread.
 class Observer {
 public:
     virtual ~Observer() = default;
     virtual void on_improvement(const HistoryPoint&) {}
-    virtual void on_progress(double /*fraction*/, double /*best_cost*/) {}
+    virtual void on_progress(const Progress&) {}
 };
 
+// A parameter of a solver, declared beside the code that reads it.
 struct ParamSpec {
     std::string name;
     double default_value = 0;
@@ -119,6 +148,12 @@ struct ParamSpec {
     std::string meaning;
 };
 
+// The same parameter with another default (a solver that reuses another's loop).
+inline ParamSpec with_default(ParamSpec spec, double default_value) {
+    spec.default_value = default_value;
+    return spec;
+}
+
 using ParamValues = std::map<std::string, double>;
 
 // What a solver receives: every declared parameter present, in range, from the defaults, the
@@ -127,6 +162,11 @@ struct SolverSettings {
     std::uint64_t seed = 1;
     int max_solutions = 0;
     ParamValues params;
+
+    // The resolved value of a declared parameter; std::logic_error names one the solver did not declare.
+    double value(const ParamSpec& spec) const;
+    int integer(const ParamSpec& spec) const { return static_cast<int>(value(spec)); }
+    bool flag(const ParamSpec& spec) const { return value(spec) != 0; }
 };
 
 class Solver {
@@ -134,6 +174,33 @@ public:
     virtual ~Solver() = default;
     virtual SolveResult solve(const Problem& problem, const Objective& objective, const StopCondition& stop,
                               const SolverSettings& settings, Observer* observer) const = 0;
+};
+
+// What a solver promises, shown to users and relied on by the automatic choices and tests.
+struct SolverTraits {
+    bool exact = false;              // searches the whole space when its budget allows
+    bool proves_optimality = false;  // may return Status::Optimal
+    bool stochastic = false;         // its result depends on the seed
+};
+
+struct SolverPreset {
+    std::string name;  // "paper"
+    std::map<std::string, double> values;
+    std::string note;  // where the values come from
+};
+
+// One solver's row of the registry, defined in the solver's own file. Every solver handles the
+// interference constraints (feasibility is the problem's, not the solver's) and may solve
+// from many threads at once (configuration only in the object): tests/solvers/conformance_test.cpp.
+struct SolverInfo {
+    std::string id;
+    std::string name;
+    std::string description;
+    std::string reference;
+    SolverTraits traits;
+    std::vector<ParamSpec> params{};
+    std::vector<SolverPreset> presets{};  // none: the defaults are the only configuration
+    std::function<std::unique_ptr<Solver>()> factory;
 };
 
 // Fills metrics, cost and value of `result.best`.

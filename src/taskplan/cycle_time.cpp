@@ -58,15 +58,7 @@ double wrap(double a) {
 
 }  // namespace
 
-std::string motion_category(const Motion& m) {
-    if (m.task == "tool-change" || m.task == "mount-tool") return "tool change";
-    if (m.task == "reorient-fixture" || m.task == "reorient-wrist") return "reorientation";
-    if (m.kind == Motion::Kind::Timer || m.task == "fasten" || m.task == "rivet" || m.task == "press") return "fastening";
-    if (m.kind == Motion::Kind::Call && (m.text == std::string(routine::open_fixture) || m.text == std::string(routine::close_fixture)))
-        return "fixture";
-    if (m.kind == Motion::Kind::Call) return "gripper";
-    return "motion";
-}
+std::string motion_category(const Motion& m) { return std::string(to_string(m.category)); }
 
 CycleTime estimate_cycle_time(const MotionProgram& program, const Workcell& cell) {
     CycleTime c;

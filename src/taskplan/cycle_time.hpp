@@ -45,8 +45,7 @@ struct CycleTime {
     std::vector<int> dominant_steps;          // the steps, longest first
 };
 
-// What a motion's time counts as in CycleTime::per_kind: motion, gripper, fixture, tool change,
-// fastening or reorientation.
+// What a motion's time counts as in CycleTime::per_kind: its task type's category (motion.hpp).
 std::string motion_category(const Motion& m);
 
 CycleTime estimate_cycle_time(const MotionProgram& program, const Workcell& cell);

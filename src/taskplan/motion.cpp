@@ -65,9 +65,10 @@ private:
         m.tool = tool_;
         program_.motions.push_back(std::move(m));
     }
-    static Motion motion(Motion::Kind kind) {
+    Motion motion(Motion::Kind kind) const {
         Motion m;
         m.kind = kind;
+        m.category = category_;
         return m;
     }
     void comment(const std::string& text) {
@@ -327,6 +328,7 @@ private:
     MotionProgram program_;
     int step_ = 0;
     std::string task_;
+    TaskCategory category_ = TaskCategory::Motion;
     int task_n_ = 0;
     std::string tool_;  // held since its TOOLPICK
     Pose at_;           // where the held tool's centre point is
@@ -334,44 +336,46 @@ private:
 };
 
 // One row per task type the task-planning rules may emit (rules/task-planning.clp; the test
-// tests/taskplan/task_plan_test.cpp checks the two agree), with the motions it becomes.
+// tests/taskplan/task_plan_test.cpp checks the two agree): what its time counts as, whether it is
+// a counted change, and the motions it becomes.
 struct TaskType {
-    const char* name;
+    TaskTypeInfo info;
     void (Builder::*motions)(const Task&);
 };
 
 const std::vector<TaskType>& task_type_table() {
+    using enum TaskCategory;
     static const std::vector<TaskType> table{
-    {"mount-tool", &Builder::task_mount_tool},
-    {"tool-change", &Builder::task_tool_change},
-    {"reorient-fixture", &Builder::task_reorient_fixture},
-    {"reorient-wrist", &Builder::task_reorient_wrist},
-    {"init", &Builder::task_init},
-    {"move-safe", &Builder::task_move_safe},
-    {"move-above", &Builder::task_move_above},
-    {"open-gripper", &Builder::task_open_gripper},
-    {"approach", &Builder::task_approach},
-    {"close-gripper", &Builder::task_close_gripper},
-    {"lift", &Builder::task_lift},
-    {"move-above-fixture", &Builder::task_move_above_fixture},
-    {"move-to-side", &Builder::task_move_to_side},
-    {"enter-radially", &Builder::task_enter_radially},
-    {"leave-radially", &Builder::task_leave_radially},
-    {"open-fixture", &Builder::task_open_fixture},
-    {"place", &Builder::task_place},
-    {"close-fixture", &Builder::task_close_fixture},
-    {"insert", &Builder::task_insert},
-    {"fasten", &Builder::task_fasten},
-    {"rivet", &Builder::task_rivet},
-    {"press", &Builder::task_press},
-    {"release", &Builder::task_release},
-    {"retreat", &Builder::task_retreat}};
+        {{"mount-tool", ToolChange}, &Builder::task_mount_tool},
+        {{"tool-change", ToolChange, true}, &Builder::task_tool_change},
+        {{"reorient-fixture", Reorientation, true}, &Builder::task_reorient_fixture},
+        {{"reorient-wrist", Reorientation, true}, &Builder::task_reorient_wrist},
+        {{"init", Motion}, &Builder::task_init},
+        {{"move-safe", Motion}, &Builder::task_move_safe},
+        {{"move-above", Motion}, &Builder::task_move_above},
+        {{"open-gripper", Gripper}, &Builder::task_open_gripper},
+        {{"approach", Motion}, &Builder::task_approach},
+        {{"close-gripper", Gripper}, &Builder::task_close_gripper},
+        {{"lift", Motion}, &Builder::task_lift},
+        {{"move-above-fixture", Motion}, &Builder::task_move_above_fixture},
+        {{"move-to-side", Motion}, &Builder::task_move_to_side},
+        {{"enter-radially", Motion}, &Builder::task_enter_radially},
+        {{"leave-radially", Motion}, &Builder::task_leave_radially},
+        {{"open-fixture", Fixture}, &Builder::task_open_fixture},
+        {{"place", Motion}, &Builder::task_place},
+        {{"close-fixture", Fixture}, &Builder::task_close_fixture},
+        {{"insert", Motion}, &Builder::task_insert},
+        {{"fasten", Fastening}, &Builder::task_fasten},
+        {{"rivet", Fastening}, &Builder::task_rivet},
+        {{"press", Fastening}, &Builder::task_press},
+        {{"release", Gripper}, &Builder::task_release},
+        {{"retreat", Motion}, &Builder::task_retreat}};
     return table;
 }
 
 const TaskType* find_task_type(const std::string& name) {
     for (const TaskType& t : task_type_table())
-        if (name == t.name) return &t;
+        if (name == t.info.name) return &t;
     return nullptr;
 }
 
@@ -381,14 +385,43 @@ void Builder::task(const Task& t) {
     task_n_ = t.n;
     const TaskType* type = find_task_type(t.type);
     if (!type) throw ValidationError(fmt::format("task {}: unknown task type '{}' from the task-planning rules", t.n, t.type));
+    category_ = type->info.category;
     (this->*type->motions)(t);
 }
 
 }  // namespace
 
+std::string_view to_string(TaskCategory category) {
+    switch (category) {
+        case TaskCategory::Motion: return "motion";
+        case TaskCategory::Gripper: return "gripper";
+        case TaskCategory::Fixture: return "fixture";
+        case TaskCategory::ToolChange: return "tool change";
+        case TaskCategory::Fastening: return "fastening";
+        case TaskCategory::Reorientation: return "reorientation";
+    }
+    return "motion";
+}
+
+const TaskTypeInfo* find_task_type_info(const std::string& type) {
+    const TaskType* row = find_task_type(type);
+    return row ? &row->info : nullptr;
+}
+
+TaskChanges count_changes(const TaskPlan& plan) {
+    TaskChanges changes;
+    for (const Task& t : plan.tasks) {
+        const TaskTypeInfo* info = find_task_type_info(t.type);
+        if (!info || !info->change) continue;
+        if (info->category == TaskCategory::ToolChange) ++changes.tool_changes;
+        else if (info->category == TaskCategory::Reorientation) ++changes.reorientations;
+    }
+    return changes;
+}
+
 std::vector<std::string> task_types() {
     std::vector<std::string> names;
-    for (const TaskType& t : task_type_table()) names.emplace_back(t.name);
+    for (const TaskType& t : task_type_table()) names.emplace_back(t.info.name);
     return names;
 }
 

@@ -13,11 +13,34 @@
 
 namespace asmplan {
 
+// What a task's time counts as in the cycle time (CycleTime::per_kind): a column of the task type
+// table (motion.cpp), so the cycle time, the Gantt chart and the reports agree.
+enum class TaskCategory { Motion, Gripper, Fixture, ToolChange, Fastening, Reorientation };
+std::string_view to_string(TaskCategory category);
+
+// The columns of a task type besides its motions. `change` marks the tasks that stand for a
+// change the objective counts (a tool change, a reorientation), as opposed to a first mount.
+struct TaskTypeInfo {
+    std::string_view name;
+    TaskCategory category = TaskCategory::Motion;
+    bool change = false;
+};
+
+// The row of a task type; nullptr for a type the table does not have.
+const TaskTypeInfo* find_task_type_info(const std::string& type);
+
+struct TaskChanges {
+    int tool_changes = 0;
+    int reorientations = 0;
+};
+TaskChanges count_changes(const TaskPlan& plan);
+
 struct Motion {
     enum class Kind { Comment, MoveJoint, MoveLinear, Call, Timer, Station };
     Kind kind = Kind::Comment;
     int step = 0;          // the sequence step it belongs to (0: set-up)
     std::string task;      // the task type it comes from
+    TaskCategory category = TaskCategory::Motion;  // that type's
     std::string text;      // comment text, or the called routine
     // MoveJoint / MoveLinear: the pose of the held tool's centre point (taskplan/tool_frames.hpp).
     Pose target;

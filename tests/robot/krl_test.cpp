@@ -99,10 +99,14 @@ TEST(Krl, PointsSpeedsAndRoutinesAsKukaWritesThem) {
     MotionProgram program;
     program.name = "bracket";
     program.motions = {
-        {Motion::Kind::MoveJoint, 1, "move-safe", "", Pose{100, -200, 300.5, 10, 20, 30}, 40, 0, 0, 0, 1, JointAngles{10, -80, 95, 20, 30, 40}, "socket", 0},
-        {Motion::Kind::MoveLinear, 1, "insert", "", Pose{100, -200, 250, 10, 20, 30}, 93, 0, 0, 0, 2, JointAngles{10, -80, 95, -20, 45, -30}, "socket", 0},
-        {Motion::Kind::Call, 1, "fasten", routine::fasten, {}, 0, 0, 0, 0, 3, {}, "socket", 0},
-        {Motion::Kind::Timer, 1, "press", "", {}, 0, 1.25, 0, 0, 4, {}, "socket", 0},
+        {.kind = Motion::Kind::MoveJoint, .step = 1, .task = "move-safe", .target = Pose{100, -200, 300.5, 10, 20, 30},
+         .speed = 40, .task_n = 1, .joints = JointAngles{10, -80, 95, 20, 30, 40}, .tool = "socket"},
+        {.kind = Motion::Kind::MoveLinear, .step = 1, .task = "insert", .target = Pose{100, -200, 250, 10, 20, 30}, .speed = 93,
+         .task_n = 2, .joints = JointAngles{10, -80, 95, -20, 45, -30}, .tool = "socket"},
+        {.kind = Motion::Kind::Call, .step = 1, .task = "fasten", .category = TaskCategory::Fastening, .text = routine::fasten,
+         .task_n = 3, .tool = "socket"},
+        {.kind = Motion::Kind::Timer, .step = 1, .task = "press", .category = TaskCategory::Fastening, .seconds = 1.25, .task_n = 4,
+         .tool = "socket"},
     };
     const std::vector<ProgramFile> files = make_program_writer("krl")->write(program, cell, "2026/12/16 09:00");
     ASSERT_EQ(files.size(), 2u);

@@ -45,7 +45,7 @@ TEST(NarrowSpace, EveryHeuristicReturnsTheOneFeasibleSequenceOfTenParts) {
     ASSERT_TRUE(check.witness.has_value());
     ASSERT_EQ(*check.witness, order);
     for (const auto& info : solver_registry()) {
-        if (!info.traits.handles_interference || info.id == "aco-shell") continue;
+        if (info.id == "aco-shell") continue;
         for (std::uint64_t seed = 1; seed <= (info.id == "aco" ? 20u : 3u); ++seed) {
             SolverOptions o;
             o.seed = seed;
