@@ -5,41 +5,71 @@ option(ASMPLAN_BUILD_TESTS "Build the test suite" ON)
 option(ASMPLAN_BUILD_BENCH "Build the benchmarks" ON)
 option(ASMPLAN_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(ASMPLAN_BUILD_FUZZERS "Build the libFuzzer targets (clang; the asan preset)" OFF)
+# The optional components, each with its dependency (docs/design.md, "Components").
+option(ASMPLAN_WITH_CAD "STEP import: OpenCASCADE, FCL and Eigen (import-cad, STEP products)" ON)
+option(ASMPLAN_WITH_SERVER "asmplan serve: cpp-httplib" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# compile_commands.json, for clang-tidy (scripts/lint.sh) and editors.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# The dependencies, component by component (docs/design.md, "Components").
+# core: the model, feasibility, objectives, solvers, comparisons, files and the store.
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-# cpp-httplib (Debian libcpp-httplib-dev, a compiled library): the server of `asmplan serve`.
-# Its pkg-config file carries the feature macros (OpenSSL, zlib, brotli) the library was built
-# with; the header must see the same ones.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(SQLite3 REQUIRED)
 include(GNUInstallDirs)
-# OpenCASCADE (Debian libocct-*-dev) reads STEP assemblies and meshes them; FCL (libfcl-dev)
-# measures the distance between part meshes; Eigen fits cylinders (src/cad/).
-find_package(OpenCASCADE REQUIRED)
-find_package(fcl REQUIRED)
-find_package(Eigen3 REQUIRED NO_MODULE)
-# Orocos KDL (Debian liborocos-kdl-dev): robot kinematics (src/kinematics/).
-find_package(orocos_kdl REQUIRED)
-set(ASMPLAN_OCCT_LIBRARIES TKXDESTEP TKXCAF TKLCAF TKCAF TKSTEP TKXSBase TKMesh TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
+# rules: the CLIPS engine of tool selection and task planning (Debian libclips-dev).
 find_library(CLIPS_LIBRARY NAMES clips REQUIRED)
 find_path(CLIPS_INCLUDE_DIR clips/clips.h REQUIRED)
+# robot: kinematics from Orocos KDL (Debian liborocos-kdl-dev), whose headers include Eigen;
+# task plans, programs. cad fits cylinders with Eigen too.
+find_package(orocos_kdl REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+# The command line.
+find_package(CLI11 REQUIRED)
+# cad: OpenCASCADE (Debian libocct-*-dev) reads STEP assemblies and meshes them; FCL
+# (libfcl-dev) measures the distance between part meshes.
+if(ASMPLAN_WITH_CAD)
+  find_package(OpenCASCADE REQUIRED)
+  find_package(fcl REQUIRED)
+  set(ASMPLAN_OCCT_LIBRARIES TKXDESTEP TKXCAF TKLCAF TKCAF TKSTEP TKXSBase TKMesh TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
+endif()
+# server: cpp-httplib (Debian libcpp-httplib-dev, a compiled library). Its pkg-config file
+# carries the feature macros (OpenSSL, zlib, brotli) the library was built with; the header
+# must see the same ones.
+if(ASMPLAN_WITH_SERVER)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+endif()
 
-# The library, folder by folder from the ground up; a folder includes only folders listed
-# before it (docs/design.md, "Layers"; checked by tests/architecture/layers.cmake).
-add_library(asmplan_lib STATIC
+# One static library per component, folder by folder from the ground up; a folder includes
+# only folders listed before it (docs/design.md, "Layers"; tests/architecture/layers.cmake).
+function(asmplan_component target)
+  add_library(${target} STATIC ${ARGN})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/asmplan>)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  # GCC 12 reports -Wrestrict false positives inside std::string's operator+ at -O2 and above
+  # (GCC bug 105651, fixed in GCC 13); every other warning stays an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
+endfunction()
+
+asmplan_component(asmplan_core
   src/util/text_table.cpp
   src/util/data_paths.cpp
+  src/util/file.cpp
+  src/util/json_fields.cpp
   src/model/direction.cpp
   src/model/product.cpp
   src/model/validation.cpp
@@ -52,6 +82,16 @@ add_library(asmplan_lib STATIC
   src/constraints/relation_matrix.cpp
   src/constraints/shell.cpp
   src/constraints/subassembly_identification.cpp
+  src/io/csv.cpp
+  src/io/product_json.cpp
+  src/io/result_json.cpp
+  src/io/resource_json.cpp
+  src/io/workcell_json.cpp
+  src/io/references_json.cpp
+  src/io/sop.cpp
+  src/io/sqlite.cpp
+  src/io/product_store.cpp
+  src/io/robot_json.cpp
   src/objective/metrics.cpp
   src/objective/objective.cpp
   src/solvers/solver.cpp
@@ -72,27 +112,42 @@ add_library(asmplan_lib STATIC
   src/solvers/harmony_search.cpp
   src/solvers/iterated_local_search.cpp
   src/solvers/sop_exchange.cpp
-  src/util/file.cpp
-  src/util/json_fields.cpp
-  src/io/csv.cpp
-  src/io/product_json.cpp
-  src/io/result_json.cpp
   src/solvers/result_json.cpp
-  src/io/resource_json.cpp
-  src/io/workcell_json.cpp
-  src/io/references_json.cpp
-  src/io/sop.cpp
-  src/io/sqlite.cpp
-  src/io/product_store.cpp
-  src/io/robot_json.cpp
-  src/cad/step_reader.cpp
-  src/cad/shape_analysis.cpp
-  src/cad/sweep_interference.cpp
-  src/cad/contact.cpp
-  src/cad/cad_import.cpp
-  src/kinematics/kinematics.cpp
+  src/experiments/compare.cpp
+  src/experiments/product_generator.cpp
+)
+target_link_libraries(asmplan_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads SQLite::SQLite3)
+# The knowledge (rules/*.clp) and the bundled data are found at run time: the environment,
+# share/asmplan beside the installed program, or this source tree (src/util/data_paths.hpp).
+target_compile_definitions(asmplan_core PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"
+                                                ASMPLAN_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Without OpenCASCADE the CAD layer keeps its plain data and refuses STEP files, saying why.
+if(ASMPLAN_WITH_CAD)
+  asmplan_component(asmplan_cad
+    src/cad/cad_model.cpp
+    src/cad/step_reader.cpp
+    src/cad/shape_analysis.cpp
+    src/cad/sweep_interference.cpp
+    src/cad/contact.cpp
+    src/cad/cad_import.cpp
+  )
+  target_link_libraries(asmplan_cad PUBLIC asmplan_core PRIVATE ${ASMPLAN_OCCT_LIBRARIES} fcl Eigen3::Eigen)
+  target_include_directories(asmplan_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+else()
+  asmplan_component(asmplan_cad src/cad/cad_model.cpp src/cad/cad_unavailable.cpp)
+  target_link_libraries(asmplan_cad PUBLIC asmplan_core)
+endif()
+
+asmplan_component(asmplan_rules
   src/kbs/clips_engine.cpp
   src/kbs/resource_selection.cpp
+)
+target_link_libraries(asmplan_rules PUBLIC asmplan_core PRIVATE ${CLIPS_LIBRARY} ${CMAKE_DL_LIBS} m)
+target_include_directories(asmplan_rules SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})
+
+asmplan_component(asmplan_robot
+  src/kinematics/kinematics.cpp
   src/taskplan/task_plan.cpp
   src/taskplan/motion.cpp
   src/taskplan/joint_targets.cpp
@@ -109,14 +164,18 @@ add_library(asmplan_lib STATIC
   src/robot/krl_reader.cpp
   src/robot/urscript_reader.cpp
   src/robot/jbi_reader.cpp
+)
+target_link_libraries(asmplan_robot PUBLIC asmplan_rules PRIVATE ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
+target_include_directories(asmplan_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+
+# The planning library, the one door of the faces: asmplan::asmplan.
+asmplan_component(asmplan_lib
   src/report/graphviz.cpp
   src/report/precedence_graph.cpp
   src/report/svg_chart.cpp
   src/report/charts.cpp
   src/report/assembly_view.cpp
   src/report/html_report.cpp
-  src/experiments/compare.cpp
-  src/experiments/product_generator.cpp
   src/planning/defaults.cpp
   src/planning/sources.cpp
   src/planning/planner.cpp
@@ -127,26 +186,23 @@ add_library(asmplan_lib STATIC
   src/planning/product_views.cpp
   src/planning/listings.cpp
   src/planning/report.cpp
-  src/server/server.cpp
 )
+target_link_libraries(asmplan_lib PUBLIC asmplan_core asmplan_cad asmplan_rules asmplan_robot)
 add_library(asmplan::asmplan ALIAS asmplan_lib)
-set_target_properties(asmplan_lib PROPERTIES OUTPUT_NAME asmplan POSITION_INDEPENDENT_CODE ON EXPORT_NAME asmplan)
-target_include_directories(asmplan_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/asmplan>)
-target_compile_features(asmplan_lib PUBLIC cxx_std_20)
-target_compile_options(asmplan_lib PRIVATE -Wall -Wextra -Wpedantic -Werror)
-# GCC 12 reports -Wrestrict false positives inside std::string's operator+ at -O2 and above
-# (GCC bug 105651, fixed in GCC 13); every other warning stays an error.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(asmplan_lib PRIVATE -Wno-restrict)
+set_target_properties(asmplan_lib PROPERTIES OUTPUT_NAME asmplan EXPORT_NAME asmplan)
+set_target_properties(asmplan_core PROPERTIES OUTPUT_NAME asmplan_core EXPORT_NAME core)
+set_target_properties(asmplan_cad PROPERTIES OUTPUT_NAME asmplan_cad EXPORT_NAME cad)
+set_target_properties(asmplan_rules PROPERTIES OUTPUT_NAME asmplan_rules EXPORT_NAME rules)
+set_target_properties(asmplan_robot PROPERTIES OUTPUT_NAME asmplan_robot EXPORT_NAME robot)
+add_library(asmplan::core ALIAS asmplan_core)
+
+if(ASMPLAN_WITH_SERVER)
+  asmplan_component(asmplan_server
+    src/server/server.cpp
+  )
+  target_link_libraries(asmplan_server PUBLIC asmplan_lib PRIVATE PkgConfig::HTTPLIB)
+  set_target_properties(asmplan_server PROPERTIES OUTPUT_NAME asmplan_server EXPORT_NAME server)
 endif()
-target_link_libraries(asmplan_lib PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads SQLite::SQLite3
-                                  PRIVATE ${CLIPS_LIBRARY} PkgConfig::HTTPLIB ${ASMPLAN_OCCT_LIBRARIES} fcl Eigen3::Eigen ${orocos_kdl_LIBRARIES} ${CMAKE_DL_LIBS} m)
-target_include_directories(asmplan_lib SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR} ${OpenCASCADE_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS})
-# The knowledge (rules/*.clp) and the bundled data are found at run time: the environment,
-# share/asmplan beside the installed program, or this source tree (src/util/data_paths.hpp).
-target_compile_definitions(asmplan_lib PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"
-                                               ASMPLAN_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The command line on top of the library: each src/cli/*_commands.cpp registers its subcommands.
 add_library(asmplan_cli STATIC
@@ -157,11 +213,11 @@ add_library(asmplan_cli STATIC
   src/cli/db_commands.cpp
   src/cli/robot_commands.cpp
   src/cli/shell_commands.cpp
-  src/cli/serve_commands.cpp
+  $<IF:$<BOOL:${ASMPLAN_WITH_SERVER}>,src/cli/serve_commands.cpp,src/cli/serve_unavailable.cpp>
   src/cli/cli.cpp
   src/cli/cli_docs.cpp
 )
-target_link_libraries(asmplan_cli PUBLIC asmplan_lib CLI11::CLI11)
+target_link_libraries(asmplan_cli PUBLIC asmplan_lib CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:asmplan_server>)
 target_compile_options(asmplan_cli PRIVATE -Wall -Wextra -Wpedantic -Werror)
 # CLI11 and nlohmann/json are header-only and every command file includes them: parsed once for
 # the target, not once per file (the build CI does twice, Release and ASan, takes minutes less).
@@ -218,9 +274,16 @@ include(CMakePackageConfigHelpers)
 set(ASMPLAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/asmplan)
 set(ASMPLAN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/asmplan)
 install(TARGETS asmplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS asmplan_lib EXPORT asmplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/asmplan FILES_MATCHING PATTERN "*.hpp"
-        PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE)
+install(TARGETS asmplan_core asmplan_cad asmplan_rules asmplan_robot asmplan_lib EXPORT asmplanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The public API is planning/, model/, solvers/ and util/ (documented with ///; docs/api.md). The
+# headers they include are installed with them, so an installed header always compiles.
+include(cmake/public_headers.cmake)
+asmplan_public_headers(ASMPLAN_PUBLIC_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/src planning model solvers util)
+foreach(header ${ASMPLAN_PUBLIC_HEADERS})
+  get_filename_component(folder ${header} DIRECTORY)
+  install(FILES src/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/asmplan/${folder})
+endforeach()
 install(EXPORT asmplanTargets NAMESPACE asmplan:: DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/asmplanConfig.cmake.in ${CMAKE_BINARY_DIR}/asmplanConfig.cmake
                               INSTALL_DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR} PATH_VARS ASMPLAN_INSTALL_DATADIR)

@@ -1,17 +1,26 @@
 # The two set-up commands of the README: `make demo` and `make test`.
-# `make test` is what CI runs: the suite, the suite again under ASan + UBSan (clang), and every
-# fuzz target for FUZZ_SECONDS each. `make check` is the quick everyday run (the suite alone).
+# `make test` is what CI runs: the suite; the API reference (Doxygen, warnings fail it); the
+# layout and clang-tidy checks of what changed since .ci/lint-base; the
+# build without the optional components (no OpenCASCADE, FCL or cpp-httplib to be found) and
+# its suite; the suite again under ASan + UBSan (clang); and every fuzz target for
+# FUZZ_SECONDS each. `make check` is the quick everyday run (the suite alone).
 BUILD ?= build
 JOBS ?= 2
 FUZZ_SECONDS ?= 20
 
-.PHONY: deps build demo check test asan fuzz bench clean
+.PHONY: deps build demo check api lint minimal test asan fuzz bench clean
+
+# ccache, when installed (scripts/install-deps.sh installs it): the build without the optional
+# components compiles the same files with the same flags, and reuses the full build's objects.
+CCACHE := $(shell command -v ccache 2>/dev/null)
+LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
+export CCACHE_SLOPPINESS := pch_defines,time_macros,include_file_mtime,include_file_ctime
 
 deps:
 	@bash scripts/install-deps.sh
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER)
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
@@ -20,16 +29,35 @@ demo: build
 check: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The API reference of the installed headers (docs/api.md); any Doxygen warning fails it.
+api: deps
+	mkdir -p $(BUILD)/api
+	ASMPLAN_API_DIR=$(BUILD)/api doxygen docs/Doxyfile
+
+# clang-format and clang-tidy on what changed since .ci/lint-base (scripts/lint.sh).
+lint: build
+	bash scripts/lint.sh $(BUILD)
+
+# core, rules and robot only: the CAD kernel and FCL are hidden from find_package and pkg-config
+# finds nothing (no cpp-httplib), so the configure shows the build needs none of them. (Eigen
+# stays: Orocos KDL's headers include it.)
+minimal: build
+	PKG_CONFIG_LIBDIR=/nonexistent cmake -S . -B build-minimal -DCMAKE_BUILD_TYPE=Release -DASMPLAN_WITH_CAD=OFF \
+	  -DASMPLAN_WITH_SERVER=OFF -DASMPLAN_BUILD_BENCH=OFF -DCMAKE_DISABLE_FIND_PACKAGE_OpenCASCADE=ON \
+	  -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON $(LAUNCHER)
+	cmake --build build-minimal -j $(JOBS)
+	cd build-minimal && ctest --output-on-failure -j $(JOBS)
+
 asan: deps
 	cmake --workflow --preset asan
 
 fuzz: asan
 	bash scripts/fuzz.sh build-asan $(FUZZ_SECONDS)
 
-test: check fuzz
+test: check api lint minimal fuzz
 
 bench: build
 	$(BUILD)/bench/asmplan_bench
 
 clean:
-	rm -rf $(BUILD) build-asan
+	rm -rf $(BUILD) build-asan build-minimal

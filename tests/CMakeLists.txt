@@ -34,21 +34,32 @@ add_executable(asmplan_tests
   robot/krl_test.cpp
   robot/checker_limits_test.cpp
   robot/controller_truth_test.cpp
-  server/serve_test.cpp
-  cad/cad_import_test.cpp
   kinematics/kinematics_test.cpp
   taskplan/joint_targets_test.cpp
   taskplan/mounting_test.cpp
 )
-target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtest_main PkgConfig::HTTPLIB
-                                            TKPrim TKBO ${ASMPLAN_OCCT_LIBRARIES})
-# The CAD tests build their assemblies with OpenCASCADE (tests/support/step_builder.hpp).
-target_include_directories(asmplan_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtest_main)
+# The optional components' own tests: the CAD tests build their assemblies with OpenCASCADE
+# (tests/support/step_builder.hpp), the server's talk HTTP to it. A build without them runs
+# the rest, and the tests that meet a STEP file or `serve` check the refusal instead.
+if(ASMPLAN_WITH_CAD)
+  target_sources(asmplan_tests PRIVATE cad/cad_import_test.cpp)
+  target_link_libraries(asmplan_tests PRIVATE TKPrim TKBO ${ASMPLAN_OCCT_LIBRARIES})
+  target_include_directories(asmplan_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+endif()
+if(ASMPLAN_WITH_SERVER)
+  target_sources(asmplan_tests PRIVATE server/serve_test.cpp)
+  target_link_libraries(asmplan_tests PRIVATE PkgConfig::HTTPLIB)
+endif()
 # The public benchmark files (TSPLIB SOP instances) are not part of the project: tests read them
 # from the shared folder beside the clone and skip, saying so, where it is absent.
 set(ASMPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared benchmark folder (sop/)")
-target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  ASMPLAN_SHARED_DIR="${ASMPLAN_SHARED_DIR}")
+target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_SHARED_DIR="${ASMPLAN_SHARED_DIR}")
+# The build directory reaches the tests through one written file, so the test objects do not
+# depend on where the tree is built (tests/support/binary_dir.hpp).
+configure_file(support/binary_dir.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/binary_dir.cpp @ONLY)
+target_sources(asmplan_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/binary_dir.cpp)
+target_include_directories(asmplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 add_dependencies(asmplan_tests bundled_db asmplan)
 # A test that hangs (a server that never stops, a browser that never returns) fails rather
 # than stalls the run.
@@ -70,6 +81,11 @@ add_test(NAME Architecture.CheckRefusesAFaceAroundThePlanningLayer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers.cmake)
 set_tests_properties(Architecture.CheckRefusesAFaceAroundThePlanningLayer PROPERTIES
                      PASS_REGULAR_EXPRESSION "cli is a face: it includes only planning/ and util/")
+
+# The components (docs/design.md, "Components") are the ones the build links.
+add_test(NAME Architecture.ComponentsMatchTheDesign
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/components-graph
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/components.cmake)
 
 # The Python module (docs/python.md), against the papers' optima, the CLI and brute force.
 if(TARGET asmplan_python)

@@ -17,21 +17,7 @@
 
 namespace asmplan {
 
-std::string_view to_string(SubassemblyLevel level) {
-    switch (level) {
-        case SubassemblyLevel::Top: return "top";
-        case SubassemblyLevel::Lowest: return "lowest";
-        case SubassemblyLevel::None: return "none";
-    }
-    return "top";
-}
-
-std::optional<SubassemblyLevel> parse_subassembly_level(std::string_view text) {
-    if (text == "top") return SubassemblyLevel::Top;
-    if (text == "lowest") return SubassemblyLevel::Lowest;
-    if (text == "none") return SubassemblyLevel::None;
-    return std::nullopt;
-}
+bool cad_support_built() { return true; }
 
 namespace {
 

@@ -44,6 +44,10 @@ struct CadImport {
     double read_seconds = 0, sweep_seconds = 0, contact_seconds = 0;
 };
 
+// Whether this build reads STEP files (cmake -DASMPLAN_WITH_CAD=ON, the default). Without
+// it, import_cad and read_step_file throw UsageError saying so (cad/cad_unavailable.cpp).
+bool cad_support_built();
+
 // Throws what read_step_file throws, and UsageError for a bad option (an unknown base part,
 // a non-positive tolerance or density).
 CadImport import_cad(const std::string& path, const CadImportOptions& options = {});

@@ -55,30 +55,6 @@
 
 namespace asmplan {
 
-void Box3::add(const Vec3& p) {
-    if (empty) {
-        min = max = p;
-        empty = false;
-        return;
-    }
-    for (int a = 0; a < 3; ++a) {
-        min[a] = std::min(min[a], p[a]);
-        max[a] = std::max(max[a], p[a]);
-    }
-}
-
-Box3 TriangleMesh::bounds() const {
-    Box3 b;
-    for (const Vec3& v : vertices) b.add(v);
-    return b;
-}
-
-bool is_step_path(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext == ".step" || ext == ".stp";
-}
-
 namespace {
 
 std::string label_name(const TDF_Label& label) {
@@ -89,7 +65,7 @@ std::string label_name(const TDF_Label& label) {
 }
 
 // Names go into product files, robot program comments and HTML: keep printable ASCII only.
-std::string clean_name(std::string s) {
+std::string clean_name(const std::string& s) {
     std::string out;
     for (char c : s) out += (static_cast<unsigned char>(c) >= 32 && static_cast<unsigned char>(c) < 127) ? c : '_';
     while (!out.empty() && out.back() == ' ') out.pop_back();

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/common.hpp"
+#include "planning/cad_import.hpp"
 #include "util/file.hpp"
 #include "util/json_fields.hpp"
 #include "util/errors.hpp"
@@ -16,7 +17,12 @@ namespace asmplan {
 using namespace cli;
 
 std::string version_text() {
-    return fmt::format("asmplan {}\nrules: {}\ndata: {}\n", ASMPLAN_VERSION, default_rules_dir(), default_data_dir());
+    // The optional components this build has (cmake -DASMPLAN_WITH_CAD, -DASMPLAN_WITH_SERVER).
+    std::string components = "core, rules, robot";
+    if (cad_import_available()) components += ", cad";
+    if (server_built()) components += ", server";
+    return fmt::format("asmplan {}\ncomponents: {}\nrules: {}\ndata: {}\n", ASMPLAN_VERSION, components, default_rules_dir(),
+                       default_data_dir());
 }
 
 void build_cli(CLI::App& app, CommandTable& table, Context& context) {

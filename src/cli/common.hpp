@@ -110,5 +110,8 @@ void add_db_command(CLI::App& app, CommandTable& table, Context& context);      
 void add_algorithms_command(CLI::App& app, CommandTable& table, Context& context);   // solve_commands.cpp
 void add_objectives_command(CLI::App& app, CommandTable& table, Context& context);   // solve_commands.cpp
 void add_serve_command(CLI::App& app, CommandTable& table, Context& context);        // serve_commands.cpp
+// Whether this build has the HTTP server (serve_commands.cpp, or serve_unavailable.cpp when
+// cmake -DASMPLAN_WITH_SERVER=OFF).
+bool server_built();
 
 }  // namespace asmplan::cli

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <mutex>
 #include <ostream>
@@ -27,7 +28,7 @@ public:
             out_ << fmt::format("\r{}  best {}", best_label_, best) << std::flush;
         } else {
             const int width = 30;
-            const int filled = static_cast<int>(std::min(1.0, fraction) * width + 0.5);
+            const int filled = static_cast<int>(std::lround(std::min(1.0, fraction) * width));
             out_ << fmt::format("\r[{}{}] {:3.0f}%  best {}", std::string(static_cast<std::size_t>(filled), '#'),
                                 std::string(static_cast<std::size_t>(width - filled), '.'), 100 * fraction, best)
                  << std::flush;

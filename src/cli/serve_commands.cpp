@@ -8,6 +8,8 @@
 
 namespace asmplan::cli {
 
+bool server_built() { return true; }
+
 void add_serve_command(CLI::App& app, CommandTable& table, Context& context) {
     auto a = std::make_shared<ServeOptions>();
     auto* cmd = app.add_subcommand("serve", "Plan in a web browser: pick a product of a database, run a solve, compare saved plans");

@@ -42,7 +42,7 @@ struct SolveArgs {
 struct CompareArgs {
     ProductSource source;
     CompareRequest request;
-    std::string algos = "cs,ihs,ga", sweep;
+    std::string sweep;
     bool json = false, history = false;
 };
 
@@ -107,10 +107,6 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool sho
     const CheckedProduct loaded = load(a.source);
     const Problem& pb = loaded.problem;
     CompareRequest request = a.request;
-    CompareConfig& config = request.config;
-    std::stringstream list(a.algos);
-    std::string id;
-    while (std::getline(list, id, ',')) config.algorithms.push_back(id);
     ProgressBar bar(err, show_progress && !a.json);
     request.progress = [&](int done, int total, double best) {
         bar.update(static_cast<double>(done) / total, fmt::format("{:.6g} ({}/{} runs)", best, done, total));
@@ -196,7 +192,7 @@ void add_compare_command(CLI::App& app, CommandTable& table, Context& context) {
     auto* cmd = app.add_subcommand("compare", "Run several algorithms many times: the table of Mishra and Deb 2017 Table 2");
     add_product_options(cmd, a->source);
     CompareConfig& c = a->request.config;
-    cmd->add_option("--algos", a->algos, "comma-separated algorithm ids")->capture_default_str();
+    cmd->add_option("--algos", c.algorithms, "comma-separated algorithm ids; " + describe_compare_algorithms())->delimiter(',');
     cmd->add_option("--objective,-o", a->request.objective, "objective spec NAME[:key=value,...]; " + describe_auto_objective())
         ->capture_default_str();
     cmd->add_option("--runs", c.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));

@@ -18,17 +18,17 @@ inline constexpr std::array<Direction, direction_count> all_directions{
     Direction::PlusX, Direction::MinusX, Direction::PlusY,
     Direction::MinusY, Direction::PlusZ, Direction::MinusZ};
 
-// Canonical label: "+x", "-x", "+y", "-y", "+z", "-z".
+/// Canonical label: "+x", "-x", "+y", "-y", "+z", "-z".
 std::string_view to_string(Direction d);
 
-// Accepts the canonical labels and the papers' spellings ("X+", "z-"), case-insensitive.
+/// Accepts the canonical labels and the papers' spellings ("X+", "z-"), case-insensitive.
 std::optional<Direction> parse_direction(std::string_view text);
 
 inline std::uint8_t direction_bit(Direction d) {
     return static_cast<std::uint8_t>(1u << static_cast<unsigned>(d));
 }
 
-// Lowest direction in a non-empty mask.
+/// Lowest direction in a non-empty mask.
 Direction first_direction(std::uint8_t mask);
 
 }  // namespace asmplan

@@ -16,9 +16,9 @@ inline constexpr int robot_axes = 6;
 
 struct RobotJoint {
     std::string name;
-    std::array<double, 3> origin_xyz{0, 0, 0};  // mm
-    std::array<double, 3> origin_rpy{0, 0, 0};  // degrees, fixed axes x, y, z (URDF's roll, pitch, yaw)
-    std::array<double, 3> axis{0, 0, 1};        // unit
+    std::array<double, 3> origin_xyz{0, 0, 0};  ///< mm
+    std::array<double, 3> origin_rpy{0, 0, 0};  ///< degrees, fixed axes x, y, z (URDF's roll, pitch, yaw)
+    std::array<double, 3> axis{0, 0, 1};        ///< unit
     double lower_deg = -180, upper_deg = 180;
     double max_speed_deg_s = 180;
     double max_accel_deg_s2 = 360;
@@ -26,7 +26,7 @@ struct RobotJoint {
 
 struct ReferencePose {
     std::array<double, robot_axes> joints_deg{};
-    std::array<double, 3> flange_xyz{0, 0, 0};  // mm
+    std::array<double, 3> flange_xyz{0, 0, 0};  ///< mm
     std::string from;
 };
 

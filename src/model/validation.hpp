@@ -13,7 +13,7 @@ namespace asmplan {
 struct ValidationIssue {
     enum class Severity { Error, Warning };
     Severity severity = Severity::Error;
-    std::string field;  // JSON path, e.g. "parts[3].directions[0]" or "precedence[2][2]"
+    std::string field;  ///< JSON path, e.g. "parts[3].directions[0]" or "precedence[2][2]"
     std::string message;
 };
 
@@ -23,16 +23,16 @@ struct ValidationReport {
     bool ok() const;
     void error(std::string field, std::string message);
     void warning(std::string field, std::string message);
-    // One line per issue: "FILE: FIELD: MESSAGE".
+    /// One line per issue: "FILE: FIELD: MESSAGE".
     std::string format(const std::string& source) const;
 };
 
 ValidationReport validate(const Product& product);
 
-// Throws ValidationError listing every error when the product is not valid.
+/// Throws ValidationError listing every error when the product is not valid.
 void require_valid(const Product& product);
 
-// A cycle in the precedence relation as 1-based part ids, first == last; empty if acyclic.
+/// A cycle in the precedence relation as 1-based part ids, first == last; empty if acyclic.
 std::vector<int> find_precedence_cycle(const IntMatrix& precedence);
 
 }  // namespace asmplan

@@ -48,7 +48,6 @@ struct Metrics {
 // `sequence` holds 0-based part indices and must be a permutation of 0..n-1.
 Metrics evaluate(const Problem& problem, const std::vector<int>& sequence, bool with_steps = false);
 
-
 // The greedy run rule shared by the evaluator and the exact solver: given the running
 // intersection `current` (0 at the start) and the next step's candidates, returns the new
 // intersection and whether a change happened.

@@ -16,20 +16,24 @@ namespace asmplan {
 struct CadImportRequest {
     std::string path;
     CadImportOptions options;
-    std::vector<std::string> directions;  // "+x" ...; empty: the options' (all six)
+    std::vector<std::string> directions;  ///< "+x" ...; empty: the options' (all six)
     std::string subassemblies = "top";    // top, lowest or none: which level of the product tree
 };
 
 struct CadImportOutcome {
     std::string file;
-    Product product;  // valid (require_valid)
+    Product product;  ///< valid (require_valid)
     std::size_t fastening_precedences = 0;
     double read_seconds = 0, sweep_seconds = 0, contact_seconds = 0;
 };
 
-// Throws RequestError naming `directions`, `subassemblies`, `tolerance`, `density` or `base`
-// for a bad option, and the STEP reader's errors for a bad file.
+/// Throws RequestError naming `directions`, `subassemblies`, `tolerance`, `density` or `base`
+/// for a bad option, and the STEP reader's errors for a bad file.
 CadImportOutcome import_cad_product(const CadImportRequest& request);
 nlohmann::json to_json(const CadImportOutcome& outcome);
+
+/// Whether this build reads STEP files (cmake -DASMPLAN_WITH_CAD, on by default); without it a
+/// STEP path is refused with a UsageError that says so.
+inline bool cad_import_available() { return cad_support_built(); }
 
 }  // namespace asmplan

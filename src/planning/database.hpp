@@ -15,14 +15,14 @@
 
 namespace asmplan {
 
-// A new empty database; refuses a path that exists.
+/// A new empty database; refuses a path that exists.
 void create_database(const std::string& path);
 
-// The product file (JSON, .sop or STEP, planning/sources.hpp) checked feasible and stored.
+/// The product file (JSON, .sop or STEP, planning/sources.hpp) checked feasible and stored.
 Product import_product_file(const std::string& db, const std::string& path, const ImportOptions& options);
-// The workcell file stored as the product's layout; returns the cell.
+/// The workcell file stored as the product's layout; returns the cell.
 Workcell import_workcell_file(const std::string& db, const std::string& product, const std::string& path);
-// The catalogue file's resources stored; returns how many.
+/// The catalogue file's resources stored; returns how many.
 std::size_t import_resources_file(const std::string& db, const std::string& path, bool replace);
 
 bool has_product(const std::string& db, const std::string& name);
@@ -35,14 +35,14 @@ std::vector<SavedPlan> list_plans(const std::string& db, const std::string& prod
 nlohmann::json to_json(const SavedPlan& plan);
 nlohmann::json to_json(const std::vector<SavedPlan>& plans);
 
-// Stores a plan; returns its id.
+/// Stores a plan; returns its id.
 std::int64_t save_plan(const std::string& db, const SavedPlan& plan);
 
-// A finished plan as the database keeps it: the solve with `options`, the dialect, the cycle
-// time and the main program file.
+/// A finished plan as the database keeps it: the solve with `options`, the dialect, the cycle
+/// time and the main program file.
 SavedPlan saved_plan(const std::string& product, const PlanResult& plan, nlohmann::json options);
 
-// The tools the rules chose, stored for the product with the resources they name.
+/// The tools the rules chose, stored for the product with the resources they name.
 void store_selected_tools(const std::string& db, const std::string& product, const ToolSelection& chosen,
                           const ResourceCatalogue& catalogue);
 

@@ -1,6 +1,7 @@
 #include "planning/defaults.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "io/sop.hpp"
 #include "kbs/resource_selection.hpp"
@@ -45,6 +46,10 @@ std::string describe_mu() { return fmt::format("friction coefficient of the grip
 std::string describe_default_dialect() {
     return "inform (Yaskawa), urscript (Universal Robots) or krl (KUKA); default: the one the cell's arm speaks "
            "(inform for a cell without an arm)";
+}
+
+std::string describe_compare_algorithms() {
+    return fmt::format("default {} (Mishra and Deb 2017 Table 2)", fmt::join(compare_default_algorithms, ","));
 }
 
 std::string describe_serve_seconds(double max_seconds) {

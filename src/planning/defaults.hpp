@@ -4,17 +4,19 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "constraints/problem.hpp"
+#include "experiments/compare.hpp"
 #include "solvers/solver.hpp"
 
 namespace asmplan {
 
 // --- the algorithm ---------------------------------------------------------------------------
 
-// "auto" is the exact DP up to `auto_exact_parts` parts (it proves them in well under a second
-// and counts the optimal sequences), and the iterated local search beyond, for
-// `auto_heuristic_seconds` when the request sets no limit of its own.
+/// "auto" is the exact DP up to `auto_exact_parts` parts (it proves them in well under a second
+/// and counts the optimal sequences), and the iterated local search beyond, for
+/// `auto_heuristic_seconds` when the request sets no limit of its own.
 inline constexpr int auto_exact_parts = 20;
 inline constexpr double auto_heuristic_seconds = 10;
 inline constexpr const char* auto_heuristic = "ils";
@@ -22,33 +24,44 @@ inline constexpr const char* auto_heuristic = "ils";
 struct AlgorithmChoice {
     std::string algorithm;
     StopCondition stop;
-    std::string note;  // what "auto" chose and why; empty for an explicit algorithm
+    std::string note;  ///< what "auto" chose and why; empty for an explicit algorithm
 };
 AlgorithmChoice resolve_algorithm(const std::string& id, const Problem& problem, const StopCondition& stop);
 std::string describe_auto_algorithm();
 
+/// The algorithms `compare` runs when the request names none: the three of Mishra and Deb 2017
+/// Table 2 (cuckoo search, improved harmony search, the genetic algorithm).
+inline const std::vector<std::string> compare_default_algorithms{"cs", "ihs", "ga"};
+std::string describe_compare_algorithms();
+/// A comparison's configuration before the request says anything: those algorithms, 30 runs.
+inline CompareConfig default_compare_config() {
+    CompareConfig config;
+    config.algorithms = compare_default_algorithms;
+    return config;
+}
+
 // --- the objective ---------------------------------------------------------------------------
 
-// "auto" is the TSPLIB path cost for a sequential ordering instance, `song` (Song et al. 2014
-// eq. 5) for an enclosed-shell product and `lakshman` (Lakshman and Yatindra 2017) otherwise.
+/// "auto" is the TSPLIB path cost for a sequential ordering instance, `song` (Song et al. 2014
+/// eq. 5) for an enclosed-shell product and `lakshman` (Lakshman and Yatindra 2017) otherwise.
 std::string resolve_objective_spec(const std::string& spec, const Problem& problem);
 std::string describe_auto_objective();
 
 // --- tool selection --------------------------------------------------------------------------
 
-// The friction coefficient of the grip-force rule m g / (2 mu) (Lakshman and Yatindra 2017),
-// which the rules use when the request gives none.
+/// The friction coefficient of the grip-force rule m g / (2 mu) (Lakshman and Yatindra 2017),
+/// which the rules use when the request gives none.
 double default_mu();
 std::string describe_mu();
 
 // --- the robot program -----------------------------------------------------------------------
 
-// The dialect when the request names none (robot/program_writer.hpp's program_dialect_for).
+/// The dialect when the request names none (robot/program_writer.hpp's program_dialect_for).
 std::string describe_default_dialect();
 
 // --- the server ------------------------------------------------------------------------------
 
-// The search time of a server job that asks for none, and the most one may ask for.
+/// The search time of a server job that asks for none, and the most one may ask for.
 inline constexpr double serve_default_seconds = 2;
 inline constexpr double serve_max_seconds = 60;
 inline constexpr int serve_max_jobs = 2;

@@ -14,14 +14,14 @@
 namespace asmplan {
 
 const std::vector<SolverInfo>& algorithms();
-// Throws UsageError naming the known ids.
+/// Throws UsageError naming the known ids.
 const SolverInfo& find_algorithm(const std::string& id);
-// The JSON of `algorithms --json` and `objectives --json` (docs/json-output.md).
+/// The JSON of `algorithms --json` and `objectives --json` (docs/json-output.md).
 nlohmann::json algorithms_to_json();
 nlohmann::json objectives_to_json();
 
-// The bundled references (docs/references.md) whose "Author Year" a text cites, in full, one
-// "[key] citation" line each: a user has the citation, not our copies of the papers.
+/// The bundled references (docs/references.md) whose "Author Year" a text cites, in full, one
+/// "[key] citation" line each: a user has the citation, not our copies of the papers.
 std::vector<std::string> cited_references(const std::string& text);
 
 }  // namespace asmplan

@@ -154,6 +154,12 @@ std::map<std::string, std::string> parse_params(const std::vector<std::string>& 
 
 namespace {
 
+// "cs,,ga" names two algorithms; "" names none.
+CompareRequest without_blank_ids(CompareRequest request) {
+    std::erase_if(request.config.algorithms, [](const std::string& id) { return id.empty(); });
+    return request;
+}
+
 Objective compared_objective(const Problem& problem, const CompareRequest& request) {
     for (const auto& id : request.config.algorithms) find_solver(id);
     if (request.config.algorithms.empty()) throw RequestError("algorithms", "no algorithm given");
@@ -162,7 +168,8 @@ Objective compared_objective(const Problem& problem, const CompareRequest& reque
 
 }  // namespace
 
-CompareOutcome compare(const Problem& problem, const CompareRequest& request) {
+CompareOutcome compare(const Problem& problem, const CompareRequest& given) {
+    const CompareRequest request = without_blank_ids(given);
     CompareOutcome out{compared_objective(problem, request), {}};
     out.report = run_comparison(problem, out.objective, request.config, request.progress);
     return out;
@@ -172,7 +179,8 @@ nlohmann::json to_json(const Problem& problem, const CompareOutcome& outcome, bo
     return comparison_to_json(problem, outcome.report, history);
 }
 
-SweepOutcome sweep(const Problem& problem, const CompareRequest& request, const std::string& spec) {
+SweepOutcome sweep(const Problem& problem, const CompareRequest& given, const std::string& spec) {
+    const CompareRequest request = without_blank_ids(given);
     SweepOutcome out{compared_objective(problem, request), {}};
     out.rows = run_sweep(problem, out.objective, request.config, spec, request.progress);
     return out;

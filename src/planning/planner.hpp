@@ -37,34 +37,34 @@
 
 namespace asmplan {
 
-// No plan can be made (exit code 1): a part that no resource fits, no feasible sequence found.
+/// No plan can be made (exit code 1): a part that no resource fits, no feasible sequence found.
 struct NoPlan : std::runtime_error {
     using std::runtime_error::runtime_error;
-    // A message naming request fields, which each face spells its own way (util/errors.hpp).
+    /// A message naming request fields, which each face spells its own way (util/errors.hpp).
     explicit NoPlan(FieldMessage m) : std::runtime_error(m.render()), message(std::move(m)) {}
     FieldMessage message;
 };
 
-// The search ended without a feasible sequence.
+/// The search ended without a feasible sequence.
 struct NoFeasibleSequence : NoPlan {
     using NoPlan::NoPlan;
 };
 
 // --- check ---------------------------------------------------------------------------------
 
-// A product compiled and shown to have a feasible sequence.
+/// A product compiled and shown to have a feasible sequence.
 struct CheckedProduct {
     Product product;
     Problem problem;
-    std::vector<int> witness;  // a feasible sequence, 0-based
+    std::vector<int> witness;  ///< a feasible sequence, 0-based
 };
 
-// Compiles the product and decides whether a feasible sequence exists (exactly, by greedy
-// disassembly); none is NoFeasibleSequence naming the parts that block each other.
+/// Compiles the product and decides whether a feasible sequence exists (exactly, by greedy
+/// disassembly); none is NoFeasibleSequence naming the parts that block each other.
 CheckedProduct check_product(Product product);
 
-// What `check` tells a user about a product: every validation issue (the model's rules and
-// the attribute values resource selection would refuse) and whether a feasible sequence exists.
+/// What `check` tells a user about a product: every validation issue (the model's rules and
+/// the attribute values resource selection would refuse) and whether a feasible sequence exists.
 struct CheckReport {
     std::string file;
     std::string product;
@@ -78,16 +78,16 @@ struct CheckReport {
     bool feasible() const { return feasibility.witness.has_value(); }
 };
 
-// Never throws for a product that parsed: a product with errors is a report with errors.
+/// Never throws for a product that parsed: a product with errors is a report with errors.
 CheckReport check_report(const Product& product);
-// The JSON of `check --json`, Python's check() and the server's /api/check (docs/json-output.md).
+/// The JSON of `check --json`, Python's check() and the server's /api/check (docs/json-output.md).
 nlohmann::json to_json(const CheckReport& report);
 
 // --- evaluate a sequence ----------------------------------------------------------------------
 
 struct EvaluateRequest {
-    std::vector<int> sequence;            // part ids, 1-based
-    std::vector<std::string> objectives;  // specs; empty: every preset
+    std::vector<int> sequence;            ///< part ids, 1-based
+    std::vector<std::string> objectives;  ///< specs; empty: every preset
 };
 
 struct ObjectiveValue {
@@ -97,34 +97,34 @@ struct ObjectiveValue {
 
 struct Evaluation {
     std::string product;
-    std::vector<int> sequence;  // 0-based
+    std::vector<int> sequence;  ///< 0-based
     Metrics metrics;
     std::vector<ObjectiveValue> objectives;
 };
 
-// Throws UsageError for a sequence that is not a permutation of the parts; an infeasible one
-// is an evaluation with `metrics.feasible` false.
+/// Throws UsageError for a sequence that is not a permutation of the parts; an infeasible one
+/// is an evaluation with `metrics.feasible` false.
 Evaluation evaluate_sequence(const Problem& problem, const EvaluateRequest& request);
-// The JSON of `eval --json` and Python's evaluate() (docs/json-output.md).
+/// The JSON of `eval --json` and Python's evaluate() (docs/json-output.md).
 nlohmann::json to_json(const Problem& problem, const Evaluation& evaluation);
 
 // --- tool selection -------------------------------------------------------------------------
 
 struct ToolSelectionRequest {
-    std::string rules;  // empty: the bundled rules/resource-selection.clp
+    std::string rules;  ///< empty: the bundled rules/resource-selection.clp
     double mu = default_mu();
     bool allow_unassigned = false;
 };
 
 struct ToolSelection {
-    Product product;  // with every assigned part's tools replaced by its ranked candidates
+    Product product;  ///< with every assigned part's tools replaced by its ranked candidates
     SelectionResult selection;
-    std::string catalogue;  // where the catalogue came from
+    std::string catalogue;  ///< where the catalogue came from
 };
-// The JSON of `select-tools --json` and Python's select_tools() (docs/json-output.md).
+/// The JSON of `select-tools --json` and Python's select_tools() (docs/json-output.md).
 nlohmann::json to_json(const ToolSelection& chosen);
 
-// Throws NoPlan when a part has no fitting resource and that is not allowed.
+/// Throws NoPlan when a part has no fitting resource and that is not allowed.
 ToolSelection select_tools(const Product& product, const ResourceCatalogue& catalogue, const ToolSelectionRequest& request);
 
 // --- solve ----------------------------------------------------------------------------------
@@ -137,33 +137,33 @@ struct SolveRequest {
     Observer* observer = nullptr;
 };
 
-// Solver parameters given as "key=value" texts (a command line's --param): the map of
-// SolverOptions::params; a text without '=' is a RequestError naming `params`.
+/// Solver parameters given as "key=value" texts (a command line's --param): the map of
+/// SolverOptions::params; a text without '=' is a RequestError naming `params`.
 std::map<std::string, std::string> parse_params(const std::vector<std::string>& key_values);
 
 struct SolveOutcome {
-    std::string algorithm;  // the one that ran ("auto" resolved)
-    std::string note;       // what "auto" chose, for the user
+    std::string algorithm;  ///< the one that ran ("auto" resolved)
+    std::string note;       ///< what "auto" chose, for the user
     Objective objective;
     SolveResult result;
-    std::optional<long long> tsplib_cost;  // a TSPLIB .sop instance's path cost (io/sop.hpp)
+    std::optional<long long> tsplib_cost;  ///< a TSPLIB .sop instance's path cost (io/sop.hpp)
     bool feasible() const { return !result.best.empty() && result.metrics.feasible; }
 };
 
 SolveOutcome solve(const Problem& problem, const SolveRequest& request);
 
-// The JSON of `solve --json`, Python's solve() and a server job's result (docs/json-output.md):
-// the result, what "auto" chose, and the TSPLIB path cost of a .sop instance.
+/// The JSON of `solve --json`, Python's solve() and a server job's result (docs/json-output.md):
+/// the result, what "auto" chose, and the TSPLIB path cost of a .sop instance.
 nlohmann::json to_json(const Problem& problem, const SolveOutcome& outcome, bool history);
 
-// The record of a solve that the product database keeps (ProductStore::save_plan).
+/// The record of a solve that the product database keeps (ProductStore::save_plan).
 SavedPlan saved_plan(const std::string& product, const Problem& problem, const SolveOutcome& outcome, nlohmann::json options);
 
 // --- compare --------------------------------------------------------------------------------
 
 struct CompareRequest {
     std::string objective = "auto";
-    CompareConfig config;
+    CompareConfig config = default_compare_config();
     CompareProgress progress;
 };
 
@@ -173,11 +173,11 @@ struct CompareOutcome {
 };
 
 CompareOutcome compare(const Problem& problem, const CompareRequest& request);
-// The JSON of `compare --json` and Python's compare() (docs/json-output.md).
+/// The JSON of `compare --json` and Python's compare() (docs/json-output.md).
 nlohmann::json to_json(const Problem& problem, const CompareOutcome& outcome, bool history);
 
-// A parameter sweep (Mishra and Deb 2017 Table 1): `spec` is "key=v1,v2,..."; the request's
-// algorithms each run at every value.
+/// A parameter sweep (Mishra and Deb 2017 Table 1): `spec` is "key=v1,v2,..."; the request's
+/// algorithms each run at every value.
 struct SweepOutcome {
     Objective objective;
     std::vector<SweepRow> rows;
@@ -188,34 +188,34 @@ SweepOutcome sweep(const Problem& problem, const CompareRequest& request, const 
 
 struct ProgramRequest {
     Workcell workcell;
-    // Empty: the one the cell's arm speaks, inform without an arm (robot/program_writer.hpp's
-    // program_dialect_for, which also refuses a dialect the arm does not speak).
+    /// Empty: the one the cell's arm speaks, inform without an arm (robot/program_writer.hpp's
+    /// program_dialect_for, which also refuses a dialect the arm does not speak).
     std::string dialect;
-    std::string date;   // the jobs' date; empty: now
-    std::string rules;  // task-planning rules; empty: the bundled rules/task-planning.clp
+    std::string date;   ///< the jobs' date; empty: now
+    std::string rules;  ///< task-planning rules; empty: the bundled rules/task-planning.clp
 };
 
-// Everything after the sequence: its metrics, task plan, motions, program files, cycle time.
+/// Everything after the sequence: its metrics, task plan, motions, program files, cycle time.
 struct Execution {
     Metrics metrics;
     TaskPlan tasks;
     MotionProgram motions;
     std::vector<ProgramFile> files;
     CycleTime cycle;
-    std::string dialect;  // the dialect the files are written in
+    std::string dialect;  ///< the dialect the files are written in
 };
 
-// The task plan alone; throws ValidationError when the sequence is not feasible.
+/// The task plan alone; throws ValidationError when the sequence is not feasible.
 TaskPlan plan_sequence_tasks(const Problem& problem, const std::vector<int>& sequence, const Workcell& workcell,
                              const std::string& rules = "");
 
-// Throws ValidationError when the sequence is not feasible.
+/// Throws ValidationError when the sequence is not feasible.
 Execution execute_sequence(const Problem& problem, const std::vector<int>& sequence, const ProgramRequest& request);
 
 // --- the whole plan ---------------------------------------------------------------------------
 
 struct PlanRequest {
-    // Choose the tools with the rules first (from `catalogue`) when set.
+    /// Choose the tools with the rules first (from `catalogue`) when set.
     std::optional<ResourceCatalogue> catalogue;
     ToolSelectionRequest tools;
     SolveRequest solve;
@@ -223,22 +223,22 @@ struct PlanRequest {
 };
 
 struct PlanResult {
-    Product product;   // as planned (with the selected tools)
+    Product product;  ///< as planned (with the selected tools)
     Problem problem;
     std::optional<SelectionResult> selection;
     SolveOutcome solve;
     Execution execution;
 };
 
-// Throws NoFeasibleSequence when the search finds no feasible sequence.
+/// Throws NoFeasibleSequence when the search finds no feasible sequence.
 PlanResult plan(const Product& product, const PlanRequest& request);
 
-// The JSON of `asmplan plan --json`, Python's Plan.to_dict() and a server plan job
-// (docs/json-output.md): the solve result with the tasks, the cycle time, the program file
-// names, the dialect and whether the rules chose the tools.
+/// The JSON of `asmplan plan --json`, Python's Plan.to_dict() and a server plan job
+/// (docs/json-output.md): the solve result with the tasks, the cycle time, the program file
+/// names, the dialect and whether the rules chose the tools.
 nlohmann::json plan_result_to_json(const PlanResult& plan);
 
-// The date written into robot programs when none is given: local time, "YYYY/MM/DD HH:MM".
+/// The date written into robot programs when none is given: local time, "YYYY/MM/DD HH:MM".
 std::string now_for_jobs();
 
 }  // namespace asmplan

@@ -17,8 +17,8 @@ struct GraphRequest {
     std::string layout = "auto";      // svg: auto (Graphviz when installed), graphviz or builtin
 };
 
-// Throws RequestError naming `kind`, `format` or `layout`, ValidationError for a liaison graph
-// of a product without a contact matrix.
+/// Throws RequestError naming `kind`, `format` or `layout`, ValidationError for a liaison graph
+/// of a product without a contact matrix.
 std::string product_graph(const CheckedProduct& product, const GraphRequest& request);
 
 struct GenerateRequest {
@@ -26,8 +26,8 @@ struct GenerateRequest {
     std::uint64_t seed = 1;
 };
 
-// A valid product named random-PARTS-SEED whose provenance records the seed and options; the
-// same request gives the same product.
+/// A valid product named random-PARTS-SEED whose provenance records the seed and options; the
+/// same request gives the same product.
 Product generate_random_product(const GenerateRequest& request);
 
 }  // namespace asmplan

@@ -12,22 +12,22 @@
 namespace asmplan {
 
 struct ProgramCheckRequest {
-    std::string path;      // .JBI, .src or .dat (the pair), .script
-    std::string workcell;  // an INFORM job set's cell: its arm must reach every position as written
+    std::string path;      ///< .JBI, .src or .dat (the pair), .script
+    std::string workcell;  ///< an INFORM job set's cell: its arm must reach every position as written
 };
 
 struct CheckedProgramFile {
     std::string file;
-    std::string summary;  // what the checker counted: positions, moves, calls
+    std::string summary;  ///< what the checker counted: positions, moves, calls
 };
 
 struct ProgramCheck {
     std::string dialect;
-    std::vector<CheckedProgramFile> files;  // the arm check's line first when there is one
+    std::vector<CheckedProgramFile> files;  ///< the arm check's line first when there is one
 };
 
-// Throws ParseError naming the file, line and rule at the first violation, UsageError for a
-// file of no known dialect or a workcell given with a file that carries its own joints.
+/// Throws ParseError naming the file, line and rule at the first violation, UsageError for a
+/// file of no known dialect or a workcell given with a file that carries its own joints.
 ProgramCheck check_program(const ProgramCheckRequest& request);
 nlohmann::json to_json(const ProgramCheck& check);
 

@@ -18,22 +18,22 @@
 namespace asmplan {
 
 struct ReportRequest {
-    // The sequence to show (0-based); none: what `solve` finds with the automatic algorithm
-    // (planning/defaults.hpp), unless a comparison is given.
+    /// The sequence to show (0-based); none: what `solve` finds with the automatic algorithm
+    /// (planning/defaults.hpp), unless a comparison is given.
     std::optional<std::vector<int>> sequence;
-    std::string objective;                     // empty: the automatic objective
-    std::optional<Workcell> workcell;          // for the task plan and cycle time
-    std::optional<nlohmann::json> comparison;  // the JSON of `compare --json --history`
-    std::shared_ptr<const CadAssembly> geometry;  // a CAD product's meshes: the report shows it in 3D
+    std::string objective;                        ///< empty: the automatic objective
+    std::optional<Workcell> workcell;             ///< for the task plan and cycle time
+    std::optional<nlohmann::json> comparison;     ///< the JSON of `compare --json --history`
+    std::shared_ptr<const CadAssembly> geometry;  ///< a CAD product's meshes: the report shows it in 3D
 };
 
 std::string report_html(const Problem& problem, const ReportRequest& request);
 
-// The report of a finished plan: its sequence, task plan and cycle time as planned.
+/// The report of a finished plan: its sequence, task plan and cycle time as planned.
 std::string report_html(const PlanResult& plan, const std::optional<nlohmann::json>& comparison = std::nullopt);
 
-// Saved plans of one product side by side (the server's /compare): algorithm, objective,
-// value, status, seed, the changes, the stability index, the sequence, and each one's timeline.
+/// Saved plans of one product side by side (the server's /compare): algorithm, objective,
+/// value, status, seed, the changes, the stability index, the sequence, and each one's timeline.
 std::string saved_plans_html(const std::string& product_name, const Problem& problem, const std::vector<SavedPlan>& plans);
 
 }  // namespace asmplan

@@ -16,41 +16,41 @@
 
 namespace asmplan {
 
-// A product JSON file, or a database and a product name.
+/// A product JSON file, or a database and a product name.
 struct ProductSource {
     std::string path;
     std::string db;
     std::string name;
 };
 
-// Throws UsageError when the source is incomplete or ambiguous, else the reader's errors. A
-// STEP source's meshes go to `geometry` when it is given (one import serves the product and
-// the report's 3D view).
+/// Throws UsageError when the source is incomplete or ambiguous, else the reader's errors. A
+/// STEP source's meshes go to `geometry` when it is given (one import serves the product and
+/// the report's 3D view).
 Product read_product(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry = nullptr);
 
-// The catalogue: `path` when given, else the database's described resources, else the bundled
-// data/resources/catalogue.json.
+/// The catalogue: `path` when given, else the database's described resources, else the bundled
+/// data/resources/catalogue.json.
 ResourceCatalogue find_catalogue(const ProductSource& source, const std::string& path);
 
-// The workcell: `path` when given, else the database's layout for the product, else the
-// bundled data/workcells/PRODUCT.json; std::nullopt when there is none.
+/// The workcell: `path` when given, else the database's layout for the product, else the
+/// bundled data/workcells/PRODUCT.json; std::nullopt when there is none.
 std::optional<Workcell> find_workcell(const Product& product, const std::string& path, const ProductSource& source = {});
 
-// As find_workcell, but a missing workcell is a UsageError that says how to give one.
+/// As find_workcell, but a missing workcell is a UsageError that says how to give one.
 Workcell require_workcell(const Product& product, const std::string& path, const ProductSource& source = {});
 
-// A product document (docs/product-format.md) parsed and validated; `source` names it in
-// errors, `base_dir` resolves the CSV files it names.
+/// A product document (docs/product-format.md) parsed and validated; `source` names it in
+/// errors, `base_dir` resolves the CSV files it names.
 Product parse_product_document(const std::string& text, const std::string& source, const std::string& base_dir);
-// The version of the product format this build writes and reads.
+/// The version of the product format this build writes and reads.
 int product_document_version();
-// The product as its file holds it, and the file written whole or not at all.
+/// The product as its file holds it, and the file written whole or not at all.
 nlohmann::json product_document(const Product& product);
 void write_product(const std::string& path, const Product& product);
 
-// A plan file (the JSON of `solve --json` or `plan --json`, or {"sequence": [ids]}).
+/// A plan file (the JSON of `solve --json` or `plan --json`, or {"sequence": [ids]}).
 PlanFile read_plan_file(const std::string& path);
-// A comparison file (the JSON of `compare --json`).
+/// A comparison file (the JSON of `compare --json`).
 nlohmann::json read_comparison_file(const std::string& path);
 
 }  // namespace asmplan

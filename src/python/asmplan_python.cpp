@@ -284,6 +284,8 @@ PYBIND11_MODULE(asmplan, m) {
     using namespace asmplan;
     m.doc() = "asmplan: robotic assembly planning — tools, sequences, robot programs (docs/python.md)";
     m.attr("__version__") = ASMPLAN_VERSION;
+    // Whether this build reads STEP files (cmake -DASMPLAN_WITH_CAD); import_cad raises ValueError without.
+    m.attr("cad_available") = cad_import_available();
 
     // The same classes as the C++ errors; messages name the file, the field and the problem.
     static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
@@ -292,7 +294,8 @@ PYBIND11_MODULE(asmplan, m) {
     static py::exception<IoError> io_error(m, "IoError", input_error.ptr());
     static py::exception<UsageError> usage_error(m, "UsageError", input_error.ptr());
     static py::exception<NoPlan> no_plan(m, "NoPlan", PyExc_RuntimeError);
-    py::register_exception_translator([](std::exception_ptr error) {
+    // pybind11's translator type takes the pointer by value.
+    py::register_exception_translator([](std::exception_ptr error) {  // NOLINT(performance-unnecessary-value-param)
         try {
             if (error) std::rethrow_exception(error);
         } catch (const ParseError& e) {
@@ -369,9 +372,11 @@ PYBIND11_MODULE(asmplan, m) {
           py::arg("params") = std::map<std::string, py::object>{}, py::arg("preset") = "", py::arg("time_limit") = 0.0,
           py::arg("max_evaluations") = 0, py::arg("max_iterations") = 0, py::arg("list") = 0, py::arg("history") = true,
           py::arg("progress") = py::none(), solve_doc.c_str());
-    m.def("compare", &py_compare, py::arg("product"), py::arg("algorithms"), py::arg("objective") = solve_defaults.objective,
-          py::arg("runs") = compare_defaults.runs, py::arg("seed") = compare_defaults.base_seed, py::arg("threads") = compare_defaults.threads, py::arg("params") = std::vector<std::string>{}, py::arg("preset") = "",
-          py::arg("time_limit") = 0.0, py::arg("max_evaluations") = 0, py::arg("history") = false, py::arg("progress") = py::none(),
+    m.def("compare", &py_compare, py::arg("product"), py::arg("algorithms") = compare_default_algorithms,
+          py::arg("objective") = solve_defaults.objective, py::arg("runs") = compare_defaults.runs,
+          py::arg("seed") = compare_defaults.base_seed, py::arg("threads") = compare_defaults.threads,
+          py::arg("params") = std::vector<std::string>{}, py::arg("preset") = "", py::arg("time_limit") = 0.0,
+          py::arg("max_evaluations") = 0, py::arg("history") = false, py::arg("progress") = py::none(),
           "independent seeded runs of several algorithms; progress(runs_done, runs_total, best_cost)");
     m.def("select_tools", &select_tools_for, py::arg("product"), py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(),
           py::arg("allow_unassigned") = false, py::arg("rules") = "",

@@ -73,6 +73,7 @@ std::string timeline_svg(const Problem& pb, const Metrics& m) {
     auto tool_name = [&](int tool) { return tool >= 0 ? pb.tool_names[static_cast<std::size_t>(tool)] : std::string("(no tool data)"); };
     // The legend: every tool colour, every direction colour, the two change markers.
     std::vector<std::array<std::string, 3>> entries;
+    entries.reserve(tool_colour.size() + all_directions.size() + 2);
     for (const auto& [tool, index] : tool_colour)
         entries.push_back({palette[index % palette.size()], "tool: " + tool_name(tool), "data-tool=\"" + xml_escape(tool_name(tool)) + "\""});
     std::vector<Direction> used;
@@ -297,7 +298,7 @@ std::string convergence_svg(const json& cmp) {
     for (int k = 0; k <= 60; ++k) grid.push_back(std::pow(max_eval, k / 60.0));
     for (std::size_t a = 0; a < order.size(); ++a) {
         const std::string& algo = order[a];
-        const std::string colour = palette[a % palette.size()];
+        const std::string& colour = palette[a % palette.size()];
         std::string mean_points, best_points;
         for (double e : grid) {
             double sum = 0, best = maximise ? -INFINITY : INFINITY;

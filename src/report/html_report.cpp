@@ -134,7 +134,8 @@ std::string html_report(const ReportInput& in) {
             const TaskChanges changes = count_changes(plan);
             body += fmt::format("<h2>Task plan ({} tasks, {} tool changes, {} reorientations)</h2>\n", plan.tasks.size(),
                                 changes.tool_changes, changes.reorientations) +
-                    "<details><summary>all tasks</summary>\n" + table("tasks", {"task", "step", "type", "part", "name", "target", "tool / direction"}, tasks, "tasks") +
+                    "<details><summary>all tasks</summary>\n" +
+                    table("tasks", {"task", "step", "type", "part", "name", "target", "tool / direction"}, tasks, "tasks") +
                     "</details>\n";
         }
     }

@@ -13,10 +13,10 @@ inline bool accept(double delta, double temperature, Rng& rng) {
     return std::uniform_real_distribution<double>(0, 1)(rng) < std::exp(-delta / temperature);
 }
 
-// A temperature at which an average uphill move of random feasible neighbours of `seq` is
-// accepted with probability 1/2; uses `samples` evaluations. Objectives differ in scale by
-// orders of magnitude (lakshman's 0.0005 per change against shan's tens), so a fixed T0 cannot
-// serve them all.
+/// A temperature at which an average uphill move of random feasible neighbours of `seq` is
+/// accepted with probability 1/2; uses `samples` evaluations. Objectives differ in scale by
+/// orders of magnitude (lakshman's 0.0005 per change against shan's tens), so a fixed T0 cannot
+/// serve them all.
 inline double adaptive_temperature(const Problem& pb, RunTracker& tracker, const std::vector<int>& seq, double cost,
                                    Rng& rng, int samples) {
     double uphill = 0;

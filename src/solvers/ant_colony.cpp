@@ -41,26 +41,24 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec ants{.name = "ants", .default_value = 10, .min = 1, .max = 1e6, .integer = true,
-                    .meaning = "ants per iteration"};
-const ParamSpec iterations{.name = "iterations", .default_value = 200, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "iterations"};
-const ParamSpec beta{.name = "beta", .default_value = 2, .min = 0, .max = 100,
-                    .meaning = "weight of the heuristic information"};
-const ParamSpec rho{.name = "rho", .default_value = 0.1, .min = 0, .max = 1,
-                    .meaning = "local evaporation"};
-const ParamSpec gamma{.name = "gamma", .default_value = 0.1, .min = 0, .max = 1,
-                    .meaning = "global decay"};
-const ParamSpec q{.name = "q", .default_value = 1, .min = 0, .max = 1e9,
-                    .meaning = "deposit Q / (R + 1)"};
-const ParamSpec tau0{.name = "tau0", .default_value = 1, .min = 1e-9, .max = 1e9,
-                    .meaning = "initial pheromone"};
-const ParamSpec eta_same{.name = "eta_same", .default_value = 1, .min = 1e-9, .max = 1e9,
-                    .meaning = "eta when the direction is kept"};
-const ParamSpec eta_changed{.name = "eta_changed", .default_value = 0.2, .min = 1e-9, .max = 1e9,
-                    .meaning = "eta when it changes"};
-const ParamSpec tools{.name = "tools", .default_value = 1, .min = 0, .max = 1, .integer = true,
-                    .meaning = "1: eta and R also count tool changes; 0: directions only (the paper)"};
+const ParamSpec ants{.name = "ants", .default_value = 10, .min = 1, .max = 1e6, .integer = true, .meaning = "ants per iteration"};
+const ParamSpec iterations{
+    .name = "iterations", .default_value = 200, .min = 0, .max = 1e9, .integer = true, .meaning = "iterations"};
+const ParamSpec beta{.name = "beta", .default_value = 2, .min = 0, .max = 100, .meaning = "weight of the heuristic information"};
+const ParamSpec rho{.name = "rho", .default_value = 0.1, .min = 0, .max = 1, .meaning = "local evaporation"};
+const ParamSpec gamma{.name = "gamma", .default_value = 0.1, .min = 0, .max = 1, .meaning = "global decay"};
+const ParamSpec q{.name = "q", .default_value = 1, .min = 0, .max = 1e9, .meaning = "deposit Q / (R + 1)"};
+const ParamSpec tau0{.name = "tau0", .default_value = 1, .min = 1e-9, .max = 1e9, .meaning = "initial pheromone"};
+const ParamSpec eta_same{
+    .name = "eta_same", .default_value = 1, .min = 1e-9, .max = 1e9, .meaning = "eta when the direction is kept"};
+const ParamSpec eta_changed{
+    .name = "eta_changed", .default_value = 0.2, .min = 1e-9, .max = 1e9, .meaning = "eta when it changes"};
+const ParamSpec tools{.name = "tools",
+                      .default_value = 1,
+                      .min = 0,
+                      .max = 1,
+                      .integer = true,
+                      .meaning = "1: eta and R also count tool changes; 0: directions only (the paper)"};
 }  // namespace parameters
 }  // namespace
 
@@ -111,13 +109,14 @@ private:
 
 }  // namespace
 
-SolveResult AntColony::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                             const SolverSettings& settings, Observer* observer) const {
+SolveResult AntColony::solve(const Problem& pb, const Objective& obj, const StopCondition& stop, const SolverSettings& settings,
+                             Observer* observer) const {
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const int ants = std::max(1, settings.integer(parameters::ants));
     const int iterations = settings.integer(parameters::iterations);
-    const double beta = settings.value(parameters::beta), rho = settings.value(parameters::rho), gamma = settings.value(parameters::gamma);
+    const double beta = settings.value(parameters::beta), rho = settings.value(parameters::rho),
+                 gamma = settings.value(parameters::gamma);
     const double q = settings.value(parameters::q), tau0 = settings.value(parameters::tau0);
     const double eta_same = settings.value(parameters::eta_same), eta_changed = settings.value(parameters::eta_changed);
     const bool with_tools = settings.flag(parameters::tools);
@@ -248,16 +247,28 @@ SolveResult AntColony::solve(const Problem& pb, const Objective& obj, const Stop
 }
 
 SolverInfo ant_colony_info() {
-    return {.id = "aco",
-            .name = "Ant colony (Wang et al. 2005)",
-            .description = "ants over (part, direction) operations; eta 1 / 0.2; local and global updates",
-            .reference = "Lakshman and Yatindra 2017 'Ant colony optimization' after Wang, Liu, Zhong 2005",
-            .traits = {.stochastic = true},
-            .params = {parameters::ants, parameters::iterations, parameters::beta, parameters::rho, parameters::gamma, parameters::q, parameters::tau0, parameters::eta_same, parameters::eta_changed, parameters::tools},
-            .presets = {{.name = "paper",
-                  .values = {{parameters::ants.name, 10}, {parameters::iterations.name, 200}, {parameters::beta.name, 2}, {parameters::rho.name, 0.1}, {parameters::gamma.name, 0.1}, {parameters::q.name, 1}, {parameters::tau0.name, 1}, {parameters::eta_same.name, 1}, {parameters::eta_changed.name, 0.2}, {parameters::tools.name, 0}},
-                  .note = "Wang et al. 2005 via Lakshman and Yatindra 2017: eta 1 / 0.2 on direction changes, R = reorientations"}},
-            .factory = [] { return std::make_unique<AntColony>(); }};
+    return {
+        .id = "aco",
+        .name = "Ant colony (Wang et al. 2005)",
+        .description = "ants over (part, direction) operations; eta 1 / 0.2; local and global updates",
+        .reference = "Lakshman and Yatindra 2017 'Ant colony optimization' after Wang, Liu, Zhong 2005",
+        .traits = {.stochastic = true},
+        .params = {parameters::ants, parameters::iterations, parameters::beta, parameters::rho, parameters::gamma, parameters::q,
+                   parameters::tau0, parameters::eta_same, parameters::eta_changed, parameters::tools},
+        .presets =
+            {{.name = "paper",
+              .values = {{parameters::ants.name, 10},
+                         {parameters::iterations.name, 200},
+                         {parameters::beta.name, 2},
+                         {parameters::rho.name, 0.1},
+                         {parameters::gamma.name, 0.1},
+                         {parameters::q.name, 1},
+                         {parameters::tau0.name, 1},
+                         {parameters::eta_same.name, 1},
+                         {parameters::eta_changed.name, 0.2},
+                         {parameters::tools.name, 0}},
+              .note = "Wang et al. 2005 via Lakshman and Yatindra 2017: eta 1 / 0.2 on direction changes, R = reorientations"}},
+        .factory = [] { return std::make_unique<AntColony>(); }};
 }
 
 }  // namespace asmplan

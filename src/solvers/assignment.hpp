@@ -7,8 +7,8 @@
 
 namespace asmplan {
 
-// Entries at or above `forbidden` are arcs that may not be chosen; the result is infinity when
-// every assignment needs one.
+/// Entries at or above `forbidden` are arcs that may not be chosen; the result is infinity when
+/// every assignment needs one.
 double least_assignment(const std::vector<std::vector<double>>& cost, double forbidden);
 
 }  // namespace asmplan

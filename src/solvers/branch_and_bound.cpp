@@ -61,14 +61,27 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec max_memory_mb{.name = "max_memory_mb", .default_value = 2048, .min = 1, .max = 1e6,
-                    .meaning = "memory budget of the dominance memo, in MB"};
-const ParamSpec warm_start{.name = "warm_start", .default_value = 0.05, .min = 0, .max = 0.9,
-                    .meaning = "share of the time limit given to ils for the first incumbent"};
-const ParamSpec polish{.name = "polish", .default_value = 0.2, .min = 0, .max = 0.9,
-                    .meaning = "share of the time limit left to ils when the search cannot prove the optimum"};
-const ParamSpec max_nodes{.name = "max_nodes", .default_value = 0, .min = 0, .max = 1e15, .integer = true,
-                    .meaning = "nodes searched at most (0: no limit)"};
+const ParamSpec max_memory_mb{.name = "max_memory_mb",
+                              .default_value = 2048,
+                              .min = 1,
+                              .max = 1e6,
+                              .meaning = "memory budget of the dominance memo, in MB"};
+const ParamSpec warm_start{.name = "warm_start",
+                           .default_value = 0.05,
+                           .min = 0,
+                           .max = 0.9,
+                           .meaning = "share of the time limit given to ils for the first incumbent"};
+const ParamSpec polish{.name = "polish",
+                       .default_value = 0.2,
+                       .min = 0,
+                       .max = 0.9,
+                       .meaning = "share of the time limit left to ils when the search cannot prove the optimum"};
+const ParamSpec max_nodes{.name = "max_nodes",
+                          .default_value = 0,
+                          .min = 0,
+                          .max = 1e15,
+                          .integer = true,
+                          .meaning = "nodes searched at most (0: no limit)"};
 }  // namespace parameters
 }  // namespace
 
@@ -129,9 +142,16 @@ int changes_bound(const std::vector<std::uint64_t>& masks, std::uint64_t run, st
 
 class Search {
 public:
-    Search(const Problem& pb, const LinearWeights& w, const StopCondition& stop, double memory_budget_bytes)
-        : pb_(pb), w_(w), stop_(stop), memory_budget_(memory_budget_bytes), assembled_(pb.empty_set()),
-          ready_(pb.empty_set()), missing_(pb.predecessor_count), free_(pb.direction_mask) {
+    Search(const Problem& pb, const LinearWeights& w, const StopCondition& stop, double memory_budget_bytes, Observer* observer)
+        : pb_(pb),
+          w_(w),
+          stop_(stop),
+          memory_budget_(memory_budget_bytes),
+          observer_(observer),
+          assembled_(pb.empty_set()),
+          ready_(pb.empty_set()),
+          missing_(pb.predecessor_count),
+          free_(pb.direction_mask) {
         const auto n = static_cast<std::size_t>(pb.n);
         for (int p = 0; p < pb.n; ++p)
             if (missing_[static_cast<std::size_t>(p)] == 0) ready_.insert(p);
@@ -363,6 +383,13 @@ private:
         // every node there, every 256 nodes on small products.
         ++nodes_;
         if (pb_.n <= 128 && (nodes_ & 255) != 0 && !(max_nodes_ && nodes_ >= max_nodes_)) return false;
+        // Progress is the share of the time or node budget spent: a tree search cannot say how
+        // much of its tree is left.
+        if (observer_) {
+            double fraction = stop_.fraction_used(0, 0);
+            if (max_nodes_) fraction = std::max(fraction, static_cast<double>(nodes_) / static_cast<double>(max_nodes_));
+            observer_->on_progress(Progress{std::min(1.0, fraction), 0, stop_.elapsed(), upper_});
+        }
         if (max_nodes_ && nodes_ >= max_nodes_) {
             stopped_ = true;
             stop_reason_ = "node budget";
@@ -461,6 +488,7 @@ private:
     const LinearWeights& w_;
     const StopCondition& stop_;
     double memory_budget_;
+    Observer* observer_;
     PartSet assembled_, ready_;
     std::vector<int> missing_;
     std::vector<std::uint8_t> free_;
@@ -513,10 +541,11 @@ SolveResult BranchAndBound::solve(const Problem& pb, const Objective& objective,
     // optimum in time, ils spends that share looking for a better sequence than the incumbent.
     StopCondition search_stop = stop;
     if (stop.max_seconds > 0) search_stop.max_seconds = stop.max_seconds * (1 - polish_share);
-    Search search(pb, w, search_stop, memory_mb * 1024 * 1024);
+    Search search(pb, w, search_stop, memory_mb * 1024 * 1024, observer);
     // ils with its registered defaults; its own round budget would end it before the time does.
     const SolverSettings ils_settings = without_round_limit(settings.seed);
-    if (settings.value(parameters::max_nodes) > 0) search.set_node_budget(static_cast<std::uint64_t>(settings.value(parameters::max_nodes)));
+    if (settings.value(parameters::max_nodes) > 0)
+        search.set_node_budget(static_cast<std::uint64_t>(settings.value(parameters::max_nodes)));
     // The first incumbent: a short iterated local search.
     {
         StopCondition warm;
@@ -597,7 +626,9 @@ SolveResult BranchAndBound::solve(const Problem& pb, const Objective& objective,
 SolverInfo branch_and_bound_info() {
     return {.id = "bnb",
             .name = "Branch and bound",
-            .description = "depth-first branch and bound: admissible bounds for every objective term, dominance between prefixes with the same set and state, dead ends pruned; proves the optimum or reports a bound and the gap",
+            .description =
+                "depth-first branch and bound: admissible bounds for every objective term, dominance between prefixes with the "
+                "same set and state, dead ends pruned; proves the optimum or reports a bound and the gap",
             .reference = "Gonggiatgul et al. 2023 (branch and bound for the sequential ordering problem)",
             .traits = {.exact = true, .proves_optimality = true},
             .params = {parameters::max_memory_mb, parameters::warm_start, parameters::polish, parameters::max_nodes},

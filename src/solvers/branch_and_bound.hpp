@@ -12,8 +12,7 @@ public:
                       const SolverSettings& settings, Observer* observer) const override;
 };
 
-
-// Its registry row: traits, parameters, presets, paper.
+/// Its registry row: traits, parameters, presets, paper.
 SolverInfo branch_and_bound_info();
 
 }  // namespace asmplan

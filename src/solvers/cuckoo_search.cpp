@@ -34,17 +34,31 @@
 namespace asmplan {
 
 namespace cuckoo_parameters {
-const ParamSpec nests{.name = "nests", .default_value = 10, .min = 1, .max = 10000, .integer = true, .meaning = "number of nests"};
-const ParamSpec iterations{.name = "iterations", .default_value = 5000, .min = 0, .max = 1e9, .integer = true,
+const ParamSpec nests{
+    .name = "nests", .default_value = 10, .min = 1, .max = 10000, .integer = true, .meaning = "number of nests"};
+const ParamSpec iterations{.name = "iterations",
+                           .default_value = 5000,
+                           .min = 0,
+                           .max = 1e9,
+                           .integer = true,
                            .meaning = "iterations (one cuckoo each)"};
-const ParamSpec p_w{.name = "p_w", .default_value = 0.1, .min = 0, .max = 1, .meaning = "fraction of worst nests abandoned per iteration"};
-const ParamSpec p{.name = "p", .default_value = 0.9, .min = 0, .max = 1,
-                  .meaning = "probability of the least-precedences rule in new eggs"};
+const ParamSpec p_w{
+    .name = "p_w", .default_value = 0.1, .min = 0, .max = 1, .meaning = "fraction of worst nests abandoned per iteration"};
+const ParamSpec p{
+    .name = "p", .default_value = 0.9, .min = 0, .max = 1, .meaning = "probability of the least-precedences rule in new eggs"};
 const ParamSpec alpha{.name = "alpha", .default_value = 1, .min = 0, .max = 1000, .meaning = "Levy step scale"};
 const ParamSpec beta{.name = "beta", .default_value = 1.5, .min = 0.3, .max = 1.99, .meaning = "Levy exponent (Mantegna)"};
-const ParamSpec levy{.name = "levy", .default_value = 1, .min = 0, .max = 1, .integer = true,
+const ParamSpec levy{.name = "levy",
+                     .default_value = 1,
+                     .min = 0,
+                     .max = 1,
+                     .integer = true,
                      .meaning = "1: Levy-distributed number of feasible insert moves; 0: the paper's elementwise step"};
-const ParamSpec polish_every{.name = "polish_every", .default_value = 50, .min = 0, .max = 1e9, .integer = true,
+const ParamSpec polish_every{.name = "polish_every",
+                             .default_value = 50,
+                             .min = 0,
+                             .max = 1e9,
+                             .integer = true,
                              .meaning = "insertion descent on the best nest every k iterations (0: never)"};
 }  // namespace cuckoo_parameters
 
@@ -130,17 +144,26 @@ SolveResult CuckooSearch::solve(const Problem& pb, const Objective& obj, const S
 
 SolverInfo cuckoo_search_info() {
     using namespace cuckoo_parameters;
-    return {.id = "cs",
-            .name = "Discrete cuckoo search",
-            .description = "Levy-flight eggs, abandonment of worst nests, least-precedences new eggs",
-            .reference = "Mishra and Deb 2017 section 2.2",
-            .traits = {.stochastic = true},
-            .params = {nests, iterations, p_w, p, alpha, beta, levy, polish_every, ops::feasible_space},
-            .presets = {{.name = "paper",
-                         .values = {{nests.name, 10}, {iterations.name, 5000}, {p_w.name, 0.1}, {p.name, 0.9}, {alpha.name, 1},
-                                    {beta.name, 1.5}, {levy.name, 0}, {polish_every.name, 0}, {ops::feasible_space.name, 0}},
-                         .note = "Mishra and Deb 2017: 10 nests, p_w 0.1, p 0.9, elementwise Levy step with repair, raw permutations"}},
-            .factory = [] { return std::make_unique<CuckooSearch>(); }};
+    return {
+        .id = "cs",
+        .name = "Discrete cuckoo search",
+        .description = "Levy-flight eggs, abandonment of worst nests, least-precedences new eggs",
+        .reference = "Mishra and Deb 2017 section 2.2",
+        .traits = {.stochastic = true},
+        .params = {nests, iterations, p_w, p, alpha, beta, levy, polish_every, ops::feasible_space},
+        .presets = {{.name = "paper",
+                     .values = {{nests.name, 10},
+                                {iterations.name, 5000},
+                                {p_w.name, 0.1},
+                                {p.name, 0.9},
+                                {alpha.name, 1},
+                                {beta.name, 1.5},
+                                {levy.name, 0},
+                                {polish_every.name, 0},
+                                {ops::feasible_space.name, 0}},
+                     .note =
+                         "Mishra and Deb 2017: 10 nests, p_w 0.1, p 0.9, elementwise Levy step with repair, raw permutations"}},
+        .factory = [] { return std::make_unique<CuckooSearch>(); }};
 }
 
 }  // namespace asmplan

@@ -43,10 +43,14 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec max_memory_mb{.name = "max_memory_mb", .default_value = 2048, .min = 1, .max = 1e6,
-                    .meaning = "memory budget of the DP layers, in MB"};
-const ParamSpec max_states{.name = "max_states", .default_value = 1e10, .min = 1, .max = 1e10, .integer = true,
-                    .meaning = "states kept at most (a budget that does not depend on the machine)"};
+const ParamSpec max_memory_mb{
+    .name = "max_memory_mb", .default_value = 2048, .min = 1, .max = 1e6, .meaning = "memory budget of the DP layers, in MB"};
+const ParamSpec max_states{.name = "max_states",
+                           .default_value = 1e10,
+                           .min = 1,
+                           .max = 1e10,
+                           .integer = true,
+                           .meaning = "states kept at most (a budget that does not depend on the machine)"};
 }  // namespace parameters
 }  // namespace
 
@@ -112,8 +116,8 @@ public:
             // Progress is the share of layers done: the middle layers hold the most states, so
             // the bar slows there.
             if (observer_)
-                observer_->on_progress(Progress{static_cast<double>(k) / pb_.n, states(),
-                                                stop_.elapsed(), std::numeric_limits<double>::infinity()});
+                observer_->on_progress(
+                    Progress{static_cast<double>(k) / pb_.n, states(), stop_.elapsed(), std::numeric_limits<double>::infinity()});
             if (stop_.reached(0, 0, std::numeric_limits<double>::infinity())) {
                 open_layer_ = k;
                 return false;
@@ -257,9 +261,10 @@ std::optional<std::vector<int>> complete_greedily(const Problem& pb, const Linea
 SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, const StopCondition& stop,
                                const SolverSettings& settings, Observer* observer) const {
     if (pb.n > exact_max_parts)
-        throw UsageError(fmt::format("the exact solver handles at most {} parts (a state's set is one 64-bit word); "
-                                     "this product has {}: use a heuristic such as ils",
-                                     exact_max_parts, pb.n));
+        throw UsageError(
+            fmt::format("the exact solver handles at most {} parts (a state's set is one 64-bit word); "
+                        "this product has {}: use a heuristic such as ils",
+                        exact_max_parts, pb.n));
     SolveResult result;
     result.seed = settings.seed;
     const double max_states = settings.value(parameters::max_states);
@@ -326,10 +331,10 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
         if (auto full = complete_greedily(pb, objective.weights, prefix)) result.best = *full;
         else if (auto any = complete_greedily(pb, objective.weights, {})) result.best = *any;
         result.status = Status::Timeout;
-        const char* limit = search.over_memory() ? "memory budget"
+        const char* limit = search.over_memory()   ? "memory budget"
                             : search.over_states() ? "state budget"
-                            : stop.time_is_up()     ? "time limit"
-                                                    : "stop request";
+                            : stop.time_is_up()    ? "time limit"
+                                                   : "stop request";
         result.message = fmt::format("stopped by the {} at layer {} of {} after {} states ({:.0f} MB); lower bound "
                                      "{:.6g} on the weighted cost",
                                      limit, k, pb.n, search.states(), search.memory_bytes() / 1048576.0,

@@ -5,7 +5,7 @@
 
 namespace asmplan {
 
-// The DP's states keep their set in one 64-bit word.
+/// The DP's states keep their set in one 64-bit word.
 inline constexpr int exact_max_parts = 64;
 
 class ExactSolver final : public Solver {
@@ -14,8 +14,7 @@ public:
                       const SolverSettings& settings, Observer* observer) const override;
 };
 
-
-// Its registry row: traits, parameters, presets, paper.
+/// Its registry row: traits, parameters, presets, paper.
 SolverInfo exact_info();
 
 }  // namespace asmplan

@@ -31,18 +31,21 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec population{.name = "population", .default_value = 16, .min = 2, .max = 1e6, .integer = true,
-                    .meaning = "population size"};
-const ParamSpec generations{.name = "generations", .default_value = 200, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "generations"};
-const ParamSpec crossover_rate{.name = "crossover_rate", .default_value = 0.9, .min = 0, .max = 1,
-                    .meaning = "cut-and-crossfill probability"};
-const ParamSpec mutation_rate{.name = "mutation_rate", .default_value = 0.1, .min = 0, .max = 1,
-                    .meaning = "per gene: a swap (paper) or a feasible insert move (default)"};
-const ParamSpec tournament{.name = "tournament", .default_value = 3, .min = 1, .max = 1000, .integer = true,
-                    .meaning = "tournament size"};
-const ParamSpec elitism{.name = "elitism", .default_value = 1, .min = 0, .max = 1000, .integer = true,
-                    .meaning = "best individuals kept"};
+const ParamSpec population{
+    .name = "population", .default_value = 16, .min = 2, .max = 1e6, .integer = true, .meaning = "population size"};
+const ParamSpec generations{
+    .name = "generations", .default_value = 200, .min = 0, .max = 1e9, .integer = true, .meaning = "generations"};
+const ParamSpec crossover_rate{
+    .name = "crossover_rate", .default_value = 0.9, .min = 0, .max = 1, .meaning = "cut-and-crossfill probability"};
+const ParamSpec mutation_rate{.name = "mutation_rate",
+                              .default_value = 0.1,
+                              .min = 0,
+                              .max = 1,
+                              .meaning = "per gene: a swap (paper) or a feasible insert move (default)"};
+const ParamSpec tournament{
+    .name = "tournament", .default_value = 3, .min = 1, .max = 1000, .integer = true, .meaning = "tournament size"};
+const ParamSpec elitism{
+    .name = "elitism", .default_value = 1, .min = 0, .max = 1000, .integer = true, .meaning = "best individuals kept"};
 const ParamSpec& feasible_space = ops::feasible_space;
 }  // namespace parameters
 }  // namespace
@@ -127,10 +130,18 @@ SolverInfo genetic_algorithm_info() {
             .description = "tournament selection, cut-and-crossfill crossover, swap mutation, elitism",
             .reference = "Lakshman and Yatindra 2017 'Genetic Algorithm', Appendix [3] (pyevolve GSimpleGA)",
             .traits = {.stochastic = true},
-            .params = {parameters::population, parameters::generations, parameters::crossover_rate, parameters::mutation_rate, parameters::tournament, parameters::elitism, parameters::feasible_space},
+            .params = {parameters::population, parameters::generations, parameters::crossover_rate, parameters::mutation_rate,
+                       parameters::tournament, parameters::elitism, parameters::feasible_space},
             .presets = {{.name = "paper",
-                  .values = {{parameters::population.name, 60}, {parameters::generations.name, 200}, {parameters::crossover_rate.name, 0.9}, {parameters::mutation_rate.name, 0.02}, {parameters::tournament.name, 2}, {parameters::elitism.name, 1}, {parameters::feasible_space.name, 0}},
-                  .note = "Lakshman and Yatindra 2017: population 60, 200 generations, crossover 0.9, swap mutation 0.02, raw permutations"}},
+                         .values = {{parameters::population.name, 60},
+                                    {parameters::generations.name, 200},
+                                    {parameters::crossover_rate.name, 0.9},
+                                    {parameters::mutation_rate.name, 0.02},
+                                    {parameters::tournament.name, 2},
+                                    {parameters::elitism.name, 1},
+                                    {parameters::feasible_space.name, 0}},
+                         .note = "Lakshman and Yatindra 2017: population 60, 200 generations, crossover 0.9, swap mutation 0.02, "
+                                 "raw permutations"}},
             .factory = [] { return std::make_unique<GeneticAlgorithm>(); }};
 }
 

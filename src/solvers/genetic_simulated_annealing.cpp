@@ -31,22 +31,26 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec population{.name = "population", .default_value = 8, .min = 2, .max = 1e6, .integer = true,
-                    .meaning = "population size"};
-const ParamSpec generations{.name = "generations", .default_value = 500, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "generations"};
-const ParamSpec crossover_rate{.name = "crossover_rate", .default_value = 0.5, .min = 0, .max = 1,
-                    .meaning = "cut-and-crossfill probability"};
-const ParamSpec mutation_rate{.name = "mutation_rate", .default_value = 0.1, .min = 0, .max = 1,
-                    .meaning = "swap probability per gene"};
-const ParamSpec initial_temperature{.name = "initial_temperature", .default_value = 0, .min = 0, .max = 1e12,
-                    .meaning = "T0; 0: from the objective's scale"};
-const ParamSpec cooling{.name = "cooling", .default_value = 0.75, .min = 0.01, .max = 0.9999,
-                    .meaning = "T <- cooling * T per generation"};
-const ParamSpec markov_length{.name = "markov_length", .default_value = 5, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "annealing moves per child"};
-const ParamSpec cooling_steps{.name = "cooling_steps", .default_value = 65, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "coolings before the chains turn greedy"};
+const ParamSpec population{
+    .name = "population", .default_value = 8, .min = 2, .max = 1e6, .integer = true, .meaning = "population size"};
+const ParamSpec generations{
+    .name = "generations", .default_value = 500, .min = 0, .max = 1e9, .integer = true, .meaning = "generations"};
+const ParamSpec crossover_rate{
+    .name = "crossover_rate", .default_value = 0.5, .min = 0, .max = 1, .meaning = "cut-and-crossfill probability"};
+const ParamSpec mutation_rate{
+    .name = "mutation_rate", .default_value = 0.1, .min = 0, .max = 1, .meaning = "swap probability per gene"};
+const ParamSpec initial_temperature{
+    .name = "initial_temperature", .default_value = 0, .min = 0, .max = 1e12, .meaning = "T0; 0: from the objective's scale"};
+const ParamSpec cooling{
+    .name = "cooling", .default_value = 0.75, .min = 0.01, .max = 0.9999, .meaning = "T <- cooling * T per generation"};
+const ParamSpec markov_length{
+    .name = "markov_length", .default_value = 5, .min = 0, .max = 1e9, .integer = true, .meaning = "annealing moves per child"};
+const ParamSpec cooling_steps{.name = "cooling_steps",
+                              .default_value = 65,
+                              .min = 0,
+                              .max = 1e9,
+                              .integer = true,
+                              .meaning = "coolings before the chains turn greedy"};
 const ParamSpec& feasible_space = ops::feasible_space;
 }  // namespace parameters
 }  // namespace
@@ -87,8 +91,7 @@ void feasible_subsequence_move(const Problem& pb, std::vector<int>& seq, Rng& rn
 }  // namespace
 
 SolveResult GeneticSimulatedAnnealing::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                             const SolverSettings& settings,
-                                             Observer* observer) const {
+                                             const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     const int size = std::max(2, settings.integer(parameters::population));
@@ -154,10 +157,21 @@ SolverInfo genetic_simulated_annealing_info() {
             .description = "GA whose children are refined by annealing chains of sub-sequence moves",
             .reference = "Shan et al. 2006 section 3",
             .traits = {.stochastic = true},
-            .params = {parameters::population, parameters::generations, parameters::crossover_rate, parameters::mutation_rate, parameters::initial_temperature, parameters::cooling, parameters::markov_length, parameters::cooling_steps, parameters::feasible_space},
+            .params = {parameters::population, parameters::generations, parameters::crossover_rate, parameters::mutation_rate,
+                       parameters::initial_temperature, parameters::cooling, parameters::markov_length, parameters::cooling_steps,
+                       parameters::feasible_space},
             .presets = {{.name = "paper",
-                  .values = {{parameters::population.name, 24}, {parameters::generations.name, 500}, {parameters::crossover_rate.name, 0.5}, {parameters::mutation_rate.name, 0.1}, {parameters::initial_temperature.name, 100}, {parameters::cooling.name, 0.75}, {parameters::markov_length.name, 40}, {parameters::cooling_steps.name, 65}, {parameters::feasible_space.name, 0}},
-                  .note = "Shan et al. 2006 4.5 schedule 2: population 24, pc 0.5, pm 0.1, T0 100, C 0.75, L 40, 65 coolings, 500 generations"}},
+                         .values = {{parameters::population.name, 24},
+                                    {parameters::generations.name, 500},
+                                    {parameters::crossover_rate.name, 0.5},
+                                    {parameters::mutation_rate.name, 0.1},
+                                    {parameters::initial_temperature.name, 100},
+                                    {parameters::cooling.name, 0.75},
+                                    {parameters::markov_length.name, 40},
+                                    {parameters::cooling_steps.name, 65},
+                                    {parameters::feasible_space.name, 0}},
+                         .note = "Shan et al. 2006 4.5 schedule 2: population 24, pc 0.5, pm 0.1, T0 100, C 0.75, L 40, 65 "
+                                 "coolings, 500 generations"}},
             .factory = [] { return std::make_unique<GeneticSimulatedAnnealing>(); }};
 }
 

@@ -7,7 +7,7 @@ public:
                       Observer*) const override;
 };
 
-// Its registry row: traits, parameters, presets, paper.
+/// Its registry row: traits, parameters, presets, paper.
 SolverInfo genetic_simulated_annealing_info();
 
 }  // namespace asmplan

@@ -27,18 +27,19 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec hms{.name = "hms", .default_value = 10, .min = 1, .max = 1e6, .integer = true,
-                    .meaning = "harmony memory size"};
-const ParamSpec iterations{.name = "iterations", .default_value = 5000, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "improvisations"};
-const ParamSpec hmcr{.name = "hmcr", .default_value = 0.9, .min = 0, .max = 1,
-                    .meaning = "memory consideration rate"};
-const ParamSpec par{.name = "par", .default_value = 0.3, .min = 0, .max = 1,
-                    .meaning = "pitch adjustment rate"};
-const ParamSpec opposition{.name = "opposition", .default_value = 1, .min = 0, .max = 1, .integer = true,
-                    .meaning = "opposition-based initial memory"};
-const ParamSpec local_search_every{.name = "local_search_every", .default_value = 50, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "insertion descent on the best harmony every k iterations (0: never)"};
+const ParamSpec hms{.name = "hms", .default_value = 10, .min = 1, .max = 1e6, .integer = true, .meaning = "harmony memory size"};
+const ParamSpec iterations{
+    .name = "iterations", .default_value = 5000, .min = 0, .max = 1e9, .integer = true, .meaning = "improvisations"};
+const ParamSpec hmcr{.name = "hmcr", .default_value = 0.9, .min = 0, .max = 1, .meaning = "memory consideration rate"};
+const ParamSpec par{.name = "par", .default_value = 0.3, .min = 0, .max = 1, .meaning = "pitch adjustment rate"};
+const ParamSpec opposition{
+    .name = "opposition", .default_value = 1, .min = 0, .max = 1, .integer = true, .meaning = "opposition-based initial memory"};
+const ParamSpec local_search_every{.name = "local_search_every",
+                                   .default_value = 50,
+                                   .min = 0,
+                                   .max = 1e9,
+                                   .integer = true,
+                                   .meaning = "insertion descent on the best harmony every k iterations (0: never)"};
 const ParamSpec& feasible_space = ops::feasible_space;
 }  // namespace parameters
 }  // namespace
@@ -109,16 +110,25 @@ SolveResult HarmonySearch::solve(const Problem& pb, const Objective& obj, const 
 }
 
 SolverInfo harmony_search_info() {
-    return {.id = "ihs",
-            .name = "Improved harmony search",
-            .description = "opposition-based initial memory, pitch adjustment, local search",
-            .reference = "Li et al. 2016 (Mishra and Deb 2017 ref. [12], its comparator)",
-            .traits = {.stochastic = true},
-            .params = {parameters::hms, parameters::iterations, parameters::hmcr, parameters::par, parameters::opposition, parameters::local_search_every, parameters::feasible_space},
-            .presets = {{.name = "paper",
-                  .values = {{parameters::hms.name, 10}, {parameters::iterations.name, 5000}, {parameters::hmcr.name, 0.9}, {parameters::par.name, 0.3}, {parameters::opposition.name, 1}, {parameters::local_search_every.name, 50}, {parameters::feasible_space.name, 0}},
-                  .note = "features named in Mishra and Deb 2017 (OBL memory, local search); common HS values; raw permutations"}},
-            .factory = [] { return std::make_unique<HarmonySearch>(); }};
+    return {
+        .id = "ihs",
+        .name = "Improved harmony search",
+        .description = "opposition-based initial memory, pitch adjustment, local search",
+        .reference = "Li et al. 2016 (Mishra and Deb 2017 ref. [12], its comparator)",
+        .traits = {.stochastic = true},
+        .params = {parameters::hms, parameters::iterations, parameters::hmcr, parameters::par, parameters::opposition,
+                   parameters::local_search_every, parameters::feasible_space},
+        .presets = {{.name = "paper",
+                     .values = {{parameters::hms.name, 10},
+                                {parameters::iterations.name, 5000},
+                                {parameters::hmcr.name, 0.9},
+                                {parameters::par.name, 0.3},
+                                {parameters::opposition.name, 1},
+                                {parameters::local_search_every.name, 50},
+                                {parameters::feasible_space.name, 0}},
+                     .note =
+                         "features named in Mishra and Deb 2017 (OBL memory, local search); common HS values; raw permutations"}},
+        .factory = [] { return std::make_unique<HarmonySearch>(); }};
 }
 
 }  // namespace asmplan

@@ -19,15 +19,18 @@
 namespace asmplan {
 
 namespace {
-const ParamSpec random_samples{.name = "random_samples", .default_value = 20, .min = 1, .max = 1e6, .integer = true,
+const ParamSpec random_samples{.name = "random_samples",
+                               .default_value = 20,
+                               .min = 1,
+                               .max = 1e6,
+                               .integer = true,
                                .meaning = "random feasible sequences per nest before its descent"};
 // Murali et al. 2018 runs 300 iterations.
 const double paper_iterations = 300;
 }  // namespace
 
 SolveResult ImprovedCuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
-                                        const SolverSettings& settings,
-                                        Observer* observer) const {
+                                        const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
     RunTracker tracker(pb, obj, stop, observer);
     std::vector<std::vector<int>> nests;

@@ -46,30 +46,80 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec iterations{.name = "iterations", .default_value = 1000000, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "rounds without a better sequence before it stops (a time or evaluation limit usually ends it first)"};
-const ParamSpec perturbation{.name = "perturbation", .default_value = 2, .min = 1, .max = 1000, .integer = true,
-                    .meaning = "random feasible segment moves per kick"};
-const ParamSpec max_segment{.name = "max_segment", .default_value = 8, .min = 1, .max = 64, .integer = true,
-                    .meaning = "longest segment moved by the descent"};
-const ParamSpec exchange_segment{.name = "exchange_segment", .default_value = 100, .min = 1, .max = 1e6, .integer = true,
-                    .meaning = "travel alone: longest segment of an SOP-3-exchange"};
-const ParamSpec turn_asymmetry{.name = "turn_asymmetry", .default_value = 0.25, .min = -1, .max = 1,
-                    .meaning = "travel alone: exchanges and 2-opt moves may turn a segment around when the costs' asymmetry is at most this (-1: never, 1: always)"};
-const ParamSpec kick_exchanges{.name = "kick_exchanges", .default_value = 1, .min = 1, .max = 1000, .integer = true,
-                    .meaning = "travel alone: random segment exchanges per kick"};
-const ParamSpec rescan{.name = "rescan", .default_value = 10, .min = 0, .max = 1e6, .integer = true,
-                    .meaning = "travel alone: positions before a change scanned again"};
-const ParamSpec acceptance{.name = "acceptance", .default_value = 0.04, .min = 0, .max = 1,
-                    .meaning = "travel alone: a new local optimum within this share above the walk's best is accepted"};
-const ParamSpec restart{.name = "restart", .default_value = 5000, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "travel alone: rounds without a better sequence before the walk goes back to its best (0: never)"};
-const ParamSpec big_kick{.name = "big_kick", .default_value = 0.2, .min = 0, .max = 1,
-                    .meaning = "travel alone: share of kick moves of up to n/8 parts (the others move 1-2)"};
-const ParamSpec fresh_start{.name = "fresh_start", .default_value = 100000, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "travel alone: rounds without a better sequence in a walk before a new walk starts from a random feasible order (0: never)"};
-const ParamSpec greediness{.name = "greediness", .default_value = 0.9, .min = 0, .max = 1,
-                    .meaning = "share of greedy steps in the starting construction"};
+const ParamSpec iterations{
+    .name = "iterations",
+    .default_value = 1000000,
+    .min = 0,
+    .max = 1e9,
+    .integer = true,
+    .meaning = "rounds without a better sequence before it stops (a time or evaluation limit usually ends it first)"};
+const ParamSpec perturbation{.name = "perturbation",
+                             .default_value = 2,
+                             .min = 1,
+                             .max = 1000,
+                             .integer = true,
+                             .meaning = "random feasible segment moves per kick"};
+const ParamSpec max_segment{.name = "max_segment",
+                            .default_value = 8,
+                            .min = 1,
+                            .max = 64,
+                            .integer = true,
+                            .meaning = "longest segment moved by the descent"};
+const ParamSpec exchange_segment{.name = "exchange_segment",
+                                 .default_value = 100,
+                                 .min = 1,
+                                 .max = 1e6,
+                                 .integer = true,
+                                 .meaning = "travel alone: longest segment of an SOP-3-exchange"};
+const ParamSpec turn_asymmetry{.name = "turn_asymmetry",
+                               .default_value = 0.25,
+                               .min = -1,
+                               .max = 1,
+                               .meaning =
+                                   "travel alone: exchanges and 2-opt moves may turn a segment around when the costs' asymmetry "
+                                   "is at most this (-1: never, 1: always)"};
+const ParamSpec kick_exchanges{.name = "kick_exchanges",
+                               .default_value = 1,
+                               .min = 1,
+                               .max = 1000,
+                               .integer = true,
+                               .meaning = "travel alone: random segment exchanges per kick"};
+const ParamSpec rescan{.name = "rescan",
+                       .default_value = 10,
+                       .min = 0,
+                       .max = 1e6,
+                       .integer = true,
+                       .meaning = "travel alone: positions before a change scanned again"};
+const ParamSpec acceptance{.name = "acceptance",
+                           .default_value = 0.04,
+                           .min = 0,
+                           .max = 1,
+                           .meaning = "travel alone: a new local optimum within this share above the walk's best is accepted"};
+const ParamSpec restart{
+    .name = "restart",
+    .default_value = 5000,
+    .min = 0,
+    .max = 1e9,
+    .integer = true,
+    .meaning = "travel alone: rounds without a better sequence before the walk goes back to its best (0: never)"};
+const ParamSpec big_kick{.name = "big_kick",
+                         .default_value = 0.2,
+                         .min = 0,
+                         .max = 1,
+                         .meaning = "travel alone: share of kick moves of up to n/8 parts (the others move 1-2)"};
+const ParamSpec fresh_start{.name = "fresh_start",
+                            .default_value = 100000,
+                            .min = 0,
+                            .max = 1e9,
+                            .integer = true,
+                            .meaning =
+                                "travel alone: rounds without a better sequence in a walk before a new walk starts from a random "
+                                "feasible order (0: never)"};
+const ParamSpec greediness{.name = "greediness",
+                           .default_value = 0.9,
+                           .min = 0,
+                           .max = 1,
+                           .meaning = "share of greedy steps in the starting construction"};
 }  // namespace parameters
 }  // namespace
 
@@ -169,8 +219,7 @@ void segment_kick(const Problem& pb, std::vector<int>& seq, Rng& rng) {
 // the current one or within `acceptance` of the best (a record-to-record walk, which crosses the
 // plateaus of random cost matrices), and after `restart` rounds without a better sequence the
 // walk goes back to the best.
-void travel_search(const Problem& pb, RunTracker& tracker, const SolverSettings& settings, Rng& rng,
-                   std::vector<int> current) {
+void travel_search(const Problem& pb, RunTracker& tracker, const SolverSettings& settings, Rng& rng, std::vector<int> current) {
     const bool turns = TravelExchange::asymmetry(pb) <= settings.value(parameters::turn_asymmetry);
     TravelExchange exchange(pb, settings.integer(parameters::exchange_segment), settings.integer(parameters::rescan), turns);
     const int rounds = settings.integer(parameters::iterations);
@@ -289,10 +338,14 @@ SolverSettings without_round_limit(std::uint64_t seed) {
 SolverInfo iterated_local_search_info() {
     return {.id = "ils",
             .name = "Iterated local search",
-            .description = "precedence-preserving segment moves (Or-opt; SOP-3-exchange under travel alone) to a local optimum, random feasible kicks",
+            .description =
+                "precedence-preserving segment moves (Or-opt; SOP-3-exchange under travel alone) to a local optimum, random "
+                "feasible kicks",
             .reference = "Gambardella and Dorigo 2000 (HAS-SOP local search); Lourenco et al. 2003 (iterated local search)",
             .traits = {.stochastic = true},
-            .params = {parameters::iterations, parameters::perturbation, parameters::max_segment, parameters::exchange_segment, parameters::turn_asymmetry, parameters::kick_exchanges, parameters::rescan, parameters::acceptance, parameters::restart, parameters::big_kick, parameters::fresh_start, parameters::greediness},
+            .params = {parameters::iterations, parameters::perturbation, parameters::max_segment, parameters::exchange_segment,
+                       parameters::turn_asymmetry, parameters::kick_exchanges, parameters::rescan, parameters::acceptance,
+                       parameters::restart, parameters::big_kick, parameters::fresh_start, parameters::greediness},
             .factory = [] { return std::make_unique<IteratedLocalSearch>(); }};
 }
 

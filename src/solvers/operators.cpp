@@ -11,7 +11,11 @@
 
 namespace asmplan::ops {
 
-const ParamSpec feasible_space{.name = "feasible_space", .default_value = 1, .min = 0, .max = 1, .integer = true,
+const ParamSpec feasible_space{.name = "feasible_space",
+                               .default_value = 1,
+                               .min = 0,
+                               .max = 1,
+                               .integer = true,
                                .meaning = "1: construct and repair into the feasible space; 0: raw permutations as in the paper"};
 
 std::vector<int> identity(int n) {
@@ -72,7 +76,7 @@ std::vector<int> construct(const Problem& pb, int attempts, const std::function<
 namespace {
 
 // A construction that met dead ends in all its attempts takes the product's witness.
-std::vector<int> whole_or_witness(const Problem& pb, std::vector<int> seq) {
+std::vector<int> whole_or_witness(const Problem& pb, const std::vector<int>& seq) {
     return static_cast<int>(seq.size()) == pb.n ? seq : fallback_witness(pb);
 }
 

@@ -27,20 +27,23 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec particles{.name = "particles", .default_value = 20, .min = 1, .max = 1e6, .integer = true,
-                    .meaning = "swarm size"};
-const ParamSpec iterations{.name = "iterations", .default_value = 200, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "iterations"};
-const ParamSpec w{.name = "w", .default_value = 0.5, .min = 0, .max = 1,
-                    .meaning = "probability of keeping each old swap"};
-const ParamSpec c1{.name = "c1", .default_value = 0.5, .min = 0, .max = 1,
-                    .meaning = "probability of each swap towards the personal best"};
-const ParamSpec c2{.name = "c2", .default_value = 0.5, .min = 0, .max = 1,
-                    .meaning = "probability of each swap towards the swarm best"};
-const ParamSpec max_velocity{.name = "max_velocity", .default_value = 16, .min = 1, .max = 1e6, .integer = true,
-                    .meaning = "longest velocity (swaps)"};
-const ParamSpec swap_velocity{.name = "swap_velocity", .default_value = 1, .min = 0, .max = 1, .integer = true,
-                    .meaning = "1: swap sequences with repair; 0: the paper's integer update"};
+const ParamSpec particles{
+    .name = "particles", .default_value = 20, .min = 1, .max = 1e6, .integer = true, .meaning = "swarm size"};
+const ParamSpec iterations{
+    .name = "iterations", .default_value = 200, .min = 0, .max = 1e9, .integer = true, .meaning = "iterations"};
+const ParamSpec w{.name = "w", .default_value = 0.5, .min = 0, .max = 1, .meaning = "probability of keeping each old swap"};
+const ParamSpec c1{
+    .name = "c1", .default_value = 0.5, .min = 0, .max = 1, .meaning = "probability of each swap towards the personal best"};
+const ParamSpec c2{
+    .name = "c2", .default_value = 0.5, .min = 0, .max = 1, .meaning = "probability of each swap towards the swarm best"};
+const ParamSpec max_velocity{
+    .name = "max_velocity", .default_value = 16, .min = 1, .max = 1e6, .integer = true, .meaning = "longest velocity (swaps)"};
+const ParamSpec swap_velocity{.name = "swap_velocity",
+                              .default_value = 1,
+                              .min = 0,
+                              .max = 1,
+                              .integer = true,
+                              .meaning = "1: swap sequences with repair; 0: the paper's integer update"};
 }  // namespace parameters
 }  // namespace
 
@@ -132,10 +135,17 @@ SolverInfo particle_swarm_info() {
             .description = "swap-sequence velocities towards personal and swarm bests",
             .reference = "Lakshman and Yatindra 2017 'Particle swarm optimization' (made convergent)",
             .traits = {.stochastic = true},
-            .params = {parameters::particles, parameters::iterations, parameters::w, parameters::c1, parameters::c2, parameters::max_velocity, parameters::swap_velocity},
+            .params = {parameters::particles, parameters::iterations, parameters::w, parameters::c1, parameters::c2,
+                       parameters::max_velocity, parameters::swap_velocity},
             .presets = {{.name = "paper",
-                  .values = {{parameters::particles.name, 20}, {parameters::iterations.name, 200}, {parameters::w.name, 1}, {parameters::c1.name, 1}, {parameters::c2.name, 1}, {parameters::max_velocity.name, 16}, {parameters::swap_velocity.name, 0}},
-                  .note = "Lakshman and Yatindra 2017: omega = phi_p = phi_g = 1 on integer positions, repeats repaired"}},
+                         .values = {{parameters::particles.name, 20},
+                                    {parameters::iterations.name, 200},
+                                    {parameters::w.name, 1},
+                                    {parameters::c1.name, 1},
+                                    {parameters::c2.name, 1},
+                                    {parameters::max_velocity.name, 16},
+                                    {parameters::swap_velocity.name, 0}},
+                         .note = "Lakshman and Yatindra 2017: omega = phi_p = phi_g = 1 on integer positions, repeats repaired"}},
             .factory = [] { return std::make_unique<ParticleSwarm>(); }};
 }
 

@@ -7,7 +7,7 @@ public:
                       Observer*) const override;
 };
 
-// Its registry row: traits, parameters, presets, paper.
+/// Its registry row: traits, parameters, presets, paper.
 SolverInfo particle_swarm_info();
 
 }  // namespace asmplan

@@ -14,8 +14,8 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec samples{.name = "samples", .default_value = 10000, .min = 0, .max = 1e12, .integer = true,
-                    .meaning = "sequences drawn"};
+const ParamSpec samples{
+    .name = "samples", .default_value = 10000, .min = 0, .max = 1e12, .integer = true, .meaning = "sequences drawn"};
 }  // namespace parameters
 }  // namespace
 

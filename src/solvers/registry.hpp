@@ -13,16 +13,16 @@ namespace asmplan {
 
 const std::vector<SolverInfo>& solver_registry();
 
-// Throws UsageError listing the valid ids.
+/// Throws UsageError listing the valid ids.
 const SolverInfo& find_solver(const std::string& id);
 
-// Every preset value names a declared parameter and lies in its range (the --param checks).
+/// Every preset value names a declared parameter and lies in its range (the --param checks).
 void validate_presets(const SolverInfo& info);
 
-// Defaults, then the preset, then --param values; every error names the parameter and value.
+/// Defaults, then the preset, then --param values; every error names the parameter and value.
 ParamValues resolve_params(const SolverInfo& info, const SolverOptions& options);
 
-// Runs the solver with a started copy of `stop`; the entry point the CLI and tests use.
+/// Runs the solver with a started copy of `stop`; the entry point the CLI and tests use.
 SolveResult run_solver(const std::string& id, const Problem& problem, const Objective& objective,
                        StopCondition stop, const SolverOptions& options, Observer* observer = nullptr);
 

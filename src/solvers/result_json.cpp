@@ -49,8 +49,8 @@ json metrics_to_json(const Problem& pb, const Metrics& m) {
     return j;
 }
 
-json result_to_json(const Problem& pb, const Objective& objective, const std::string& algorithm,
-                    const SolveResult& r, bool with_history) {
+json result_to_json(const Problem& pb, const Objective& objective, const std::string& algorithm, const SolveResult& r,
+                    bool with_history) {
     json j;
     j["product"] = pb.product->name;
     j["algorithm"] = algorithm;
@@ -89,8 +89,8 @@ json result_to_json(const Problem& pb, const Objective& objective, const std::st
     if (with_history) {
         json h = json::array();
         for (const auto& p : r.history)
-            h.push_back({{"evaluations", p.evaluations}, {"iteration", p.iteration}, {"seconds", p.seconds},
-                         {"best_cost", p.best_cost}});
+            h.push_back(
+                {{"evaluations", p.evaluations}, {"iteration", p.iteration}, {"seconds", p.seconds}, {"best_cost", p.best_cost}});
         j["history"] = h;
     }
     return j;

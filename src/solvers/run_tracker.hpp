@@ -16,7 +16,7 @@ public:
     RunTracker(const Problem& pb, const Objective& obj, const StopCondition& stop, Observer* observer)
         : pb_(pb), obj_(obj), stop_(stop), observer_(observer) {}
 
-    // The objective cost of `seq` (smaller is better); counts one evaluation.
+    /// The objective cost of `seq` (smaller is better); counts one evaluation.
     double evaluate(const std::vector<int>& seq) {
         const Metrics m = evaluate_metrics(seq);
         return obj_.cost(m);
@@ -25,7 +25,7 @@ public:
         Metrics m = asmplan::evaluate(pb_, seq);
         ++evaluations_;
         const double c = obj_.cost(m);
-        // Ties keep the earlier sequence, so the history is strictly improving.
+        /// Ties keep the earlier sequence, so the history is strictly improving.
         if (best_.empty() || c < best_cost_ - 1e-12 * (1 + std::abs(best_cost_))) {
             best_cost_ = c;
             best_ = seq;
@@ -35,14 +35,16 @@ public:
             history_.push_back(h);
             if (observer_) observer_->on_improvement(h);
         }
+        // Initialisations that spend many evaluations before a first iteration report too.
+        if (observer_ && (evaluations_ & 63) == 0) report_progress(false);
         return m;
     }
-    // Counts `k` evaluations done outside evaluate(): the cost differences of moves a local
-    // search computes without evaluating the whole sequence.
+    /// Counts `k` evaluations done outside evaluate(): the cost differences of moves a local
+    /// search computes without evaluating the whole sequence.
     void count_evaluations(std::uint64_t k) { evaluations_ += k; }
     void next_iteration() {
         ++iterations_;
-        if (observer_) report_progress();
+        if (observer_) report_progress(true);
     }
     bool should_stop() const { return stop_.reached(evaluations_, iterations_, best_cost_); }
     double best_cost() const { return best_cost_; }
@@ -51,8 +53,8 @@ public:
     std::uint64_t evaluations() const { return evaluations_; }
     std::uint64_t iterations() const { return iterations_; }
 
-    // The mean objective value of the solutions a solver holds at the end (its population,
-    // nests, memory or current point), for the "mean of the average fitness" of Mishra and Deb 2017 Table 2.
+    /// The mean objective value of the solutions a solver holds at the end (its population,
+    /// nests, memory or current point), for the "mean of the average fitness" of Mishra and Deb 2017 Table 2.
     void set_final_population(const std::vector<double>& costs) { final_costs_ = costs; }
 
     SolveResult finish() const {
@@ -65,7 +67,7 @@ public:
         r.seconds_to_best = seconds_to_best_;
         r.history = history_;
         finish_result(r, pb_, obj_);
-        // A run cut short before its first feasible sequence proves nothing about the product.
+        /// A run cut short before its first feasible sequence proves nothing about the product.
         r.status = !best_.empty() && r.metrics.feasible ? Status::Feasible : should_stop() ? Status::Stopped : Status::Infeasible;
         double sum = 0;
         for (double c : final_costs_) sum += obj_.sense == Sense::Minimize ? c : -c;
@@ -74,10 +76,10 @@ public:
     }
 
 private:
-    void report_progress() {
+    void report_progress(bool at_iteration) {
         const double fraction = stop_.fraction_used(evaluations_, iterations_);
         if (fraction < 0) {
-            if (iterations_ % 1024 != 0) return;
+            if (!at_iteration || iterations_ % 1024 != 0) return;
         } else {
             const bool finished = fraction >= 1 && reported_fraction_ < 1;
             if (fraction < reported_fraction_ + 0.01 && !finished) return;
@@ -88,7 +90,7 @@ private:
 
     const Problem& pb_;
     const Objective& obj_;
-    // A copy (its clock included), so a tracker built from a temporary condition stays valid.
+    /// A copy (its clock included), so a tracker built from a temporary condition stays valid.
     const StopCondition stop_;
     Observer* observer_;
     std::vector<int> best_;

@@ -39,32 +39,37 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec ants{.name = "ants", .default_value = 10, .min = 1, .max = 1e6, .integer = true,
-                    .meaning = "ants per iteration"};
-const ParamSpec iterations{.name = "iterations", .default_value = 100, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "iterations"};
-const ParamSpec alpha{.name = "alpha", .default_value = 1, .min = 0, .max = 100,
-                    .meaning = "weight of the pheromone tau"};
-const ParamSpec beta{.name = "beta", .default_value = 2, .min = 0, .max = 100,
-                    .meaning = "weight of the relation guidance factor rc (eq. 4)"};
-const ParamSpec mu{.name = "mu", .default_value = 1, .min = 0, .max = 100,
-                    .meaning = "weight of the assembly guidance factor d (0: ignore the look-ahead)"};
-const ParamSpec rho{.name = "rho", .default_value = 0.1, .min = 0, .max = 1,
-                    .meaning = "global update rate along the best sequence"};
-const ParamSpec xi{.name = "xi", .default_value = 0.1, .min = 0, .max = 1,
-                    .meaning = "local update rate towards tau0"};
-const ParamSpec tau0{.name = "tau0", .default_value = 0.01, .min = 1e-9, .max = 1e9,
-                    .meaning = "initial pheromone"};
-const ParamSpec q{.name = "q", .default_value = 1, .min = 0, .max = 1e9,
-                    .meaning = "deposit q / S of the global update"};
-const ParamSpec q0{.name = "q0", .default_value = 0, .min = 0, .max = 1,
-                    .meaning = "ACS exploitation: probability of taking the best-weighted part (0: eq. 3 alone)"};
-const ParamSpec separation_factor{.name = "separation_factor", .default_value = 0.2, .min = 0, .max = 1,
-                    .meaning = "weight factor of a part that leaves the last part's subassembly unfinished (1: eq. 3 alone)"};
-const ParamSpec w1{.name = "w1", .default_value = 1, .min = 0, .max = 1e9,
-                    .meaning = "weight of redirections D in the deposit's S (eq. 5)"};
-const ParamSpec w2{.name = "w2", .default_value = 1, .min = 0, .max = 1e9,
-                    .meaning = "weight of separations G in the deposit's S (eq. 5)"};
+const ParamSpec ants{.name = "ants", .default_value = 10, .min = 1, .max = 1e6, .integer = true, .meaning = "ants per iteration"};
+const ParamSpec iterations{
+    .name = "iterations", .default_value = 100, .min = 0, .max = 1e9, .integer = true, .meaning = "iterations"};
+const ParamSpec alpha{.name = "alpha", .default_value = 1, .min = 0, .max = 100, .meaning = "weight of the pheromone tau"};
+const ParamSpec beta{
+    .name = "beta", .default_value = 2, .min = 0, .max = 100, .meaning = "weight of the relation guidance factor rc (eq. 4)"};
+const ParamSpec mu{.name = "mu",
+                   .default_value = 1,
+                   .min = 0,
+                   .max = 100,
+                   .meaning = "weight of the assembly guidance factor d (0: ignore the look-ahead)"};
+const ParamSpec rho{
+    .name = "rho", .default_value = 0.1, .min = 0, .max = 1, .meaning = "global update rate along the best sequence"};
+const ParamSpec xi{.name = "xi", .default_value = 0.1, .min = 0, .max = 1, .meaning = "local update rate towards tau0"};
+const ParamSpec tau0{.name = "tau0", .default_value = 0.01, .min = 1e-9, .max = 1e9, .meaning = "initial pheromone"};
+const ParamSpec q{.name = "q", .default_value = 1, .min = 0, .max = 1e9, .meaning = "deposit q / S of the global update"};
+const ParamSpec q0{.name = "q0",
+                   .default_value = 0,
+                   .min = 0,
+                   .max = 1,
+                   .meaning = "ACS exploitation: probability of taking the best-weighted part (0: eq. 3 alone)"};
+const ParamSpec separation_factor{
+    .name = "separation_factor",
+    .default_value = 0.2,
+    .min = 0,
+    .max = 1,
+    .meaning = "weight factor of a part that leaves the last part's subassembly unfinished (1: eq. 3 alone)"};
+const ParamSpec w1{
+    .name = "w1", .default_value = 1, .min = 0, .max = 1e9, .meaning = "weight of redirections D in the deposit's S (eq. 5)"};
+const ParamSpec w2{
+    .name = "w2", .default_value = 1, .min = 0, .max = 1e9, .meaning = "weight of separations G in the deposit's S (eq. 5)"};
 }  // namespace parameters
 }  // namespace
 
@@ -82,9 +87,12 @@ SolveResult ShellAntColony::solve(const Problem& pb, const Objective& obj, const
     RunTracker tracker(pb, obj, stop, observer);
     const int ants = std::max(1, settings.integer(parameters::ants));
     const int iterations = settings.integer(parameters::iterations);
-    const double alpha = settings.value(parameters::alpha), beta = settings.value(parameters::beta), mu = settings.value(parameters::mu);
-    const double rho = settings.value(parameters::rho), xi = settings.value(parameters::xi), tau0 = settings.value(parameters::tau0);
-    const double w1 = settings.value(parameters::w1), w2 = settings.value(parameters::w2), q = settings.value(parameters::q), q0 = settings.value(parameters::q0);
+    const double alpha = settings.value(parameters::alpha), beta = settings.value(parameters::beta),
+                 mu = settings.value(parameters::mu);
+    const double rho = settings.value(parameters::rho), xi = settings.value(parameters::xi),
+                 tau0 = settings.value(parameters::tau0);
+    const double w1 = settings.value(parameters::w1), w2 = settings.value(parameters::w2), q = settings.value(parameters::q),
+                 q0 = settings.value(parameters::q0);
     const double separation_factor = pb.subassembly_mask.empty() ? 1.0 : settings.value(parameters::separation_factor);
     const int n = pb.n;
     const auto un = static_cast<std::size_t>(n);
@@ -199,16 +207,25 @@ SolveResult ShellAntColony::solve(const Problem& pb, const Objective& obj, const
 }
 
 SolverInfo shell_ant_colony_info() {
-    return {.id = "aco-shell",
-            .name = "Relation-matrix ant colony (enclosed shell)",
-            .description = "eq. 3 transition with the relation guidance rc (eq. 4) and look-ahead d; ACS updates; S = w1 D + w2 G + 1",
-            .reference = "Song et al. 2014 section 4",
-            .traits = {.stochastic = true},
-            .params = {parameters::ants, parameters::iterations, parameters::alpha, parameters::beta, parameters::mu, parameters::rho, parameters::xi, parameters::tau0, parameters::q, parameters::q0, parameters::separation_factor, parameters::w1, parameters::w2},
-            .presets = {{.name = "paper",
-                  .values = {{parameters::ants.name, 10}, {parameters::iterations.name, 100}, {parameters::q0.name, 0}, {parameters::separation_factor.name, 1}},
-                  .note = "Song et al. 2014 section 5: 10 ants, 100 iterations; its other parameters (Figure 6) are not in the text"}},
-            .factory = [] { return std::make_unique<ShellAntColony>(); }};
+    return {
+        .id = "aco-shell",
+        .name = "Relation-matrix ant colony (enclosed shell)",
+        .description =
+            "eq. 3 transition with the relation guidance rc (eq. 4) and look-ahead d; ACS updates; S = w1 D + w2 G + 1",
+        .reference = "Song et al. 2014 section 4",
+        .traits = {.stochastic = true},
+        .params = {parameters::ants, parameters::iterations, parameters::alpha, parameters::beta, parameters::mu, parameters::rho,
+                   parameters::xi, parameters::tau0, parameters::q, parameters::q0, parameters::separation_factor, parameters::w1,
+                   parameters::w2},
+        .presets =
+            {{.name = "paper",
+              .values = {{parameters::ants.name, 10},
+                         {parameters::iterations.name, 100},
+                         {parameters::q0.name, 0},
+                         {parameters::separation_factor.name, 1}},
+              .note =
+                  "Song et al. 2014 section 5: 10 ants, 100 iterations; its other parameters (Figure 6) are not in the text"}},
+        .factory = [] { return std::make_unique<ShellAntColony>(); }};
 }
 
 }  // namespace asmplan

@@ -23,14 +23,14 @@ namespace asmplan {
 
 namespace {
 namespace parameters {
-const ParamSpec initial_temperature{.name = "initial_temperature", .default_value = 0, .min = 0, .max = 1e12,
-                    .meaning = "T0; 0: from the objective's scale"};
-const ParamSpec cooling{.name = "cooling", .default_value = 0.9, .min = 0.01, .max = 0.9999,
-                    .meaning = "T <- cooling * T per step"};
-const ParamSpec markov_length{.name = "markov_length", .default_value = 25, .min = 1, .max = 1e9, .integer = true,
-                    .meaning = "moves per temperature"};
-const ParamSpec cooling_steps{.name = "cooling_steps", .default_value = 150, .min = 0, .max = 1e9, .integer = true,
-                    .meaning = "number of temperatures"};
+const ParamSpec initial_temperature{
+    .name = "initial_temperature", .default_value = 0, .min = 0, .max = 1e12, .meaning = "T0; 0: from the objective's scale"};
+const ParamSpec cooling{
+    .name = "cooling", .default_value = 0.9, .min = 0.01, .max = 0.9999, .meaning = "T <- cooling * T per step"};
+const ParamSpec markov_length{
+    .name = "markov_length", .default_value = 25, .min = 1, .max = 1e9, .integer = true, .meaning = "moves per temperature"};
+const ParamSpec cooling_steps{
+    .name = "cooling_steps", .default_value = 150, .min = 0, .max = 1e9, .integer = true, .meaning = "number of temperatures"};
 const ParamSpec& feasible_space = ops::feasible_space;
 }  // namespace parameters
 }  // namespace
@@ -70,16 +70,23 @@ SolveResult SimulatedAnnealing::solve(const Problem& pb, const Objective& obj, c
 }
 
 SolverInfo simulated_annealing_info() {
-    return {.id = "sa",
-            .name = "Simulated annealing",
-            .description = "Metropolis acceptance of moves under geometric cooling",
-            .reference = "Shan et al. 2006 section 4.4",
-            .traits = {.stochastic = true},
-            .params = {parameters::initial_temperature, parameters::cooling, parameters::markov_length, parameters::cooling_steps, parameters::feasible_space},
-            .presets = {{.name = "paper",
-                  .values = {{parameters::initial_temperature.name, 1000}, {parameters::cooling.name, 0.85}, {parameters::markov_length.name, 500}, {parameters::cooling_steps.name, 150}, {parameters::feasible_space.name, 0}},
-                  .note = "Shan et al. 2006: T0 1000, Markov chain 500, 150 coolings, swap moves; cooling 0.85 assumed (not given)"}},
-            .factory = [] { return std::make_unique<SimulatedAnnealing>(); }};
+    return {
+        .id = "sa",
+        .name = "Simulated annealing",
+        .description = "Metropolis acceptance of moves under geometric cooling",
+        .reference = "Shan et al. 2006 section 4.4",
+        .traits = {.stochastic = true},
+        .params = {parameters::initial_temperature, parameters::cooling, parameters::markov_length, parameters::cooling_steps,
+                   parameters::feasible_space},
+        .presets =
+            {{.name = "paper",
+              .values = {{parameters::initial_temperature.name, 1000},
+                         {parameters::cooling.name, 0.85},
+                         {parameters::markov_length.name, 500},
+                         {parameters::cooling_steps.name, 150},
+                         {parameters::feasible_space.name, 0}},
+              .note = "Shan et al. 2006: T0 1000, Markov chain 500, 150 coolings, swap moves; cooling 0.85 assumed (not given)"}},
+        .factory = [] { return std::make_unique<SimulatedAnnealing>(); }};
 }
 
 }  // namespace asmplan

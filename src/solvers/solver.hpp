@@ -33,26 +33,26 @@ enum class Status {
 
 std::string_view to_string(Status s);
 
-// When a run ends: limits a user sets (the command line binds its options to them), polled by
-// every solver against the run's own clock. Zero means "no limit".
+/// When a run ends: limits a user sets (the command line binds its options to them), polled by
+/// every solver against the run's own clock. Zero means "no limit".
 class StopCondition {
 public:
     std::uint64_t max_evaluations = 0;
     std::uint64_t max_iterations = 0;
     double max_seconds = 0;
-    std::optional<double> target_cost;           // stop once the best cost is <= this
-    const std::atomic<bool>* stop_now = nullptr;  // set from outside to stop promptly
+    std::optional<double> target_cost;            ///< stop once the best cost is <= this
+    const std::atomic<bool>* stop_now = nullptr;  ///< set from outside to stop promptly
 
     void start() { started_ = std::chrono::steady_clock::now(); }
     double elapsed() const {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     }
-    // Whether any limit is set; a run without one ends only when its algorithm does.
+    /// Whether any limit is set; a run without one ends only when its algorithm does.
     bool limited() const { return max_seconds > 0 || max_evaluations > 0 || max_iterations > 0 || target_cost.has_value(); }
     bool reached(std::uint64_t evaluations, std::uint64_t iterations, double best_cost) const {
         return !reason(evaluations, iterations, best_cost).empty();
     }
-    // Which limit ended the run ("" while none has): the words a result's message uses.
+    /// Which limit ended the run ("" while none has): the words a result's message uses.
     std::string_view reason(std::uint64_t evaluations, std::uint64_t iterations, double best_cost) const {
         if (stop_now && stop_now->load(std::memory_order_relaxed)) return "stop request";
         if (max_evaluations && evaluations >= max_evaluations) return "evaluation limit";
@@ -62,11 +62,12 @@ public:
         return "";
     }
     bool time_is_up() const { return max_seconds > 0 && elapsed() >= max_seconds; }
-    // How much of the budget is spent, in [0, 1]: the largest share of any limit set; -1 when
-    // no evaluation, iteration or time limit is set.
+    /// How much of the budget is spent, in [0, 1]: the largest share of any limit set; -1 when
+    /// no evaluation, iteration or time limit is set.
     double fraction_used(std::uint64_t evaluations, std::uint64_t iterations) const {
         double fraction = -1;
-        if (max_evaluations) fraction = std::max(fraction, static_cast<double>(evaluations) / static_cast<double>(max_evaluations));
+        if (max_evaluations)
+            fraction = std::max(fraction, static_cast<double>(evaluations) / static_cast<double>(max_evaluations));
         if (max_iterations) fraction = std::max(fraction, static_cast<double>(iterations) / static_cast<double>(max_iterations));
         if (max_seconds > 0) fraction = std::max(fraction, elapsed() / max_seconds);
         return fraction < 0 ? -1 : std::min(1.0, fraction);
@@ -80,28 +81,28 @@ struct HistoryPoint {
     std::uint64_t evaluations = 0;
     std::uint64_t iteration = 0;
     double seconds = 0;
-    double best_cost = 0;  // "smaller is better" cost of the best sequence so far
+    double best_cost = 0;  ///< "smaller is better" cost of the best sequence so far
 };
 
-// What an exact solver proves besides the best sequence.
+/// What an exact solver proves besides the best sequence.
 struct ExactSummary {
-    bool complete = false;          // the whole space was searched
-    bool counted = true;            // feasible_sequences and optimal_sequences were counted
+    bool complete = false;  ///< the whole space was searched
+    bool counted = true;    ///< feasible_sequences and optimal_sequences were counted
     Count feasible_sequences;
     Count optimal_sequences;
-    std::vector<std::vector<int>> optimal_list;  // 0-based, up to the requested limit
-    double optimal_weighted_cost = 0;            // the LinearWeights cost of the optimum
-    double lower_bound = 0;                      // on the LinearWeights cost; = optimum if complete
+    std::vector<std::vector<int>> optimal_list;  ///< 0-based, up to the requested limit
+    double optimal_weighted_cost = 0;            ///< the LinearWeights cost of the optimum
+    double lower_bound = 0;                      ///< on the LinearWeights cost; = optimum if complete
     std::uint64_t states = 0;
 };
 
 struct SolveResult {
     Status status = Status::Infeasible;
-    std::vector<int> best;  // 0-based part indices
+    std::vector<int> best;  ///< 0-based part indices
     Metrics metrics;
-    double cost = 0;        // objective cost, smaller is better
-    double value = 0;       // objective value in the objective's own sense
-    double population_mean_value = 0;  // mean value of the solutions held at the end
+    double cost = 0;                   ///< objective cost, smaller is better
+    double value = 0;                  ///< objective value in the objective's own sense
+    double population_mean_value = 0;  ///< mean value of the solutions held at the end
     std::uint64_t evaluations = 0;
     std::uint64_t iterations = 0;
     std::uint64_t evaluations_to_best = 0;
@@ -113,24 +114,24 @@ struct SolveResult {
     std::string message;
 };
 
-// What a user asks of a run: parameters as text, checked and resolved by the registry.
+/// What a user asks of a run: parameters as text, checked and resolved by the registry.
 struct SolverOptions {
     std::uint64_t seed = 1;
-    std::string preset;                         // "" = defaults, "paper" = the paper's configuration
-    std::map<std::string, std::string> params;  // --param key=value, validated by the registry
-    int max_solutions = 0;                      // exact: how many optimal sequences to list
+    std::string preset;                         ///< "" = defaults, "paper" = the paper's configuration
+    std::map<std::string, std::string> params;  ///< --param key=value, validated by the registry
+    int max_solutions = 0;                      ///< exact: how many optimal sequences to list
 };
 
-// Where a run stands, for a progress display; it never changes the run.
+/// Where a run stands, for a progress display; it never changes the run.
 struct Progress {
-    double fraction = -1;  // StopCondition::fraction_used; -1 when the budget is unknown
+    double fraction = -1;  ///< StopCondition::fraction_used; -1 when the budget is unknown
     std::uint64_t evaluations = 0;
     double seconds = 0;
     double best_cost = 0;
 };
 
-// What a caller hears during a run: every improvement, and progress at least every 1% of the
-// budget (every 1024 iterations when no budget is set). Called from the solving thread.
+/// What a caller hears during a run: every improvement, and progress at least every 1% of the
+/// budget (every 1024 iterations when no budget is set). Called from the solving thread.
 class Observer {
 public:
     virtual ~Observer() = default;
@@ -138,7 +139,7 @@ public:
     virtual void on_progress(const Progress&) {}
 };
 
-// A parameter of a solver, declared beside the code that reads it.
+/// A parameter of a solver, declared beside the code that reads it.
 struct ParamSpec {
     std::string name;
     double default_value = 0;
@@ -148,7 +149,7 @@ struct ParamSpec {
     std::string meaning;
 };
 
-// The same parameter with another default (a solver that reuses another's loop).
+/// The same parameter with another default (a solver that reuses another's loop).
 inline ParamSpec with_default(ParamSpec spec, double default_value) {
     spec.default_value = default_value;
     return spec;
@@ -156,14 +157,14 @@ inline ParamSpec with_default(ParamSpec spec, double default_value) {
 
 using ParamValues = std::map<std::string, double>;
 
-// What a solver receives: every declared parameter present, in range, from the defaults, the
-// preset and the user's values (resolve_params in solvers/registry.hpp).
+/// What a solver receives: every declared parameter present, in range, from the defaults, the
+/// preset and the user's values (resolve_params in solvers/registry.hpp).
 struct SolverSettings {
     std::uint64_t seed = 1;
     int max_solutions = 0;
     ParamValues params;
 
-    // The resolved value of a declared parameter; std::logic_error names one the solver did not declare.
+    /// The resolved value of a declared parameter; std::logic_error names one the solver did not declare.
     double value(const ParamSpec& spec) const;
     int integer(const ParamSpec& spec) const { return static_cast<int>(value(spec)); }
     bool flag(const ParamSpec& spec) const { return value(spec) != 0; }
@@ -176,22 +177,22 @@ public:
                               const SolverSettings& settings, Observer* observer) const = 0;
 };
 
-// What a solver promises, shown to users and relied on by the automatic choices and tests.
+/// What a solver promises, shown to users and relied on by the automatic choices and tests.
 struct SolverTraits {
-    bool exact = false;              // searches the whole space when its budget allows
-    bool proves_optimality = false;  // may return Status::Optimal
-    bool stochastic = false;         // its result depends on the seed
+    bool exact = false;              ///< searches the whole space when its budget allows
+    bool proves_optimality = false;  ///< may return Status::Optimal
+    bool stochastic = false;         ///< its result depends on the seed
 };
 
 struct SolverPreset {
-    std::string name;  // "paper"
+    std::string name;  ///< "paper"
     std::map<std::string, double> values;
-    std::string note;  // where the values come from
+    std::string note;  ///< where the values come from
 };
 
-// One solver's row of the registry, defined in the solver's own file. Every solver handles the
-// interference constraints (feasibility is the problem's, not the solver's) and may solve
-// from many threads at once (configuration only in the object): tests/solvers/conformance_test.cpp.
+/// One solver's row of the registry, defined in the solver's own file. Every solver handles the
+/// interference constraints (feasibility is the problem's, not the solver's) and may solve
+/// from many threads at once (configuration only in the object): tests/solvers/conformance_test.cpp.
 struct SolverInfo {
     std::string id;
     std::string name;
@@ -199,11 +200,11 @@ struct SolverInfo {
     std::string reference;
     SolverTraits traits;
     std::vector<ParamSpec> params{};
-    std::vector<SolverPreset> presets{};  // none: the defaults are the only configuration
+    std::vector<SolverPreset> presets{};  ///< none: the defaults are the only configuration
     std::function<std::unique_ptr<Solver>()> factory;
 };
 
-// Fills metrics, cost and value of `result.best`.
+/// Fills metrics, cost and value of `result.best`.
 void finish_result(SolveResult& result, const Problem& problem, const Objective& objective);
 
 }  // namespace asmplan

@@ -25,7 +25,7 @@ struct Count {
     bool fits_u64() const { return !saturated && (value >> 64) == 0; }
     unsigned long long low64() const { return static_cast<unsigned long long>(value); }
 
-    // Decimal digits, or "more than 340282366920938463463374607431768211455" when saturated.
+    /// Decimal digits, or "more than 340282366920938463463374607431768211455" when saturated.
     std::string to_string() const {
         uint128 v = value;
         std::string digits;

@@ -12,13 +12,13 @@
 
 namespace asmplan {
 
-// A program that links the library says where share/asmplan is (holding rules/ and data/).
+/// A program that links the library says where share/asmplan is (holding rules/ and data/).
 void set_share_dir(const std::string& share_dir);
 
 std::string default_rules_dir();
 std::string default_data_dir();
 
-// Where the running code was loaded from (the executable or the shared module holding it).
+/// Where the running code was loaded from (the executable or the shared module holding it).
 std::string running_module_path();
 
 }  // namespace asmplan

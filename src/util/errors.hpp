@@ -9,40 +9,40 @@
 
 namespace asmplan {
 
-// Base of every error caused by the user's input: a file, a field, a value.
-// The message already names the file, the field and what is wrong.
+/// Base of every error caused by the user's input: a file, a field, a value.
+/// The message already names the file, the field and what is wrong.
 class InputError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
 
-// The file could not be parsed at all (malformed JSON, CSV with non-numbers).
+/// The file could not be parsed at all (malformed JSON, CSV with non-numbers).
 class ParseError : public InputError {
 public:
     using InputError::InputError;
 };
 
-// The file parsed but its content breaks a rule of the model.
+/// The file parsed but its content breaks a rule of the model.
 class ValidationError : public InputError {
 public:
     using InputError::InputError;
 };
 
-// The file could not be read or written.
+/// The file could not be read or written.
 class IoError : public InputError {
 public:
     using InputError::InputError;
 };
 
-// A command-line option or solver parameter is wrong.
+/// A command-line option or solver parameter is wrong.
 class UsageError : public InputError {
 public:
     using InputError::InputError;
 };
 
-// A message that names fields of a request (planning/): the library says "time_limit", the
-// command line "--time-limit", Python the keyword argument, the server the JSON field. Each
-// face renders the message with its own spelling; what() uses the request's.
+/// A message that names fields of a request (planning/): the library says "time_limit", the
+/// command line "--time-limit", Python the keyword argument, the server the JSON field. Each
+/// face renders the message with its own spelling; what() uses the request's.
 struct FieldName {
     std::string name;
 };
@@ -69,7 +69,7 @@ private:
     std::vector<Piece> pieces_;
 };
 
-// A field of a request is wrong or missing.
+/// A field of a request is wrong or missing.
 class RequestError : public UsageError {
 public:
     explicit RequestError(FieldMessage message) : UsageError(message.render()), message_(std::move(message)) {}

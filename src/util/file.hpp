@@ -20,16 +20,16 @@ inline constexpr std::uintmax_t max_input_bytes = std::uintmax_t{256} << 20;
 std::string read_text_file(const std::string& path);
 void write_text_file_atomic(const std::string& path, const std::string& content);
 
-// Writes a set of files as one: into a temporary folder beside `dir`, renamed to `dir` when
-// every file is written (the previous `dir`, if any, is replaced whole). Returns the paths.
+/// Writes a set of files as one: into a temporary folder beside `dir`, renamed to `dir` when
+/// every file is written (the previous `dir`, if any, is replaced whole). Returns the paths.
 struct NamedText {
     std::string name;
     std::string content;
 };
 std::vector<std::string> write_file_set_atomic(const std::string& dir, const std::vector<NamedText>& files);
 
-// While one is alive (on this thread), every file read through read_text_file or opened as a
-// database is recorded, and writing over any of them is an error. run_cli holds one per command.
+/// While one is alive (on this thread), every file read through read_text_file or opened as a
+/// database is recorded, and writing over any of them is an error. run_cli holds one per command.
 class InputScope {
 public:
     InputScope();
@@ -38,10 +38,10 @@ public:
     InputScope& operator=(const InputScope&) = delete;
 };
 
-// Records `path` as an input of the running command (a no-op outside an InputScope).
+/// Records `path` as an input of the running command (a no-op outside an InputScope).
 void note_input(const std::string& path);
 
-// Throws IoError when `path` may not be written: an input of this command, or not a regular file.
+/// Throws IoError when `path` may not be written: an input of this command, or not a regular file.
 void check_output_path(const std::string& path);
 
 }  // namespace asmplan

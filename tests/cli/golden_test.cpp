@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
+#include "cli/common.hpp"
 #include "util/file.hpp"
 #include "../support/paths.hpp"
 
@@ -36,9 +37,13 @@ std::string run(const std::vector<std::string>& args) {
 }
 
 TEST(Golden, HelpOfEverySubcommand) {
-    compare_golden("help/asmplan.txt", run({"--help"}));
-    for (const std::string cmd : {"check", "eval", "solve", "compare", "select-tools", "taskplan", "program", "plan", "report",
-                                  "graph", "generate", "subassemblies", "relations", "algorithms", "objectives", "db", "serve"}) {
+    // A build without the server (cmake -DASMPLAN_WITH_SERVER=OFF) lists `serve` as absent.
+    if (cli::server_built()) compare_golden("help/asmplan.txt", run({"--help"}));
+    std::vector<std::string> commands{"check",     "eval",       "solve",      "compare", "select-tools", "taskplan",
+                                      "program",   "plan",       "report",     "graph",   "generate",     "subassemblies",
+                                      "relations", "algorithms", "objectives", "db"};
+    if (cli::server_built()) commands.push_back("serve");
+    for (const std::string& cmd : commands) {
         const std::string help = run({cmd, "--help"});
         EXPECT_NE(help.find("Example: asmplan"), std::string::npos) << cmd << " has no example";
         compare_golden("help/" + cmd + ".txt", help);

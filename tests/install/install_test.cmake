@@ -18,12 +18,19 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(installed bin/asmplan lib/libasmplan.a lib/cmake/asmplan/asmplanConfig.cmake include/asmplan/planning/planner.hpp
+foreach(installed bin/asmplan lib/libasmplan.a lib/libasmplan_core.a lib/cmake/asmplan/asmplanConfig.cmake
+                  include/asmplan/planning/planner.hpp include/asmplan/solvers/registry.hpp
                   share/asmplan/rules/resource-selection.clp share/asmplan/rules/task-planning.clp
                   share/asmplan/data/products/motor_drive.json share/man/man1/asmplan.1
                   share/bash-completion/completions/asmplan)
   if(NOT EXISTS ${prefix}/${installed})
     message(FATAL_ERROR "not installed: ${installed}")
+  endif()
+endforeach()
+# Only the public API and what it includes: no command line, no server, no Python face.
+foreach(private cli python server)
+  if(EXISTS ${prefix}/include/asmplan/${private})
+    message(FATAL_ERROR "installed, though not part of the API: include/asmplan/${private}")
   endif()
 endforeach()
 file(GLOB module ${prefix}/lib/python3/dist-packages/asmplan*.so)
@@ -43,6 +50,16 @@ run(${WORK_DIR}/consumer/plan_motor_drive)
 expect("${out}" "data ${prefix}/share/asmplan/data\n")
 expect("${out}" "status optimal\n")
 expect("${out}" "changes 12\n")
+
+# asmplan::core alone, with the other components' packages hidden: a base and three parts
+# that need only the base are 3! = 6 feasible sequences, all optimal with one tool and one
+# direction (tests/install/core_consumer).
+run(${CMAKE_COMMAND} -S ${CONSUMER_DIR}/../core_consumer -B ${WORK_DIR}/core_consumer -DCMAKE_PREFIX_PATH=${prefix}
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_DISABLE_FIND_PACKAGE_orocos_kdl=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenCASCADE=ON
+    -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/core_consumer)
+run(${WORK_DIR}/core_consumer/count_sequences)
+expect("${out}" "status optimal\nfeasible 6\noptimal 6\nfirst 1\n")
 
 # The prefix copied elsewhere: the program and the module use the copy's rules and data.
 set(copy ${WORK_DIR}/elsewhere/asmplan)

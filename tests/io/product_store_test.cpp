@@ -14,6 +14,7 @@
 #include "io/product_json.hpp"
 #include "io/resource_json.hpp"
 #include "../support/paths.hpp"
+#include "../support/binary_dir.hpp"
 
 namespace asmplan {
 namespace {
@@ -356,7 +357,7 @@ TEST_F(StoreTest, WorkcellsAreStoredAndUsedForPlanning) {
 }
 
 TEST_F(StoreTest, TheBundledDatabaseWasBuiltFromDataProducts) {
-    const std::string built = std::string(ASMPLAN_BINARY_DIR) + "/asmplan.db";
+    const std::string built = testing::binary_dir() + "/asmplan.db";
     ASSERT_TRUE(fs::exists(built)) << built;
     fs::copy_file(built, db_);
     ProductStore store(db_, true);

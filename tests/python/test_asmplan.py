@@ -34,6 +34,10 @@ class CadImport(unittest.TestCase):
         step = os.path.join(SOURCE, "..", "shared", "cad", "as1-oc-214.stp")
         if not os.path.isfile(step):
             self.skipTest(step + " is absent (the shared folder beside the clone)")
+        if not asmplan.cad_available:
+            with self.assertRaisesRegex(ValueError, "without CAD support"):
+                asmplan.import_cad(step)
+            self.skipTest("this build has no CAD import (cmake -DASMPLAN_WITH_CAD=OFF): STEP files are refused, as checked")
         product = asmplan.import_cad(step, tolerance=0.1, threads=1)
         self.assertEqual(len(product), 18)
         self.assertIn("plate_1", product.part_names)
@@ -240,6 +244,9 @@ class ThreeFaces(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
+        components = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True).stdout
+        if "server" not in components.split("components:")[1].splitlines()[0]:
+            raise unittest.SkipTest("this build has no HTTP server (cmake -DASMPLAN_WITH_SERVER=OFF)")
         cls.tmp = tempfile.mkdtemp()
         cls.db = os.path.join(cls.tmp, "asmplan.db")
         shutil.copy(os.path.join(os.environ["ASMPLAN_BINARY_DIR"], "asmplan.db"), cls.db)

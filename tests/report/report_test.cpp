@@ -15,12 +15,14 @@
 #include <sstream>
 
 #include "cli/cli.hpp"
+#include "planning/cad_import.hpp"
 #include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "report/precedence_graph.hpp"
 #include "taskplan/task_plan.hpp"
 #include "../support/random_product.hpp"
 #include "../support/paths.hpp"
+#include "../support/binary_dir.hpp"
 
 namespace asmplan {
 namespace {
@@ -64,7 +66,8 @@ protected:
         const int code = std::system(("timeout 120 chromium " + flags + " --dump-dom 'file://" + page + "' > '" + dom + "' 2> '" + log + "'").c_str());
         std::system(("timeout 120 chromium " + flags + " --window-size=1400,2400 --screenshot='" + png + "' 'file://" + page + "' > /dev/null 2>&1").c_str());
         const std::uintmax_t bytes = fs::exists(png) ? fs::file_size(png) : 0;
-        if (bytes && !keep_as.empty()) fs::copy_file(png, fs::path(ASMPLAN_BINARY_DIR) / keep_as, fs::copy_options::overwrite_existing);
+        if (bytes && !keep_as.empty())
+            fs::copy_file(png, fs::path(testing::binary_dir()) / keep_as, fs::copy_options::overwrite_existing);
         return {code, read_text_file(dom), read_text_file(log), bytes};
     }
     fs::path dir_;
@@ -236,6 +239,12 @@ TEST_F(Report, AStepAssemblyIsShownIn3DAndPlaysItsSequence) {
     // AS1 (the CAx-IF test assembly) is read from the shared folder, not shipped with the project.
     const std::string step = std::string(ASMPLAN_SHARED_DIR) + "/cad/as1-oc-214.stp";
     if (!std::filesystem::is_regular_file(step)) GTEST_SKIP() << step << " is absent (the shared folder beside the clone)";
+    if (!cad_import_available()) {
+        std::ostringstream out, error;
+        EXPECT_EQ(run_cli({"solve", step, "--json"}, out, error), exit_bad_input);
+        EXPECT_NE(error.str().find("without CAD support"), std::string::npos) << error.str();
+        GTEST_SKIP() << "this build has no CAD import (cmake -DASMPLAN_WITH_CAD=OFF): the STEP file is refused, as checked";
+    }
     std::string json;
     cli({"solve", step, "--json"}, &json);
     std::ofstream(path("as1.json")) << json;

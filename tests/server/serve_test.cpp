@@ -19,6 +19,7 @@
 
 #include "../support/cli_run.hpp"
 #include "../support/paths.hpp"
+#include "../support/binary_dir.hpp"
 
 extern char** environ;
 
@@ -33,8 +34,8 @@ protected:
     static void SetUpTestSuite() {
         dir_ = new testing::ScratchDir("asmplan_serve");
         db_ = dir_->path("plant.db");
-        fs::copy_file(std::string(ASMPLAN_BINARY_DIR) + "/asmplan.db", db_);
-        const std::string program = std::string(ASMPLAN_BINARY_DIR) + "/asmplan";
+        fs::copy_file(testing::binary_dir() + "/asmplan.db", db_);
+        const std::string program = testing::binary_dir() + "/asmplan";
         const std::string log = dir_->path("serve.log");
         posix_spawn_file_actions_t files;
         posix_spawn_file_actions_init(&files);
@@ -185,7 +186,7 @@ TEST_F(Serve, ABrowserRunsASolveWithTheProgressBarAndSeesTheResult) {
     std::system(("timeout 120 chromium " + flags + " --window-size=1400,1000 --screenshot='" + png + "' '" + page + "' > /dev/null 2>&1").c_str());
     ASSERT_TRUE(fs::exists(png));
     EXPECT_GT(fs::file_size(png), 10000u);
-    fs::copy_file(png, fs::path(ASMPLAN_BINARY_DIR) / "serve.png", fs::copy_options::overwrite_existing);
+    fs::copy_file(png, fs::path(testing::binary_dir()) / "serve.png", fs::copy_options::overwrite_existing);
 }
 
 // Last (gtest runs a suite's tests in order): the server stops cleanly on SIGTERM.
@@ -218,7 +219,8 @@ TEST(ServeCli, AMissingDatabaseOrBusyPortIsAClearError) {
     httplib::Server holder;
     const int port = holder.bind_to_any_port("127.0.0.1");
     ASSERT_GT(port, 0);
-    const testing::CliResult busy = testing::run({"serve", "--db", std::string(ASMPLAN_BINARY_DIR) + "/asmplan.db", "--port", std::to_string(port)});
+    const testing::CliResult busy =
+        testing::run({"serve", "--db", testing::binary_dir() + "/asmplan.db", "--port", std::to_string(port)});
     EXPECT_EQ(busy.code, exit_bad_input);
     EXPECT_NE(busy.err.find("cannot listen on 127.0.0.1:" + std::to_string(port)), std::string::npos) << busy.err;
 }

@@ -65,6 +65,28 @@ TEST_P(Conformance, SameSeedSameResultAloneOrInConcurrentThreads) {
     }
 }
 
+// Progress goes through the observer: shares of the budget in [0, 1] that never go back, and
+// near the end when the run spent its whole budget.
+TEST_P(Conformance, ReportsProgressThroughTheObserver) {
+    struct Recorder final : Observer {
+        std::vector<double> fractions;
+        void on_progress(const Progress& p) override { fractions.push_back(p.fraction); }
+    } recorder;
+    const Loaded l("punching_machine");
+    const SolveResult r =
+        run_solver(GetParam(), l.pb, make_objective("lakshman", l.pb), budget(3000), SolverOptions{}, &recorder);
+    const bool stochastic = find_solver(GetParam()).traits.stochastic;
+    if (stochastic) ASSERT_FALSE(recorder.fractions.empty()) << "no progress reported";
+    double last = 0;
+    for (double f : recorder.fractions) {
+        if (f < 0) continue;  // no budget the search can measure itself against
+        EXPECT_LE(f, 1.0);
+        EXPECT_GE(f, last) << "progress went back";
+        last = f;
+    }
+    if (stochastic && r.evaluations >= 3000) EXPECT_GE(last, 0.9) << "the budget was spent, the progress did not say so";
+}
+
 TEST_P(Conformance, StopNowGivesAPromptValidAnswer) {
     const Loaded l("punching_machine");
     const Objective o = make_objective("lakshman", l.pb);
