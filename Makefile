@@ -12,8 +12,8 @@ FUZZ_SECONDS ?= 20
 
 # ccache, when installed (scripts/install-deps.sh installs it): the build without the optional
 # components compiles the same files with the same flags, and reuses the full build's objects.
-CCACHE := $(shell command -v ccache 2>/dev/null)
-LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
+# Expanded when a recipe runs, so after `deps` has installed it.
+LAUNCHER = $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 export CCACHE_SLOPPINESS := pch_defines,time_macros,include_file_mtime,include_file_ctime
 
 deps:
