@@ -565,6 +565,9 @@ SolveResult BranchAndBound::solve(const Problem& pb, const Objective& objective,
         result.evaluations += start.evaluations;
     }
     const bool complete = search.run();
+    if (observer)
+        observer->on_progress(
+            Progress{complete ? 1.0 : stop.fraction_used(0, 0), result.evaluations, stop.elapsed(), search.upper()});
     ExactSummary summary;
     summary.complete = complete;
     summary.counted = false;
@@ -630,7 +633,9 @@ SolverInfo branch_and_bound_info() {
                 "depth-first branch and bound: admissible bounds for every objective term, dominance between prefixes with the "
                 "same set and state, dead ends pruned; proves the optimum or reports a bound and the gap",
             .reference = "Gonggiatgul et al. 2023 (branch and bound for the sequential ordering problem)",
-            .traits = {.exact = true, .proves_optimality = true},
+            // Its incumbent comes from a seeded local search: which optimum it returns, and what
+            // it returns when stopped, follow the seed.
+            .traits = {.exact = true, .proves_optimality = true, .stochastic = true},
             .params = {parameters::max_memory_mb, parameters::warm_start, parameters::polish, parameters::max_nodes},
             .factory = [] { return std::make_unique<BranchAndBound>(); }};
 }

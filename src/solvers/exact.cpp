@@ -271,6 +271,8 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
     const double max_memory_mb = settings.value(parameters::max_memory_mb);
     Search search(pb, objective, stop, max_states, max_memory_mb * 1024 * 1024, observer);
     const bool complete = search.run();
+    if (observer && complete)
+        observer->on_progress(Progress{1.0, search.states(), stop.elapsed(), std::numeric_limits<double>::infinity()});
     ExactSummary summary;
     summary.complete = complete;
     summary.states = search.states();

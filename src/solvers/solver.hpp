@@ -131,7 +131,8 @@ struct Progress {
 };
 
 /// What a caller hears during a run: every improvement, and progress at least every 1% of the
-/// budget (every 1024 iterations when no budget is set). Called from the solving thread.
+/// budget (every 1024 iterations when no budget is set); the exact searches report each layer
+/// or stop check, and 1 when they have searched everything. Called from the solving thread.
 class Observer {
 public:
     virtual ~Observer() = default;
@@ -181,7 +182,7 @@ public:
 struct SolverTraits {
     bool exact = false;              ///< searches the whole space when its budget allows
     bool proves_optimality = false;  ///< may return Status::Optimal
-    bool stochastic = false;         ///< its result depends on the seed
+    bool stochastic = false;         ///< its result depends on the seed (it takes --seed)
 };
 
 struct SolverPreset {

@@ -75,8 +75,7 @@ TEST_P(Conformance, ReportsProgressThroughTheObserver) {
     const Loaded l("punching_machine");
     const SolveResult r =
         run_solver(GetParam(), l.pb, make_objective("lakshman", l.pb), budget(3000), SolverOptions{}, &recorder);
-    const bool stochastic = find_solver(GetParam()).traits.stochastic;
-    if (stochastic) ASSERT_FALSE(recorder.fractions.empty()) << "no progress reported";
+    ASSERT_FALSE(recorder.fractions.empty()) << "no progress reported";
     double last = 0;
     for (double f : recorder.fractions) {
         if (f < 0) continue;  // no budget the search can measure itself against
@@ -84,7 +83,32 @@ TEST_P(Conformance, ReportsProgressThroughTheObserver) {
         EXPECT_GE(f, last) << "progress went back";
         last = f;
     }
-    if (stochastic && r.evaluations >= 3000) EXPECT_GE(last, 0.9) << "the budget was spent, the progress did not say so";
+    if (r.evaluations >= 3000 || r.status == Status::Optimal)
+        EXPECT_GE(last, 0.9) << "the run ended, the progress did not say so";
+}
+
+// The traits are what the solver does: only a solver that proves optimality says Optimal, and
+// then its optimum is the exact DP's; an exact one reports what it proved; one that is not
+// stochastic gives the same answer whatever the seed.
+TEST_P(Conformance, TraitsAreWhatTheSolverDoes) {
+    const Loaded l("motor_drive");
+    const Objective o = make_objective("lakshman", l.pb);
+    const SolverTraits traits = find_solver(GetParam()).traits;
+    SolverOptions one, other;
+    one.seed = 1;
+    other.seed = 977;
+    const SolveResult a = run_solver(GetParam(), l.pb, o, budget(3000), one);
+    const SolveResult b = run_solver(GetParam(), l.pb, o, budget(3000), other);
+    if (a.status == Status::Optimal || b.status == Status::Optimal) EXPECT_TRUE(traits.proves_optimality);
+    if (traits.proves_optimality) {
+        EXPECT_EQ(a.status, Status::Optimal) << "twelve parts are proven at once";
+        EXPECT_DOUBLE_EQ(a.cost, run_solver("exact", l.pb, o, StopCondition{}, SolverOptions{}).cost);
+    }
+    if (traits.exact) EXPECT_TRUE(a.exact.has_value());
+    if (!traits.stochastic) {
+        EXPECT_EQ(a.best, b.best);
+        EXPECT_EQ(a.evaluations, b.evaluations);
+    }
 }
 
 TEST_P(Conformance, StopNowGivesAPromptValidAnswer) {
@@ -162,8 +186,8 @@ TEST(Registry, UnknownIdsAndParametersAreErrorsNamingTheValidOnes) {
 
 TEST(Registry, EveryStochasticAlgorithmHasAPaperPreset) {
     for (const auto& info : solver_registry()) {
-        // The baseline and the local search come from none of the five papers.
-        if (!info.traits.stochastic || info.id == "random" || info.id == "ils") continue;
+        // The baseline, the local search and branch and bound come from none of the five papers.
+        if (!info.traits.stochastic || info.id == "random" || info.id == "ils" || info.id == "bnb") continue;
         bool found = false;
         for (const auto& p : info.presets) found = found || p.name == "paper";
         EXPECT_TRUE(found) << info.id;
