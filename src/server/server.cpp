@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -70,6 +71,40 @@ public:
 private:
     Job& job_;
 };
+
+// Which Host and Origin headers a request may carry: the address the server is bound to and the
+// loopback names, with its port. Anything else is another site (DNS rebinding, a foreign page).
+struct TrustedHosts {
+    std::vector<std::string> hosts;  // "127.0.0.1:8080", "localhost:8080", ...
+
+    bool host(const std::string& value) const { return std::find(hosts.begin(), hosts.end(), value) != hosts.end(); }
+    bool origin(const std::string& value) const { return value.rfind("http://", 0) == 0 && host(value.substr(7)); }
+};
+
+TrustedHosts trusted_hosts(const std::string& bound, int port) {
+    std::vector<std::string> names{"127.0.0.1", "localhost", "[::1]"};
+    names.push_back(bound.find(':') != std::string::npos && bound.front() != '[' ? "[" + bound + "]" : bound);
+    TrustedHosts trusted;
+    for (const std::string& name : names) {
+        trusted.hosts.push_back(fmt::format("{}:{}", name, port));
+        if (port == 80) trusted.hosts.push_back(name);  // a browser leaves out the default port
+    }
+    return trusted;
+}
+
+// Sent with every answer: no other site may frame the pages, load them as scripts or styles, or
+// make them fetch from anywhere but this server.
+const httplib::Headers& security_headers() {
+    static const httplib::Headers headers{
+        {"Content-Security-Policy",
+         "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src 'self' data: blob:; "
+         "connect-src 'self'; frame-src 'self'; frame-ancestors 'self'; base-uri 'none'; form-action 'self'"},
+        {"X-Frame-Options", "SAMEORIGIN"},
+        {"X-Content-Type-Options", "nosniff"},
+        {"Referrer-Policy", "no-referrer"},
+        {"Cache-Control", "no-store"}};
+    return headers;
+}
 
 void send_json(httplib::Response& res, const json& body, int status = 200) {
     res.status = status;
@@ -380,6 +415,27 @@ int serve(const ServeOptions& options, std::ostream& out) {
     if (port == 0) port = server.bind_to_any_port(options.host);
     else if (!server.bind_to_port(options.host, port)) port = -1;
     if (port <= 0) throw InputError(fmt::format("serve: cannot listen on {}:{} (in use, or not an address of this machine)", options.host, options.port));
+    // Before any route: a foreign Host is refused, and a write must be JSON from this server's
+    // own page (a form or a text/plain fetch from another site is neither).
+    const TrustedHosts trusted = trusted_hosts(options.host, port);
+    server.set_default_headers(security_headers());
+    server.set_pre_routing_handler([&trusted](const httplib::Request& req, httplib::Response& res) {
+        if (!trusted.host(req.get_header_value("Host"))) {
+            send_json(res, {{"error", "this server answers only to the address it listens on and to localhost"}}, 421);
+            return httplib::Server::HandlerResponse::Handled;
+        }
+        if (req.method != "GET" && req.method != "HEAD") {
+            if (req.has_header("Origin") && !trusted.origin(req.get_header_value("Origin"))) {
+                send_json(res, {{"error", "a write from another site's page is refused"}}, 403);
+                return httplib::Server::HandlerResponse::Handled;
+            }
+            if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+                send_json(res, {{"error", "a write must be sent as application/json"}}, 415);
+                return httplib::Server::HandlerResponse::Handled;
+            }
+        }
+        return httplib::Server::HandlerResponse::Unhandled;
+    });
     out << fmt::format("serving http://{}:{}/ (database {}; Ctrl-C stops)", options.host, port, options.db) << std::endl;
 
     std::atomic<bool> done{false};

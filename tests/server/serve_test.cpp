@@ -138,6 +138,27 @@ TEST_F(Serve, BadRequestsGetA4xxWithAMessage) {
     expect_error(c.Post("/api/solve", std::string(100000, ' '), "application/json"), 413, "");
 }
 
+// No other site can use the server: a foreign Host (a DNS-rebinding page) is refused, a write
+// must be JSON and may not come from another origin, and every answer forbids framing by others.
+TEST_F(Serve, OtherSitesCannotUseTheServer) {
+    auto c = client();
+    const std::string port = std::to_string(port_);
+    expect_error(c.Get("/api/products", httplib::Headers{{"Host", "rebound.example:" + port}}), 421, "answers only to");
+    expect_error(c.Post("/api/solve", httplib::Headers{{"Origin", "http://evil.example"}}, R"({"product": "motor_drive"})",
+                        "application/json"),
+                 403, "another site");
+    expect_error(c.Post("/api/solve", R"({"product": "motor_drive"})", "text/plain"), 415, "application/json");
+    const auto page = c.Get("/");
+    ASSERT_TRUE(page);
+    EXPECT_EQ(page->get_header_value("X-Frame-Options"), "SAMEORIGIN");
+    EXPECT_NE(page->get_header_value("Content-Security-Policy").find("frame-ancestors 'self'"), std::string::npos);
+    EXPECT_EQ(page->get_header_value("X-Content-Type-Options"), "nosniff");
+    // The page's own writes pass: its origin, JSON.
+    expect_error(c.Post("/api/solve", httplib::Headers{{"Origin", "http://" + host_ + ":" + port}}, R"({"product": "nope"})",
+                        "application/json"),
+                 404, "no product named 'nope'");
+}
+
 TEST_F(Serve, ASolveIsAJobSavedAsAPlanWithItsReport) {
     const json done = solve({{"product", "motor_drive"}, {"algorithm", "exact"}, {"objective", "lakshman"}});
     ASSERT_EQ(done["status"], "done") << done.dump();
