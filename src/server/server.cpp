@@ -451,7 +451,8 @@ int serve(const ServeOptions& options, std::ostream& out) {
     server.listen_after_bind();
     done = true;
     if (waiter.joinable()) {
-        pthread_kill(waiter.native_handle(), SIGTERM);
+        // SIGTERM is blocked here and taken by the waiter's sigwait: it ends the wait, it kills nothing.
+        pthread_kill(waiter.native_handle(), SIGTERM);  // NOLINT(bugprone-bad-signal-to-kill-thread)
         waiter.join();
     }
     service.stop_all();
