@@ -50,11 +50,14 @@ int taskplan(const TaskplanArgs& a, std::ostream& out) {
     const Workcell cell = require_workcell(loaded.product, a.workcell, a.source);
     const TaskPlan plan = plan_sequence_tasks(pb, seq, cell, a.rules);
     if (!a.out_file.empty()) write_text_file_atomic(a.out_file, task_plan_to_json(plan).dump(2) + "\n");
-    if (a.json) out << task_plan_to_json(plan).dump(2) << "\n";
-    else
-        out << fmt::format("product '{}', sequence {}: {} tasks, {} tool changes, {} reorientations\n\n", plan.product,
-                           join_ids(seq), plan.tasks.size(), count_changes(plan).tool_changes, count_changes(plan).reorientations)
-            << task_plan_table(plan);
+    if (a.json) {
+        out << task_plan_to_json(plan).dump(2) << "\n";
+        return exit_ok;
+    }
+    const TaskChanges changes = count_changes(plan);
+    out << fmt::format("product '{}', sequence {}: {} tasks, {} tool changes, {} reorientations\n\n", plan.product, join_ids(seq),
+                       plan.tasks.size(), changes.tool_changes, changes.reorientations)
+        << task_plan_table(plan);
     return exit_ok;
 }
 
@@ -128,8 +131,9 @@ int plan(const PlanArgs& a, std::ostream& out) {
         out << fmt::format("  directions (Song et al. 2014): {}\n  redirections D {}, subassembly separations G {}\n", fmt::join(steps, ", "),
                            m.direction_changes, m.separations);
     }
+    const TaskChanges changes = count_changes(e.tasks);
     out << fmt::format("task plan: {} tasks, {} tool changes, {} fixture reorientations\n", e.tasks.tasks.size(),
-                       count_changes(e.tasks).tool_changes, count_changes(e.tasks).reorientations);
+                       changes.tool_changes, changes.reorientations);
     out << fmt::format("robot program ({}): {} file(s), main job {}\n", e.dialect, e.files.size(), e.files.front().name);
     out << cycle_time_report(e.cycle);
     return exit_ok;
