@@ -97,6 +97,7 @@ asmplan_component(asmplan_core
   src/solvers/solver.cpp
   src/solvers/exact.cpp
   src/solvers/assignment.cpp
+  src/solvers/completion_bound.cpp
   src/solvers/branch_and_bound.cpp
   src/solvers/registry.cpp
   src/solvers/operators.cpp

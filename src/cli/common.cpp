@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "planning/report.hpp"
 #include "planning/shell_views.hpp"
 #include "util/errors.hpp"
 #include "util/file.hpp"
@@ -156,6 +157,18 @@ std::vector<int> sequence_argument(const SequenceArgs& args) {
 
 std::string join_ids(const std::vector<int>& seq) { return fmt::format("{}", fmt::join(ids_from_sequence(seq), ",")); }
 
+std::string ranking_table(const SolveResult& r) {
+    TextTable t({"rank", "value", "direction", "tool", "operation", "stability", "travel", "sequence"});
+    for (std::size_t k = 0; k < r.ranked.size(); ++k) {
+        const RankedSequence& s = r.ranked[k];
+        t.add({std::to_string(k + 1), fmt::format("{:.6g}", s.value), std::to_string(s.metrics.direction_changes),
+               std::to_string(s.metrics.tool_changes), std::to_string(s.metrics.operation_changes),
+               std::to_string(s.metrics.stability_index), fmt::format("{:.6g}", s.metrics.travel), join_ids(s.sequence)});
+    }
+    const std::string what = describe_ranking(r.exact.has_value(), r.ranking_proven);
+    return fmt::format("{} best sequences, {}:\n{}", r.ranked.size(), what, t.render());
+}
+
 std::string metrics_table(const Problem& pb, const Metrics& m) {
     const bool shell = pb.is_shell();
     TextTable t(shell ? std::vector<std::string>{"step", "part", "name", "direction", "free", "changes", "feasible"}
@@ -200,6 +213,7 @@ std::string metrics_table(const Problem& pb, const Metrics& m) {
 std::vector<std::string> write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out,
                                      const std::vector<NamedText>& extra) {
     std::vector<NamedText> set;
+    set.reserve(files.size() + extra.size());
     for (const auto& f : files) set.push_back({f.name, f.content});
     set.insert(set.end(), extra.begin(), extra.end());
     std::vector<std::string> written = write_file_set_atomic(dir, set);

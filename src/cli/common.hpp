@@ -84,6 +84,8 @@ std::vector<int> sequence_argument(const SequenceArgs& args);
 
 std::string join_ids(const std::vector<int>& seq);
 std::string metrics_table(const Problem& pb, const Metrics& m);
+// The ranked sequences of a result (--best K), with what the ranking proves.
+std::string ranking_table(const SolveResult& r);
 
 // Writes the files (and `extra`) into `dir` as one set, says so on `out`, and returns the paths.
 std::vector<std::string> write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out,

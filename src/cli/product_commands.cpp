@@ -22,6 +22,7 @@ namespace {
 struct ReportArgs {
     ProductSource source;
     std::string plan_file, compare_file, objective, workcell, out_file, format = "svg", kind = "precedence", layout = "auto";
+    int best_count = 1;
 };
 
 int check(const ProductSource& source, bool as_json, std::ostream& out) {
@@ -90,9 +91,12 @@ int report(const ReportArgs& a, std::ostream& out) {
     if (!a.plan_file.empty()) {
         const PlanFile plan = read_plan_file(a.plan_file);
         request.sequence = sequence_from_ids(pb, plan.sequence);
+        for (const auto& ranked : plan.ranked) request.ranked.push_back(sequence_from_ids(pb, ranked));
+        request.ranking_proven = plan.ranking_proven;
         if (request.objective.empty()) request.objective = plan.objective;
     }
     if (!a.objective.empty()) request.objective = a.objective;
+    request.best_count = a.best_count;
     // No layout for this product: the report leaves out the task plan and cycle time.
     request.workcell = find_workcell(loaded.product, a.workcell, a.source);
     write_text_file_atomic(a.out_file, report_html(pb, request));
@@ -188,6 +192,9 @@ void add_report_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--compare", a->compare_file, "the JSON of `compare --json --history`");
     cmd->add_option("--objective,-o", a->objective, "objective spec (default: the plan's or comparison's)");
     cmd->add_option("--workcell", a->workcell, "workcell JSON for the task plan and cycle time");
+    cmd->add_option("--best", a->best_count, "without --plan: rank the K best sequences (a --plan file shows its own ranking)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, max_best_count));
     cmd->add_option("--out", a->out_file, "the HTML file to write")->required();
     cmd->footer("Example: asmplan report data/products/punching_machine.json --plan plan.json --out report.html");
     table.add(cmd, [a, &context] { return report(*a, context.out); });

@@ -119,6 +119,8 @@ int plan(const PlanArgs& a, std::ostream& out) {
     }
     out << fmt::format("product '{}' ({} parts), {}\n", p.product.name, pb.n,
                        p.selection ? "tools selected by rules/resource-selection.clp" : "tools as given in the product");
+    for (const RejectedSequence& rejected : p.rejected)
+        out << fmt::format("ranked sequence {} cannot be carried out in the cell: {}\n", rejected.rank, rejected.reason);
     out << fmt::format("sequence ({}, {}, {}): {}\n", p.solve.algorithm, p.solve.objective.spec, to_string(r.status), join_ids(r.best));
     out << fmt::format("  direction changes {}, tool changes {}, stability index {}\n", r.metrics.direction_changes,
                        r.metrics.tool_changes, r.metrics.stability_index);
@@ -174,6 +176,10 @@ void add_plan_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--algo,-a", a->solve.algorithm, "sequencing algorithm, or " + describe_auto_algorithm())->capture_default_str();
     cmd->add_option("--objective,-o", a->solve.objective, "objective spec; " + describe_auto_objective())->capture_default_str();
     cmd->add_option("--seed", a->solve.options.seed, "random seed")->capture_default_str()->check(seed_validator());
+    cmd->add_option("--best", a->solve.options.best_count,
+                    "rank the K best sequences and plan the first one the cell can carry out")
+        ->capture_default_str()
+        ->check(CLI::Range(1, max_best_count));
     add_tool_options(cmd, a->tools, false);
     add_output_options(cmd, a->output, "directory for the program files and taskplan.json");
     cmd->add_flag("--save", a->save, "save the plan (with its program) in the database given by --db");

@@ -98,6 +98,7 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
         } else {
             out << fmt::format("\nseed {}, evaluations {}, time {:.3f} s\n", r.seed, r.evaluations, r.seconds);
         }
+        if (!r.ranked.empty()) out << "\n" << ranking_table(r);
         if (saved) out << fmt::format("saved as plan {} in {}\n", saved, a.source.db);
     }
     return r.best.empty() || !r.metrics.feasible ? exit_no_plan : exit_ok;
@@ -178,6 +179,11 @@ void add_solve_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--preset", r.options.preset, "named parameter preset, e.g. paper");
     cmd->add_option("--seed", r.options.seed, "random seed")->capture_default_str()->check(seed_validator());
     cmd->add_option("--list", r.options.max_solutions, "exact: list up to N optimal sequences")->check(CLI::Range(0, 1000000));
+    cmd->add_option("--best", r.options.best_count,
+                    "return the K best: exact solvers the K best values (proven when complete), heuristics the K best distinct "
+                    "sequences they met")
+        ->capture_default_str()
+        ->check(CLI::Range(1, max_best_count));
     cmd->add_option("--time-limit", r.stop.max_seconds, "stop after this many seconds (0: none)")->check(seconds_validator());
     cmd->add_option("--max-evaluations", r.stop.max_evaluations, "stop after this many evaluations (0: none)")->check(count_validator());
     cmd->add_option("--max-iterations", r.stop.max_iterations, "stop after this many iterations (0: none)")->check(count_validator());

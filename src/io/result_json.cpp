@@ -26,9 +26,33 @@ PlanFile parse_plan_file(const std::string& text, const std::string& source) {
     const auto& ids = doc["sequence"];
     if (ids.size() > static_cast<std::size_t>(max_supported_parts))
         field_error(source, "sequence", fmt::format("{} ids; a product has at most {} parts", ids.size(), max_supported_parts));
+    auto id_list = [&](const nlohmann::json& list, const std::string& path) {
+        if (!list.is_array()) field_error(source, path, "expected an array of part ids");
+        if (list.size() > static_cast<std::size_t>(max_supported_parts))
+            field_error(source, path, fmt::format("{} ids; a product has at most {} parts", list.size(), max_supported_parts));
+        std::vector<int> out;
+        for (std::size_t k = 0; k < list.size(); ++k)
+            out.push_back(
+                static_cast<int>(integer_field(list[k], source, fmt::format("{}[{}]", path, k), 1, max_supported_parts)));
+        return out;
+    };
     PlanFile plan;
-    for (std::size_t k = 0; k < ids.size(); ++k)
-        plan.sequence.push_back(static_cast<int>(integer_field(ids[k], source, fmt::format("sequence[{}]", k), 1, max_supported_parts)));
+    plan.sequence = id_list(ids, "sequence");
+    if (doc.contains("ranked")) {
+        const auto& ranked = doc["ranked"];
+        if (!ranked.is_array() || ranked.size() > static_cast<std::size_t>(max_best_count))
+            field_error(source, "ranked", fmt::format("expected an array of at most {} ranked sequences", max_best_count));
+        for (std::size_t k = 0; k < ranked.size(); ++k) {
+            const std::string path = fmt::format("ranked[{}]", k);
+            if (!ranked[k].is_object() || !ranked[k].contains("sequence"))
+                field_error(source, path + ".sequence", "required array of part ids is missing");
+            plan.ranked.push_back(id_list(ranked[k]["sequence"], path + ".sequence"));
+        }
+        if (doc.contains("ranking_proven")) {
+            if (!doc["ranking_proven"].is_boolean()) field_error(source, "ranking_proven", "expected true or false");
+            plan.ranking_proven = doc["ranking_proven"].get<bool>();
+        }
+    }
     if (doc.contains("objective") && doc["objective"].is_object() && doc["objective"].contains("spec"))
         plan.objective = string_field(doc["objective"]["spec"], source, "objective.spec", 1000);
     return plan;

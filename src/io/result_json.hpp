@@ -20,6 +20,8 @@ nlohmann::json blocking_core_to_json(const BlockingCore& core);
 struct PlanFile {
     std::vector<int> sequence;
     std::string objective;
+    std::vector<std::vector<int>> ranked;  ///< the K best of `solve --best K`, part ids, best first
+    bool ranking_proven = false;
 };
 PlanFile parse_plan_file(const std::string& text, const std::string& source);
 

@@ -47,6 +47,8 @@ struct PartAttributes {
 inline constexpr int max_supported_parts = 4096;
 inline constexpr int max_part_count = 10000;
 inline constexpr int max_distinct_tools = 64;
+/// The most sequences a run may be asked to rank (--best K), and a plan file may hold.
+inline constexpr int max_best_count = 1000;
 
 struct Part {
     int id = 0;

@@ -225,8 +225,32 @@ PlanResult plan(const Product& product, const PlanRequest& request) {
     out.problem = compile_problem(out.product);
     out.solve = solve(out.problem, request.solve);
     if (!out.solve.feasible()) throw NoFeasibleSequence("no feasible sequence found\n");
-    out.execution = execute_sequence(out.problem, out.solve.result.best, request.program);
-    return out;
+    SolveResult& result = out.solve.result;
+    if (result.ranked.size() < 2) {
+        out.execution = execute_sequence(out.problem, result.best, request.program);
+        return out;
+    }
+    // The execution layer asks for the next best sequence when the cell cannot carry one out
+    // (a target out of reach, a straight move through a singularity).
+    std::exception_ptr first_error;
+    for (std::size_t k = 0; k < result.ranked.size(); ++k) {
+        const RankedSequence& candidate = result.ranked[k];
+        try {
+            out.execution = execute_sequence(out.problem, candidate.sequence, request.program);
+        } catch (const ValidationError& e) {
+            if (!first_error) first_error = std::current_exception();
+            out.rejected.push_back(RejectedSequence{static_cast<int>(k + 1), candidate.sequence, e.what()});
+            continue;
+        }
+        if (k > 0) {
+            result.best = candidate.sequence;
+            finish_result(result, out.problem, out.solve.objective);
+            // What was proven optimal could not be carried out; the plan is the best that could.
+            if (result.status == Status::Optimal) result.status = Status::Feasible;
+        }
+        return out;
+    }
+    std::rethrow_exception(first_error);
 }
 
 nlohmann::json plan_result_to_json(const PlanResult& plan) {
@@ -238,6 +262,12 @@ nlohmann::json plan_result_to_json(const PlanResult& plan) {
     j["program_files"] = files;
     j["dialect"] = plan.execution.dialect;
     j["tools_selected"] = plan.selection.has_value();
+    if (!plan.rejected.empty()) {
+        nlohmann::json rejected = nlohmann::json::array();
+        for (const RejectedSequence& r : plan.rejected)
+            rejected.push_back({{"rank", r.rank}, {"sequence", ids_from_sequence(r.sequence)}, {"reason", r.reason}});
+        j["rejected"] = rejected;
+    }
     return j;
 }
 

@@ -222,15 +222,27 @@ struct PlanRequest {
     ProgramRequest program;
 };
 
+/// A ranked sequence the cell could not carry out (PlanRequest's solve asks for the K best).
+struct RejectedSequence {
+    int rank = 0;               ///< 1-based, in SolveResult::ranked
+    std::vector<int> sequence;  ///< 0-based
+    std::string reason;         ///< what the cell refused
+};
+
 struct PlanResult {
     Product product;  ///< as planned (with the selected tools)
     Problem problem;
     std::optional<SelectionResult> selection;
+    /// The search; when a better ranked sequence could not be carried out, `result.best` is the
+    /// one that was (its metrics and value with it) and `rejected` says why the others were not.
     SolveOutcome solve;
     Execution execution;
+    std::vector<RejectedSequence> rejected;
 };
 
-/// Throws NoFeasibleSequence when the search finds no feasible sequence.
+/// Throws NoFeasibleSequence when the search finds no feasible sequence. When the request asks
+/// for the K best (solve.options.best_count), the first of them the cell can carry out is planned;
+/// when none can, the first one's ValidationError is thrown.
 PlanResult plan(const Product& product, const PlanRequest& request);
 
 /// The JSON of `asmplan plan --json`, Python's Plan.to_dict() and a server plan job

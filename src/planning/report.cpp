@@ -19,12 +19,22 @@ std::string report_html(const Problem& problem, const ReportRequest& request) {
     in.geometry = request.geometry.get();
     in.objective = make_objective(resolve_objective_spec(request.objective.empty() ? "auto" : request.objective, problem), problem);
     in.sequence = request.sequence;
+    for (const auto& sequence : request.ranked) in.ranked.push_back(RankedSequence{sequence, {}, 0, 0});
+    in.ranking = describe_ranking(request.ranking_proven, request.ranking_proven);
     if (!in.sequence && !in.comparison) {
         // The sequence `solve` would give with the same objective: "auto" bounds its time.
         SolveRequest solve_request;
         solve_request.objective = in.objective->spec;
+        solve_request.options.best_count = request.best_count;
         const SolveOutcome outcome = solve(problem, solve_request);
         if (outcome.feasible()) in.sequence = outcome.result.best;
+        in.ranked = outcome.result.ranked;
+        in.ranking = describe_ranking(outcome.result.exact.has_value(), outcome.result.ranking_proven);
+    }
+    for (RankedSequence& r : in.ranked) {
+        r.metrics = evaluate(problem, r.sequence);
+        r.value = in.objective->value(r.metrics);
+        r.cost = in.objective->cost(r.metrics);
     }
     if (in.sequence) {
         in.metrics = evaluate(problem, *in.sequence, true);
@@ -47,7 +57,16 @@ std::string report_html(const PlanResult& plan, const std::optional<nlohmann::js
     in.tasks = plan.execution.tasks;
     in.motions = plan.execution.motions;
     in.cycle = plan.execution.cycle;
+    in.ranked = plan.solve.result.ranked;
+    in.ranking = describe_ranking(plan.solve.result.exact.has_value(), plan.solve.result.ranking_proven);
     return html_report(in);
+}
+
+std::string describe_ranking(bool exact, bool proven) {
+    if (exact)
+        return proven ? "the best distinct values, proven, with one sequence each"
+                      : "the best distinct values met before the search stopped, not proven";
+    return "the best distinct sequences the run met, not proven";
 }
 
 std::string saved_plans_html(const std::string& name, const Problem& problem, const std::vector<SavedPlan>& plans) {

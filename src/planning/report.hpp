@@ -25,9 +25,18 @@ struct ReportRequest {
     std::optional<Workcell> workcell;             ///< for the task plan and cycle time
     std::optional<nlohmann::json> comparison;     ///< the JSON of `compare --json --history`
     std::shared_ptr<const CadAssembly> geometry;  ///< a CAD product's meshes: the report shows it in 3D
+    /// The K best sequences to show (0-based, best first), as `solve --best K` ranked them; when
+    /// the report solves itself (no sequence given), best_count > 1 ranks them.
+    std::vector<std::vector<int>> ranked;
+    bool ranking_proven = false;
+    int best_count = 1;
 };
 
 std::string report_html(const Problem& problem, const ReportRequest& request);
+
+/// What a result's ranking is, in words: proven values, values met before a stop, or the
+/// distinct sequences a heuristic met (the report and the command line say the same).
+std::string describe_ranking(bool exact, bool proven);
 
 /// The report of a finished plan: its sequence, task plan and cycle time as planned.
 std::string report_html(const PlanResult& plan, const std::optional<nlohmann::json>& comparison = std::nullopt);

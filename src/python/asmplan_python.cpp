@@ -145,25 +145,27 @@ private:
 };
 
 SolverOptions solver_options(std::uint64_t seed, const std::map<std::string, py::object>& params, const std::string& preset,
-                             int list) {
+                             int list, int best) {
     SolverOptions o;
     o.seed = seed;
     o.preset = preset;
     o.max_solutions = list;
+    o.best_count = best;
     // A value is given as Python writes it (str(0.5) is "0.5"); the registry checks it.
     for (const auto& [key, value] : params) o.params[key] = py::str(value).cast<std::string>();
     return o;
 }
 
 py::dict py_solve(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed,
-               const std::map<std::string, py::object>& params, const std::string& preset, double time_limit,
-               std::uint64_t max_evaluations, std::uint64_t max_iterations, int list, bool history, const py::object& progress) {
+                  const std::map<std::string, py::object>& params, const std::string& preset, double time_limit,
+                  std::uint64_t max_evaluations, std::uint64_t max_iterations, int list, int best, bool history,
+                  const py::object& progress) {
     std::atomic<bool> stop_now{false};
     PythonProgress observer(progress, stop_now);
     SolveRequest request;
     request.algorithm = algorithm;
     request.objective = objective;
-    request.options = solver_options(seed, params, preset, list);
+    request.options = solver_options(seed, params, preset, list, best);
     request.stop.max_seconds = time_limit;
     request.stop.max_evaluations = max_evaluations;
     request.stop.max_iterations = max_iterations;
@@ -244,8 +246,8 @@ struct PyPlan {
 };
 
 PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed, bool select,
-            const std::optional<std::string>& catalogue, double mu, bool allow_unassigned, const std::optional<std::string>& workcell,
-            const std::string& dialect, const std::string& date) {
+               const std::optional<std::string>& catalogue, double mu, bool allow_unassigned,
+               const std::optional<std::string>& workcell, const std::string& dialect, const std::string& date, int best) {
     PlanRequest request;
     if (select) {
         request.catalogue = catalogue_from(catalogue);
@@ -254,6 +256,7 @@ PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::stri
     request.solve.algorithm = algorithm;
     request.solve.objective = objective;
     request.solve.options.seed = seed;
+    request.solve.options.best_count = best;
     request.program = {require_workcell(p.product, workcell.value_or("")), dialect, date, ""};
     PyPlan out;
     {
@@ -362,7 +365,8 @@ PYBIND11_MODULE(asmplan, m) {
     const SolveRequest solve_defaults;
     const CompareConfig compare_defaults;
     static const std::string solve_doc =
-        "the best sequence found by an algorithm; progress(evaluations, seconds, best_cost) on each improvement. algorithm " +
+        "the best sequence found by an algorithm; progress(evaluations, seconds, best_cost) on each improvement; best=K also "
+        "returns the K best in 'ranked'. algorithm " +
         describe_auto_algorithm() + "; objective " + describe_auto_objective();
     static const std::string plan_doc = "the whole pipeline: tools, sequence, task plan, robot program, cycle time. algorithm " +
                                         describe_auto_algorithm() + "; objective " + describe_auto_objective() + "; dialect " +
@@ -370,8 +374,9 @@ PYBIND11_MODULE(asmplan, m) {
     m.def("solve", &py_solve, py::arg("product"), py::arg("algorithm") = solve_defaults.algorithm,
           py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,
           py::arg("params") = std::map<std::string, py::object>{}, py::arg("preset") = "", py::arg("time_limit") = 0.0,
-          py::arg("max_evaluations") = 0, py::arg("max_iterations") = 0, py::arg("list") = 0, py::arg("history") = true,
-          py::arg("progress") = py::none(), solve_doc.c_str());
+          py::arg("max_evaluations") = 0, py::arg("max_iterations") = 0, py::arg("list") = 0,
+          py::arg("best") = solve_defaults.options.best_count, py::arg("history") = true, py::arg("progress") = py::none(),
+          solve_doc.c_str());
     m.def("compare", &py_compare, py::arg("product"), py::arg("algorithms") = compare_default_algorithms,
           py::arg("objective") = solve_defaults.objective, py::arg("runs") = compare_defaults.runs,
           py::arg("seed") = compare_defaults.base_seed, py::arg("threads") = compare_defaults.threads,
@@ -383,8 +388,9 @@ PYBIND11_MODULE(asmplan, m) {
           "(product with the chosen tools, selection report) by the CLIPS rules");
     m.def("plan", &py_plan, py::arg("product"), py::arg("algorithm") = solve_defaults.algorithm,
           py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,
-          py::arg("select_tools") = false, py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(), py::arg("allow_unassigned") = false,
-          py::arg("workcell") = py::none(), py::arg("dialect") = "", py::arg("date") = "", plan_doc.c_str());
+          py::arg("select_tools") = false, py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(),
+          py::arg("allow_unassigned") = false, py::arg("workcell") = py::none(), py::arg("dialect") = "", py::arg("date") = "",
+          py::arg("best") = solve_defaults.options.best_count, plan_doc.c_str());
     m.def("report", &py_report, py::arg("product"), py::arg("sequence") = py::none(), py::arg("objective") = "",
           py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), "the HTML report as a string");
     m.def("check_program", &py_check_program, py::arg("path"), py::arg("workcell") = py::none(),

@@ -112,6 +112,22 @@ std::string html_report(const ReportInput& in) {
         if (in.objective)
             rows.push_back({"objective " + in.objective->spec, fmt::format("{:.6f} ({})", in.objective->value(m), in.objective->formula)});
         body += "<h2>Metrics</h2>\n" + table("metrics", {"metric", "value"}, rows, "metrics");
+        if (!in.ranked.empty()) {
+            std::vector<std::vector<std::string>> ranked;
+            for (std::size_t k = 0; k < in.ranked.size(); ++k) {
+                const RankedSequence& r = in.ranked[k];
+                ranked.push_back({std::to_string(k + 1), r.sequence == *in.sequence ? "shown" : "",
+                                  fmt::format("{:.6g}", r.value), std::to_string(r.metrics.direction_changes),
+                                  std::to_string(r.metrics.tool_changes), std::to_string(r.metrics.operation_changes),
+                                  std::to_string(r.metrics.stability_index), fmt::format("{:.6g}", r.metrics.travel),
+                                  fmt::format("{}", fmt::join(ids_from_sequence(r.sequence), ", "))});
+            }
+            body += fmt::format("<h2>The {} best sequences</h2>\n<p>{}.</p>\n", in.ranked.size(), xml_escape(in.ranking)) +
+                    table("ranked",
+                          {"rank", "plan", "value", "direction changes", "tool changes", "operation changes", "stability index",
+                           "travel", "sequence"},
+                          ranked, "ranked");
+        }
         if (in.geometry && m.feasible && static_cast<int>(in.geometry->parts.size()) == product.size()) {
             std::vector<ViewStep> view;
             for (const StepChoice& s : m.steps)

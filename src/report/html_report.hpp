@@ -14,6 +14,7 @@
 
 #include "cad/cad_model.hpp"
 #include "objective/objective.hpp"
+#include "solvers/solver.hpp"
 #include "taskplan/cycle_time.hpp"
 #include "taskplan/motion.hpp"
 #include "taskplan/task_plan.hpp"
@@ -30,6 +31,8 @@ struct ReportInput {
     std::optional<TaskPlan> tasks;             // of a feasible sequence in a workcell
     std::optional<MotionProgram> motions;      // of the task plan, for the Gantt chart
     std::optional<CycleTime> cycle;
+    std::vector<RankedSequence> ranked;        // the K best (metrics and values filled), best first
+    std::string ranking;                       // what the ranking is: proven values, or sequences met
     std::optional<nlohmann::json> comparison;  // the JSON of `asmplan compare --json --history`
     const CadAssembly* geometry = nullptr;     // the parts' meshes, for the 3D view of a CAD product
 };

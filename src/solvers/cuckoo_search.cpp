@@ -133,7 +133,7 @@ SolveResult cuckoo_search_from(const Problem& pb, const SolverSettings& settings
 SolveResult CuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                 const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     const bool feasible_space = settings.flag(ops::feasible_space);
     std::vector<std::vector<int>> nests;
     std::vector<double> costs;

@@ -20,6 +20,15 @@
 // state kept lies on a feasible sequence and a product whose parts block each other does not
 // fill the layers with sets that lead nowhere.
 //
+// The K best values (best_count > 1): a state keeps, besides its least cost, the K least
+// distinct costs of the prefixes that reach it. A complete sequence whose value is among the K
+// best distinct values has, at each of its states, a prefix cost among that state's K least
+// (K cheaper distinct prefixes there, each followed by the same suffix, would give K better
+// distinct values), so the last layer's lists hold the K best values, and each is traced back
+// to one sequence through the lists of the layers before. It is the K-best extension of a
+// shortest-path DP (as in the K shortest paths of Eppstein 1998, kept per state here because
+// the state graph is a layered DAG built once).
+//
 // Budget: every state is expanded once per remaining part. The memory budget (max_memory_mb, the
 // layers' bytes as counted by memory_bytes; max_states for a budget independent of the machine)
 // and the stop condition are checked while a layer is built; when either runs out the solver stops
@@ -56,9 +65,12 @@ const ParamSpec max_states{.name = "max_states",
 
 namespace {
 
+constexpr std::uint32_t no_ranking = 0xffffffffu;
+
 struct State {
     std::uint8_t last = 0;
     std::uint8_t dir_run = 0;
+    std::uint32_t ranking = no_ranking;  // index of its K least costs in the layer's rankings (K > 1)
     std::uint64_t tool_run = 0;
     double cost = 0;
     Count optimal;   // prefixes reaching this state at `cost`
@@ -101,16 +113,23 @@ double least_step_cost(const Problem& pb, const LinearWeights& w) {
 class Search {
 public:
     Search(const Problem& pb, const Objective& obj, const StopCondition& stop, double max_states, double max_memory_bytes,
-           Observer* observer)
-        : pb_(pb), w_(obj.weights), stop_(stop), max_states_(max_states), max_memory_(max_memory_bytes), observer_(observer) {}
+           int best_count, Observer* observer)
+        : pb_(pb),
+          w_(obj.weights),
+          stop_(stop),
+          max_states_(max_states),
+          max_memory_(max_memory_bytes),
+          best_count_(static_cast<std::size_t>(best_count)),
+          observer_(observer) {}
 
     // Returns false when stopped by the budget.
     bool run() {
         layers_.assign(static_cast<std::size_t>(pb_.n + 1), Layer{});
+        rankings_.assign(static_cast<std::size_t>(pb_.n + 1), {});
         for (int p = 0; p < pb_.n; ++p) {
             const auto s = step(pb_, w_, 0, nullptr, p);
             if (!s || !completable(layers_[1], bit_of(p))) continue;
-            insert(layers_[1], bit_of(p), static_cast<std::uint8_t>(p), *s, Count(1), Count(1));
+            insert(1, bit_of(p), static_cast<std::uint8_t>(p), *s, Count(1), Count(1), nullptr);
         }
         for (int k = 1; k < pb_.n; ++k) {
             // Progress is the share of layers done: the middle layers hold the most states, so
@@ -129,8 +148,8 @@ public:
                         if (assembled & bit_of(p)) continue;
                         const auto s = step(pb_, w_, assembled, &from, p);
                         if (!s || !completable(next, assembled | bit_of(p))) continue;
-                        insert(next, assembled | bit_of(p), static_cast<std::uint8_t>(p), *s, from.optimal,
-                               from.feasible);
+                        insert(k + 1, assembled | bit_of(p), static_cast<std::uint8_t>(p), *s, from.optimal, from.feasible,
+                               &from);
                         if ((++work_ & 4095) == 0 && (stop_.reached(0, 0, std::numeric_limits<double>::infinity()) ||
                                                       over_states() || over_memory())) {
                             open_layer_ = k;
@@ -149,9 +168,12 @@ public:
     std::uint64_t states() const { return states_; }
     // The memory the layers hold: each state, with the slack of its set's vector (which at most
     // doubles), and each set's hash node, bucket, vector header and the allocator's headers.
+    // With K best values, each state's list adds its costs and a vector (header, heap block).
     double memory_bytes() const {
         constexpr double per_set = sizeof(std::pair<const PartMask, std::vector<State>>) + 2 * sizeof(void*) + sizeof(void*) + 2 * 16;
-        return static_cast<double>(states_) * sizeof(State) * 1.5 + static_cast<double>(sets_) * per_set;
+        const double per_ranking =
+            best_count_ > 1 ? sizeof(std::vector<double>) * 1.5 + 16 + 8.0 * static_cast<double>(best_count_) : 0;
+        return static_cast<double>(states_) * (sizeof(State) * 1.5 + per_ranking) + static_cast<double>(sets_) * per_set;
     }
     bool over_memory() const { return memory_bytes() > max_memory_; }
     bool over_states() const { return static_cast<double>(states_) > max_states_; }
@@ -181,7 +203,62 @@ public:
         suffix.pop_back();
     }
 
+    // The K least distinct costs of the prefixes that reach `s` in layer `k`, least first.
+    const std::vector<double>& costs(int k, const State& s) const {
+        static const std::vector<double> none;
+        return s.ranking == no_ranking ? none : rankings_[static_cast<std::size_t>(k)][s.ranking];
+    }
+
+    // One prefix that reaches `target` in layer `k` at cost `cost` (one of its K least), as a
+    // 0-based sequence appended to `out` in order; false if none (rounding beyond the tolerance).
+    bool trace(int k, PartMask assembled, const State& target, double cost, std::vector<int>& out) const {
+        std::vector<int> reversed;
+        const State* at = &target;
+        while (true) {
+            reversed.push_back(at->last);
+            if (k == 1) break;
+            const PartMask before = assembled & ~bit_of(at->last);
+            const auto it = layers_[static_cast<std::size_t>(k - 1)].find(before);
+            if (it == layers_[static_cast<std::size_t>(k - 1)].end()) return false;
+            const State* found = nullptr;
+            double found_cost = 0;
+            for (const State& from : it->second) {
+                const auto s = step(pb_, w_, before, &from, at->last);
+                if (!s || s->dir_run != at->dir_run || s->tool_run != at->tool_run) continue;
+                const double wanted = cost - (s->cost - from.cost);
+                for (double c : costs(k - 1, from))
+                    if (same_cost(c, wanted)) {
+                        found = &from;
+                        found_cost = c;
+                        break;
+                    }
+                if (found) break;
+            }
+            if (!found) return false;
+            at = found;
+            cost = found_cost;
+            assembled = before;
+            --k;
+        }
+        out.assign(reversed.rbegin(), reversed.rend());
+        return true;
+    }
+
 private:
+    // Merges the K least costs of `from` (in layer k - 1), each plus the step `delta`, into
+    // `into`: the K least distinct of both, least first.
+    void merge_costs(std::vector<double>& into, const std::vector<double>& from, double delta) const {
+        std::vector<double> merged;
+        merged.reserve(best_count_);
+        std::size_t a = 0, b = 0;
+        while (merged.size() < best_count_ && (a < into.size() || b < from.size())) {
+            const bool take_from = a == into.size() || (b < from.size() && from[b] + delta < into[a]);
+            const double c = take_from ? from[b++] + delta : into[a++];
+            if (merged.empty() || !same_cost(merged.back(), c)) merged.push_back(c);
+        }
+        into = std::move(merged);
+    }
+
     // Whether `assembled` has a feasible completion: a set already in the layer being built was
     // tested when it entered, a set found dead is remembered for the rest of the layer.
     bool completable(const Layer& next, PartMask assembled) {
@@ -192,9 +269,15 @@ private:
         return false;
     }
 
-    void insert(Layer& layer, PartMask assembled, std::uint8_t last, const Step& s, const Count& optimal,
-                const Count& feasible) {
-        auto& states = layer[assembled];
+    // Adds the prefix `from` (in layer k - 1; none for the first part) + `last`, at cost s.cost,
+    // to the state it reaches in layer k.
+    void insert(int k, PartMask assembled, std::uint8_t last, const Step& s, const Count& optimal, const Count& feasible,
+                const State* from) {
+        auto& states = layers_[static_cast<std::size_t>(k)][assembled];
+        auto& rankings = rankings_[static_cast<std::size_t>(k)];
+        const std::vector<double> first{s.cost};
+        const std::vector<double>& incoming = from ? costs(k - 1, *from) : first;
+        const double delta = from ? s.cost - from->cost : 0.0;
         for (State& st : states) {
             if (st.last != last || st.dir_run != s.dir_run || st.tool_run != s.tool_run) continue;
             if (same_cost(s.cost, st.cost)) {
@@ -204,10 +287,17 @@ private:
                 st.optimal = optimal;
             }
             st.feasible += feasible;
+            if (best_count_ > 1) merge_costs(rankings[st.ranking], incoming, delta);
             return;
         }
         if (states.empty()) ++sets_;
-        states.push_back(State{last, s.dir_run, s.tool_run, s.cost, optimal, feasible});
+        State added{last, s.dir_run, no_ranking, s.tool_run, s.cost, optimal, feasible};
+        if (best_count_ > 1) {
+            added.ranking = static_cast<std::uint32_t>(rankings.size());
+            rankings.emplace_back();
+            merge_costs(rankings.back(), incoming, delta);
+        }
+        states.push_back(added);
         ++states_;
     }
 
@@ -216,11 +306,13 @@ private:
     const StopCondition& stop_;
     double max_states_;
     std::vector<Layer> layers_;
+    std::vector<std::vector<std::vector<double>>> rankings_;  // per layer, the K least costs of its states
     std::unordered_set<PartMask> dead_;
     std::uint64_t states_ = 0;
     std::uint64_t sets_ = 0;
     std::uint64_t work_ = 0;
     double max_memory_;
+    std::size_t best_count_;
     Observer* observer_;
     int open_layer_ = -1;
 };
@@ -234,7 +326,7 @@ std::optional<std::vector<int>> complete_greedily(const Problem& pb, const Linea
     for (std::size_t k = 0; k < prefix.size(); ++k) {
         const auto s = step(pb, w, assembled, k == 0 ? nullptr : &state, prefix[k]);
         if (!s) return std::nullopt;
-        state = State{static_cast<std::uint8_t>(prefix[k]), s->dir_run, s->tool_run, s->cost, {}, {}};
+        state = State{static_cast<std::uint8_t>(prefix[k]), s->dir_run, no_ranking, s->tool_run, s->cost, {}, {}};
         assembled |= bit_of(prefix[k]);
     }
     if (!can_complete(pb, assembled)) return std::nullopt;
@@ -249,11 +341,40 @@ std::optional<std::vector<int>> complete_greedily(const Problem& pb, const Linea
             chosen = p;
         }
         if (chosen < 0) return std::nullopt;  // cannot happen: the set was completable
-        state = State{static_cast<std::uint8_t>(chosen), best->dir_run, best->tool_run, best->cost, {}, {}};
+        state = State{static_cast<std::uint8_t>(chosen), best->dir_run, no_ranking, best->tool_run, best->cost, {}, {}};
         assembled |= bit_of(chosen);
         prefix.push_back(chosen);
     }
     return prefix;
+}
+
+// The K best distinct values of the last layer, each with one sequence, best first; end states
+// visited in a fixed order so the sequences do not depend on hashing.
+std::vector<RankedSequence> ranked_values(const Search& search, const Problem& pb, int best_count) {
+    struct End {
+        double cost;
+        const State* state;
+    };
+    std::vector<End> ends;
+    for (const auto& [assembled, states] : search.layer(pb.n))
+        for (const State& s : states)
+            for (double c : search.costs(pb.n, s)) ends.push_back(End{c, &s});
+    std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) {
+        return std::tie(a.cost, a.state->last, a.state->dir_run, a.state->tool_run) <
+               std::tie(b.cost, b.state->last, b.state->dir_run, b.state->tool_run);
+    });
+    std::vector<RankedSequence> ranked;
+    for (std::size_t i = 0; i < ends.size() && ranked.size() < static_cast<std::size_t>(best_count); ++i) {
+        if (i > 0 && same_cost(ends[i].cost, ends[i - 1].cost)) continue;
+        RankedSequence r;
+        r.cost = ends[i].cost;
+        // The first end state holding this value that traces back; rounding could in principle
+        // refuse one, never all.
+        for (std::size_t j = i; j < ends.size() && same_cost(ends[j].cost, ends[i].cost); ++j)
+            if (search.trace(pb.n, pb.narrow.all, *ends[j].state, ends[j].cost, r.sequence)) break;
+        if (!r.sequence.empty()) ranked.push_back(std::move(r));
+    }
+    return ranked;
 }
 
 }  // namespace
@@ -269,7 +390,7 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
     result.seed = settings.seed;
     const double max_states = settings.value(parameters::max_states);
     const double max_memory_mb = settings.value(parameters::max_memory_mb);
-    Search search(pb, objective, stop, max_states, max_memory_mb * 1024 * 1024, observer);
+    Search search(pb, objective, stop, max_states, max_memory_mb * 1024 * 1024, settings.best_count, observer);
     const bool complete = search.run();
     if (observer && complete)
         observer->on_progress(Progress{1.0, search.states(), stop.elapsed(), std::numeric_limits<double>::infinity()});
@@ -304,6 +425,12 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
             });
             for (const State* s : ends) search.collect(pb.n, pb.narrow.all, *s, s->cost, suffix, summary.optimal_list, limit);
             result.best = summary.optimal_list.front();
+            if (settings.best_count > 1) {
+                result.ranked = ranked_values(search, pb, settings.best_count);
+                // The first value is the optimum; its sequence is the one listed first.
+                if (!result.ranked.empty()) result.ranked.front().sequence = result.best;
+                result.ranking_proven = true;
+            }
             if (settings.max_solutions <= 0) summary.optimal_list.clear();
             summary.optimal_weighted_cost = best;
             summary.lower_bound = best;
@@ -332,6 +459,8 @@ SolveResult ExactSolver::solve(const Problem& pb, const Objective& objective, co
         }
         if (auto full = complete_greedily(pb, objective.weights, prefix)) result.best = *full;
         else if (auto any = complete_greedily(pb, objective.weights, {})) result.best = *any;
+        // Stopped, the DP knows no second value: the ranking is the one sequence it completed.
+        if (settings.best_count > 1 && !result.best.empty()) result.ranked.push_back(RankedSequence{result.best, {}, 0, 0});
         result.status = Status::Timeout;
         const char* limit = search.over_memory()   ? "memory budget"
                             : search.over_states() ? "state budget"

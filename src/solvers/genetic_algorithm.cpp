@@ -53,7 +53,7 @@ const ParamSpec& feasible_space = ops::feasible_space;
 SolveResult GeneticAlgorithm::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                     const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     const int size = std::max(2, settings.integer(parameters::population));
     const int generations = settings.integer(parameters::generations);
     const double pc = settings.value(parameters::crossover_rate), pm = settings.value(parameters::mutation_rate);

@@ -47,7 +47,7 @@ const ParamSpec& feasible_space = ops::feasible_space;
 SolveResult HarmonySearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                  const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     const int hms = std::max(1, settings.integer(parameters::hms));
     const int iterations = settings.integer(parameters::iterations);
     const double hmcr = settings.value(parameters::hmcr), par = settings.value(parameters::par);

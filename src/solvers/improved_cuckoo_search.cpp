@@ -32,7 +32,7 @@ const double paper_iterations = 300;
 SolveResult ImprovedCuckooSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                         const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     std::vector<std::vector<int>> nests;
     std::vector<double> costs;
     for (int k = 0; k < settings.integer(cuckoo_parameters::nests) && !tracker.should_stop(); ++k) {

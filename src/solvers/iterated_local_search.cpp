@@ -284,7 +284,7 @@ bool IteratedLocalSearch::uses_exchange(const Problem& pb, const LinearWeights& 
 SolveResult IteratedLocalSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                        const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     const int rounds = settings.integer(parameters::iterations);
     const int kicks = settings.integer(parameters::perturbation);
     const int max_segment = std::max(1, settings.integer(parameters::max_segment));

@@ -71,7 +71,7 @@ Swaps swaps_to(std::vector<int> x, const std::vector<int>& target) {
 SolveResult ParticleSwarm::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                  const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     const int size = std::max(1, settings.integer(parameters::particles));
     const int iterations = settings.integer(parameters::iterations);
     const double w = settings.value(parameters::w), c1 = settings.value(parameters::c1), c2 = settings.value(parameters::c2);

@@ -22,7 +22,7 @@ const ParamSpec samples{
 SolveResult RandomSearch::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                 const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     const auto samples = static_cast<std::uint64_t>(settings.value(parameters::samples));
     double sum = 0;
     for (std::uint64_t k = 0; k < samples && !tracker.should_stop(); ++k) {

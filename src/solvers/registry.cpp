@@ -142,6 +142,10 @@ SolveResult run_solver(const std::string& id, const Problem& problem, const Obje
     SolverSettings settings;
     settings.seed = options.seed;
     settings.max_solutions = options.max_solutions;
+    if (options.best_count < 1 || options.best_count > max_best_count)
+        throw UsageError(
+            fmt::format("best: at most {} sequences can be ranked, at least 1; got {}", max_best_count, options.best_count));
+    settings.best_count = options.best_count;
     settings.params = resolve_params(info, options);
     stop.start();
     const auto solver = info.factory();

@@ -86,6 +86,21 @@ json result_to_json(const Problem& pb, const Objective& objective, const std::st
         ex["optimal_list"] = list;
         j["exact"] = ex;
     }
+    if (!r.ranked.empty()) {
+        json ranked = json::array();
+        for (std::size_t k = 0; k < r.ranked.size(); ++k) {
+            const RankedSequence& s = r.ranked[k];
+            json metrics = metrics_to_json(pb, s.metrics);
+            metrics.erase("steps");
+            ranked.push_back({{"rank", k + 1},
+                              {"sequence", ids_from_sequence(s.sequence)},
+                              {"value", s.value},
+                              {"cost", s.cost},
+                              {"metrics", metrics}});
+        }
+        j["ranked"] = ranked;
+        j["ranking_proven"] = r.ranking_proven;
+    }
     if (with_history) {
         json h = json::array();
         for (const auto& p : r.history)

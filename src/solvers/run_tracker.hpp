@@ -1,5 +1,6 @@
 // Book-keeping every stochastic solver shares: counting evaluations, keeping the best sequence,
-// recording the convergence history (one point per improvement), polling the stop condition.
+// recording the convergence history (one point per improvement), polling the stop condition,
+// and, when more than one is asked for, the best distinct feasible sequences evaluated.
 #pragma once
 
 #include <limits>
@@ -13,8 +14,8 @@ using Rng = std::mt19937_64;
 
 class RunTracker {
 public:
-    RunTracker(const Problem& pb, const Objective& obj, const StopCondition& stop, Observer* observer)
-        : pb_(pb), obj_(obj), stop_(stop), observer_(observer) {}
+    RunTracker(const Problem& pb, const Objective& obj, const StopCondition& stop, Observer* observer, int best_count = 1)
+        : pb_(pb), obj_(obj), stop_(stop), observer_(observer), ranked_(best_count > 1 ? best_count : 0) {}
 
     /// The objective cost of `seq` (smaller is better); counts one evaluation.
     double evaluate(const std::vector<int>& seq) {
@@ -25,6 +26,7 @@ public:
         Metrics m = asmplan::evaluate(pb_, seq);
         ++evaluations_;
         const double c = obj_.cost(m);
+        if (m.feasible) ranked_.offer(seq, c);
         /// Ties keep the earlier sequence, so the history is strictly improving.
         if (best_.empty() || c < best_cost_ - 1e-12 * (1 + std::abs(best_cost_))) {
             best_cost_ = c;
@@ -66,6 +68,7 @@ public:
         r.seconds = stop_.elapsed();
         r.seconds_to_best = seconds_to_best_;
         r.history = history_;
+        r.ranked = ranked_.ranking();
         finish_result(r, pb_, obj_);
         /// A run cut short before its first feasible sequence proves nothing about the product.
         r.status = !best_.empty() && r.metrics.feasible ? Status::Feasible : should_stop() ? Status::Stopped : Status::Infeasible;
@@ -100,6 +103,7 @@ private:
     double reported_fraction_ = -1;
     std::vector<HistoryPoint> history_;
     std::vector<double> final_costs_;
+    BestSequences ranked_;
 };
 
 }  // namespace asmplan

@@ -84,7 +84,7 @@ double relation_guidance(int l, int n) {
 SolveResult ShellAntColony::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                   const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     const int ants = std::max(1, settings.integer(parameters::ants));
     const int iterations = settings.integer(parameters::iterations);
     const double alpha = settings.value(parameters::alpha), beta = settings.value(parameters::beta),

@@ -38,7 +38,7 @@ const ParamSpec& feasible_space = ops::feasible_space;
 SolveResult SimulatedAnnealing::solve(const Problem& pb, const Objective& obj, const StopCondition& stop,
                                       const SolverSettings& settings, Observer* observer) const {
     Rng rng(settings.seed);
-    RunTracker tracker(pb, obj, stop, observer);
+    RunTracker tracker(pb, obj, stop, observer, settings.best_count);
     const bool feasible_space = settings.flag(parameters::feasible_space);
     const int chain = settings.integer(parameters::markov_length);
     const int steps = settings.integer(parameters::cooling_steps);

@@ -1,5 +1,7 @@
 #include "solvers/solver.hpp"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace asmplan {
@@ -26,6 +28,30 @@ void finish_result(SolveResult& result, const Problem& problem, const Objective&
     result.metrics = evaluate(problem, result.best, true);
     result.value = objective.value(result.metrics);
     result.cost = objective.cost(result.metrics);
+    for (RankedSequence& ranked : result.ranked) {
+        ranked.metrics = evaluate(problem, ranked.sequence);
+        ranked.value = objective.value(ranked.metrics);
+        ranked.cost = objective.cost(ranked.metrics);
+    }
+}
+
+void BestSequences::offer(const std::vector<int>& sequence, double cost) {
+    if (capacity_ == 0 || !std::isfinite(cost) || cost >= threshold()) return;
+    for (const auto& [kept_cost, kept] : kept_)
+        if (kept == sequence) return;
+    const auto at = std::upper_bound(kept_.begin(), kept_.end(), cost, [](double c, const auto& e) { return c < e.first; });
+    kept_.insert(at, {cost, sequence});
+    if (kept_.size() > capacity_) kept_.pop_back();
+}
+
+double BestSequences::threshold() const {
+    return kept_.size() < capacity_ ? std::numeric_limits<double>::infinity() : kept_.back().first;
+}
+
+std::vector<RankedSequence> BestSequences::ranking() const {
+    std::vector<RankedSequence> out;
+    for (const auto& [cost, sequence] : kept_) out.push_back(RankedSequence{sequence, {}, cost, 0});
+    return out;
 }
 
 }  // namespace asmplan

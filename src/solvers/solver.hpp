@@ -96,6 +96,14 @@ struct ExactSummary {
     std::uint64_t states = 0;
 };
 
+/// One of the best sequences a run returns when asked for more than one (--best K), best first.
+struct RankedSequence {
+    std::vector<int> sequence;  ///< 0-based part indices
+    Metrics metrics;            ///< without the steps
+    double cost = 0;            ///< objective cost, smaller is better
+    double value = 0;           ///< objective value in the objective's own sense
+};
+
 struct SolveResult {
     Status status = Status::Infeasible;
     std::vector<int> best;  ///< 0-based part indices
@@ -112,6 +120,12 @@ struct SolveResult {
     std::vector<HistoryPoint> history;
     std::optional<ExactSummary> exact;
     std::string message;
+    /// With best_count > 1: the best feasible sequences, best first, `best` the first of them.
+    /// An exact solver gives the best distinct objective values with one sequence each, proven
+    /// (ranking_proven) when it searched everything; a heuristic gives the best distinct
+    /// sequences it evaluated, which may share a value. Empty with best_count 1.
+    std::vector<RankedSequence> ranked;
+    bool ranking_proven = false;
 };
 
 /// What a user asks of a run: parameters as text, checked and resolved by the registry.
@@ -120,6 +134,7 @@ struct SolverOptions {
     std::string preset;                         ///< "" = defaults, "paper" = the paper's configuration
     std::map<std::string, std::string> params;  ///< --param key=value, validated by the registry
     int max_solutions = 0;                      ///< exact: how many optimal sequences to list
+    int best_count = 1;                         ///< how many best sequences to return (SolveResult::ranked)
 };
 
 /// Where a run stands, for a progress display; it never changes the run.
@@ -163,6 +178,7 @@ using ParamValues = std::map<std::string, double>;
 struct SolverSettings {
     std::uint64_t seed = 1;
     int max_solutions = 0;
+    int best_count = 1;
     ParamValues params;
 
     /// The resolved value of a declared parameter; std::logic_error names one the solver did not declare.
@@ -205,7 +221,25 @@ struct SolverInfo {
     std::function<std::unique_ptr<Solver>()> factory;
 };
 
-/// Fills metrics, cost and value of `result.best`.
+/// Fills metrics, cost and value of `result.best` and of every ranked sequence.
 void finish_result(SolveResult& result, const Problem& problem, const Objective& objective);
+
+/// The best distinct sequences a heuristic meets, at most `capacity` of them, by objective cost
+/// (ties keep the one met first): what it returns as SolveResult::ranked.
+class BestSequences {
+public:
+    explicit BestSequences(int capacity) : capacity_(static_cast<std::size_t>(std::max(0, capacity))) {}
+    /// Offers a feasible sequence; cheap unless it is better than the worst kept.
+    void offer(const std::vector<int>& sequence, double cost);
+    /// The cost a sequence must beat to be kept; +infinity while fewer than the capacity are kept.
+    double threshold() const;
+    const std::vector<std::pair<double, std::vector<int>>>& kept() const { return kept_; }
+    /// The kept sequences as a result's ranking (metrics and values filled by finish_result).
+    std::vector<RankedSequence> ranking() const;
+
+private:
+    std::size_t capacity_;
+    std::vector<std::pair<double, std::vector<int>>> kept_;  // sorted by cost, stable
+};
 
 }  // namespace asmplan

@@ -11,6 +11,7 @@
 #include "planning/report.hpp"
 #include "planning/sources.hpp"
 #include "solvers/registry.hpp"
+#include "../support/cli_run.hpp"
 #include "../support/paths.hpp"
 
 namespace asmplan {
@@ -65,6 +66,72 @@ TEST(Planner, OutcomesAreStatusesAndMisuseIsAnError) {
     request.tools.allow_unassigned = true;
     EXPECT_NO_THROW(asmplan::plan(product, request));
     EXPECT_EQ(resolve_objective_spec("auto", checked.problem), "lakshman");
+}
+
+// Three parts with one tool change whatever the order; the greedy tool choice of a sequence
+// takes tool Z in three of the six orders, and the cell cannot reach Z's changer slot.
+TEST(Planner, ThePlanTakesTheNextRankedSequenceWhenTheCellCannotCarryOneOut) {
+    const testing::ScratchDir dir;
+    nlohmann::json product = {{"format", "asmplan-product"},
+                              {"version", 1},
+                              {"name", "three_tools"},
+                              {"precedence", {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}},
+                              {"parts", nlohmann::json::array()}};
+    const std::vector<std::vector<std::string>> tools{{"B"}, {"C", "Z"}, {"B", "Z"}};
+    for (int k = 0; k < 3; ++k)
+        product["parts"].push_back({{"id", k + 1},
+                                    {"name", fmt::format("part {}", k + 1)},
+                                    {"tools", tools[static_cast<std::size_t>(k)]},
+                                    {"directions", {"-z"}},
+                                    {"operation", "insert"}});
+    const Product three = read_product_file(dir.write("three_tools.json", product.dump()));
+    nlohmann::json cell =
+        nlohmann::json::parse(testing::file_text(std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json"));
+    auto& slots = cell["tool_changer"]["slots"];
+    const nlohmann::json reachable = slots["A"], beside = slots["B"];
+    nlohmann::json unreachable = slots["A"];
+    unreachable[0] = 3000.0;
+    slots = {{"B", reachable}, {"C", beside}, {"Z", unreachable}};
+    cell["rack"] = {{"*", cell["rack"]["1"]}};
+    PlanRequest request;
+    request.program.workcell = require_workcell(three, dir.write("cell.json", cell.dump()));
+    request.program.date = "2026/01/01 00:00";
+    request.solve.algorithm = "random";
+    request.solve.objective = "weighted:direction=0,tool=1";
+    request.solve.options.best_count = 6;
+    request.solve.stop.max_evaluations = 2000;
+    const Problem pb = compile_problem(three);
+    const auto uses_z = [&](const std::vector<int>& sequence) {
+        const Metrics m = evaluate(pb, sequence, true);
+        for (const StepChoice& s : m.steps)
+            if (pb.tool_names[static_cast<std::size_t>(s.tool)] == "Z") return true;
+        return false;
+    };
+    int fell_back = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        request.solve.options.seed = seed;
+        const PlanResult plan = asmplan::plan(three, request);
+        const auto& ranked = plan.solve.result.ranked;
+        ASSERT_EQ(ranked.size(), 6u);  // every order, each once
+        // The plan is the first ranked sequence that does not need Z; the ones before it are
+        // rejected, each naming the slot the arm cannot reach.
+        std::size_t first = 0;
+        while (uses_z(ranked[first].sequence)) ++first;
+        EXPECT_EQ(plan.solve.result.best, ranked[first].sequence);
+        ASSERT_EQ(plan.rejected.size(), first);
+        for (std::size_t k = 0; k < first; ++k) {
+            EXPECT_EQ(plan.rejected[k].rank, static_cast<int>(k + 1));
+            EXPECT_NE(plan.rejected[k].reason.find("changer:Z"), std::string::npos) << plan.rejected[k].reason;
+        }
+        EXPECT_FALSE(plan.execution.files.empty());
+        if (first > 0) ++fell_back;
+    }
+    EXPECT_GT(fell_back, 0);
+    // Without the ranking, a sequence that needs Z fails as before.
+    request.solve.options.best_count = 1;
+    request.solve.options.seed = 1;
+    const SolveOutcome alone = asmplan::solve(pb, request.solve);
+    if (uses_z(alone.result.best)) EXPECT_THROW(asmplan::plan(three, request), ValidationError);
 }
 
 TEST(Planner, AProblemOutlivesTheProductItCameFrom) {

@@ -128,8 +128,14 @@ class SameAsTheCommandLine(unittest.TestCase):
 
 def brute_force_changes(precedence, tools):
     """Fewest tool changes over every precedence-feasible order, by enumeration."""
+    values, count = brute_force_change_values(precedence, tools)
+    return values[0], count
+
+
+def brute_force_change_values(precedence, tools):
+    """The distinct tool-change counts of every precedence-feasible order, least first."""
     n = len(tools)
-    best = None
+    values = set()
     count = 0
     for order in itertools.permutations(range(n)):
         placed = set()
@@ -142,9 +148,8 @@ def brute_force_changes(precedence, tools):
         if not ok:
             continue
         count += 1
-        changes = sum(1 for a, b in zip(order, order[1:]) if tools[a] != tools[b])
-        best = changes if best is None else min(best, changes)
-    return best, count
+        values.add(sum(1 for a, b in zip(order, order[1:]) if tools[a] != tools[b]))
+    return sorted(values), count
 
 
 class FromNumpyArrays(unittest.TestCase):
@@ -167,6 +172,30 @@ class FromNumpyArrays(unittest.TestCase):
         self.assertEqual(result["exact"]["feasible_sequences"], feasible)
         check = asmplan.check(product)
         self.assertTrue(check["feasible"])
+
+    def test_the_k_best_values_are_the_brute_forces(self):
+        rng = np.random.default_rng(11)
+        n = 8
+        precedence = np.zeros((n, n), dtype=np.int64)
+        for i in range(n):
+            for j in range(i):
+                if rng.random() < 0.2:
+                    precedence[i, j] = 1
+        tools = [str(t) for t in rng.choice(["A", "B", "C", "D"], size=n)]
+        product = asmplan.product_from_arrays("random8", precedence, tools=tools, directions=[["-z"]] * n)
+        values, _ = brute_force_change_values(precedence, tools)
+        for algorithm in ("exact", "bnb"):
+            result = asmplan.solve(product, algorithm, "weighted:direction=0,tool=1", best=4)
+            self.assertTrue(result["ranking_proven"], algorithm)
+            self.assertEqual([r["value"] for r in result["ranked"]], values[:4], algorithm)
+            self.assertEqual([r["metrics"]["tool_changes"] for r in result["ranked"]], values[:4], algorithm)
+        heuristic = asmplan.solve(product, "ga", "weighted:direction=0,tool=1", best=6, max_evaluations=2000)
+        self.assertFalse(heuristic["ranking_proven"])
+        sequences = [tuple(r["sequence"]) for r in heuristic["ranked"]]
+        self.assertEqual(len(set(sequences)), len(sequences))
+        self.assertEqual(list(sequences[0]), heuristic["sequence"])
+        with self.assertRaisesRegex(ValueError, "best: at most 1000"):
+            asmplan.solve(product, "ga", best=0)
 
     def test_a_wrong_shape_names_the_field(self):
         with self.assertRaisesRegex(asmplan.ValidationError, "tools"):
@@ -291,6 +320,11 @@ class ThreeFaces(unittest.TestCase):
         self.assertTrue(python["feasible"])
         self.assertEqual(self.cli("check"), python)
         self.assertEqual(self.get("/api/check?product=punching_machine"), python)
+
+    def test_solve_best(self):
+        python = without_clock(asmplan.solve(self.product(), "exact", best=5, history=False))
+        self.assertEqual(len(python["ranked"]), 5)
+        self.assertEqual(without_clock(self.cli("solve", "--algo", "exact", "--best", "5")), python)
 
     def test_solve(self):
         python = without_clock(asmplan.solve(self.product(), history=False))
