@@ -94,6 +94,7 @@ asmplan_component(asmplan_core
   src/io/robot_json.cpp
   src/objective/metrics.cpp
   src/objective/objective.cpp
+  src/objective/criteria.cpp
   src/solvers/solver.cpp
   src/solvers/exact.cpp
   src/solvers/assignment.cpp
@@ -114,6 +115,9 @@ asmplan_component(asmplan_core
   src/solvers/iterated_local_search.cpp
   src/solvers/sop_exchange.cpp
   src/solvers/result_json.cpp
+  src/solvers/pareto.cpp
+  src/solvers/pareto_exact.cpp
+  src/solvers/nsga2.cpp
   src/experiments/compare.cpp
   src/experiments/product_generator.cpp
 )
@@ -180,6 +184,7 @@ asmplan_component(asmplan_lib
   src/planning/defaults.cpp
   src/planning/sources.cpp
   src/planning/planner.cpp
+  src/planning/pareto.cpp
   src/planning/database.cpp
   src/planning/program_check.cpp
   src/planning/cad_import.cpp

@@ -14,6 +14,7 @@ add_executable(asmplan_tests
   objective/objective_test.cpp
   solvers/exact_test.cpp
   solvers/ranking_test.cpp
+  solvers/pareto_test.cpp
   solvers/conformance_test.cpp
   solvers/success_rate_test.cpp
   solvers/operators_test.cpp

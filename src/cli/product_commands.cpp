@@ -22,6 +22,7 @@ namespace {
 struct ReportArgs {
     ProductSource source;
     std::string plan_file, compare_file, objective, workcell, out_file, format = "svg", kind = "precedence", layout = "auto";
+    std::string pareto;
     int best_count = 1;
 };
 
@@ -97,6 +98,7 @@ int report(const ReportArgs& a, std::ostream& out) {
     }
     if (!a.objective.empty()) request.objective = a.objective;
     request.best_count = a.best_count;
+    request.pareto = a.pareto;
     // No layout for this product: the report leaves out the task plan and cycle time.
     request.workcell = find_workcell(loaded.product, a.workcell, a.source);
     write_text_file_atomic(a.out_file, report_html(pb, request));
@@ -195,6 +197,8 @@ void add_report_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--best", a->best_count, "without --plan: rank the K best sequences (a --plan file shows its own ranking)")
         ->capture_default_str()
         ->check(CLI::Range(1, max_best_count));
+    cmd->add_option("--pareto", a->pareto,
+                    "also show the Pareto front over these criteria, e.g. direction,tool (" + describe_auto_pareto() + ")");
     cmd->add_option("--out", a->out_file, "the HTML file to write")->required();
     cmd->footer("Example: asmplan report data/products/punching_machine.json --plan plan.json --out report.html");
     table.add(cmd, [a, &context] { return report(*a, context.out); });

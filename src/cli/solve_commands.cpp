@@ -9,7 +9,9 @@
 
 #include "cli/progress.hpp"
 #include "planning/listings.hpp"
+#include "planning/pareto.hpp"
 #include "util/errors.hpp"
+#include "util/text_table.hpp"
 
 namespace asmplan::cli {
 
@@ -36,15 +38,58 @@ struct SolveArgs {
     ToolArgs tools;
     SolveRequest request;
     std::vector<std::string> params;  // key=value, as --param gives them
+    std::string pareto, workcell;
     bool json = false, history = false, save = false;
 };
 
 struct CompareArgs {
     ProductSource source;
     CompareRequest request;
-    std::string sweep;
+    std::string sweep, pareto;
     bool json = false, history = false;
 };
+
+// The front over the criteria of --pareto: a table of its points, or its JSON.
+int pareto(const SolveArgs& a, const CheckedProduct& loaded, std::ostream& out) {
+    if (a.save || a.request.options.best_count > 1 || a.request.options.max_solutions > 0)
+        throw UsageError("--pareto gives a front: --save, --best and --list do not apply to it");
+    const Problem& pb = loaded.problem;
+    ParetoRequest request;
+    request.criteria = a.pareto;
+    request.algorithm = a.request.algorithm;
+    request.seed = a.request.options.seed;
+    request.params = parse_params(a.params);
+    request.stop = a.request.stop;
+    if (const auto cell = find_workcell(loaded.product, a.workcell, a.source))
+        request.program = ProgramRequest{*cell, "", "2000/01/01 00:00", ""};
+    const ParetoOutcome outcome = pareto_front(pb, request);
+    if (a.json) {
+        out << to_json(pb, outcome).dump(2) << "\n";
+    } else {
+        std::vector<std::string> header{"point"};
+        for (Criterion c : outcome.criteria) header.push_back(criterion_info(c).name);
+        header.push_back("sequence");
+        TextTable t(header);
+        for (std::size_t k = 0; k < outcome.result.front.size(); ++k) {
+            const ParetoPoint& p = outcome.result.front[k];
+            std::vector<std::string> row{std::to_string(k + 1)};
+            for (std::size_t i = 0; i < outcome.criteria.size(); ++i)
+                row.push_back(fmt::format("{:.6g}", shown_value(outcome.criteria[i], p.values[i])));
+            row.push_back(join_ids(p.sequence));
+            t.add(row);
+        }
+        out << fmt::format("product '{}', Pareto front over {} by {}\n", loaded.product.name, a.pareto, outcome.algorithm);
+        if (!outcome.note.empty()) out << outcome.note << "\n";
+        out << fmt::format(
+            "{} points, {}{}\n", outcome.result.front.size(),
+            outcome.result.exact ? (outcome.result.complete ? "proven (exact)" : "not complete") : "not proven (heuristic)",
+            outcome.result.message.empty() ? "" : " — " + outcome.result.message);
+        if (!outcome.result.front.empty()) out << "\n" << t.render();
+        out << fmt::format("\nhypervolume {:.6g} (reference: each criterion's worst value on the front + 1), time {:.3f} s\n",
+                           outcome.hypervolume, outcome.result.seconds);
+    }
+    return outcome.result.front.empty() ? exit_no_plan : exit_ok;
+}
 
 int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
@@ -53,6 +98,7 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
         loaded.product = select_tools(loaded.product, find_catalogue(a.source, a.tools.catalogue), a.tools.request).product;
         loaded.problem = compile_problem(loaded.product);
     }
+    if (!a.pareto.empty()) return pareto(a, loaded, out);
     const Problem& pb = loaded.problem;
     SolveRequest request = a.request;
     request.options.params = parse_params(a.params);
@@ -104,8 +150,60 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
     return r.best.empty() || !r.metrics.feasible ? exit_no_plan : exit_ok;
 }
 
+// Seeded runs of a heuristic front against each other and the exact front, by hypervolume.
+int compare_fronts(const CompareArgs& a, const CheckedProduct& loaded, std::ostream& out) {
+    const CompareConfig& c = a.request.config;
+    ParetoRequest request;
+    request.criteria = a.pareto;
+    if (c.algorithms != compare_default_algorithms) {
+        if (c.algorithms.size() != 1)
+            throw UsageError("--pareto compares the runs of one front algorithm: give one with --algos, e.g. nsga2");
+        request.algorithm = c.algorithms.front();
+    }
+    request.seed = c.base_seed;
+    request.params = parse_params(c.params);
+    request.stop = c.stop;
+    const ParetoComparison comparison = compare_pareto(loaded.problem, request, c.runs);
+    if (a.json) {
+        out << to_json(comparison).dump(2) << "\n";
+        return exit_ok;
+    }
+    out << fmt::format("product '{}', {} runs of {} over {}\n", loaded.product.name, comparison.runs.size(), comparison.algorithm,
+                       a.pareto);
+    if (comparison.exact)
+        out << fmt::format("exact front: {} points, hypervolume {:.6g}\n", comparison.exact->result.front.size(),
+                           comparison.exact_hypervolume);
+    else out << comparison.exact_note << "\n";
+    TextTable t(comparison.exact
+                    ? std::vector<std::string>{"seed", "points", "hypervolume", "of the exact", "exact points found", "seconds"}
+                    : std::vector<std::string>{"seed", "points", "hypervolume", "seconds"});
+    double sum = 0;
+    for (const ParetoRun& r : comparison.runs) {
+        sum += comparison.exact ? r.ratio : r.hypervolume;
+        if (comparison.exact)
+            t.add({std::to_string(r.seed), std::to_string(r.points), fmt::format("{:.6g}", r.hypervolume),
+                   fmt::format("{:.1f}%", 100 * r.ratio),
+                   fmt::format("{}/{}", r.exact_points_found, comparison.exact->result.front.size()),
+                   fmt::format("{:.3f}", r.seconds)});
+        else
+            t.add({std::to_string(r.seed), std::to_string(r.points), fmt::format("{:.6g}", r.hypervolume),
+                   fmt::format("{:.3f}", r.seconds)});
+    }
+    out << "\n" << t.render();
+    const double mean = sum / static_cast<double>(comparison.runs.size());
+    out << (comparison.exact ? fmt::format("\nmean hypervolume {:.1f}% of the exact front's\n", 100 * mean)
+                             : fmt::format("\nmean hypervolume {:.6g}\n", mean));
+    std::string reference;
+    for (std::size_t i = 0; i < comparison.criteria.size(); ++i)
+        reference += fmt::format("{}{} {:.6g}", i ? ", " : "", criterion_info(comparison.criteria[i]).name,
+                                 shown_value(comparison.criteria[i], comparison.reference[i]));
+    out << fmt::format("reference point (each criterion's worst value over every front, + 1): {}\n", reference);
+    return exit_ok;
+}
+
 int compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool show_progress) {
     const CheckedProduct loaded = load(a.source);
+    if (!a.pareto.empty()) return compare_fronts(a, loaded, out);
     const Problem& pb = loaded.problem;
     CompareRequest request = a.request;
     ProgressBar bar(err, show_progress && !a.json);
@@ -187,6 +285,11 @@ void add_solve_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--time-limit", r.stop.max_seconds, "stop after this many seconds (0: none)")->check(seconds_validator());
     cmd->add_option("--max-evaluations", r.stop.max_evaluations, "stop after this many evaluations (0: none)")->check(count_validator());
     cmd->add_option("--max-iterations", r.stop.max_iterations, "stop after this many iterations (0: none)")->check(count_validator());
+    cmd->add_option("--pareto", a->pareto,
+                    "the Pareto front over two to four criteria instead of one objective, e.g. direction,tool (criteria: " +
+                        describe_criteria() + "); --algo exact, nsga2 or " + describe_auto_pareto());
+    cmd->add_option("--workcell", a->workcell,
+                    "with --pareto and the cycle criterion: the workcell JSON (default: the product's)");
     cmd->add_flag("--history", a->history, "include the convergence history in --json output");
     cmd->add_flag("--json", a->json, "machine-readable output");
     cmd->footer("Example: asmplan solve data/products/punching_machine.json --algo exact --objective lakshman --list 5");
@@ -207,6 +310,10 @@ void add_compare_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--param,-p", c.params, "key=value for every algorithm that has it, or algo.key=value");
     cmd->add_option("--preset", c.preset, "preset for every algorithm that has it, e.g. paper");
     cmd->add_option("--sweep", a->sweep, "key=v1,v2,...: a parameter sweep (Mishra and Deb 2017 Table 1)");
+    cmd->add_option(
+        "--pareto", a->pareto,
+        "compare the fronts of seeded runs of one front algorithm (--algos nsga2, the default here) over these criteria "
+        "by hypervolume, against the exact front where it is known");
     cmd->add_option("--time-limit", c.stop.max_seconds, "per run, seconds (0: none)")->check(seconds_validator());
     cmd->add_option("--max-evaluations", c.stop.max_evaluations, "per run (0: none)")->check(count_validator());
     cmd->add_flag("--history", a->history, "include convergence histories in --json output");

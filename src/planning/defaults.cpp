@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+
 #include "io/sop.hpp"
 #include "kbs/resource_selection.hpp"
 
@@ -27,6 +29,35 @@ AlgorithmChoice resolve_algorithm(const std::string& id, const Problem& problem,
 std::string describe_auto_algorithm() {
     return fmt::format("auto: exact up to {} parts, {} beyond (for {:g} s unless a limit is set)", auto_exact_parts,
                        auto_heuristic, auto_heuristic_seconds);
+}
+
+AlgorithmChoice resolve_pareto_algorithm(const std::string& id, const Problem& problem, const std::vector<Criterion>& criteria,
+                                         const StopCondition& stop) {
+    AlgorithmChoice choice{id, stop, ""};
+    if (id != "auto") return choice;
+    const auto not_a_step_sum =
+        std::find_if(criteria.begin(), criteria.end(), [](Criterion c) { return !criterion_info(c).step_sum; });
+    if (problem.n <= auto_exact_parts && not_a_step_sum == criteria.end()) {
+        choice.algorithm = "exact";
+        choice.note = fmt::format("auto: the exact front ({} parts, at most {})", problem.n, auto_exact_parts);
+        return choice;
+    }
+    choice.algorithm = "nsga2";
+    const bool limited = stop.limited();
+    if (!limited) choice.stop.max_seconds = auto_heuristic_seconds;
+    const std::string why = not_a_step_sum != criteria.end()
+                                ? fmt::format("'{}' is not a sum of step terms", criterion_info(*not_a_step_sum).name)
+                                : fmt::format("{} parts, beyond the exact front's {}", problem.n, auto_exact_parts);
+    choice.note = fmt::format("auto: nsga2 ({}){}", why,
+                              limited ? "" : fmt::format(" for {:g} s, as no limit was set", auto_heuristic_seconds));
+    return choice;
+}
+
+std::string describe_auto_pareto() {
+    return fmt::format(
+        "auto: the exact front up to {} parts when every criterion is a step sum, nsga2 otherwise (for {:g} s unless a "
+        "limit is set)",
+        auto_exact_parts, auto_heuristic_seconds);
 }
 
 std::string resolve_objective_spec(const std::string& spec, const Problem& problem) {

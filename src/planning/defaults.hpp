@@ -8,6 +8,7 @@
 
 #include "constraints/problem.hpp"
 #include "experiments/compare.hpp"
+#include "objective/criteria.hpp"
 #include "solvers/solver.hpp"
 
 namespace asmplan {
@@ -28,6 +29,14 @@ struct AlgorithmChoice {
 };
 AlgorithmChoice resolve_algorithm(const std::string& id, const Problem& problem, const StopCondition& stop);
 std::string describe_auto_algorithm();
+
+/// The Pareto front's "auto": the exact front up to `auto_exact_parts` parts when every criterion
+/// is a sum of step terms, NSGA-II otherwise, for `auto_heuristic_seconds` unless a limit is set.
+AlgorithmChoice resolve_pareto_algorithm(const std::string& id, const Problem& problem, const std::vector<Criterion>& criteria,
+                                         const StopCondition& stop);
+std::string describe_auto_pareto();
+/// The time a Pareto comparison gives the exact front it measures the heuristics against.
+inline constexpr double pareto_reference_seconds = 60;
 
 /// The algorithms `compare` runs when the request names none: the three of Mishra and Deb 2017
 /// Table 2 (cuckoo search, improved harmony search, the genetic algorithm).

@@ -36,6 +36,12 @@ std::string report_html(const Problem& problem, const ReportRequest& request) {
         r.value = in.objective->value(r.metrics);
         r.cost = in.objective->cost(r.metrics);
     }
+    if (!request.pareto.empty()) {
+        ParetoRequest front_request;
+        front_request.criteria = request.pareto;
+        if (request.workcell) front_request.program = ProgramRequest{*request.workcell, "", "2000/01/01 00:00", ""};
+        in.front = front_view(problem, pareto_front(problem, front_request), in.sequence, front_request.program);
+    }
     if (in.sequence) {
         in.metrics = evaluate(problem, *in.sequence, true);
         if (request.workcell && in.metrics->feasible) {
@@ -60,6 +66,35 @@ std::string report_html(const PlanResult& plan, const std::optional<nlohmann::js
     in.ranked = plan.solve.result.ranked;
     in.ranking = describe_ranking(plan.solve.result.exact.has_value(), plan.solve.result.ranking_proven);
     return html_report(in);
+}
+
+FrontView front_view(const Problem& problem, const ParetoOutcome& outcome, const std::optional<std::vector<int>>& plan,
+                     const std::optional<ProgramRequest>& cell) {
+    FrontView view;
+    for (Criterion c : outcome.criteria) {
+        view.criteria.push_back(criterion_info(c).name);
+        view.larger_is_better.push_back(c == Criterion::Stability);
+    }
+    auto shown = [&](const std::vector<double>& values) {
+        std::vector<double> out;
+        for (std::size_t i = 0; i < values.size(); ++i) out.push_back(shown_value(outcome.criteria[i], values[i]));
+        return out;
+    };
+    for (const ParetoPoint& p : outcome.result.front) {
+        view.points.push_back(shown(p.values));
+        view.sequences.push_back(ids_from_sequence(p.sequence));
+    }
+    if (plan && evaluate(problem, *plan).feasible) {
+        const Metrics m = evaluate(problem, *plan);
+        std::vector<double> values;
+        for (Criterion c : outcome.criteria)
+            values.push_back(c == Criterion::Cycle ? execute_sequence(problem, *plan, *cell).cycle.total : criterion_value(c, m));
+        view.plan = shown(values);
+    }
+    view.how = outcome.result.exact
+                   ? (outcome.result.complete ? "proven (the exact front)" : "incomplete: " + outcome.result.message)
+                   : fmt::format("found by {} (seed {}), not proven", outcome.algorithm, outcome.result.seed);
+    return view;
 }
 
 std::string describe_ranking(bool exact, bool proven) {

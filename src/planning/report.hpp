@@ -13,6 +13,8 @@
 #include "constraints/problem.hpp"
 #include "model/workcell.hpp"
 #include "io/product_store.hpp"
+#include "planning/pareto.hpp"
+#include "report/charts.hpp"
 #include "planning/planner.hpp"
 
 namespace asmplan {
@@ -30,9 +32,16 @@ struct ReportRequest {
     std::vector<std::vector<int>> ranked;
     bool ranking_proven = false;
     int best_count = 1;
+    /// Criteria of a Pareto front to show beside the plan ("direction,tool"; empty: none), found
+    /// with the automatic front algorithm (planning/defaults.hpp).
+    std::string pareto;
 };
 
 std::string report_html(const Problem& problem, const ReportRequest& request);
+
+/// A front as the report shows it, with the point of the plan's sequence when one is given.
+FrontView front_view(const Problem& problem, const ParetoOutcome& outcome, const std::optional<std::vector<int>>& plan,
+                     const std::optional<ProgramRequest>& cell);
 
 /// What a result's ranking is, in words: proven values, values met before a stop, or the
 /// distinct sequences a heuristic met (the report and the command line say the same).

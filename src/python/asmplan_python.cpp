@@ -266,9 +266,30 @@ PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::stri
     return out;
 }
 
+py::dict py_pareto(const PyProduct& p, const std::string& criteria, const std::string& algorithm, std::uint64_t seed,
+                   const std::map<std::string, py::object>& params, double time_limit, std::uint64_t max_evaluations,
+                   const std::optional<std::string>& workcell) {
+    ParetoRequest request;
+    request.criteria = criteria;
+    request.algorithm = algorithm;
+    request.seed = seed;
+    for (const auto& [key, value] : params) request.params[key] = py::str(value).cast<std::string>();
+    request.stop.max_seconds = time_limit;
+    request.stop.max_evaluations = max_evaluations;
+    if (const auto cell = find_workcell(p.product, workcell.value_or("")))
+        request.program = ProgramRequest{*cell, "", "2000/01/01 00:00", ""};
+    ParetoOutcome outcome;
+    {
+        py::gil_scoped_release release;
+        outcome = pareto_front(*p.problem, request);
+    }
+    return to_python(to_json(*p.problem, outcome));
+}
+
 std::string py_report(const PyProduct& p, const std::optional<std::vector<int>>& sequence, const std::string& objective,
-                   const std::optional<std::string>& workcell, const py::object& comparison) {
+                      const std::optional<std::string>& workcell, const py::object& comparison, const std::string& pareto) {
     ReportRequest request;
+    request.pareto = pareto;
     if (sequence) request.sequence = sequence_from_ids(*p.problem, *sequence);
     request.objective = objective;
     request.workcell = find_workcell(p.product, workcell.value_or(""));
@@ -392,7 +413,13 @@ PYBIND11_MODULE(asmplan, m) {
           py::arg("allow_unassigned") = false, py::arg("workcell") = py::none(), py::arg("dialect") = "", py::arg("date") = "",
           py::arg("best") = solve_defaults.options.best_count, plan_doc.c_str());
     m.def("report", &py_report, py::arg("product"), py::arg("sequence") = py::none(), py::arg("objective") = "",
-          py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), "the HTML report as a string");
+          py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), py::arg("pareto") = "",
+          "the HTML report as a string; pareto='direction,tool' adds the front over those criteria");
+    static const std::string pareto_doc = "the Pareto front over two to four criteria (" + describe_criteria() + "), algorithm " +
+                                          describe_auto_pareto() + "; each point with its values and one sequence";
+    m.def("pareto", &py_pareto, py::arg("product"), py::arg("criteria"), py::arg("algorithm") = "auto", py::arg("seed") = 1,
+          py::arg("params") = std::map<std::string, py::object>{}, py::arg("time_limit") = 0.0, py::arg("max_evaluations") = 0,
+          py::arg("workcell") = py::none(), pareto_doc.c_str());
     m.def("check_program", &py_check_program, py::arg("path"), py::arg("workcell") = py::none(),
           "a robot program checked by its controller's rules: an INFORM job set (.JBI, against the cell's arm when a workcell "
           "is given), a KRL module (.src with its .dat) or a URScript program (.script)");

@@ -333,4 +333,72 @@ std::string convergence_svg(const json& cmp) {
     return out + "</svg>\n";
 }
 
+std::string front_svg(const FrontView& front) {
+    double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+    auto extend = [&](const std::vector<double>& v) {
+        x_lo = std::min(x_lo, v[0]);
+        x_hi = std::max(x_hi, v[0]);
+        y_lo = std::min(y_lo, v[1]);
+        y_hi = std::max(y_hi, v[1]);
+    };
+    for (const auto& p : front.points) extend(p);
+    if (front.plan) extend(*front.plan);
+    if (!std::isfinite(x_lo)) x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
+    const std::vector<double> xticks = nice_ticks(x_lo, x_hi + (x_hi - x_lo < 1e-12 ? 1 : 0), 6);
+    const std::vector<double> yticks = nice_ticks(y_lo, y_hi + (y_hi - y_lo < 1e-12 ? 1 : 0), 6);
+    x_lo = std::min(x_lo, xticks.front()), x_hi = std::max(x_hi, xticks.back());
+    y_lo = std::min(y_lo, yticks.front()), y_hi = std::max(y_hi, yticks.back());
+    // A margin, so no dot sits on an axis.
+    const double x_pad = 0.04 * (x_hi - x_lo), y_pad = 0.04 * (y_hi - y_lo);
+    x_lo -= x_pad, x_hi += x_pad, y_lo -= y_pad, y_hi += y_pad;
+    const double W = 640, H = 420, L = 70, R = 30, T = 20, B = 56;
+    auto sx = [&](double v) { return L + (W - L - R) * (v - x_lo) / (x_hi - x_lo); };
+    auto sy = [&](double v) { return T + (H - T - B) * (y_hi - v) / (y_hi - y_lo); };
+    std::string out = svg_open("pareto-front", "pareto", W, H);
+    for (double v : yticks)
+        out += fmt::format(
+            "<line x1=\"{0:.0f}\" y1=\"{1:.1f}\" x2=\"{2:.0f}\" y2=\"{1:.1f}\" stroke=\"#e5e5e5\"/>"
+            "<text class=\"tick\" x=\"{3:.0f}\" y=\"{4:.1f}\" font-size=\"10\" text-anchor=\"end\">{5}</text>\n",
+            L, sy(v), W - R, L - 8, sy(v) + 3, tick_label(v));
+    for (double v : xticks)
+        out += fmt::format(
+            "<line x1=\"{0:.1f}\" y1=\"{1:.0f}\" x2=\"{0:.1f}\" y2=\"{2:.0f}\" stroke=\"#e5e5e5\"/>"
+            "<text class=\"tick\" x=\"{0:.1f}\" y=\"{3:.0f}\" font-size=\"10\" text-anchor=\"middle\">{4}</text>\n",
+            sx(v), T, H - B, H - B + 17, tick_label(v));
+    out += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"#333\"/><line x1=\"{0}\" y1=\"{3}\" x2=\"{0}\" y2=\"{1}\" "
+        "stroke=\"#333\"/>\n",
+        L, H - B, W - R, T);
+    auto title = [&](std::size_t i) {
+        return fmt::format("{} ({} is better)", front.criteria[i], front.larger_is_better[i] ? "higher" : "lower");
+    };
+    out += fmt::format("<text class=\"axis-title\" x=\"{:.0f}\" y=\"{:.0f}\" font-size=\"12\" text-anchor=\"middle\">{}</text>\n",
+                       (L + W - R) / 2, H - 14, xml_escape(title(0)));
+    out += fmt::format(
+        "<text class=\"axis-title\" transform=\"translate(18,{:.0f}) rotate(-90)\" font-size=\"12\" "
+        "text-anchor=\"middle\">{}</text>\n",
+        (T + H - B) / 2, xml_escape(title(1)));
+    for (std::size_t k = 0; k < front.points.size(); ++k) {
+        const auto& p = front.points[k];
+        std::string values;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            values += fmt::format("{}{} {}", i ? ", " : "", front.criteria[i], tick_label(p[i]));
+        int hidden = 0;
+        for (std::size_t j = 0; j < front.points.size(); ++j)
+            hidden += j != k && front.points[j][0] == p[0] && front.points[j][1] == p[1];
+        out +=
+            fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"#4e79a7\"><title>point {}: {}{}</title></circle>\n",
+                        sx(p[0]), sy(p[1]), k + 1, xml_escape(values),
+                        hidden ? fmt::format(" ({} more here, apart in the other criteria)", hidden) : "");
+    }
+    if (front.plan) {
+        const auto& p = *front.plan;
+        out += fmt::format(
+            "<circle cx=\"{0:.1f}\" cy=\"{1:.1f}\" r=\"10\" fill=\"none\" stroke=\"#e15759\" stroke-width=\"2.5\"/>"
+            "<text x=\"{2:.1f}\" y=\"{3:.1f}\" font-size=\"12\" fill=\"#e15759\">the plan</text>\n",
+            sx(p[0]), sy(p[1]), sx(p[0]) + 13, sy(p[1]) - 8);
+    }
+    return out + "</svg>\n";
+}
+
 }  // namespace asmplan

@@ -3,7 +3,9 @@
 // step, and the convergence curves of a comparison.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +32,22 @@ std::string cycle_steps_svg(const Problem& problem, const TaskPlan& tasks, const
 // Per algorithm of a comparison (the JSON of `compare --json --history`): the mean over runs
 // of the best-so-far value, and the best run, against evaluations on a log axis.
 std::string convergence_svg(const nlohmann::json& comparison);
+
+// A Pareto front as the report shows it: criteria names, each point's values as a user reads
+// them (the stability index positive), which of them is larger-is-better, and the plan's values.
+struct FrontView {
+    std::vector<std::string> criteria;
+    std::vector<bool> larger_is_better;
+    std::vector<std::vector<double>> points;
+    std::vector<std::vector<int>> sequences;  // part ids
+    std::optional<std::vector<double>> plan;  // the values of the sequence the report shows
+    std::string how;                          // "proven (exact)" or the heuristic that found it
+};
+
+// The front on its first two criteria (the others in the table beside it), each point a dot, the
+// plan's point ringed and labelled; a point that hides another on these two axes says so in its
+// tooltip.
+std::string front_svg(const FrontView& front);
 
 // The colour of each task-time category, in legend order.
 const std::vector<std::pair<std::string, std::string>>& category_colours();

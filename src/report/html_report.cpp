@@ -46,6 +46,36 @@ std::string directions_of(const Part& p) {
     return s;
 }
 
+// The front as a scatter of its first two criteria and a table of every point.
+std::string front_section(const FrontView& front) {
+    std::vector<std::string> header{"point"};
+    for (const auto& c : front.criteria) header.push_back(c);
+    header.push_back("plan");
+    header.push_back("sequence");
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t k = 0; k < front.points.size(); ++k) {
+        std::vector<std::string> row{std::to_string(k + 1)};
+        for (double v : front.points[k]) row.push_back(fmt::format("{:.6g}", v));
+        row.push_back(front.plan && *front.plan == front.points[k] ? "yes" : "");
+        row.push_back(fmt::format("{}", fmt::join(front.sequences[k], ", ")));
+        rows.push_back(row);
+    }
+    std::string criteria;
+    for (const auto& c : front.criteria) criteria += (criteria.empty() ? "" : ", ") + c;
+    const bool on_front = front.plan && std::find(front.points.begin(), front.points.end(), *front.plan) != front.points.end();
+    return fmt::format(
+               "<h2>Pareto front: {}</h2>\n<p>{} points, {}. No sequence is better in one criterion without being worse in "
+               "another. {}</p>\n",
+               xml_escape(criteria), front.points.size(), xml_escape(front.how),
+               !front.plan ? ""
+               : on_front  ? "The plan is one of them (ringed)."
+                           : "The plan (ringed) is not on the front: a point of the front beats it.") +
+           chart(front_svg(front), "pareto-front",
+                 fmt::format("The front on {} and {}{}.", xml_escape(front.criteria[0]), xml_escape(front.criteria[1]),
+                             front.criteria.size() > 2 ? "; the table gives every criterion" : "")) +
+           table("pareto", header, rows, "pareto");
+}
+
 const char* page_style =
     "body{font-family:Helvetica,Arial,sans-serif;margin:1.5em 2em;color:#222}"
     "table{border-collapse:collapse;margin:0.5em 0 0.3em}th,td{border:1px solid #ccc;padding:3px 8px;font-size:13px;text-align:left}"
@@ -128,6 +158,7 @@ std::string html_report(const ReportInput& in) {
                            "travel", "sequence"},
                           ranked, "ranked");
         }
+        if (in.front) body += front_section(*in.front);
         if (in.geometry && m.feasible && static_cast<int>(in.geometry->parts.size()) == product.size()) {
             std::vector<ViewStep> view;
             for (const StepChoice& s : m.steps)

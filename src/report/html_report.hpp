@@ -14,6 +14,7 @@
 
 #include "cad/cad_model.hpp"
 #include "objective/objective.hpp"
+#include "report/charts.hpp"
 #include "solvers/solver.hpp"
 #include "taskplan/cycle_time.hpp"
 #include "taskplan/motion.hpp"
@@ -33,6 +34,7 @@ struct ReportInput {
     std::optional<CycleTime> cycle;
     std::vector<RankedSequence> ranked;        // the K best (metrics and values filled), best first
     std::string ranking;                       // what the ranking is: proven values, or sequences met
+    std::optional<FrontView> front;            // a Pareto front, with the plan's point
     std::optional<nlohmann::json> comparison;  // the JSON of `asmplan compare --json --history`
     const CadAssembly* geometry = nullptr;     // the parts' meshes, for the 3D view of a CAD product
 };

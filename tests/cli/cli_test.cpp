@@ -248,6 +248,45 @@ TEST(Cli, SolveExactJson) {
     EXPECT_EQ(j["metrics"]["direction_changes"].get<int>() + j["metrics"]["tool_changes"].get<int>(), 9);
 }
 
+TEST(Cli, TheBestAndTheFront) {
+    CliRun r = run({"solve", testing::product_path("punching_machine"), "--algo", "exact", "--objective", "lakshman", "--best",
+                    "3", "--json"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["ranked"].size(), 3u);
+    EXPECT_TRUE(j["ranking_proven"].get<bool>());
+    EXPECT_EQ(j["ranked"][0]["sequence"], j["sequence"]);
+    // lakshman is 0.0005 (n_d + n_t): the optimum has 9 changes, the next values 10 and 11.
+    for (int k = 0; k < 3; ++k) {
+        const auto& m = j["ranked"][static_cast<std::size_t>(k)]["metrics"];
+        EXPECT_EQ(m["direction_changes"].get<int>() + m["tool_changes"].get<int>(), 9 + k);
+    }
+    r = run({"solve", testing::product_path("fourteen_component"), "--pareto", "direction,tool", "--json"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["exact"].get<bool>());
+    EXPECT_TRUE(j["complete"].get<bool>());
+    ASSERT_FALSE(j["front"].empty());
+    for (const auto& point : j["front"]) {
+        EXPECT_EQ(point["values"]["direction"], point["metrics"]["direction_changes"]);
+        EXPECT_EQ(point["values"]["tool"], point["metrics"]["tool_changes"]);
+    }
+    r = run({"solve", testing::product_path("fourteen_component"), "--pareto", "direction,speed"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_NE(r.err.find("unknown criterion 'speed'"), std::string::npos) << r.err;
+    r = run({"solve", testing::product_path("fourteen_component"), "--pareto", "direction,tool", "--best", "2"});
+    EXPECT_EQ(r.code, exit_bad_input);
+    r = run({"compare", testing::product_path("fourteen_component"), "--pareto", "direction,tool", "--runs", "2",
+             "--max-evaluations", "2000", "--json"});
+    ASSERT_EQ(r.code, exit_ok) << r.err;
+    j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["runs"].size(), 2u);
+    for (const auto& run : j["runs"]) {
+        EXPECT_LE(run["ratio"].get<double>(), 1.0 + 1e-12);
+        EXPECT_LE(run["exact_points_found"].get<int>(), j["exact_points"].get<int>());
+    }
+}
+
 TEST(Cli, CompareAndSweep) {
     CliRun r = run({"compare", testing::product_path("motor_drive"), "--algos", "cs,ga", "--runs", "4", "--threads", "2",
                     "--max-evaluations", "300", "--json", "--history"});
