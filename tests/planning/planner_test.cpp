@@ -8,6 +8,7 @@
 
 #include "io/product_json.hpp"
 #include "util/errors.hpp"
+#include "planning/pareto.hpp"
 #include "planning/report.hpp"
 #include "planning/sources.hpp"
 #include "solvers/registry.hpp"
@@ -132,6 +133,46 @@ TEST(Planner, ThePlanTakesTheNextRankedSequenceWhenTheCellCannotCarryOneOut) {
     request.solve.options.seed = 1;
     const SolveOutcome alone = asmplan::solve(pb, request.solve);
     if (uses_z(alone.result.best)) EXPECT_THROW(asmplan::plan(three, request), ValidationError);
+}
+
+TEST(Planner, AFrontWithTheCycleTimeIsMeasuredInTheCell) {
+    const Product product = read_product_file(testing::product_path("punching_machine"));
+    const Problem pb = compile_problem(product);
+    ParetoRequest request;
+    request.criteria = "tool,cycle";
+    request.program = ProgramRequest{require_workcell(product, ""), "", "2026/01/01 00:00", ""};
+    // Each evaluation task-plans the sequence and solves the arm's joints: a small run.
+    request.params = {{"population", "12"}};
+    request.stop.max_evaluations = 48;
+    const ParetoOutcome outcome = pareto_front(pb, request);
+    EXPECT_EQ(outcome.algorithm, "nsga2");  // the cycle time is no sum of step terms
+    EXPECT_NE(outcome.note.find("'cycle' is not a sum of step terms"), std::string::npos) << outcome.note;
+    ASSERT_FALSE(outcome.result.front.empty());
+    for (const ParetoPoint& p : outcome.result.front) {
+        // Each point's cycle time is the one its sequence's program takes in the cell.
+        EXPECT_DOUBLE_EQ(p.values[1], execute_sequence(pb, p.sequence, *request.program).cycle.total);
+        EXPECT_EQ(p.values[0], evaluate(pb, p.sequence).tool_changes);
+        for (const ParetoPoint& q : outcome.result.front) EXPECT_FALSE(dominates(q.values, p.values));
+    }
+    request.algorithm = "exact";
+    EXPECT_THROW(pareto_front(pb, request), UsageError);
+}
+
+TEST(Planner, TheReportDrawsTheFrontAndTheRanking) {
+    const Problem pb = compile_problem(read_product_file(testing::product_path("fourteen_component")));
+    ReportRequest request;
+    request.pareto = "direction,tool";
+    request.best_count = 3;
+    const std::string html = report_html(pb, request);
+    EXPECT_NE(html.find("<h2>Pareto front: direction, tool</h2>"), std::string::npos);
+    EXPECT_NE(html.find("id=\"pareto-front\""), std::string::npos);
+    EXPECT_NE(html.find("the plan</text>"), std::string::npos);
+    EXPECT_NE(html.find("<h2>The 3 best sequences</h2>"), std::string::npos);
+    // The exact front over direction and tool changes has three points: (3, 7), (4, 6), (5, 5).
+    const ParetoOutcome front = pareto_front(pb, {.criteria = "direction,tool"});
+    std::size_t dots = 0;
+    for (std::size_t at = html.find("<circle"); at != std::string::npos; at = html.find("<circle", at + 1)) ++dots;
+    EXPECT_EQ(dots, front.result.front.size() + 1);  // the points and the plan's ring
 }
 
 TEST(Planner, AProblemOutlivesTheProductItCameFrom) {
