@@ -80,5 +80,35 @@ TEST(NarrowSpace, LargerOnesAreFoundByEveryAlgorithmAndProvenByTheExactOnes) {
     }
 }
 
+TEST(NarrowSpace, GeneratedProductsWithFewCompletableSetsMeetNoDeadEnd) {
+    // Dense interference with one hidden feasible order kept: a few hundred DP states out of
+    // 2^24 sets (bench/narrow_space.py measures how often each algorithm reaches the optimum).
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(testing::random_cases(6)); ++seed) {
+        testing::RandomProductOptions options;
+        options.parts = 24;
+        options.tools = 4;
+        options.interference = true;
+        options.interference_density = 0.3;
+        options.keep_feasible = true;
+        const Problem pb = compile_problem(testing::random_product(seed, options));
+        const Objective objective = make_objective("lakshman", pb);
+        const SolveResult exact = run_solver("exact", pb, objective, StopCondition{}, SolverOptions{});
+        ASSERT_EQ(exact.status, Status::Optimal) << seed;
+        for (const std::string algorithm : {"aco", "pso"})
+            for (std::uint64_t run = 1; run <= 3; ++run) {
+                SolverOptions o;
+                o.seed = run;
+                StopCondition stop;
+                stop.max_evaluations = 2000;
+                const SolveResult r = run_solver(algorithm, pb, objective, stop, o);
+                SCOPED_TRACE(algorithm + " product " + std::to_string(seed) + " run " + std::to_string(run));
+                EXPECT_TRUE(r.metrics.feasible);
+                // Every ant and particle was built in the completable space: none took a fallback.
+                EXPECT_EQ(r.message.find("dead end"), std::string::npos) << r.message;
+                EXPECT_GE(r.cost, exact.cost - 1e-12);
+            }
+    }
+}
+
 }  // namespace
 }  // namespace asmplan
