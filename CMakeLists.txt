@@ -67,6 +67,7 @@ endfunction()
 
 asmplan_component(asmplan_core
   src/util/text_table.cpp
+  src/util/terminal_text.cpp
   src/util/data_paths.cpp
   src/util/file.cpp
   src/util/json_fields.cpp

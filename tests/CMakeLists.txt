@@ -26,6 +26,7 @@ add_executable(asmplan_tests
   cli/cli_test.cpp
   cli/golden_test.cpp
   cli/hardening_test.cpp
+  cli/terminal_test.cpp
   cli/usability_test.cpp
   planning/planner_test.cpp
   report/report_test.cpp

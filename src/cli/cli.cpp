@@ -11,6 +11,7 @@
 #include "util/json_fields.hpp"
 #include "util/errors.hpp"
 #include "util/data_paths.hpp"
+#include "util/terminal_text.hpp"
 
 namespace asmplan {
 
@@ -55,7 +56,12 @@ void build_cli(CLI::App& app, CommandTable& table, Context& context) {
     add_serve_command(app, table, context);
 }
 
-int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
+int run_cli(const std::vector<std::string>& args, std::ostream& raw_out, std::ostream& raw_err, bool terminal) {
+    // Names and messages come from input files: what reaches a terminal shows their control
+    // characters instead of obeying them (util/terminal_text.hpp); the progress bar's carriage
+    // returns pass on stderr.
+    ControlEscapingStream out(raw_out, false);
+    ControlEscapingStream err(raw_err, true);
     CLI::App app{"asmplan: robotic assembly planning — tools, sequences, robot programs"};
     CommandTable table;
     Context context{out, err, terminal};

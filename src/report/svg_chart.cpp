@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <string_view>
 
 #include "report/precedence_graph.hpp"
 
@@ -35,7 +37,16 @@ std::string tick_label(double v) {
 }
 
 std::string csv_text(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
-    auto field = [](const std::string& s) {
+    auto field = [](const std::string& text) {
+        // A spreadsheet runs a cell that starts with = + - @ (or a tab or return before one) as a
+        // formula: such a cell is written with a leading apostrophe, unless it is a number.
+        std::string s = text;
+        if (!s.empty() && std::string_view("=+-@\t\r").find(s.front()) != std::string_view::npos) {
+            char* end = nullptr;
+            const double number = std::strtod(s.c_str(), &end);
+            const bool numeric = end == s.c_str() + s.size() && std::isfinite(number);
+            if (!numeric) s = "'" + s;
+        }
         if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
         std::string q = "\"";
         for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);

@@ -15,7 +15,8 @@ std::vector<double> decade_ticks(double high);
 // A tick label: integers without decimals, others with at most 4 significant digits.
 std::string tick_label(double value);
 
-// RFC 4180 CSV of a header and rows.
+// RFC 4180 CSV of a header and rows, every cell safe to open in a spreadsheet (a cell that would
+// start a formula, =, +, -, @, gets a leading apostrophe unless it is a number).
 std::string csv_text(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
 // A link that downloads `text` as the file `name` (a data: URI; no script, works offline).
 std::string csv_download(const std::string& name, const std::string& text, const std::string& label = "CSV");

@@ -167,9 +167,13 @@ TEST_F(Report, PunchingMachinePlanOpensInChromium) {
         const int part = plan["sequence"][k];
         EXPECT_NE(html.find(fmt::format(">{}: part {} ", k + 1, part)), std::string::npos) << k;
     }
-    // The CSV downloads hold the tables: the parts, one row each, with header.
+    // The CSV downloads hold the tables: the parts, one row each, with header; a direction such
+    // as -z, which a spreadsheet would run as a formula, is written as text ('-z).
     const std::string parts_csv = csv_of(html, "parts.csv");
-    EXPECT_EQ(parts_csv.rfind("part,name,type,count,base,tools,directions,operation\r\n1,Base,functional,1,yes,2-finger adaptive gripper,-z,insert\r\n", 0), 0u)
+    EXPECT_EQ(parts_csv.rfind("part,name,type,count,base,tools,directions,operation\r\n1,Base,functional,1,yes,2-finger adaptive "
+                              "gripper,'-z,insert\r\n",
+                              0),
+              0u)
         << parts_csv.substr(0, 200);
     EXPECT_EQ(count(parts_csv, "\r\n"), 17u);
     EXPECT_EQ(count(csv_of(html, "tasks.csv"), "\r\n"), tasks.size() + 1);
