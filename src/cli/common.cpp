@@ -118,12 +118,12 @@ const CLI::Validator& count_validator() {
 }
 
 const CLI::Validator& seconds_validator() {
-    static const CLI::Validator check = finite_in(0, false, 1e9, "NONNEGATIVE");
+    static const CLI::Validator check = finite_in(0, false, max_time_limit_seconds, "NONNEGATIVE");
     return check;
 }
 
 const CLI::Validator& positive_validator() {
-    static const CLI::Validator check = finite_in(0, true, 1e6, "POSITIVE");
+    static const CLI::Validator check = finite_in(0, true, max_mu, "POSITIVE");
     return check;
 }
 

@@ -304,9 +304,9 @@ void add_compare_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--algos", c.algorithms, "comma-separated algorithm ids; " + describe_compare_algorithms())->delimiter(',');
     cmd->add_option("--objective,-o", a->request.objective, "objective spec NAME[:key=value,...]; " + describe_auto_objective())
         ->capture_default_str();
-    cmd->add_option("--runs", c.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, 1000000));
+    cmd->add_option("--runs", c.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, max_runs));
     cmd->add_option("--seed", c.base_seed, "seed of run 0; run r uses seed + r")->capture_default_str()->check(seed_validator());
-    cmd->add_option("--threads", c.threads, "worker threads (results do not depend on it)")->check(CLI::Range(1, 256));
+    cmd->add_option("--threads", c.threads, "worker threads (results do not depend on it)")->check(CLI::Range(1, max_threads));
     cmd->add_option("--param,-p", c.params, "key=value for every algorithm that has it, or algo.key=value");
     cmd->add_option("--preset", c.preset, "preset for every algorithm that has it, e.g. paper");
     cmd->add_option("--sweep", a->sweep, "key=v1,v2,...: a parameter sweep (Mishra and Deb 2017 Table 1)");

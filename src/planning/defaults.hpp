@@ -49,6 +49,15 @@ inline CompareConfig default_compare_config() {
     return config;
 }
 
+// --- the limits of a request -----------------------------------------------------------------
+
+/// What a request's numbers may be; the planning layer checks every request against them, and
+/// the command line's option checks use the same values, so every face refuses the same.
+inline constexpr double max_time_limit_seconds = 1e9;
+inline constexpr int max_runs = 1000000;
+inline constexpr int max_threads = 256;
+inline constexpr double max_mu = 1e6;
+
 // --- the objective ---------------------------------------------------------------------------
 
 /// "auto" is the TSPLIB path cost for a sequential ordering instance, `song` (Song et al. 2014

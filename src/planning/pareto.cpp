@@ -24,9 +24,7 @@ std::vector<std::vector<double>> values_of(const std::vector<ParetoPoint>& front
 
 ParetoOutcome pareto_front(const Problem& problem, const ParetoRequest& request) {
     ParetoOutcome out;
-    if (!std::isfinite(request.stop.max_seconds) || request.stop.max_seconds < 0)
-        throw RequestError("time_limit",
-                           fmt::format("must be a finite number of seconds, at least 0; got {}", request.stop.max_seconds));
+    check_stop_condition(request.stop);
     out.criteria = parse_criteria(request.criteria);
     const bool needs_cell = std::find(out.criteria.begin(), out.criteria.end(), Criterion::Cycle) != out.criteria.end();
     if (needs_cell && !request.program)
@@ -95,7 +93,7 @@ nlohmann::json to_json(const Problem& problem, const ParetoOutcome& outcome) {
 }
 
 ParetoComparison compare_pareto(const Problem& problem, const ParetoRequest& request, int runs) {
-    if (runs < 1 || runs > 100000) throw RequestError("runs", fmt::format("must lie in [1, 100000]; got {}", runs));
+    if (runs < 1 || runs > max_runs) throw RequestError("runs", fmt::format("must lie in [1, {}]; got {}", max_runs, runs));
     ParetoComparison out;
     out.criteria = parse_criteria(request.criteria);
     out.algorithm = request.algorithm == "auto" ? "nsga2" : request.algorithm;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <ctime>
 
 #include "io/result_json.hpp"
@@ -85,7 +86,16 @@ nlohmann::json to_json(const Problem& problem, const Evaluation& e) {
             {"objectives", values}};
 }
 
+void check_stop_condition(const StopCondition& stop) {
+    if (!std::isfinite(stop.max_seconds) || stop.max_seconds < 0 || stop.max_seconds > max_time_limit_seconds)
+        throw RequestError("time_limit", fmt::format("must be a finite number of seconds in [0, {:g}]; got {}",
+                                                     max_time_limit_seconds, stop.max_seconds));
+}
+
 ToolSelection select_tools(const Product& product, const ResourceCatalogue& catalogue, const ToolSelectionRequest& request) {
+    if (!std::isfinite(request.mu) || request.mu <= 0 || request.mu > max_mu)
+        throw RequestError(
+            "mu", fmt::format("the friction coefficient must be a finite number in (0, {:g}]; got {}", max_mu, request.mu));
     SelectionOptions options;
     options.rules_path = request.rules;
     options.mu = request.mu;
@@ -123,6 +133,7 @@ SavedPlan saved_plan(const std::string& product, const Problem& pb, const SolveO
 }
 
 SolveOutcome solve(const Problem& problem, const SolveRequest& request) {
+    check_stop_condition(request.stop);
     SolveOutcome out;
     const AlgorithmChoice choice = resolve_algorithm(request.algorithm, problem, request.stop);
     out.algorithm = choice.algorithm;
@@ -161,6 +172,11 @@ CompareRequest without_blank_ids(CompareRequest request) {
 }
 
 Objective compared_objective(const Problem& problem, const CompareRequest& request) {
+    const CompareConfig& c = request.config;
+    check_stop_condition(c.stop);
+    if (c.runs < 1 || c.runs > max_runs) throw RequestError("runs", fmt::format("must lie in [1, {}]; got {}", max_runs, c.runs));
+    if (c.threads < 1 || c.threads > max_threads)
+        throw RequestError("threads", fmt::format("must lie in [1, {}]; got {}", max_threads, c.threads));
     for (const auto& id : request.config.algorithms) find_solver(id);
     if (request.config.algorithms.empty()) throw RequestError("algorithms", "no algorithm given");
     return make_objective(resolve_objective_spec(request.objective, problem), problem);

@@ -152,6 +152,10 @@ struct SolveOutcome {
 
 SolveOutcome solve(const Problem& problem, const SolveRequest& request);
 
+/// A time limit that is not a finite number of seconds in [0, max_time_limit_seconds] is a
+/// RequestError naming `time_limit` (every call that takes a StopCondition checks it).
+void check_stop_condition(const StopCondition& stop);
+
 /// The JSON of `solve --json`, Python's solve() and a server job's result (docs/json-output.md):
 /// the result, what "auto" chose, and the TSPLIB path cost of a .sop instance.
 nlohmann::json to_json(const Problem& problem, const SolveOutcome& outcome, bool history);

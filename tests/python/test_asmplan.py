@@ -124,6 +124,21 @@ class SameAsTheCommandLine(unittest.TestCase):
         cli = subprocess.run([CLI, "compare", product_path("motor_drive"), "--algos", ""], capture_output=True, text=True)
         self.assertEqual(cli.returncode, 2)
         self.assertIn("asmplan: --algos: no algorithm given", cli.stderr)
+        # The numbers the command line refuses, the module refuses too (planning/defaults.hpp).
+        for seconds in (-1.0, float("inf"), float("nan"), 2e9):
+            with self.assertRaisesRegex(asmplan.UsageError, "^time_limit: must be a finite number of seconds"):
+                asmplan.solve(product, "ga", time_limit=seconds)
+            with self.assertRaisesRegex(asmplan.UsageError, "^time_limit: "):
+                asmplan.pareto(product, "direction,tool", time_limit=seconds)
+        for runs in (0, -3, 2000000):
+            with self.assertRaisesRegex(asmplan.UsageError, "^runs: must lie in"):
+                asmplan.compare(product, ["ga"], runs=runs)
+        for threads in (0, -1, 100000):
+            with self.assertRaisesRegex(asmplan.UsageError, "^threads: must lie in"):
+                asmplan.compare(product, ["ga"], threads=threads)
+        for mu in (-1.0, 0.0, 1e308, float("nan")):
+            with self.assertRaisesRegex(asmplan.UsageError, "^mu: the friction coefficient"):
+                asmplan.select_tools(product, mu=mu)
 
 
 def brute_force_changes(precedence, tools):

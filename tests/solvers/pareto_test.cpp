@@ -11,6 +11,7 @@
 #include "io/product_json.hpp"
 #include "planning/pareto.hpp"
 #include "util/errors.hpp"
+#include "../support/feasible_sequences.hpp"
 #include "../support/paths.hpp"
 #include "../support/random_product.hpp"
 
@@ -24,27 +25,12 @@ std::vector<double> values_of(const Problem& pb, const std::vector<Criterion>& c
     return v;
 }
 
-// The non-dominated value vectors of every feasible sequence, by enumeration: the model's rule
-// for what may go next, each sequence valued by evaluate(), dominance checked pairwise.
+// The non-dominated value vectors of every feasible sequence, each valued by evaluate(),
+// dominance checked pairwise.
 std::set<std::vector<double>> brute_force_front(const Problem& pb, const std::vector<Criterion>& criteria) {
     std::set<std::vector<double>> all;
-    std::vector<int> sequence;
-    PartSet assembled = pb.empty_set();
-    const std::function<void()> extend = [&] {
-        if (static_cast<int>(sequence.size()) == pb.n) {
-            all.insert(values_of(pb, criteria, sequence));
-            return;
-        }
-        for (int p = 0; p < pb.n; ++p) {
-            if (assembled.contains(p) || !pb.insertion_directions(p, assembled)) continue;
-            sequence.push_back(p);
-            assembled.insert(p);
-            extend();
-            assembled.erase(p);
-            sequence.pop_back();
-        }
-    };
-    extend();
+    testing::for_each_feasible_sequence(pb,
+                                        [&](const std::vector<int>& sequence) { all.insert(values_of(pb, criteria, sequence)); });
     std::set<std::vector<double>> front;
     for (const auto& a : all) {
         bool beaten = false;

@@ -10,6 +10,7 @@
 #include "io/product_json.hpp"
 #include "solvers/registry.hpp"
 #include "util/errors.hpp"
+#include "../support/feasible_sequences.hpp"
 #include "../support/paths.hpp"
 
 namespace asmplan {
@@ -17,31 +18,16 @@ namespace {
 
 bool same(double a, double b) { return std::fabs(a - b) <= 1e-9 * (1 + std::fabs(a) + std::fabs(b)); }
 
-// The distinct objective costs of every feasible sequence, least first (at most `keep`): a
-// depth-first enumeration over the model's own rule (a part may go in when its predecessors
-// are in and one of its directions is free), each complete sequence priced by evaluate().
+// The distinct objective costs of every feasible sequence, least first (at most `keep`), each
+// complete sequence priced by evaluate().
 std::vector<double> brute_force_costs(const Problem& pb, const Objective& objective, std::size_t keep) {
     std::set<double> costs;
-    std::vector<int> sequence;
-    PartSet assembled = pb.empty_set();
-    const std::function<void()> extend = [&] {
-        if (static_cast<int>(sequence.size()) == pb.n) {
-            const Metrics m = evaluate(pb, sequence);
-            EXPECT_TRUE(m.feasible);
-            costs.insert(objective.cost(m));
-            if (costs.size() > keep) costs.erase(std::prev(costs.end()));
-            return;
-        }
-        for (int p = 0; p < pb.n; ++p) {
-            if (assembled.contains(p) || !pb.insertion_directions(p, assembled)) continue;
-            sequence.push_back(p);
-            assembled.insert(p);
-            extend();
-            assembled.erase(p);
-            sequence.pop_back();
-        }
-    };
-    extend();
+    testing::for_each_feasible_sequence(pb, [&](const std::vector<int>& sequence) {
+        const Metrics m = evaluate(pb, sequence);
+        EXPECT_TRUE(m.feasible);
+        costs.insert(objective.cost(m));
+        if (costs.size() > keep) costs.erase(std::prev(costs.end()));
+    });
     std::vector<double> distinct;
     for (double c : costs)
         if (distinct.empty() || !same(distinct.back(), c)) distinct.push_back(c);
