@@ -22,6 +22,16 @@ std::vector<std::vector<double>> values_of(const std::vector<ParetoPoint>& front
 
 }  // namespace
 
+std::vector<double> criteria_values(const Problem& problem, const std::vector<Criterion>& criteria,
+                                    const std::vector<int>& sequence, const std::optional<ProgramRequest>& cell) {
+    const Metrics m = evaluate(problem, sequence);
+    std::vector<double> values;
+    values.reserve(criteria.size());
+    for (Criterion c : criteria)
+        values.push_back(c == Criterion::Cycle ? execute_sequence(problem, sequence, *cell).cycle.total : criterion_value(c, m));
+    return values;
+}
+
 ParetoOutcome pareto_front(const Problem& problem, const ParetoRequest& request) {
     ParetoOutcome out;
     check_stop_condition(request.stop);
@@ -44,12 +54,7 @@ ParetoOutcome pareto_front(const Problem& problem, const ParetoRequest& request)
     settings.seed = request.seed;
     settings.params = resolve_params(as_solver, options);
     settings.evaluate = [&](const std::vector<int>& sequence) {
-        const Metrics m = evaluate(problem, sequence);
-        std::vector<double> values;
-        for (Criterion c : out.criteria)
-            values.push_back(c == Criterion::Cycle ? execute_sequence(problem, sequence, *request.program).cycle.total
-                                                   : criterion_value(c, m));
-        return values;
+        return criteria_values(problem, out.criteria, sequence, request.program);
     };
     StopCondition stop = choice.stop;
     stop.start();

@@ -36,6 +36,11 @@ struct ParetoOutcome {
     double hypervolume = 0;
 };
 
+/// The values a front minimises for a feasible `sequence`, one per criterion: from its metrics,
+/// and the cycle time from its program in `cell` (which a cycle criterion needs).
+std::vector<double> criteria_values(const Problem& problem, const std::vector<Criterion>& criteria,
+                                    const std::vector<int>& sequence, const std::optional<ProgramRequest>& cell);
+
 /// Throws UsageError for unknown criteria or algorithms, a cycle criterion without a cell, or an
 /// exact front the product or the criteria do not allow.
 ParetoOutcome pareto_front(const Problem& problem, const ParetoRequest& request);

@@ -19,7 +19,13 @@ std::string report_html(const Problem& problem, const ReportRequest& request) {
     in.geometry = request.geometry.get();
     in.objective = make_objective(resolve_objective_spec(request.objective.empty() ? "auto" : request.objective, problem), problem);
     in.sequence = request.sequence;
-    for (const auto& sequence : request.ranked) in.ranked.push_back(RankedSequence{sequence, {}, 0, 0});
+    // A plan file's ranking is valued here; a solve's comes valued under the same objective.
+    for (const auto& sequence : request.ranked) {
+        RankedSequence r{sequence, evaluate(problem, sequence), 0, 0};
+        r.value = in.objective->value(r.metrics);
+        r.cost = in.objective->cost(r.metrics);
+        in.ranked.push_back(std::move(r));
+    }
     in.ranking = describe_ranking(request.ranking_proven, request.ranking_proven);
     if (!in.sequence && !in.comparison) {
         // The sequence `solve` would give with the same objective: "auto" bounds its time.
@@ -30,11 +36,6 @@ std::string report_html(const Problem& problem, const ReportRequest& request) {
         if (outcome.feasible()) in.sequence = outcome.result.best;
         in.ranked = outcome.result.ranked;
         in.ranking = describe_ranking(outcome.result.exact.has_value(), outcome.result.ranking_proven);
-    }
-    for (RankedSequence& r : in.ranked) {
-        r.metrics = evaluate(problem, r.sequence);
-        r.value = in.objective->value(r.metrics);
-        r.cost = in.objective->cost(r.metrics);
     }
     if (!request.pareto.empty()) {
         ParetoRequest front_request;
@@ -84,13 +85,7 @@ FrontView front_view(const Problem& problem, const ParetoOutcome& outcome, const
         view.points.push_back(shown(p.values));
         view.sequences.push_back(ids_from_sequence(p.sequence));
     }
-    if (plan && evaluate(problem, *plan).feasible) {
-        const Metrics m = evaluate(problem, *plan);
-        std::vector<double> values;
-        for (Criterion c : outcome.criteria)
-            values.push_back(c == Criterion::Cycle ? execute_sequence(problem, *plan, *cell).cycle.total : criterion_value(c, m));
-        view.plan = shown(values);
-    }
+    if (plan && evaluate(problem, *plan).feasible) view.plan = shown(criteria_values(problem, outcome.criteria, *plan, cell));
     view.how = outcome.result.exact
                    ? (outcome.result.complete ? "proven (the exact front)" : "incomplete: " + outcome.result.message)
                    : fmt::format("found by {} (seed {}), not proven", outcome.algorithm, outcome.result.seed);
