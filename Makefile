@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The two set-up commands of the README: `make demo` and `make test`.
 # `make test` is what CI runs: the suite; the API reference (Doxygen, warnings fail it); the
 # layout and clang-tidy checks of what changed since .ci/lint-base; the

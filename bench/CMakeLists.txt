@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 find_package(benchmark REQUIRED)
 add_executable(asmplan_bench asmplan_bench.cpp)
 target_link_libraries(asmplan_bench PRIVATE asmplan_cli benchmark::benchmark)

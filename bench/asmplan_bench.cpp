@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Benchmarks: exact solve of every bundled product; evaluations per second of mishra-deb.
 // Run: make bench   (or build/bench/asmplan_bench --benchmark_filter=...)
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CAD import's speed (issue: AS1 under 2 s, 100 parts under 60 s on this machine):
 // AS1 as bundled, and a 100-part assembly built here with OpenCASCADE, a base plate with 33
 // bolt-washer-nut sets through it. Run: build/bench/asmplan_cad_bench [--benchmark_repetitions=3]

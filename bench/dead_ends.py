@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Dead-end-heavy products for the exact DP: the sets its layers keep with the old pruning (a set
 is dropped only when some remaining part is blocked along every candidate direction) and with the
 exact one (a set is kept only when it can be completed, docs/feasibility.md), counted here by a

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Dead-end-heavy products: how often each metaheuristic reaches the exact optimum when the
 interference leaves few completable part sets (issue 27 item 6: aco and pso on such products).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Pareto fronts: the exact front's size and time on the bundled products and on generated
 products of 25-40 parts, and NSGA-II's hypervolume over seeded runs, against the exact front
 where it is known (`asmplan compare --pareto`), and on 200-part products where it is not.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """The scale benchmark of docs/benchmarks.md, two tables:
 
 1. random products of 50 ... 2000 parts (`asmplan generate`: about 3 predecessors and 2

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """The TSPLIB SOP benchmark of docs/benchmarks.md: runs `asmplan solve` on every instance of a
 folder, several seeds, and prints a Markdown table of the median TSPLIB path cost, its gap to
 the best known value, the status and the time.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Whether every solver keeps its time limit: each algorithm of `asmplan algorithms` on small,
 large, infeasible and TSPLIB products, with `--time-limit T`, idle and with both cores loaded by
 busy processes; the solve's own `seconds` and the whole process's wall time against T. A limit

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """When turning segments around pays: `ils` under travel alone with and without turned segments
 (`turn_asymmetry` 1 and -1) on random 1,000-node SOP files whose costs go from symmetric to
 independent in each direction, each run its own seed and time limit. docs/sop.md has the table.

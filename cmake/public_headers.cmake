@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # asmplan_public_headers(OUT SOURCE_DIR folder...): the headers of the given folders of src/ and
 # every project header they include, directly or not, as paths relative to SOURCE_DIR. What the
 # installed package needs so that its public headers compile; nothing else of src/ is installed.

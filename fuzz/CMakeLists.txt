@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets, one per reader (docs/reliability.md). Built with clang when
 # ASMPLAN_BUILD_FUZZERS is on (the asan preset); run by scripts/fuzz.sh.
 # Each links the smallest component its reader lives in.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The resource catalogue reader.
 #include "fuzz_input.hpp"
 #include "io/resource_json.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The --compare file reader, and the report's convergence chart drawn from what it accepts.
 #include "fuzz_input.hpp"
 #include "io/result_json.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The precedence matrix CSV reader (the papers' precedence_matrix_12.csv form).
 #include "fuzz_input.hpp"
 #include "io/csv.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What every fuzz target shares: the input as text, and the rule that a reader may refuse it
 // only with an InputError (the usual message and exit 2); anything else escapes and libFuzzer
 // reports it as a crash.

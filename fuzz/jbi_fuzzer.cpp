@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The INFORM job reader behind `program --check`.
 #include "fuzz_input.hpp"
 #include "robot/jbi_reader.hpp"

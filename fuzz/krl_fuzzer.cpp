@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The KRL reader behind `program --check FILE.src`: a module and its data list, read as a pair.
 // The input is the .src, a NUL byte, then the .dat (no NUL: an empty data list).
 #include "fuzz_input.hpp"

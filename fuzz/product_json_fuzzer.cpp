@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The product reader, and what every command does next with an accepted product: compile it
 // and decide feasibility (greedy disassembly): a witness that is feasible, or a nonempty core.
 #include "constraints/feasibility.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The shell relation matrix in the spelling of Song et al. 2014 Figure 4 (a table file, and cells).
 #include "constraints/relation_matrix.hpp"
 #include "fuzz_input.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The workcell reader.
 #include "fuzz_input.hpp"
 #include "io/workcell_json.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The Python module `asmplan` (pybind11; docs/python.md). Debian's python3 is used unless
 # Python_EXECUTABLE says otherwise, so the module matches the system's interpreter.
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -1,3 +1,4 @@
+; SPDX-License-Identifier: Apache-2.0
 ;;; Resource selection: a gripper for every functional part, a tool for every fastener.
 ;;;
 ;;; After Lakshman and Yatindra 2017, section "CLIPS" and Appendix [1] (Lakshman and Yatindra, under Mishra and

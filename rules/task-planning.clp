@@ -1,3 +1,4 @@
+; SPDX-License-Identifier: Apache-2.0
 ;;; Task-level planning: the optimal sequence becomes a list of robot tasks.
 ;;;
 ;;; After Mishra and Deb 2017 section 2.3 (the knowledge-based task planner in CLIPS whose output Figure 9

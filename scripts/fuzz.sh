@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs every libFuzzer target of fuzz/ for a bounded time on a seed corpus made from data/,
 # tests/data/, ../shared/sop/ (when present) and the outputs of the built program, and reports the executions run and the
 # coverage reached. Any crash, leak, sanitizer report or timeout fails the run and leaves its

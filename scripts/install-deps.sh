@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the Debian packages asmplan needs, only those that are missing. pybind11-dev and
 # python3-numpy build and test the Python module; clang and its runtimes build the ASan and
 # libFuzzer run of `make test`; graphviz draws

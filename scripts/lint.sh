@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The style checks CI runs, on what changed since the commit in .ci/lint-base (moved forward
 # when a session's work has landed): git clang-format on the changed lines of C++ files
 # (.clang-format), clang-tidy on the changed library sources (.clang-tidy) with the compile
@@ -8,6 +9,23 @@ cd "$(dirname "$0")/.."
 build=${1:-build}
 base=$(cat .ci/lint-base)
 git rev-parse --verify -q "$base^{commit}" > /dev/null || { echo "lint: .ci/lint-base names no commit ($base)"; exit 2; }
+
+# Licence and provenance (NOTICE): every source file names its licence, and no file of a
+# public benchmark or CAD format is tracked (tests read those from ../shared/).
+mapfile -t unlicensed < <(git ls-files -- '*.cpp' '*.hpp' '*.py' '*.sh' '*.cmake' '*.clp' 'CMakeLists.txt' '*/CMakeLists.txt' \
+  | while read -r f; do head -n 3 "$f" | grep -q 'SPDX-License-Identifier: Apache-2.0' || echo "$f"; done)
+if [ ${#unlicensed[@]} -gt 0 ]; then
+  printf '%s\n' "${unlicensed[@]}"
+  echo "lint: the files above lack the line 'SPDX-License-Identifier: Apache-2.0' in their first three lines"
+  exit 1
+fi
+mapfile -t third_party < <(git ls-files -- '*.sop' '*.tsp' '*.atsp' '*.stp' '*.step' '*.STEP' '*.STP' '*.igs' '*.iges' '*.stl' '*.urdf' '*.xacro' '*.pdf')
+if [ ${#third_party[@]} -gt 0 ]; then
+  printf '%s\n' "${third_party[@]}"
+  echo "lint: the files above are benchmark, CAD or robot-description files: the project ships none (NOTICE); read them from ../shared/"
+  exit 1
+fi
+echo "lint: every source file carries its SPDX licence line; no third-party data file is tracked"
 
 mapfile -t changed < <(git diff --name-only --diff-filter=ACMR "$base" -- \
   'src/*.cpp' 'src/*.hpp' 'tests/*.cpp' 'tests/*.hpp' 'fuzz/*.cpp' 'fuzz/*.hpp' 'bench/*.cpp' 'apps/*.cpp' 'python/*.cpp')

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writes the man page or the bash completion of asmplan (build step; see CMakeLists.txt).
 #include <iostream>
 #include <string>

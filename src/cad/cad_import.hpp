@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // From a STEP assembly to an asmplan product: the product tree read, interference derived by
 // assembly-by-disassembly, contact, the fastening precedence of threaded joints, part
 // attributes for tool selection, subassemblies from the tree. The product is the same kind of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CAD layer's plain data and names, with no CAD kernel behind them: what the report, the
 // planning layer and a build without OpenCASCADE (ASMPLAN_WITH_CAD=OFF) share.
 #include "cad/cad_import.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A CAD assembly as asmplan reads it: the product tree, one part per leaf instance with its
 // placement and its surface as a triangle mesh in the assembly frame (mm), and what the
 // geometry says about each part. Plain data with no OpenCASCADE type, so every layer above

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CAD import of a build without OpenCASCADE (cmake -DASMPLAN_WITH_CAD=OFF): every STEP
 // file is refused with the reason, so the command line, Python and the server say the same.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mesh-to-mesh distance with FCL (the Flexible Collision Library, Pan et al. 2012): an OBB-RSS hierarchy per part, a box test first, then FCL's distance query.
 #include "cad/contact.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Contact (liaison) between the parts of a CAD assembly: two parts are in contact when their
 // surfaces come within the tolerance of each other.
 #pragma once

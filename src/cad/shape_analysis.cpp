@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Face fitting and shape guesses from a tessellated part.
 //
 // A cylinder is recognised from its mesh, not from its B-rep surface type: STEP writers often

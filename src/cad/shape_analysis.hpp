@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a part's mesh says about it: its planar and cylindrical faces (fitted, so that B-spline
 // faces which are cylinders count), a shape class for gripper selection, and a fastener guess
 // from the name and the shape, with the sizes a tool needs. Every value here is a guess from the

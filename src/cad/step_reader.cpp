@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The STEP reader: XCAF (STEPCAFControl_Reader) keeps the product tree, instance names and
 // placements that the plain STEPControl_Reader flattens away. Each part definition is meshed
 // once (BRepMesh) and its triangles are placed per instance, so eight instances of one nut cost

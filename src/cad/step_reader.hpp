@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading a STEP assembly (AP203, AP214, AP242) with OpenCASCADE's XCAF reader into a
 // CadAssembly: the product tree, one part per leaf instance, each meshed in the assembly frame.
 #pragma once

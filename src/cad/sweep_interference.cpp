@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Swept-volume interference on triangle meshes, exact for the meshes.
 //
 // Part i translated along r sweeps through part j exactly when some line parallel to r meets

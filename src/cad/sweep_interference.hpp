@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Interference by assembly-by-disassembly: which part a part sweeps through when it is
 // translated out of the assembled product along an axis direction.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // import-cad: a STEP assembly in, an asmplan product file out (docs/cad-import.md).
 #include "cli/common.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The command line: global options, the subcommands each area registers (cli/common.hpp), and
 // the one place that turns an error into its message and exit code.
 #include "cli/cli.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The command line as a library function, so tests run it in-process.
 // Exit codes: 0 ok, 1 no feasible plan, 2 bad input or usage.
 #pragma once

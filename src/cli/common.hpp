@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the commands share: the command table, the option groups several subcommands declare,
 // sequences from the command line, and the text tables of the results.
 #pragma once

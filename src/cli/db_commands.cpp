@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // select-tools and db: the resource rules and the product database.
 #include "cli/common.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // check, eval, report, graph: the commands that look at a product; generate, which makes one.
 #include "cli/common.hpp"
 

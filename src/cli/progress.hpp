@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A progress bar with the best cost so far, on a terminal only, and only for work that lasts
 // longer than a second; silent under --json, --quiet or when stderr is not a terminal.
 #pragma once

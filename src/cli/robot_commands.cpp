@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // taskplan, program, plan: from a sequence to a robot program and its cycle time.
 #include "cli/common.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // serve: the planner in a browser (server/server.hpp, docs/serve.md).
 #include "cli/common.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // serve in a build without the HTTP server (cmake -DASMPLAN_WITH_SERVER=OFF): the command is
 // there, says why it cannot run, and exits 2.
 #include "cli/common.hpp"

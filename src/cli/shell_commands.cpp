@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // subassemblies, relations: the enclosed-shell views of a product (Song et al. 2014).
 #include "cli/common.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // solve, compare, algorithms, objectives: the sequencing commands.
 #include "cli/common.hpp"
 

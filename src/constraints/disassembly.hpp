@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Exact feasibility and completability by greedy disassembly.
 //
 // asmplan's constraint model is precedence plus pairwise directional blocking (constraints/

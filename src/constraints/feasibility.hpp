@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whether any feasible sequence exists, and why not when none does: decided exactly, in
 // polynomial time, by greedy disassembly (constraints/disassembly.hpp). Every constraint of the
 // model is monotone under removal, so no search and no budget is needed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The state of a sequence being built part by part, kept up to date in time proportional to the
 // relations of the part added: which parts are placed, which have all their predecessors placed
 // (ready), and along which candidate directions each part is still free of the placed ones.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A set of part indices of one product: a bit set of n bits stored in 64-bit words.
 //
 // Every set of a Problem has the problem's width, so the binary operations assume equal widths.

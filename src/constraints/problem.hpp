@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The compiled constraint model every evaluator and solver works on: sets of 0-based part
 // indices (constraints/part_set.hpp), built once from a validated Product.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The assembly relation matrix of Song et al. 2014 section 3.1: r_ij = (a_ij, l_ij, n_ij).
 //
 // Cells are written as in the paper's Figure 4: the three numbers one after another, a minus

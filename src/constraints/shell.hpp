@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Enclosed-shell products: the feasible assembly directions of Song et al. 2014 section 3.2,
 // compiled into the interference model every solver already uses.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Subassembly identification for enclosed-shell products, Song et al. 2014 section 2.
 //
 // The paper's steps: choose the foundation part b; take the contact (adjacency) matrix C and

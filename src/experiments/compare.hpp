@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Experiments in the form of the papers' tables: independent runs of several algorithms on the
 // same product and objective (Mishra and Deb 2017 Table 2), and parameter sweeps (Mishra and Deb 2017 Table 1).
 //

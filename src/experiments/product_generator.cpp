@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "experiments/product_generator.hpp"
 
 #include <algorithm>

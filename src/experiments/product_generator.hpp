@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Random products for experiments, benchmarks and property tests: a random precedence DAG,
 // candidate directions, tools and operations, stability, and optionally interference, travel
 // costs and subassemblies. The same seed and options give the same product.

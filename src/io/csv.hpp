@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading a 0/1 matrix from CSV, as the papers' Python code reads precedence_matrix_12.csv.
 #pragma once
 

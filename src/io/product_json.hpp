@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The product file format (docs/product-format.md): reading with field-level errors, writing.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "io/product_store.hpp"
 
 #include <fmt/format.h>

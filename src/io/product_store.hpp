@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SQLite product and resource database, the planner's system of record (docs/database.md).
 //
 // One file, no server. Every multi-row change is one transaction, so a failed import leaves the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bibliography: the papers asmplan follows, cited in its docs, help texts, rules and data as
 // "Author Year" (data/references/papers.json; docs/references.md prints the same list).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The resource catalogue file (docs/resources.md): grippers and tools with their attributes.
 #pragma once
 

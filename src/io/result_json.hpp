@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // JSON of a product's check (issues, blocking cores) and the plan and comparison files a user
 // gives back (schema in docs/json-output.md). Solver results are solvers/result_json.hpp.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Robot model files (data/robots/*.json, docs/kinematics.md): read with every field checked.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TSPLIB sequential ordering problem (SOP) files as products (docs/sop.md).
 //
 // The SOP (Escudero 1988; TSPLIB, Reinelt 1991) is the general form of sequencing under

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A thin RAII wrapper over the SQLite C API: a connection, prepared statements, transactions.
 // Every SQLite error becomes a DatabaseError naming the file and what SQLite said.
 #pragma once

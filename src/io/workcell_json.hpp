@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The workcell file (docs/workcell.md): reading with a message naming the file and the field,
 // and writing it back as JSON.
 #pragma once

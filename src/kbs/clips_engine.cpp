@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "kbs/clips_engine.hpp"
 
 extern "C" {

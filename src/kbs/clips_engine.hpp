@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small C++ wrapper around the CLIPS 6.30 C API (Debian libclips-dev): one environment per
 // object, rule files loaded construct by construct so that an error names the .clp file and the
 // line of the construct, facts asserted from text, selected facts read back by template.

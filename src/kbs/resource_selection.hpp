@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Knowledge-based gripper and tool selection: the product's parts and the workcell's resources
 // become CLIPS facts, rules/resource-selection.clp decides, and the selections come back ranked.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Forward and inverse kinematics of a robot model (model/robot_arm.hpp), with the Orocos
 // Kinematics and Dynamics Library (KDL, Debian liborocos-kdl-dev): the chain is built from the
 // model's joint origins and axes as kdl_parser builds one from a URDF, forward kinematics is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The six assembly directions along the principal axes, as used by every seed paper.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The product model: parts, their candidate tools and directions, and the relation matrices.
 //
 // Parts are numbered 1..n as in the papers. Matrices are indexed [i-1][j-1]. PM[i][j] = 1 means

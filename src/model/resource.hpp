@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The workcell's grippers and tools: what resource selection matches parts against.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A robot arm as data (data/robots/*.json): a serial chain of six revolute joints, each an
 // origin (a fixed transform from the previous joint's frame, as a URDF writes it) and an axis,
 // with its position limits, speed and acceleration; then the flange. Kinematics is computed

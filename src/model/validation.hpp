@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Structural validation of a product: sizes, ranges, ids, self-precedence and cycles.
 // Whether a feasible sequence exists at all is decided in constraints/feasibility.hpp, which
 // needs the compiled problem.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The robotic workcell (docs/workcell.md): robot limits, fixture, storage rack, tool changer,
 // heights, speeds, I/O signals and process times. Everything the task planner, the program
 // writers and the cycle-time estimate need about the cell, and nothing about the product.

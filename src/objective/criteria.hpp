@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The criteria of a Pareto front: the metrics an engineer trades against each other, each as a
 // value to minimise (stability, which the papers maximise, enters negated).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The counts of the papers over one assembly sequence, with the best tool and direction choice
 // for every step.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Objectives: the fitness functions of the papers as presets, a weighted sum and a
 // lexicographic order, all evaluated on Metrics.
 //

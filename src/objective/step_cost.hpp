@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The cost of appending one part to a feasible prefix, under an objective's LinearWeights.
 // Shared by the exact solver (its DP transition) and the constructive heuristics (greedy
 // choice of the next part, the ant colony's heuristic information).

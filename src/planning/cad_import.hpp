@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A STEP assembly in, a product out (cad/cad_import.hpp): the options as a user gives them
 // (names and words, checked here once), for the command line's `import-cad` and Python's
 // import_cad(). plan, solve, check and report read a STEP file with these defaults

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The product database (io/product_store.hpp) as the faces use it: create, import, export and
 // list products, workcells, resources and saved plans. The command line's `db` commands, the
 // `--save` options, the Python module and the server all come through here, so a listing is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The defaults and automatic choices a user sees, each written once with the sentence that
 // explains it. The command line's help, the Python module's docstrings and the server's lists
 // print these describe_* texts; no face restates a rule (docs/design.md, "Planning").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a user can choose from: the algorithms with their parameters and papers, the objective
 // presets, and the references a listing cites, for `asmplan algorithms`/`objectives`, Python's
 // algorithms()/objectives() and the server's lists.

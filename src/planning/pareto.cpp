@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "planning/pareto.hpp"
 
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Pareto job: the front of a product over two to four criteria (objective/criteria.hpp),
 // exact where the DP handles it, NSGA-II beyond, with its hypervolume.
 #pragma once

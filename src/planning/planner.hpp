@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The planning API: one call per job a user has (check, select tools, solve, compare, the
 // whole plan, the report). The command line, the Python module and any program that links
 // asmplan build a request, call one of these, and show the result; nothing is computed twice.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "planning/product_views.hpp"
 
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A product drawn and a product made: the precedence or liaison graph (report/graphviz.hpp,
 // report/precedence_graph.hpp) and a random product for experiments
 // (experiments/product_generator.hpp), with their options checked once for every face.

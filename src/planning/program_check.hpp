@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checking a robot program by its controller's rules (robot/*_reader.hpp): the dialect is the
 // file's extension, and an INFORM job set can be checked against a cell's arm as well
 // (robot/jbi_arm_check.hpp). The command line's `program --check` and Python's

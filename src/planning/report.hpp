@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The HTML report of a product, a plan and a comparison: the planning layer computes what the
 // report shows (metrics, task plan, cycle time) once, and report/html_report formats it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The enclosed-shell views of a product (Song et al. 2014): its identified subassemblies
 // beside the ones it gives (Section 3.1), its assembly relation matrix beside the one the model
 // builds (Figure 4), and the paper's direction notation of each step of a sequence. The

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where the inputs of a plan come from: a product file or a database entry, the resource
 // catalogue and the workcell, with the fallbacks a user expects (docs/design.md, "Planning").
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Python module `asmplan`: the planning API of src/planning/ for notebooks and scripts
 // (docs/python.md). Results are plain Python values (dicts and lists, the same keys as the
 // CLI's --json output); errors are Python exceptions carrying the CLI's messages.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "report/assembly_view.hpp"
 
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The report's 3D view of a CAD assembly: the tessellated parts embedded in the page with
 // three.js (Debian libjs-three, inlined, so the report stays one file), playing the sequence
 // as each part moving in along its assembly direction, with the step's tool and direction.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The report's charts, each one SVG element with an id, labelled axes, ticks and a legend for
 // every colour: the sequence timeline, the Gantt chart of the robot's cycle, the cycle time per
 // step, and the convergence curves of a comparison.

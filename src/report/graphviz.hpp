@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Graphviz, run as a program with an argument vector (posix_spawn, no shell), the DOT text on
 // its standard input and the SVG read from its standard output: no temporary file, no command
 // line built from text.

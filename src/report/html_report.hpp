@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The HTML report: one self-contained file (inline SVG and CSS, one small script for the SVG
 // downloads, no network) with the product, its precedence graph, a plan's sequence as a
 // timeline coloured by tool and direction with every change marked, the metrics, the cycle as

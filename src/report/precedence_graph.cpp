@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "report/precedence_graph.hpp"
 #include "report/graphviz.hpp"
 #include "report/svg_chart.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The precedence graph (a layered drawing of its transitive reduction) and the liaison graph,
 // as Graphviz DOT text or as a built-in SVG layout that needs nothing installed.
 #pragma once

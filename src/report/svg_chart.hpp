@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What every chart of the report shares: axis ticks at round numbers, the CSV and SVG export
 // controls, and escaping. Charts are plain SVG with presentation attributes, so a downloaded
 // chart looks as it does in the page.

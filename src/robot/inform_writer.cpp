@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The INFORM writer: Yaskawa Motoman job files (.JBI), after Mishra and Deb 2017 Figure 9.
 //
 // The main job holds one Cartesian position variable per move, numbered C00000, C00001, ...

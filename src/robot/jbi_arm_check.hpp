@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An INFORM job's robot positions checked against the arm of the cell it is written for: the
 // joints the controller will take. A job does not name its arm, so `program --check FILE.JBI
 // --workcell CELL` asks for the cell.

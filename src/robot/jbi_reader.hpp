@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A reader of INFORM jobs that validates their structure: used by the tests and by
 // `asmplan program --check FILE`.
 //

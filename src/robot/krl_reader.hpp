@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A reader of the KRL modules asmplan writes, the .src and its .dat read as the pair the
 // controller loads, that validates their structure: used by the tests and by
 // `asmplan program --check FILE.src`.

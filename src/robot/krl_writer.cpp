@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The KRL writer: the motion program as a KUKA KR C4 module (KSS 8), NAME.src with its NAME.dat.
 //
 // The module follows what KUKA's own template (vorgabe.src) and RoboDK's KUKA post processor

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "robot/kuka_status_turn.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Status and Turn of a KUKA Cartesian position (E6POS S and T): which of the arm's
 // inverse-kinematics solutions the position means, computed from the joint angles asmplan
 // solved, so the controller moves to the configuration the program was planned and timed with.

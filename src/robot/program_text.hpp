@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Text that reaches a robot program from an input (part, tool and product names, dates) is
 // reduced here to what the dialect can hold as data: no line break, no control character, no
 // byte a controller's character set lacks, comments wrapped to the controller's length.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Robot program writers: one interface, a registry of dialects (INFORM for Yaskawa Motoman,
 // URScript for Universal Robots). Each writes the same motion program.
 #pragma once

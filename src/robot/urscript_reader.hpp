@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A reader of the URScript programs asmplan writes that validates them as strictly as the INFORM
 // and KRL checkers do theirs: used by the tests and by `asmplan program --check FILE.script`.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The URScript writer: the same motion program as a Universal Robots e-Series script.
 //
 // Poses become p[x, y, z, rx, ry, rz] in metres and a rotation vector (converted from the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The manipulator type of a Yaskawa Motoman position (INFORM's ///RCONF): which of the arm's
 // inverse-kinematics solutions a Cartesian position means, computed from the joint angles
 // asmplan solved, so the controller takes the configuration the program was planned and timed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `asmplan serve`: the planner in a browser, for products in a database (docs/serve.md).
 //
 // One page (data/web/serve.html) picks a product, an algorithm and an objective and runs the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Metropolis rule and the adaptive initial temperature shared by sa and gsa.
 #pragma once
 

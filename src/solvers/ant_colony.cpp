@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ant colony over assembly operations (part, direction), after Wang et al. 2005.
 //
 // An operation (DO) is a part with one of its directions; the pheromone tau lives on pairs of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The linear assignment problem: the least total cost of matching every row of a square cost
 // matrix to a distinct column, by the Hungarian method (the O(m^3) form with row
 // and column potentials). The branch and bound's root bound for travel (solvers/branch_and_bound.cpp).

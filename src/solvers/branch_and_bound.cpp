@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Exact solver for larger products: depth-first branch and bound over feasible prefixes.
 //
 // A node is a feasible prefix; its children append one part that can go in now. The search

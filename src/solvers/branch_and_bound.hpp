@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Exact solver for larger products: branch and bound with admissible bounds, dominance and a
 // memory budget (solvers/branch_and_bound.cpp).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "solvers/completion_bound.hpp"
 
 #include <algorithm>

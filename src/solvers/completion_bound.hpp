@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An admissible lower bound on what completing a prefix still costs, for the branch and bound
 // (solvers/branch_and_bound.cpp): the sum of one bound per objective term, each over the set R
 // of parts still to place:

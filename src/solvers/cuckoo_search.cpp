@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Discrete cuckoo search: Levy-flight eggs, replacement of a random nest, abandonment of the
 // worst nests and new eggs built by the least-precedences rule.
 //

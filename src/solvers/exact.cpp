@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Exact solver: forward dynamic programming over feasible partial sequences.
 //
 // The idea: a sequence's cost under any objective here is, on feasible sequences, a sum of step

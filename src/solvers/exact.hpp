@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Exact solver: dynamic programming over feasible partial sequences.
 #pragma once
 

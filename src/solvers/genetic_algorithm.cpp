@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Genetic algorithm: tournament selection, cut-and-crossfill crossover, swap mutation, elitism.
 //
 // The GA of Lakshman and Yatindra 2017 (pyevolve GSimpleGA): a population of sequences evolves by generations;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Genetic simulated annealing: a GA whose children are refined by annealing Markov chains of
 // sub-sequence moves, under one cooling schedule for the whole population.
 //

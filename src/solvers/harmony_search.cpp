@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Improved harmony search: opposition-based initial memory, memory consideration with pitch
 // adjustment, replacement of the worst harmony, and a local search.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Improved cuckoo search: the cuckoo search of Mishra and Deb 2017 started from random-search local
 // optima instead of random nests.
 //

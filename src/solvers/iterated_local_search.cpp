@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Iterated local search in the feasible space.
 //
 // A greedy randomised construction (the objective's step weights), then rounds of: local

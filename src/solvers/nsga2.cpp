@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NSGA-II for the Pareto front of products the exact front cannot handle (more than 64 parts,
 // the cycle time among the criteria, a label budget run out).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Operators shared by several algorithms: constructions, repairs, moves and crossover.
 // Sequences hold 0-based part indices.
 #pragma once

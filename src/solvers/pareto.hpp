@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pareto fronts over two to four criteria (objective/criteria.hpp): the value types, dominance,
 // the hypervolume indicator, and the two searches, exact (solvers/pareto_exact.cpp) and NSGA-II
 // (solvers/nsga2.cpp), behind one registry of front algorithms.

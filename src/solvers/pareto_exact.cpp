@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exact Pareto front: the forward DP of solvers/exact.cpp with a set of labels per state
 // instead of one cost.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Discrete particle swarm: positions are sequences, velocities are lists of swaps.
 //
 // For a particle at x with personal best p and swarm best g, the new velocity keeps each swap

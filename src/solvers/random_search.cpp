@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Random search: independent random feasible sequences, the baseline every algorithm must beat.
 //
 // Each sample builds a sequence part by part, drawing uniformly among the parts that can be

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The registry: the list of every solver's row (SolverInfo), each defined in the solver's own file.
 // No self-registering statics: adding a solver is one line here (docs/adding-a-solver.md).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // JSON forms of metrics and solver results, beside the types they write (schema in
 // docs/json-output.md). Every face prints these through the planning layer.
 #pragma once

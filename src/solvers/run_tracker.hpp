@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Book-keeping every stochastic solver shares: counting evaluations, keeping the best sequence,
 // recording the convergence history (one point per improvement), polling the stop condition,
 // and, when more than one is asked for, the best distinct feasible sequences evaluated.

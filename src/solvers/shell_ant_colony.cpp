@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The relation-matrix ant colony of Song et al. 2014 section 4 (Song, Song, Cheng 2014).
 //
 // An ant starts from the foundation and keeps a tabu list of the parts it has placed. Among the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simulated annealing over sequences with swap moves.
 //
 // One current sequence; at each temperature a Markov chain of `markov_length` random moves,

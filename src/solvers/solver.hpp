@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one interface every sequencing algorithm implements, and the value types around it.
 //
 // A solver object holds configuration only; every random engine is created inside solve()

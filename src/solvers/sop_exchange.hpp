@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SOP-3-exchange neighbourhood, for sequences whose cost is their travel alone (the SOP).
 //
 // Reference: Gambardella and Dorigo 2000, "An ant colony system hybridized with a new local

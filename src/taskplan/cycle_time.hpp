@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cycle-time estimate of a motion program on a workcell.
 //
 // Each move follows a trapezoidal speed profile: t = d/v + v/a when it reaches the speed v

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The motion program's targets as joint angles of the cell's arm: each target is a pose of the
 // held tool's centre point, solved for the flange through the tool (taskplan/tool_frames.hpp),
 // each from the previous one (one configuration along the program), straight moves checked

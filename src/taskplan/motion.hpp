@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The motion program: the task plan made concrete for a workcell (points, speeds, calls, dwells).
 // Every program writer and the cycle-time estimate read this one representation, so a cycle
 // time does not depend on the dialect it is written in.

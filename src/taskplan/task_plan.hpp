@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The task-level plan: the typed tasks the CLIPS rules of rules/task-planning.clp derive from an
 // evaluated sequence (Mishra and Deb 2017 section 2.3).
 #pragma once

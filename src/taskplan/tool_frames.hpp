@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tool centre points. Every target of a motion program is a pose of the centre point of the
 // tool the robot holds there, in the robot's base frame: a rack slot is where the gripper's tip
 // goes, not the flange. A controller reads a Cartesian target the same way, as the pose of its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A counter of sequences that never overflows silently: exact up to 2^128 - 1, then saturated
 // and reported as such.
 #pragma once

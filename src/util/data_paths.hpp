@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where the knowledge (rules/*.clp) and the bundled data (data/) are found at run time, so an
 // installed or copied tree works with no environment variables.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Errors for bad input. The CLI's main() is the one place that maps them to exit codes.
 #pragma once
 

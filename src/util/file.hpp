@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whole-file reads and atomic writes, guarded against what careless or hostile paths do.
 //
 // Reads take regular files only (no FIFO, device or directory), up to max_input_bytes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading single fields of a JSON document with their type and range checked, so a wrong type
 // or an out-of-range number is a ValidationError "SOURCE: FIELD: what is wrong" and never an
 // uncaught nlohmann exception or a silently wrapped integer.

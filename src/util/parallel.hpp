@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent jobs 0..count-1 on `threads` threads (0: every core), each job taken once from a
 // shared counter. Each job writes only its own result, so the outcome does not depend on the
 // thread count; the first exception a job throws is rethrown here after all threads end.

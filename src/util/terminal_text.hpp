@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Text on its way to a terminal: names and messages from input files may hold control characters
 // (ESC and OSC sequences that recolour, retitle or rewrite a terminal, a carriage return that
 // overwrites a line). A stream through ControlEscapingBuffer shows each one as visible text

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plain-text tables with aligned columns, for the human-readable output of every command.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The components of docs/design.md ("Components") against the build's own graph: configures the
 # tree with `cmake --graphviz` and compares the links between the component targets with the
 # design's table, both ways. Run as `cmake -DSOURCE_DIR=... -DWORK_DIR=... -P components.cmake`.

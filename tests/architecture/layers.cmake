@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The layering rule of docs/design.md: a folder of src/ includes only itself and the folders
 # below it. Run as `cmake -DSOURCE_DIR=... -P layers.cmake`; fails naming every upward include.
 cmake_policy(VERSION 3.25)

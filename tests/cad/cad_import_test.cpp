@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CAD import against hand-built assemblies with known answers and against AS1 (the CAx-IF
 // test assembly, read from ../shared/cad), whose expected facts are read off its drawing: nuts
 // under the plate and on the rod's ends, two bolts under the rod.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The command line, in-process: exit codes and messages for users.
 #include "cli/cli.hpp"
 #include "cli/cli_docs.hpp"

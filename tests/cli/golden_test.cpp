@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Golden tests: the --help text of every subcommand and the key sets of the --json outputs.
 // Regenerate after an intended change with ASMPLAN_UPDATE_GOLDEN=1 and review the diff.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bad input as an attacker or a careless user gives it (docs/reliability.md): each class of
 // failure found in the review has a test here, written from its description. The promise held:
 // exit code 2 with a message naming the file, the field and the problem; no crash, no hang;

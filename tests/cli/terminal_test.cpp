@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What reaches a terminal or a spreadsheet: control characters from input files are shown, not
 // obeyed, and no CSV cell starts a formula (issue 31, item 7).
 #include <gtest/gtest.h>

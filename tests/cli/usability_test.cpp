@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a new user met on the README tour and an 8-part product written from the docs (issue
 // "What an engineer reads and types"): each fixed message and exit code has a test here.
 #include <gtest/gtest.h>

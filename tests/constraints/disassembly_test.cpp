@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Exact feasibility by greedy disassembly, against an independent checker written here: a plain
 // pass-by-pass disassembly over the problem's sets (no counters, no queue), on random problems of
 // 10-2,000 parts, feasible ones (a hidden order in which each part keeps a free direction) and

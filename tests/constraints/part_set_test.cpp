@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PartSet against std::set, and the frontier and the block-move scan against the direct tests
 // of Problem they replace.
 #include <gtest/gtest.h>

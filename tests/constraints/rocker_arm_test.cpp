@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The rocker arm of Song et al. 2014 (Figure 3, Figure 4, Table 2) against the paper and against an
 // independent exhaustive computation of its figures.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Enclosed-shell products on hand-made examples, where equation 2 of Song et al. 2014 can be worked
 // by hand: the relation cells, Table 1, equation 4, the axial and radial direction rules, the
 // infeasible cases, and subassembly identification.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The installed tree: `cmake --install` into a prefix; a separate project links the CMake
 # package and plans the motor drive; the prefix copied elsewhere runs with no source tree and
 # no environment variables (the program and the Python module find share/asmplan beside them).

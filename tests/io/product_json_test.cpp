@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading, writing and the CSV form of the precedence matrix.
 #include "io/product_json.hpp"
 

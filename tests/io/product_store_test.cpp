@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SQLite product store: round trips, atomic imports, concurrent processes, bad files.
 #include "io/workcell_json.hpp"
 #include "io/product_store.hpp"

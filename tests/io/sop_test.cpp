@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TSPLIB SOP files as products: both file forms, the precedence and costs they carry, the path
 // cost in the TSPLIB convention, and the instances the exact solver proves today, against the
 // proven optima the literature reports (../shared/sop/README.md). The instances are public

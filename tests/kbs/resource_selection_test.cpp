@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CLIPS rules of rules/resource-selection.clp: each rule fires just inside its bound and not
 // just outside; the punching machine gets Lakshman and Yatindra 2017 Table 3; errors name file, line and part.
 #include "kbs/resource_selection.hpp"

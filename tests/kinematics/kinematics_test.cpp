@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Kinematics of the bundled robots (data/robots/) against figures computed here by hand and by
 // an independent implementation: UR's own DH table multiplied out, and the GP7's dimensions.
 #include <gtest/gtest.h>

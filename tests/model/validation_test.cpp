@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every bad-input case of the product format: the message names file, field and problem.
 #include "model/validation.hpp"
 

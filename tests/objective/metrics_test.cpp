@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Metrics against the papers' reported counts and hand-made products.
 #include "objective/metrics.hpp"
 

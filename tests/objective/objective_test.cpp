@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Objective presets against the papers' reported values and their own formulas.
 #include "objective/objective.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The planning API: the whole plan equals its stages run one by one, its failures are the
 // right outcomes, and a Problem stays valid on its own.
 #include "planning/planner.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The Python module against the papers' figures, the CLI and independent computations.
 
 Run by ctest with PYTHONPATH at the built module, ASMPLAN_CLI at the built program and

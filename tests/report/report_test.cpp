@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The HTML report and the graphs: the SVG elements exist in the numbers the data implies, every
 // chart has ticks and every colour a legend entry, the CSV downloads hold the tables' rows, the
 // precedence graph of 50 parts has no overlapping node nor an edge through a node, and the page

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The program checkers accept exactly what the writers write, read call chains without
 // recursion, and do not grow quadratically with the number of routines (issue: hardening, round
 // two, item 5). Each defect class of that round has a case here.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a written program means on its controller: for every bundled cell with an arm and every
 // dialect that arm speaks, the controller's own reading of the file (forward kinematics of the
 // joint targets it is given, times the tool frame the file makes active) is the pose asmplan

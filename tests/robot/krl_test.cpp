@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KRL modules: the same motions, points and their Status and Turn as KUKA writes them, and a
 // checker of the .src and .dat pair that names the line of every problem.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // INFORM jobs: they follow Mishra and Deb 2017 Figure 9 and pass the reader; the reader rejects
 // hand-broken jobs; the cell's controller parameters and pulse positions are written. URScript
 // and KRL have their own files (urscript_test.cpp, krl_test.cpp).

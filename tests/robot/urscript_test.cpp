@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // URScript programs: the same motions as INFORM, the controller's outputs, TCP and payload at
 // every tool change, joint targets, and a checker as strict as the other two.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `asmplan serve` as a user meets it: the real program started on a copy of the bundled
 // database on a free port of 127.0.0.1, driven through its JSON API and in headless Chromium,
 // then stopped with SIGTERM. Bad requests get a 4xx with a message; a solve runs as a job and is

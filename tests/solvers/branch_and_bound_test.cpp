@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The branch and bound against brute force and the exact DP, its bounds against the proven
 // optimum, and the products whose feasible space is one sequence.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every solver of the registry: solves, solves again, stops when told, is deterministic per
 // seed whatever the thread count, returns only feasible sequences, and keeps an honest history.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exact solver against the papers' checked counts and against brute-force enumeration.
 #include "solvers/exact.hpp"
 

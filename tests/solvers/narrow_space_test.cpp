@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Products whose feasible space is one sequence: a hidden random order pi, and part pi_k,
 // moved along any direction, collides with every part placed after it in pi. Any other order
 // strands a part behind one that blocks it. A constructive algorithm that meets such a dead end

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The shared operators on their worked examples (operators.hpp) and their invariants.
 #include "constraints/frontier.hpp"
 #include "solvers/operators.hpp"

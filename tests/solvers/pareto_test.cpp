@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pareto fronts: the exact front against a brute force of every feasible sequence, NSGA-II
 // against the exact front, and the hypervolume against a count of grid cells.
 #include "solvers/pareto.hpp"

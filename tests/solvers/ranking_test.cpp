@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The K best sequences (--best K) against a brute force: every feasible sequence of a bundled
 // product enumerated, its cost taken from the evaluator, the distinct costs sorted.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Products of thousands of parts: they load, validate, evaluate and run with every heuristic,
 // which returns a feasible sequence; the exact DP says its limit instead of failing. (How well
 // the time limits are kept is measured in bench/scale.py, not asserted here: a sanitizer build

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // aco-shell (Song et al. 2014 section 4) on the rocker arm: at least as good as the exact optimum's
 // value is impossible to beat, so "at least as good" means reaching it, on every seed.
 #include "solvers/shell_ant_colony.hpp"

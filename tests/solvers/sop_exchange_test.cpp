@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SOP-3-exchange neighbourhood (solvers/sop_exchange.hpp) against a brute-force scan of the
 // same moves, and the iterated local search that uses it against the exact DP.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Known optima as fixtures: with default options and a budget of 500 evaluations, every
 // algorithm reaches the exact solver's optimum of the papers' products in at least 95 of 100
 // runs; random search with the same budget is the control that shows the bar can be missed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A bundled product planned on its bundled cell and written in a dialect: what the program
 // writer tests share.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Running the command line in-process, and a scratch directory, for the CLI tests.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every feasible sequence of a product, for the brute forces the exact methods are checked
 // against: a depth-first enumeration over the model's own rule (a part may go in when its
 // predecessors are in and one of its candidate directions is free of the parts placed).

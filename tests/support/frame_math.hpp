@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frame products written out for the tests, rather than taken from the planner's own code.
 #pragma once
 

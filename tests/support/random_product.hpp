@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Random products for property tests: the library's generator (experiments/product_generator).
 #pragma once
 

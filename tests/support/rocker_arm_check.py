@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Independent check of the rocker-arm figures asserted in tests/constraints/rocker_arm_test.cpp.
 
 A separate transcription of Song et al. 2014 equation 2 (and the two precedence rules asmplan adds:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writes small STEP assemblies from OpenCASCADE primitives for the CAD import tests: parts
 // with known answers (a peg in a blind hole, a stack held by a bolt), built in the test so the
 // expected interference follows from the dimensions written here.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bundled cells with a real arm (the Yaskawa GP7 of data/robots/): every target solved to
 // joint angles that reach it, unreachable slots named with their step and part, and joint
 // moves timed from the arm's own speeds, checked by hand.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Real positions and held tools: each item of a part goes to its own mounting position, the
 // gripper routines run only while a gripper is held, and a gripper goes back to the changer open.
 #include "taskplan/motion.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Task plans and cycle times: the rules put tool changes and reorientations exactly where the
 // evaluated sequence changes tool and direction; cycle-time arithmetic checked by hand.
 #include "io/workcell_json.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # A separate project that uses the installed asmplan package, as an integrator would.
 cmake_minimum_required(VERSION 3.25)
 project(asmplan_consumer LANGUAGES CXX)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plans the bundled motor drive through the installed library: the whole pipeline, with the
 // rules and data found under the installed share/asmplan.
 #include <iostream>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # A project that uses asmplan::core alone: configured with the packages of the other components
 # hidden (tests/install/install_test.cmake), it shows the core needs only its own dependencies.
 cmake_minimum_required(VERSION 3.25)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A product built in code, solved exactly through asmplan::core: a base and three parts that
 // each need the base first and nothing else, so 3! = 6 sequences are feasible, and with one
 // tool and one direction for all every one of them is optimal (no change at all).
