@@ -69,6 +69,7 @@ endfunction()
 asmplan_component(asmplan_core
   src/util/text_table.cpp
   src/util/terminal_text.cpp
+  src/util/suggest.cpp
   src/util/data_paths.cpp
   src/util/file.cpp
   src/util/json_fields.cpp
@@ -223,6 +224,7 @@ add_library(asmplan_cli STATIC
   src/cli/shell_commands.cpp
   $<IF:$<BOOL:${ASMPLAN_WITH_SERVER}>,src/cli/serve_commands.cpp,src/cli/serve_unavailable.cpp>
   src/cli/cli.cpp
+  src/cli/interrupt.cpp
   src/cli/cli_docs.cpp
 )
 target_link_libraries(asmplan_cli PUBLIC asmplan_lib CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:asmplan_server>)

@@ -45,7 +45,7 @@ void add_import_cad_command(CLI::App& app, CommandTable& table, Context& context
     auto* cmd = app.add_subcommand("import-cad", "Derive a product file from a STEP assembly: interference, contact, fastening, attributes");
     CadImportRequest& r = a->request;
     cmd->add_option("file", r.path, "the STEP file (AP203, AP214, AP242)")->required();
-    cmd->add_option("--out", a->out_file, "the product JSON to write")->required();
+    cmd->add_option("--out,-o", a->out_file, "the product JSON to write")->required();
     cmd->add_option("--base", r.options.base_part, "the base part's name (default: the part of largest volume)");
     cmd->add_option("--tolerance", r.options.tolerance, "mm: surfaces closer than this touch, overlaps smaller than this slide")
         ->capture_default_str();

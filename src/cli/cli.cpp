@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "cli/common.hpp"
 #include "planning/cad_import.hpp"
 #include "util/file.hpp"
@@ -13,6 +15,7 @@
 #include "util/errors.hpp"
 #include "util/data_paths.hpp"
 #include "util/terminal_text.hpp"
+#include "util/suggest.hpp"
 
 namespace asmplan {
 
@@ -57,6 +60,36 @@ void build_cli(CLI::App& app, CommandTable& table, Context& context) {
     add_serve_command(app, table, context);
 }
 
+namespace {
+
+// For each "--word" the parsed subcommand does not know: the nearest option it does.
+std::string misspelt_options(const CLI::App& app, const std::vector<std::string>& args) {
+    const CLI::App* command = &app;
+    while (!command->get_subcommands().empty()) command = command->get_subcommands().back();
+    std::vector<std::string> known;
+    for (const CLI::App* level = command; level; level = level->get_parent())
+        for (const CLI::Option* option : level->get_options())
+            for (const std::string& name : option->get_lnames()) known.push_back("--" + name);
+    std::string out;
+    for (const std::string& arg : args) {
+        if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) continue;
+        const std::string word = arg.substr(0, arg.find('='));
+        if (std::find(known.begin(), known.end(), word) != known.end()) continue;
+        if (const auto name = nearest_name(word, known)) out += fmt::format("; '{}': did you mean '{}'?", word, *name);
+    }
+    return out;
+}
+
+// Whether the command that runs was given --json.
+bool json_requested(const CLI::App& app) {
+    const CLI::App* command = &app;
+    while (!command->get_subcommands().empty()) command = command->get_subcommands().back();
+    const CLI::Option* option = command->get_option_no_throw("--json");
+    return option && option->count() > 0;
+}
+
+}  // namespace
+
 int run_cli(const std::vector<std::string>& args, std::ostream& raw_out, std::ostream& raw_err, bool terminal) {
     // Names and messages come from input files: what reaches a terminal shows their control
     // characters instead of obeying them (util/terminal_text.hpp); the progress bar's carriage
@@ -68,7 +101,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& raw_out, std::os
     Context context{out, err, terminal};
     build_cli(app, table, context);
 
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    const std::vector<std::string> given = database_option_as_file(args);
+    std::vector<std::string> reversed(given.rbegin(), given.rend());
     try {
         app.parse(reversed);
     } catch (const CLI::CallForHelp&) {
@@ -83,8 +117,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& raw_out, std::os
     } catch (const CLI::ParseError& e) {
         std::string message = e.what();
         // A first word that is no subcommand: say so rather than "arguments were not expected".
-        if (app.get_subcommands().empty() && !args.empty() && !args.front().empty() && args.front()[0] != '-')
-            message = fmt::format("unknown subcommand '{}'", args.front());
+        if (app.get_subcommands().empty() && !args.empty() && !args.front().empty() && args.front()[0] != '-') {
+            std::vector<std::string> names;
+            for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+            message = fmt::format("unknown subcommand '{}'{}", args.front(), did_you_mean(args.front(), names));
+        } else {
+            message += misspelt_options(app, args);
+        }
         err << "asmplan: " << message << "\n";
         if (!app.get_subcommands().empty()) err << "Run 'asmplan " << app.get_subcommands().front()->get_name() << " --help' for usage.\n";
         else err << "Run 'asmplan --help' for usage.\n";
@@ -97,25 +136,36 @@ int run_cli(const std::vector<std::string>& args, std::ostream& raw_out, std::os
     }
     // Every file this command reads is recorded, so no output of it can replace an input.
     InputScope inputs;
+    // Under --json an error is a JSON object on stdout too, so a script reads every outcome
+    // the same way; the message stays on stderr for the person watching.
+    const bool json = json_requested(app);
+    const auto fail = [&](int code, const char* kind, std::string message) {
+        if (!message.empty() && message.back() == '\n') message.pop_back();
+        err << "asmplan: " << message << "\n";
+        if (json) out << nlohmann::json{{"error", {{"exit_code", code}, {"kind", kind}, {"message", message}}}}.dump(2) << "\n";
+        return code;
+    };
     try {
         return (*action)();
     } catch (const RequestError& e) {
-        err << "asmplan: " << e.message().render(option_spelling) << "\n";
-        return exit_bad_input;
+        return fail(exit_bad_input, "usage", e.message().render(option_spelling));
+    } catch (const UsageError& e) {
+        return fail(exit_bad_input, "usage", e.what());
+    } catch (const ParseError& e) {
+        return fail(exit_bad_input, "parse", e.what());
+    } catch (const ValidationError& e) {
+        return fail(exit_bad_input, "validation", e.what());
+    } catch (const IoError& e) {
+        return fail(exit_bad_input, "io", e.what());
     } catch (const InputError& e) {
-        err << "asmplan: " << e.what() << "\n";
-        return exit_bad_input;
+        return fail(exit_bad_input, "input", e.what());
     } catch (const NoPlan& e) {
-        const std::string message = e.message.empty() ? e.what() : e.message.render(option_spelling);
-        err << "asmplan: " << message << (message.empty() || message.back() != '\n' ? "\n" : "");
-        return exit_no_plan;
+        return fail(exit_no_plan, "no_plan", e.message.empty() ? e.what() : e.message.render(option_spelling));
     } catch (const nlohmann::json::exception& e) {
         // A reader that let a wrong JSON type through: still bad input, never a crash.
-        err << "asmplan: invalid data: " << excerpt(std::string(e.what()), 300) << "\n";
-        return exit_bad_input;
+        return fail(exit_bad_input, "input", "invalid data: " + excerpt(std::string(e.what()), 300));
     } catch (const std::bad_alloc&) {
-        err << "asmplan: out of memory: the input is too large for this machine\n";
-        return exit_bad_input;
+        return fail(exit_bad_input, "input", "out of memory: the input is too large for this machine");
     }
 }
 

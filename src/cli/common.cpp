@@ -43,7 +43,9 @@ std::string option_spelling(const std::string& field) {
 }
 
 void add_product_options(CLI::App* cmd, ProductSource& source) {
-    cmd->add_option("PRODUCT", source.path, "product JSON file (or use --db and --product)");
+    cmd->add_option("PRODUCT", source.path,
+                    "product file (JSON, STEP or TSPLIB .sop), or the name of a bundled case study such as punching_machine; "
+                    "or use --db and --product");
     cmd->add_option("--db", source.db, "product database (SQLite) instead of a JSON file");
     cmd->add_option("--product", source.name, "product name in the database given by --db");
 }
@@ -64,7 +66,7 @@ void add_sequence_options(CLI::App* cmd, SequenceArgs& sequence) {
 void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& out_help) {
     cmd->add_option("--workcell", output.workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
     cmd->add_option("--dialect", output.dialect, describe_default_dialect());
-    cmd->add_option("--out", output.out_dir, out_help);
+    cmd->add_option("--out,-o", output.out_dir, out_help);
     cmd->add_option("--date", output.date, "the ///DATE to write (default: now)");
 }
 
@@ -209,6 +211,12 @@ std::string metrics_table(const Problem& pb, const Metrics& m) {
         m.feasible ? "feasible" : "INFEASIBLE");
     if (shell) out += fmt::format("redirections D {}, separations G {} (Song et al. 2014 eq. 5)\n", m.direction_changes, m.separations);
     return out;
+}
+
+void write_json_output(const std::string& path, const nlohmann::json& result, bool json_on_stdout, std::ostream& out) {
+    if (path.empty()) return;
+    write_text_file_atomic(path, result.dump(2) + "\n");
+    if (!json_on_stdout) out << fmt::format("wrote {}\n", path);
 }
 
 std::vector<std::string> write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out,

@@ -92,6 +92,9 @@ std::string ranking_table(const SolveResult& r);
 std::vector<std::string> write_files(const std::string& dir, const std::vector<ProgramFile>& files, std::ostream& out,
                  const std::vector<NamedText>& extra = {});
 
+// --out FILE of a command whose result is JSON: the result written atomically ("wrote FILE"
+// on `out` unless stdout carries the JSON itself).
+void write_json_output(const std::string& path, const nlohmann::json& result, bool json_on_stdout, std::ostream& out);
 // The record `--save` stores for a solver result.
 
 // The subcommands, each registered by the file of its area, in the order of `asmplan --help`.
@@ -110,6 +113,8 @@ void add_import_cad_command(CLI::App& app, CommandTable& table, Context& context
 void add_subassemblies_command(CLI::App& app, CommandTable& table, Context& context);  // shell_commands.cpp
 void add_relations_command(CLI::App& app, CommandTable& table, Context& context);    // shell_commands.cpp
 void add_db_command(CLI::App& app, CommandTable& table, Context& context);           // db_commands.cpp
+// `db SUB --db FILE ...` rewritten as `db SUB FILE ...` (db_commands.cpp).
+std::vector<std::string> database_option_as_file(std::vector<std::string> args);
 void add_algorithms_command(CLI::App& app, CommandTable& table, Context& context);   // solve_commands.cpp
 void add_objectives_command(CLI::App& app, CommandTable& table, Context& context);   // solve_commands.cpp
 void add_serve_command(CLI::App& app, CommandTable& table, Context& context);        // serve_commands.cpp

@@ -3,6 +3,8 @@
 #include "cli/common.hpp"
 
 #include <fmt/format.h>
+
+#include <optional>
 #include <fmt/ranges.h>
 
 #include <memory>
@@ -51,6 +53,7 @@ int select(const SelectArgs& a, std::ostream& out, std::ostream& err) {
         }
         out << fmt::format("product '{}', catalogue {}\n\n", product.name, catalogue.source) << t.render();
     }
+    if (const std::string note = selection.undescribed_note(); !note.empty()) err << "asmplan: warning: " << note << "\n";
     if (!selection.all_assigned()) {
         err << "asmplan: " << selection.unassigned_report();
         if (!a.request.allow_unassigned) return exit_no_plan;
@@ -161,11 +164,34 @@ void add_select_tools_command(CLI::App& app, CommandTable& table, Context& conte
     table.add(cmd, [a, &context] { return select(*a, context.out, context.err); });
 }
 
+std::vector<std::string> database_option_as_file(std::vector<std::string> args) {
+    // `db SUB --db FILE ...` is `db SUB FILE ...`: the other commands take the database as
+    // --db, so a user's habit works here too.
+    if (args.size() < 2 || args[0] != "db") return args;
+    std::optional<std::string> file;
+    std::vector<std::string> rest;
+    for (std::size_t k = 2; k < args.size(); ++k) {
+        if (args[k] == "--db" && k + 1 < args.size() && !file) {
+            file = args[++k];
+        } else if (args[k].rfind("--db=", 0) == 0 && !file) {
+            file = args[k].substr(5);
+        } else {
+            rest.push_back(args[k]);
+        }
+    }
+    if (!file) return args;
+    std::vector<std::string> out{args[0], args[1], *file};
+    out.insert(out.end(), rest.begin(), rest.end());
+    return out;
+}
+
 void add_db_command(CLI::App& app, CommandTable& table, Context& context) {
     auto a = std::make_shared<DbArgs>();
     auto* cmd = app.add_subcommand("db", "The product and resource database (SQLite)");
     cmd->require_subcommand(1);
-    cmd->footer("Example: asmplan db init plant.db && asmplan db import plant.db data/products/motor_drive.json --add-tools");
+    cmd->footer(
+        "Every subcommand takes the database first, or as --db FILE like the other commands.\n"
+        "Example: asmplan db init plant.db && asmplan db import plant.db data/products/motor_drive.json --add-tools");
     auto add = [&](const std::string& name, const std::string& help, const std::string& example) {
         auto* sub = cmd->add_subcommand(name, help);
         sub->footer("Example: " + example);
@@ -194,7 +220,7 @@ void add_db_command(CLI::App& app, CommandTable& table, Context& context) {
     auto* exported = add("export", "Write a product as JSON (stdout, or --out)", "asmplan db export plant.db motor_drive --out motor_drive.json");
     exported->add_option("FILE", a->file, "database file")->required();
     exported->add_option("NAME", a->name, "product name")->required();
-    exported->add_option("--out", a->out, "output file (written atomically)");
+    exported->add_option("--out,-o", a->out, "output file (written atomically)");
     auto* list = add("list", "List the products", "asmplan db list build/asmplan.db");
     list->add_option("FILE", a->file, "database file")->required();
     list->add_flag("--json", a->json, "machine-readable output");

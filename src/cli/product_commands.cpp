@@ -152,7 +152,7 @@ void add_generate_command(CLI::App& app, CommandTable& table, Context& context) 
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
     cmd->add_option("--seed", a->request.seed, "random seed")->check(seed_validator())->capture_default_str();
-    cmd->add_option("--out", a->out_file, "the product JSON to write")->required();
+    cmd->add_option("--out,-o", a->out_file, "the product JSON to write")->required();
     cmd->footer("The same seed and options give the same product. Matrices of products over 64 parts are written as "
                 "their non-zero cells when fewer than a third of the cells are non-zero.\n"
                 "Example: asmplan generate --parts 500 --precedence-density 0.004 --stability-density 0.01 --out p500.json");
@@ -180,7 +180,7 @@ void add_eval_command(CLI::App& app, CommandTable& table, Context& context) {
     auto* cmd = app.add_subcommand("eval", "Evaluate one sequence: counts, choices, every objective");
     add_product_options(cmd, a->source);
     cmd->add_option("--sequence,-s", a->sequence, "comma-separated part ids, e.g. 1,2,3")->required();
-    cmd->add_option("--objective,-o", a->objectives, "objective spec (repeatable; default: all presets)");
+    cmd->add_option("--objective", a->objectives, "objective spec (repeatable; default: all presets)");
     cmd->add_flag("--json", a->json, "machine-readable output");
     cmd->footer("Exit code 1 when the sequence is infeasible (its metrics are printed all the same).\n"
                 "Example: asmplan eval data/products/motor_drive.json --sequence 1,5,3,2,11,7,8,4,9,12,6,10");
@@ -193,14 +193,14 @@ void add_report_command(CLI::App& app, CommandTable& table, Context& context) {
     add_product_options(cmd, a->source);
     cmd->add_option("--plan", a->plan_file, "a JSON file with a sequence (solve --json or plan --json)");
     cmd->add_option("--compare", a->compare_file, "the JSON of `compare --json --history`");
-    cmd->add_option("--objective,-o", a->objective, "objective spec (default: the plan's or comparison's)");
+    cmd->add_option("--objective", a->objective, "objective spec (default: the plan's or comparison's)");
     cmd->add_option("--workcell", a->workcell, "workcell JSON for the task plan and cycle time");
     cmd->add_option("--best", a->best_count, "without --plan: rank the K best sequences (a --plan file shows its own ranking)")
         ->capture_default_str()
         ->check(CLI::Range(1, max_best_count));
     cmd->add_option("--pareto", a->pareto,
                     "also show the Pareto front over these criteria, e.g. direction,tool (" + describe_auto_pareto() + ")");
-    cmd->add_option("--out", a->out_file, "the HTML file to write")->required();
+    cmd->add_option("--out,-o", a->out_file, "the HTML file to write")->required();
     cmd->footer("Example: asmplan report data/products/punching_machine.json --plan plan.json --out report.html");
     table.add(cmd, [a, &context] { return report(*a, context.out); });
 }
@@ -212,7 +212,7 @@ void add_graph_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--format", a->format, "dot or svg")->capture_default_str();
     cmd->add_option("--kind", a->kind, "precedence or liaison")->capture_default_str();
     cmd->add_option("--layout", a->layout, "svg layout: auto (Graphviz if installed), graphviz or builtin")->capture_default_str();
-    cmd->add_option("--out", a->out_file, "file to write (default: stdout)");
+    cmd->add_option("--out,-o", a->out_file, "file to write (default: stdout)");
     cmd->footer("Example: asmplan graph data/products/motor_drive.json --format svg --out motor.svg");
     table.add(cmd, [a, &context] { return graph(*a, context.out); });
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // taskplan, program, plan: from a sequence to a robot program and its cycle time.
 #include "cli/common.hpp"
+#include "cli/interrupt.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -82,7 +83,7 @@ int program(const ProgramArgs& a, std::ostream& out) {
     return exit_ok;
 }
 
-int plan(const PlanArgs& a, std::ostream& out) {
+int plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
     const CheckedProduct loaded = load(a.source);
     PlanRequest request;
@@ -93,12 +94,24 @@ int plan(const PlanArgs& a, std::ostream& out) {
     request.solve = a.solve;
     // The workcell is looked up before the search, so a missing one fails fast.
     request.program = {require_workcell(loaded.product, a.output.workcell, a.source), a.output.dialect, a.output.date, ""};
+    const InterruptScope interrupt;
+    request.solve.stop.stop_now = interrupt.flag();
     PlanResult p;
     try {
         p = asmplan::plan(loaded.product, request);
-    } catch (const NoFeasibleSequence& e) {
-        out << e.what();
-        return exit_no_plan;
+    } catch (const NoPlan&) {
+        if (!interrupt.interrupted()) throw;
+        err << "asmplan: interrupted before a feasible sequence was found\n";
+        return exit_interrupted;
+    }
+    if (p.selection)
+        if (const std::string note = p.selection->undescribed_note(); !note.empty()) err << "asmplan: warning: " << note << "\n";
+    if (interrupt.interrupted()) {
+        // Stopped by the user: the best sequence so far, and nothing written or saved.
+        out << fmt::format("sequence so far ({}, {}): {}\n", p.solve.algorithm, to_string(p.solve.result.status),
+                           join_ids(p.solve.result.best));
+        err << "asmplan: interrupted: no program written; the sequence above is the best found so far\n";
+        return exit_interrupted;
     }
     const Problem& pb = p.problem;
     const SolveResult& r = p.solve.result;
@@ -137,7 +150,9 @@ int plan(const PlanArgs& a, std::ostream& out) {
     const TaskChanges changes = count_changes(e.tasks);
     out << fmt::format("task plan: {} tasks, {} tool changes, {} fixture reorientations\n", e.tasks.tasks.size(),
                        changes.tool_changes, changes.reorientations);
-    out << fmt::format("robot program ({}): {} file(s), main job {}\n", e.dialect, e.files.size(), e.files.front().name);
+    out << fmt::format("robot program ({}): {} {}, main job {}{}\n", e.dialect, e.files.size(),
+                       e.files.size() == 1 ? "file" : "files", e.files.front().name,
+                       written.empty() ? " (not written: give --out DIR to write them)" : "");
     out << cycle_time_report(e.cycle);
     return exit_ok;
 }
@@ -151,7 +166,7 @@ void add_taskplan_command(CLI::App& app, CommandTable& table, Context& context) 
     add_sequence_options(cmd, a->sequence);
     cmd->add_option("--workcell", a->workcell, "workcell JSON (default data/workcells/PRODUCT.json)");
     cmd->add_option("--rules", a->rules, "task-planning rule file");
-    cmd->add_option("--out", a->out_file, "write the task plan JSON to this file");
+    cmd->add_option("--out,-o", a->out_file, "write the task plan JSON to this file");
     cmd->add_flag("--json", a->json, "machine-readable output");
     cmd->footer("Example: asmplan taskplan data/products/fourteen_component.json --sequence 1,2,3,4,5,6,7,8,9,10,11,12,13,14");
     table.add(cmd, [a, &context] { return taskplan(*a, context.out); });
@@ -175,7 +190,7 @@ void add_plan_command(CLI::App& app, CommandTable& table, Context& context) {
     auto* cmd = app.add_subcommand("plan", "The whole pipeline: tools, sequence, task plan, robot program, cycle time");
     add_product_options(cmd, a->source);
     cmd->add_option("--algo,-a", a->solve.algorithm, "sequencing algorithm, or " + describe_auto_algorithm())->capture_default_str();
-    cmd->add_option("--objective,-o", a->solve.objective, "objective spec; " + describe_auto_objective())->capture_default_str();
+    cmd->add_option("--objective", a->solve.objective, "objective spec; " + describe_auto_objective())->capture_default_str();
     cmd->add_option("--seed", a->solve.options.seed, "random seed")->capture_default_str()->check(seed_validator());
     cmd->add_option("--best", a->solve.options.best_count,
                     "rank the K best sequences and plan the first one the cell can carry out")
@@ -186,7 +201,7 @@ void add_plan_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_flag("--save", a->save, "save the plan (with its program) in the database given by --db");
     cmd->add_flag("--json", a->json, "machine-readable output");
     cmd->footer("Example: asmplan plan --db build/asmplan.db --product punching_machine --select-tools --out jobs/");
-    table.add(cmd, [a, &context] { return plan(*a, context.out); });
+    table.add(cmd, [a, &context] { return plan(*a, context.out, context.err); });
 }
 
 }  // namespace asmplan::cli

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // solve, compare, algorithms, objectives: the sequencing commands.
 #include "cli/common.hpp"
+#include "cli/interrupt.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -39,14 +40,14 @@ struct SolveArgs {
     ToolArgs tools;
     SolveRequest request;
     std::vector<std::string> params;  // key=value, as --param gives them
-    std::string pareto, workcell;
+    std::string pareto, workcell, out_file;
     bool json = false, history = false, save = false;
 };
 
 struct CompareArgs {
     ProductSource source;
     CompareRequest request;
-    std::string sweep, pareto;
+    std::string sweep, pareto, out_file;
     bool json = false, history = false;
 };
 
@@ -64,6 +65,7 @@ int pareto(const SolveArgs& a, const CheckedProduct& loaded, std::ostream& out) 
     if (const auto cell = find_workcell(loaded.product, a.workcell, a.source))
         request.program = ProgramRequest{*cell, "", "2000/01/01 00:00", ""};
     const ParetoOutcome outcome = pareto_front(pb, request);
+    write_json_output(a.out_file, to_json(pb, outcome), a.json, out);
     if (a.json) {
         out << to_json(pb, outcome).dump(2) << "\n";
     } else {
@@ -96,13 +98,18 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
     CheckedProduct loaded = load(a.source);
     if (a.tools.select) {
-        loaded.product = select_tools(loaded.product, find_catalogue(a.source, a.tools.catalogue), a.tools.request).product;
+        ToolSelection chosen = select_tools(loaded.product, find_catalogue(a.source, a.tools.catalogue), a.tools.request);
+        if (const std::string note = chosen.selection.undescribed_note(); !note.empty())
+            err << "asmplan: warning: " << note << "\n";
+        loaded.product = std::move(chosen.product);
         loaded.problem = compile_problem(loaded.product);
     }
     if (!a.pareto.empty()) return pareto(a, loaded, out);
     const Problem& pb = loaded.problem;
     SolveRequest request = a.request;
     request.options.params = parse_params(a.params);
+    const InterruptScope interrupt;
+    request.stop.stop_now = interrupt.flag();
     ProgressBar bar(err, show_progress && !a.json);
     SolveProgress progress(bar);
     request.observer = &progress;
@@ -117,6 +124,7 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
                                            {"max_evaluations", request.stop.max_evaluations}, {"max_iterations", request.stop.max_iterations}});
         saved = save_plan(a.source.db, plan);
     }
+    write_json_output(a.out_file, to_json(pb, outcome, a.history), a.json, out);
     if (a.json) {
         out << to_json(pb, outcome, a.history).dump(2) << "\n";
     } else {
@@ -148,6 +156,11 @@ int solve(const SolveArgs& a, std::ostream& out, std::ostream& err, bool show_pr
         if (!r.ranked.empty()) out << "\n" << ranking_table(r);
         if (saved) out << fmt::format("saved as plan {} in {}\n", saved, a.source.db);
     }
+    if (interrupt.interrupted()) {
+        err << (r.best.empty() ? "asmplan: interrupted before a feasible sequence was found\n"
+                               : "asmplan: interrupted: the result above is the best found so far\n");
+        return exit_interrupted;
+    }
     return r.best.empty() || !r.metrics.feasible ? exit_no_plan : exit_ok;
 }
 
@@ -165,6 +178,7 @@ int compare_fronts(const CompareArgs& a, const CheckedProduct& loaded, std::ostr
     request.params = parse_params(c.params);
     request.stop = c.stop;
     const ParetoComparison comparison = compare_pareto(loaded.problem, request, c.runs);
+    write_json_output(a.out_file, to_json(comparison), a.json, out);
     if (a.json) {
         out << to_json(comparison).dump(2) << "\n";
         return exit_ok;
@@ -207,6 +221,8 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool sho
     if (!a.pareto.empty()) return compare_fronts(a, loaded, out);
     const Problem& pb = loaded.problem;
     CompareRequest request = a.request;
+    const InterruptScope interrupt;
+    request.config.stop.stop_now = interrupt.flag();
     ProgressBar bar(err, show_progress && !a.json);
     request.progress = [&](int done, int total, double best) {
         bar.update(static_cast<double>(done) / total, fmt::format("{:.6g} ({}/{} runs)", best, done, total));
@@ -214,12 +230,18 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err, bool sho
     if (!a.sweep.empty()) {
         const SweepOutcome outcome = asmplan::sweep(pb, request, a.sweep);
         bar.finish();
+        write_json_output(a.out_file, sweep_to_json(a.sweep, outcome.rows), a.json, out);
         out << (a.json ? sweep_to_json(a.sweep, outcome.rows).dump(2) + "\n" : format_sweep(a.sweep, outcome.objective, outcome.rows));
         return exit_ok;
     }
     const CompareOutcome outcome = asmplan::compare(pb, request);
     bar.finish();
+    write_json_output(a.out_file, to_json(pb, outcome, a.history), a.json, out);
     out << (a.json ? to_json(pb, outcome, a.history).dump(2) + "\n" : format_comparison(outcome.report));
+    if (interrupt.interrupted()) {
+        err << "asmplan: interrupted: the runs above stopped at the request, with the best each had found\n";
+        return exit_interrupted;
+    }
     return exit_ok;
 }
 
@@ -272,7 +294,7 @@ void add_solve_command(CLI::App& app, CommandTable& table, Context& context) {
     add_tool_options(cmd, a->tools, true);
     SolveRequest& r = a->request;
     cmd->add_option("--algo,-a", r.algorithm, "algorithm id (see `asmplan algorithms`), or " + describe_auto_algorithm())->capture_default_str();
-    cmd->add_option("--objective,-o", r.objective, "objective spec NAME[:key=value,...]; " + describe_auto_objective())
+    cmd->add_option("--objective", r.objective, "objective spec NAME[:key=value,...]; " + describe_auto_objective())
         ->capture_default_str();
     cmd->add_option("--param,-p", a->params, "algorithm parameter key=value (repeatable)");
     cmd->add_option("--preset", r.options.preset, "named parameter preset, e.g. paper");
@@ -293,6 +315,7 @@ void add_solve_command(CLI::App& app, CommandTable& table, Context& context) {
                     "with --pareto and the cycle criterion: the workcell JSON (default: the product's)");
     cmd->add_flag("--history", a->history, "include the convergence history in --json output");
     cmd->add_flag("--json", a->json, "machine-readable output");
+    cmd->add_option("--out,-o", a->out_file, "also write the JSON result to this file (atomically)");
     cmd->footer("Example: asmplan solve data/products/punching_machine.json --algo exact --objective lakshman --list 5");
     table.add(cmd, [a, &context] { return solve(*a, context.out, context.err, context.show_progress()); });
 }
@@ -303,7 +326,7 @@ void add_compare_command(CLI::App& app, CommandTable& table, Context& context) {
     add_product_options(cmd, a->source);
     CompareConfig& c = a->request.config;
     cmd->add_option("--algos", c.algorithms, "comma-separated algorithm ids; " + describe_compare_algorithms())->delimiter(',');
-    cmd->add_option("--objective,-o", a->request.objective, "objective spec NAME[:key=value,...]; " + describe_auto_objective())
+    cmd->add_option("--objective", a->request.objective, "objective spec NAME[:key=value,...]; " + describe_auto_objective())
         ->capture_default_str();
     cmd->add_option("--runs", c.runs, "independent runs per algorithm")->capture_default_str()->check(CLI::Range(1, max_runs));
     cmd->add_option("--seed", c.base_seed, "seed of run 0; run r uses seed + r")->capture_default_str()->check(seed_validator());
@@ -319,6 +342,7 @@ void add_compare_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--max-evaluations", c.stop.max_evaluations, "per run (0: none)")->check(count_validator());
     cmd->add_flag("--history", a->history, "include convergence histories in --json output");
     cmd->add_flag("--json", a->json, "machine-readable output with every run");
+    cmd->add_option("--out,-o", a->out_file, "also write the JSON result (with every run) to this file (atomically)");
     cmd->footer("Example: asmplan compare data/products/punching_machine.json --algos cs,ihs,ga --runs 30 --threads 2");
     table.add(cmd, [a, &context] { return compare(*a, context.out, context.err, context.show_progress()); });
 }

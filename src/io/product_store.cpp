@@ -13,6 +13,7 @@
 #include "io/workcell_json.hpp"
 #include "util/errors.hpp"
 #include "model/validation.hpp"
+#include "util/suggest.hpp"
 
 namespace asmplan {
 
@@ -292,9 +293,12 @@ std::int64_t ProductStore::product_id(const std::string& name) {
         // At most ten names: a database of thousands of products must not make a 100 KB message.
         std::string names;
         const auto products = list_products();
+        std::vector<std::string> all;
+        all.reserve(products.size());
+        for (const auto& product : products) all.push_back(product.name);
         for (std::size_t k = 0; k < products.size() && k < 10; ++k) names += (names.empty() ? "" : ", ") + products[k].name;
         if (products.size() > 10) names += fmt::format(" and {} more; `asmplan db list {}` lists them", products.size() - 10, db_.path());
-        throw DatabaseError(fmt::format("{}: no product named '{}' (products: {})", db_.path(), name,
+        throw DatabaseError(fmt::format("{}: no product named '{}'{} (products: {})", db_.path(), name, did_you_mean(name, all),
                                         names.empty() ? "none" : names));
     }
     return s.integer(0);

@@ -16,13 +16,27 @@
 namespace asmplan {
 
 bool SelectionResult::all_assigned() const {
-    return std::all_of(parts.begin(), parts.end(), [](const PartSelection& p) { return !p.candidates.empty(); });
+    return std::all_of(parts.begin(), parts.end(), [](const PartSelection& p) { return p.undescribed || !p.candidates.empty(); });
+}
+
+std::string SelectionResult::undescribed_note() const {
+    std::vector<int> ids;
+    for (const auto& p : parts)
+        if (p.undescribed) ids.push_back(p.part);
+    if (ids.empty()) return "";
+    constexpr std::size_t shown = 12;
+    const std::vector<int> head(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(std::min(shown, ids.size())));
+    const std::string more = ids.size() > shown ? fmt::format(" and {} more", ids.size() - shown) : "";
+    return fmt::format(
+        "{} of {} parts carry no attributes (mass, shape, dimensions: docs/product-format.md), so no rule can "
+        "choose for them; they keep the tools the product gives (part{} {}{})",
+        ids.size(), parts.size(), ids.size() == 1 ? "" : "s", fmt::join(head, ", "), more);
 }
 
 std::string SelectionResult::unassigned_report() const {
     std::string out;
     for (const auto& p : parts) {
-        if (!p.candidates.empty()) continue;
+        if (!p.candidates.empty() || p.undescribed) continue;
         out += fmt::format("part {} '{}': no resource fits:", p.part, p.name);
         if (p.rejections.empty()) out += " the catalogue has no resource of the kind it needs";
         for (const auto& r : p.rejections) out += "\n    " + r;
@@ -75,6 +89,7 @@ void check_symbol(ValidationReport& report, const std::string& field, const std:
 std::vector<ValidationIssue> symbol_issues(ClipsEngine& engine, const std::string& deftemplate, const std::vector<SymbolSlot>& slots,
                                            const std::function<void(const std::vector<std::vector<std::string>>&, ValidationReport&)>& visit) {
     std::vector<std::vector<std::string>> allowed;
+    allowed.reserve(slots.size());
     for (const auto& s : slots) allowed.push_back(engine.allowed_symbols(deftemplate, s.slot));
     ValidationReport report;
     visit(allowed, report);
@@ -211,7 +226,10 @@ SelectionResult select_resources(const Product& product, const ResourceCatalogue
         const std::string& res = f.at("resource").text;
         sel.rejections.push_back(res.empty() ? f.at("reason").text : res + ": " + f.at("reason").text);
     }
-    for (auto& sel : result.parts) std::sort(sel.rejections.begin(), sel.rejections.end());
+    for (auto& sel : result.parts) {
+        std::sort(sel.rejections.begin(), sel.rejections.end());
+        sel.undescribed = sel.candidates.empty() && product.part(sel.part).attributes.empty();
+    }
     return result;
 }
 
@@ -236,7 +254,8 @@ nlohmann::json selection_to_json(const SelectionResult& selection) {
                          {"name", sel.name},
                          {"chosen", sel.candidates.empty() ? json(nullptr) : json(sel.candidates.front().resource)},
                          {"candidates", candidates},
-                         {"rejections", sel.rejections}});
+                         {"rejections", sel.rejections},
+                         {"kept_given_tools", sel.undescribed}});
     }
     return parts;
 }

@@ -32,6 +32,9 @@ struct PartSelection {
     std::string name;
     std::vector<Candidate> candidates;  // ranked: preference, then catalogue order
     std::vector<std::string> rejections;  // "resource: reason", for parts with no candidate
+    // The part carries no attributes at all (no mass, shape or dimension), so no rule could
+    // match it: it keeps the tools its product gives and does not count as unassigned.
+    bool undescribed = false;
 };
 
 struct SelectionResult {
@@ -39,6 +42,8 @@ struct SelectionResult {
     bool all_assigned() const;
     // "part 7 'Rivet c': no resource fits: ..." for every unassigned part, one per line.
     std::string unassigned_report() const;
+    // What the undescribed parts do, or "" when every part is described.
+    std::string undescribed_note() const;
 };
 
 // The symbolic attributes of the parts (shape, fastener_type, head_type) and of the catalogue's

@@ -23,6 +23,10 @@ void ValidationReport::error(std::string field, std::string message) {
     issues.push_back({ValidationIssue::Severity::Error, std::move(field), std::move(message)});
 }
 
+void ValidationReport::infeasible(std::string field, std::string message) {
+    issues.push_back({ValidationIssue::Severity::Error, std::move(field), std::move(message), true});
+}
+
 void ValidationReport::warning(std::string field, std::string message) {
     issues.push_back({ValidationIssue::Severity::Warning, std::move(field), std::move(message)});
 }
@@ -244,10 +248,9 @@ ValidationReport validate(const Product& product) {
                 std::vector<std::string> steps;
                 for (std::size_t k = 0; k + 1 < cycle.size(); ++k)
                     steps.push_back(fmt::format("{} needs {} before it", cycle[k], cycle[k + 1]));
-                report.error("precedence",
-                             fmt::format("precedence is cyclic: {} (cycle {}), so no sequence can "
-                                         "satisfy it",
-                                         fmt::join(steps, ", "), fmt::join(cycle, " -> ")));
+                report.infeasible("precedence", fmt::format("precedence is cyclic: {} (cycle {}), so no sequence can "
+                                                            "satisfy it",
+                                                            fmt::join(steps, ", "), fmt::join(cycle, " -> ")));
             }
         }
     }
@@ -287,6 +290,12 @@ void require_valid(const Product& product) {
             if (i.severity == ValidationIssue::Severity::Error) errors.issues.push_back(i);
         std::string text = errors.format(product.source);
         if (!text.empty() && text.back() == '\n') text.pop_back();
+        if (std::all_of(errors.issues.begin(), errors.issues.end(), [](const ValidationIssue& i) { return i.infeasible; })) {
+            std::string reasons;
+            for (const auto& i : errors.issues) reasons += (reasons.empty() ? "" : "; ") + i.field + ": " + i.message;
+            throw InfeasibleProduct(
+                fmt::format("{}: no feasible sequence: {}", product.source.empty() ? "<product>" : product.source, reasons));
+        }
         throw ValidationError(text);
     }
 }

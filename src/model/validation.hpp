@@ -16,6 +16,9 @@ struct ValidationIssue {
     Severity severity = Severity::Error;
     std::string field;  ///< JSON path, e.g. "parts[3].directions[0]" or "precedence[2][2]"
     std::string message;
+    /// An error that says the product cannot be assembled (a precedence cycle) rather than that
+    /// the file is malformed: alone, it is "no feasible plan" (exit code 1), not bad input.
+    bool infeasible = false;
 };
 
 struct ValidationReport {
@@ -23,6 +26,7 @@ struct ValidationReport {
 
     bool ok() const;
     void error(std::string field, std::string message);
+    void infeasible(std::string field, std::string message);
     void warning(std::string field, std::string message);
     /// One line per issue: "FILE: FIELD: MESSAGE".
     std::string format(const std::string& source) const;
@@ -30,7 +34,8 @@ struct ValidationReport {
 
 ValidationReport validate(const Product& product);
 
-/// Throws ValidationError listing every error when the product is not valid.
+/// Throws ValidationError listing every error when the product is not valid; when its only
+/// errors say it cannot be assembled, InfeasibleProduct (util/errors.hpp) with them.
 void require_valid(const Product& product);
 
 /// A cycle in the precedence relation as 1-based part ids, first == last; empty if acyclic.

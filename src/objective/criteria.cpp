@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "util/errors.hpp"
+#include "util/suggest.hpp"
 
 namespace asmplan {
 
@@ -46,7 +47,8 @@ std::vector<Criterion> parse_criteria(const std::string& text) {
         const std::string name = text.substr(start, comma - start);
         const auto it = std::find(names.begin(), names.end(), name);
         if (it == names.end())
-            throw UsageError(fmt::format("pareto: unknown criterion '{}' (criteria: {})", name, fmt::join(names, ", ")));
+            throw UsageError(fmt::format("pareto: unknown criterion '{}'{} (criteria: {})", name, did_you_mean(name, names),
+                                         fmt::join(names, ", ")));
         const Criterion c = criteria()[static_cast<std::size_t>(it - names.begin())].criterion;
         if (std::find(out.begin(), out.end(), c) != out.end())
             throw UsageError(fmt::format("pareto: criterion '{}' given twice", name));

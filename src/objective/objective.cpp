@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "util/errors.hpp"
+#include "util/suggest.hpp"
 
 namespace asmplan {
 
@@ -306,8 +307,13 @@ Objective make_objective(const std::string& text, const Problem& pb) {
         if (p.id == spec.name) preset = &p;
     if (!preset) {
         std::string known;
-        for (const auto& p : objective_presets()) known += (known.empty() ? "" : ", ") + p.id;
-        throw UsageError(fmt::format("unknown objective '{}' (objectives: {})", spec.name, known));
+        std::vector<std::string> names;
+        for (const auto& p : objective_presets()) {
+            known += (known.empty() ? "" : ", ") + p.id;
+            names.push_back(p.id);
+        }
+        throw UsageError(
+            fmt::format("unknown objective '{}'{} (objectives: {})", spec.name, did_you_mean(spec.name, names), known));
     }
     ObjectiveArguments args{*preset, text, preset->numeric_params ? resolve(*preset, spec) : std::map<std::string, double>{},
                             spec.values, pb};

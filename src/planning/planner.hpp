@@ -38,14 +38,6 @@
 
 namespace asmplan {
 
-/// No plan can be made (exit code 1): a part that no resource fits, no feasible sequence found.
-struct NoPlan : std::runtime_error {
-    using std::runtime_error::runtime_error;
-    /// A message naming request fields, which each face spells its own way (util/errors.hpp).
-    explicit NoPlan(FieldMessage m) : std::runtime_error(m.render()), message(std::move(m)) {}
-    FieldMessage message;
-};
-
 /// The search ended without a feasible sequence.
 struct NoFeasibleSequence : NoPlan {
     using NoPlan::NoPlan;

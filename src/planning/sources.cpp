@@ -2,7 +2,9 @@
 #include "planning/sources.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "cad/cad_import.hpp"
@@ -15,8 +17,32 @@
 #include "util/errors.hpp"
 #include "model/validation.hpp"
 #include "util/data_paths.hpp"
+#include "util/suggest.hpp"
 
 namespace asmplan {
+
+namespace {
+
+// A bare word that names no file is a bundled case study: `plan punching_machine` reads
+// data/products/punching_machine.json. A word that names neither is refused with the nearest
+// bundled name.
+std::string bundled_or_file(const std::string& path) {
+    namespace fs = std::filesystem;
+    const fs::path given(path);
+    std::error_code ec;
+    if (fs::exists(given, ec) || given.has_parent_path() || given.has_extension()) return path;
+    const fs::path folder = fs::path(default_data_dir()) / "products";
+    const fs::path bundled = folder / (path + ".json");
+    if (fs::is_regular_file(bundled, ec)) return bundled.string();
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(folder, ec))
+        if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+    std::sort(names.begin(), names.end());
+    throw IoError(fmt::format("{}: no such file, and no bundled product of that name{} (bundled products: {})", path,
+                              did_you_mean(path, names), names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+}
+
+}  // namespace
 
 Product read_product(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry) {
     const bool from_db = !source.db.empty() || !source.name.empty();
@@ -41,7 +67,7 @@ Product read_product(const ProductSource& source, std::shared_ptr<const CadAssem
         if (geometry) *geometry = std::make_shared<const CadAssembly>(std::move(imported.assembly));
         return std::move(imported.product);
     }
-    return read_product_file(source.path);
+    return read_product_file(bundled_or_file(source.path));
 }
 
 ResourceCatalogue find_catalogue(const ProductSource& source, const std::string& path) {

@@ -12,6 +12,7 @@
 #include "robot/krl_writer.hpp"
 #include "robot/program_text.hpp"
 #include "robot/urscript_writer.hpp"
+#include "util/suggest.hpp"
 
 namespace asmplan {
 
@@ -26,11 +27,13 @@ const std::vector<DialectInfo>& program_dialects() {
 
 std::unique_ptr<ProgramWriter> make_program_writer(const std::string& dialect) {
     std::string ids;
+    std::vector<std::string> names;
     for (const auto& d : program_dialects()) {
         if (d.id == dialect) return d.factory();
         ids += (ids.empty() ? "" : ", ") + d.id;
+        names.push_back(d.id);
     }
-    throw UsageError(fmt::format("unknown dialect '{}' (dialects: {})", dialect, ids));
+    throw UsageError(fmt::format("unknown dialect '{}'{} (dialects: {})", dialect, did_you_mean(dialect, names), ids));
 }
 
 std::string program_dialect_for(const Workcell& cell, const std::string& requested) {

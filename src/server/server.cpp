@@ -194,6 +194,9 @@ private:
             send_json(res, {{"error", e.message().render(json_spelling)}}, 400);
         } catch (const InputError& e) {
             send_json(res, {{"error", e.what()}}, 400);
+        } catch (const NoPlan& e) {
+            // Well-formed, but nothing can be planned from it (a product that cannot be assembled).
+            send_json(res, {{"error", e.message.empty() ? e.what() : e.message.render(json_spelling)}}, 422);
         } catch (const json::exception& e) {
             send_json(res, {{"error", fmt::format("malformed request: {}", e.what())}}, 400);
         }

@@ -20,6 +20,7 @@
 #include "solvers/random_search.hpp"
 #include "solvers/shell_ant_colony.hpp"
 #include "solvers/simulated_annealing.hpp"
+#include "util/suggest.hpp"
 
 namespace asmplan {
 
@@ -63,8 +64,12 @@ const SolverInfo& find_solver(const std::string& id) {
     for (const auto& info : solver_registry())
         if (info.id == id) return info;
     std::string ids;
-    for (const auto& info : solver_registry()) ids += (ids.empty() ? "" : ", ") + info.id;
-    throw UsageError(fmt::format("unknown algorithm '{}' (algorithms: {})", id, ids));
+    std::vector<std::string> names;
+    for (const auto& info : solver_registry()) {
+        ids += (ids.empty() ? "" : ", ") + info.id;
+        names.push_back(info.id);
+    }
+    throw UsageError(fmt::format("unknown algorithm '{}'{} (algorithms: {})", id, did_you_mean(id, names), ids));
 }
 
 namespace {

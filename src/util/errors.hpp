@@ -81,4 +81,18 @@ private:
     FieldMessage message_;
 };
 
+/// No plan can be made (exit code 1): a part that no resource fits, no feasible sequence.
+struct NoPlan : std::runtime_error {
+    using std::runtime_error::runtime_error;
+    /// A message naming request fields, which each face spells its own way.
+    explicit NoPlan(FieldMessage m) : std::runtime_error(m.render()), message(std::move(m)) {}
+    FieldMessage message;
+};
+
+/// A well-formed product that says it cannot be assembled (a precedence cycle): "no feasible
+/// plan", found while reading it.
+struct InfeasibleProduct : NoPlan {
+    using NoPlan::NoPlan;
+};
+
 }  // namespace asmplan

@@ -106,7 +106,6 @@ TEST(Cli, EveryBadInputGivesExitCode2AndAMessage) {
         {"dir.json", R"({"parts": [{"id": 1, "directions": ["z"]}], "precedence": [[0]]})", "unknown direction label 'z'"},
         {"dup.json", R"({"parts": [{"id": 1}, {"id": 1}], "precedence": [[0,0],[0,0]]})", "duplicate id 1"},
         {"self.json", R"({"parts": [{"id": 1}], "precedence": [[1]]})", "its own predecessor"},
-        {"cycle.json", R"({"parts": [{"id": 1}, {"id": 2}], "precedence": [[0,1],[1,0]]})", "cycle 1 -> 2 -> 1"},
         {"range.json", R"({"parts": [{"id": 1}, {"id": 2}], "precedence": [[0,0],[3,0]]})", "value 3 out of range"},
         {"syntax.json", "{\"parts\": [\n{\"id\": 1\n]}", "syntax.json:3:1: malformed JSON"},
     };

@@ -97,11 +97,12 @@ TEST(Sop, BadFilesNameTheLineAndTheProblem) {
     EXPECT_EQ(error("0 -7\n-1 0\n"), "x.sop:1: entry (1, 2): -7 is neither -1 nor a cost in [0, 10^9]");
     EXPECT_EQ(error("FOO: 1\n"), "x.sop:1: unknown TSPLIB keyword 'FOO'");
     EXPECT_EQ(error(""), "x.sop: no matrix: expected n lines of n integers (or a TSPLIB SOP file)");
-    // A cycle of -1 entries: the product's validation names it, and the CLI exits 2.
+    // A cycle of -1 entries: the product's validation names it, and the CLI exits 1 (no
+    // feasible plan: the file is well-formed, the order it asks for cannot exist).
     testing::ScratchDir dir;
     const std::string cyclic = dir.write("cyclic.sop", "0 0 0 0\n-1 0 -1 0\n-1 -1 0 0\n-1 -1 -1 0\n");
     const testing::CliResult r = testing::run({"check", cyclic});
-    EXPECT_EQ(r.code, exit_bad_input);
+    EXPECT_EQ(r.code, exit_no_plan);
     EXPECT_NE(r.err.find("cyclic.sop"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("cycle"), std::string::npos) << r.err;
 }

@@ -87,9 +87,22 @@ TEST(Validation, SelfPrecedence) {
     expect_error(three("", "[[0,0,0],[1,1,0],[0,1,0]]"), {"precedence[1][1]", "part 2 is listed as its own predecessor"});
 }
 
+// A cycle is no malformed file but a product that cannot be assembled: InfeasibleProduct,
+// "no feasible plan" (exit 1), with the cycle named.
 TEST(Validation, CyclicPrecedenceNamesTheCycle) {
-    expect_error(three("", "[[0,0,1],[1,0,0],[0,1,0]]"),
-                 {"precedence", "cyclic", "1 needs 3 before it", "3 needs 2 before it", "2 needs 1 before it", "1 -> 3 -> 2 -> 1"});
+    std::string message;
+    try {
+        parse_product(three("", "[[0,0,1],[1,0,0],[0,1,0]]"), "t.json");
+    } catch (const InfeasibleProduct& e) {
+        message = e.what();
+    }
+    ASSERT_FALSE(message.empty()) << "a cyclic precedence was not refused as infeasible";
+    EXPECT_EQ(message.rfind("t.json: no feasible sequence", 0), 0u) << message;
+    for (const char* f :
+         {"precedence", "cyclic", "1 needs 3 before it", "3 needs 2 before it", "2 needs 1 before it", "1 -> 3 -> 2 -> 1"})
+        EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' not in: " << message;
+    // With a malformed field beside it, the file is bad input first.
+    expect_error(three(R"(, "count": 0)", "[[0,0,1],[1,0,0],[0,1,0]]"), {"parts[2].count", "cycle 1 -> 3 -> 2 -> 1"});
 }
 
 TEST(Validation, ValuesOutOfRange) {

@@ -62,11 +62,21 @@ TEST(Planner, OutcomesAreStatusesAndMisuseIsAnError) {
     unknown.algorithm = "nope";
     const CheckedProduct checked = check_product(product);
     EXPECT_THROW(asmplan::solve(checked.problem, unknown), UsageError);
-    // The motor drive has no part attributes: the rules fit no resource, which is NoPlan.
+    // The motor drive has no part attributes: no rule can choose, so every part keeps the tools
+    // the paper gives.
     request.catalogue = find_catalogue({}, "");
-    EXPECT_THROW(asmplan::plan(product, request), NoPlan);
+    const PlanResult kept = asmplan::plan(product, request);
+    ASSERT_TRUE(kept.selection.has_value());
+    for (const Part& part : kept.product.parts) EXPECT_EQ(part.tools, product.part(part.id).tools) << part.id;
+    EXPECT_NE(kept.selection->undescribed_note().find("12 of 12 parts carry no attributes"), std::string::npos);
+    // A part described so that nothing can hold it (a 500 kg sphere) is NoPlan.
+    Product heavy = product;
+    heavy.parts[0].attributes.shape = "spherical";
+    heavy.parts[0].attributes.mass = 500;
+    heavy.parts[0].attributes.diameter = 900;
+    EXPECT_THROW(asmplan::plan(heavy, request), NoPlan);
     request.tools.allow_unassigned = true;
-    EXPECT_NO_THROW(asmplan::plan(product, request));
+    EXPECT_NO_THROW(asmplan::plan(heavy, request));
     EXPECT_EQ(resolve_objective_spec("auto", checked.problem), "lakshman");
 }
 

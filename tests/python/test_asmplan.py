@@ -96,14 +96,15 @@ class SameAsTheCommandLine(unittest.TestCase):
             path = os.path.join(tmp, "cyclic.json")
             with open(path, "w") as f:
                 json.dump({"name": "cyclic", "parts": [{"id": 1}, {"id": 2}], "precedence": [[0, 1], [1, 0]]}, f)
-            with self.assertRaises(asmplan.ValidationError) as caught:
+            # A cycle is a product that cannot be assembled: NoPlan, as the CLI's exit 1.
+            with self.assertRaises(asmplan.NoPlan) as caught:
                 asmplan.load_product(path)
             message = str(caught.exception)
             self.assertIn(path, message)
             self.assertIn("precedence", message)
             self.assertIn("cycle", message)
             cli = subprocess.run([CLI, "check", path], capture_output=True, text=True)
-            self.assertEqual(cli.returncode, 2)
+            self.assertEqual(cli.returncode, 1)
             self.assertIn(message, cli.stderr)
             # Every input error is a ValueError for code that does not know asmplan's classes.
             self.assertTrue(issubclass(asmplan.ValidationError, ValueError))
@@ -217,6 +218,8 @@ class FromNumpyArrays(unittest.TestCase):
         with self.assertRaisesRegex(asmplan.ValidationError, "tools"):
             asmplan.product_from_arrays("bad", np.zeros((3, 3), dtype=int), tools=["A", "B"])
         with self.assertRaisesRegex(asmplan.InputError, "precedence"):
+            asmplan.product_from_arrays("bad", np.array([[0, 2], [0, 0]]))
+        with self.assertRaisesRegex(asmplan.NoPlan, "cycle 1 -> 2 -> 1"):
             asmplan.product_from_arrays("bad", np.array([[0, 1], [1, 0]]))
 
 
