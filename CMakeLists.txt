@@ -139,6 +139,8 @@ if(ASMPLAN_WITH_CAD)
     src/cad/sweep_interference.cpp
     src/cad/contact.cpp
     src/cad/cad_import.cpp
+    src/cad/step_writer.cpp
+    src/cad/bracket_example.cpp
   )
   target_link_libraries(asmplan_cad PUBLIC asmplan_core PRIVATE ${ASMPLAN_OCCT_LIBRARIES} fcl Eigen3::Eigen)
   target_include_directories(asmplan_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
@@ -266,6 +268,22 @@ add_custom_command(OUTPUT ${ASMPLAN_DB}
   COMMENT "Building the bundled product database ${ASMPLAN_DB}")
 add_custom_target(bundled_db ALL DEPENDS ${ASMPLAN_DB})
 
+# The project's own CAD example, a STEP assembly written by its parametric model
+# (cad/bracket_example.hpp): build/examples/bracket_assembly.stp.
+if(ASMPLAN_WITH_CAD)
+  add_executable(asmplan_example_cad apps/asmplan_example_cad/main.cpp)
+  target_link_libraries(asmplan_example_cad PRIVATE asmplan_cad)
+  target_include_directories(asmplan_example_cad PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(asmplan_example_cad PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  set(ASMPLAN_EXAMPLE_STEP ${CMAKE_BINARY_DIR}/examples/bracket_assembly.stp)
+  add_custom_command(OUTPUT ${ASMPLAN_EXAMPLE_STEP}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/examples
+    COMMAND asmplan_example_cad ${ASMPLAN_EXAMPLE_STEP}
+    DEPENDS asmplan_example_cad
+    COMMENT "Writing the CAD example ${ASMPLAN_EXAMPLE_STEP}")
+  add_custom_target(example_cad ALL DEPENDS ${ASMPLAN_EXAMPLE_STEP})
+endif()
+
 # The man page and the bash completion, written from the command-line definition.
 add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/asmplan.1 ${CMAKE_BINARY_DIR}/asmplan.bash-completion
   COMMAND asmplan_docs man > ${CMAKE_BINARY_DIR}/asmplan.1
@@ -302,6 +320,9 @@ install(FILES ${CMAKE_BINARY_DIR}/asmplanConfig.cmake ${CMAKE_BINARY_DIR}/asmpla
         DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR})
 install(DIRECTORY rules/ DESTINATION ${ASMPLAN_INSTALL_DATADIR}/rules FILES_MATCHING PATTERN "*.clp")
 install(DIRECTORY data/ DESTINATION ${ASMPLAN_INSTALL_DATADIR}/data)
+if(ASMPLAN_WITH_CAD)
+  install(FILES ${ASMPLAN_EXAMPLE_STEP} DESTINATION ${ASMPLAN_INSTALL_DATADIR}/examples)
+endif()
 install(FILES ${CMAKE_BINARY_DIR}/asmplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${CMAKE_BINARY_DIR}/asmplan.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME asmplan)

@@ -52,6 +52,7 @@
 #include <XCAFDoc_ShapeTool.hxx>
 
 #include "util/file.hpp"
+#include "cad/quiet_messenger.hpp"
 #include "util/errors.hpp"
 
 namespace asmplan {
@@ -208,20 +209,6 @@ struct Reader {
         std::tie(part.density, part.material) = material(definition);
         out.parts.push_back(std::move(part));
     }
-};
-
-// OpenCASCADE prints its reader's warnings on stdout; asmplan's output is its own.
-struct QuietMessenger {
-    QuietMessenger() {
-        const Handle(Message_Messenger)& m = Message::DefaultMessenger();
-        printers = m->Printers();
-        m->RemovePrinters(STANDARD_TYPE(Message_Printer));
-    }
-    ~QuietMessenger() {
-        const Handle(Message_Messenger)& m = Message::DefaultMessenger();
-        for (Message_SequenceOfPrinters::Iterator it(printers); it.More(); it.Next()) m->AddPrinter(it.Value());
-    }
-    Message_SequenceOfPrinters printers;
 };
 
 // A corrupt file (a reference to an entity that is not there) makes OpenCASCADE's translators
