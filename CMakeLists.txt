@@ -228,6 +228,7 @@ add_library(asmplan_cli STATIC
   src/cli/cli.cpp
   src/cli/interrupt.cpp
   src/cli/cli_docs.cpp
+  src/cli/completion.cpp
 )
 target_link_libraries(asmplan_cli PUBLIC asmplan_lib CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:asmplan_server>)
 target_compile_options(asmplan_cli PRIVATE -Wall -Wextra -Wpedantic -Werror)
@@ -285,12 +286,16 @@ if(ASMPLAN_WITH_CAD)
 endif()
 
 # The man page and the bash completion, written from the command-line definition.
-add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/asmplan.1 ${CMAKE_BINARY_DIR}/asmplan.bash-completion
+set(ASMPLAN_CLI_DOCS ${CMAKE_BINARY_DIR}/asmplan.1 ${CMAKE_BINARY_DIR}/asmplan.bash-completion ${CMAKE_BINARY_DIR}/_asmplan
+    ${CMAKE_BINARY_DIR}/asmplan.fish)
+add_custom_command(OUTPUT ${ASMPLAN_CLI_DOCS}
   COMMAND asmplan_docs man > ${CMAKE_BINARY_DIR}/asmplan.1
   COMMAND asmplan_docs bash-completion > ${CMAKE_BINARY_DIR}/asmplan.bash-completion
+  COMMAND asmplan_docs zsh-completion > ${CMAKE_BINARY_DIR}/_asmplan
+  COMMAND asmplan_docs fish-completion > ${CMAKE_BINARY_DIR}/asmplan.fish
   DEPENDS asmplan_docs
-  COMMENT "Writing the man page and bash completion")
-add_custom_target(cli_docs ALL DEPENDS ${CMAKE_BINARY_DIR}/asmplan.1 ${CMAKE_BINARY_DIR}/asmplan.bash-completion)
+  COMMENT "Writing the man page and the bash, zsh and fish completions")
+add_custom_target(cli_docs ALL DEPENDS ${ASMPLAN_CLI_DOCS})
 
 if(ASMPLAN_BUILD_PYTHON)
   add_subdirectory(python)
@@ -326,6 +331,8 @@ endif()
 install(FILES ${CMAKE_BINARY_DIR}/asmplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${CMAKE_BINARY_DIR}/asmplan.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME asmplan)
+install(FILES ${CMAKE_BINARY_DIR}/_asmplan DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+install(FILES ${CMAKE_BINARY_DIR}/asmplan.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
 
 # A Debian package: cpack -G DEB in the build directory.
 set(CPACK_GENERATOR DEB)

@@ -6,12 +6,13 @@
 # `asmplan graph --format svg` when present; chromium runs the report and `serve` tests headless;
 # libcpp-httplib-dev is the HTTP server of `asmplan serve`; OpenCASCADE (libocct-*, which links
 # libtbb), FCL and Eigen import STEP assemblies; libjs-three draws the report's 3D view;
-# liborocos-kdl-dev computes the robots' kinematics; ccache lets the build without the optional
+# liborocos-kdl-dev computes the robots' kinematics; zsh and fish run the tests of their
+# completions; ccache lets the build without the optional
 # components reuse the full build's objects; doxygen writes the API reference.
 set -euo pipefail
 packages=(g++ cmake make libfmt-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev libclips-dev libgtest-dev libgmock-dev libbenchmark-dev
           python3 python3-dev pybind11-dev python3-numpy clang libclang-rt-14-dev
-          graphviz chromium libcpp-httplib-dev pkg-config
+          graphviz chromium libcpp-httplib-dev pkg-config zsh fish
           libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
           libocct-ocaf-dev libocct-visualization-dev libtbb-dev libfcl-dev libeigen3-dev libjs-three liborocos-kdl-dev ccache doxygen)
 missing=()

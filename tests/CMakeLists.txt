@@ -30,6 +30,7 @@ add_executable(asmplan_tests
   cli/terminal_test.cpp
   cli/usability_test.cpp
   cli/command_line_test.cpp
+  cli/completion_test.cpp
   planning/planner_test.cpp
   report/report_test.cpp
   kbs/resource_selection_test.cpp

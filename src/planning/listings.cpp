@@ -3,8 +3,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "io/references_json.hpp"
+#include "objective/criteria.hpp"
+#include "robot/program_writer.hpp"
 #include "solvers/registry.hpp"
+#include "util/data_paths.hpp"
 
 namespace asmplan {
 
@@ -43,6 +49,26 @@ nlohmann::json objectives_to_json() {
         list.push_back({{"id", p.id}, {"reference", p.reference}, {"description", p.description}, {"params", params}});
     }
     return list;
+}
+
+std::vector<std::string> bundled_product_names() {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(default_data_dir()) / "products", ec))
+        if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::vector<OptionChoices> option_choices() {
+    std::vector<std::string> solvers{"auto"}, objectives{"auto"}, dialects, criteria_names;
+    for (const auto& info : solver_registry()) solvers.push_back(info.id);
+    for (const auto& p : objective_presets()) objectives.push_back(p.id);
+    for (const auto& d : program_dialects()) dialects.push_back(d.id);
+    for (const auto& c : criteria()) criteria_names.push_back(c.name);
+    std::vector<std::string> compared(solvers.begin() + 1, solvers.end());
+    return {{{"algo"}, solvers},     {{"algos"}, compared},        {{"objective"}, objectives},
+            {{"dialect"}, dialects}, {{"pareto"}, criteria_names}, {{"product"}, bundled_product_names()}};
 }
 
 std::vector<std::string> cited_references(const std::string& text) {

@@ -21,6 +21,16 @@ const SolverInfo& find_algorithm(const std::string& id);
 nlohmann::json algorithms_to_json();
 nlohmann::json objectives_to_json();
 
+/// What an option's value may be, for the shell completions and "did you mean": the ids of
+/// the registries (plus "auto" where the option has an automatic choice), and the bundled case
+/// studies' names (data/products/*.json, sorted).
+struct OptionChoices {
+    std::vector<std::string> options;  ///< the long names that take these values, e.g. "algo"
+    std::vector<std::string> values;
+};
+std::vector<OptionChoices> option_choices();
+std::vector<std::string> bundled_product_names();
+
 /// The bundled references (docs/references.md) whose "Author Year" a text cites, in full, one
 /// "[key] citation" line each: a user has the citation, not our copies of the papers.
 std::vector<std::string> cited_references(const std::string& text);

@@ -18,6 +18,7 @@
 #include "model/validation.hpp"
 #include "util/data_paths.hpp"
 #include "util/suggest.hpp"
+#include "planning/listings.hpp"
 
 namespace asmplan {
 
@@ -34,10 +35,7 @@ std::string bundled_or_file(const std::string& path) {
     const fs::path folder = fs::path(default_data_dir()) / "products";
     const fs::path bundled = folder / (path + ".json");
     if (fs::is_regular_file(bundled, ec)) return bundled.string();
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder, ec))
-        if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
-    std::sort(names.begin(), names.end());
+    const std::vector<std::string> names = bundled_product_names();
     throw IoError(fmt::format("{}: no such file, and no bundled product of that name{} (bundled products: {})", path,
                               did_you_mean(path, names), names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
 }
