@@ -279,7 +279,9 @@ if(ASMPLAN_WITH_CAD)
   set(ASMPLAN_EXAMPLE_STEP ${CMAKE_BINARY_DIR}/examples/bracket_assembly.stp)
   add_custom_command(OUTPUT ${ASMPLAN_EXAMPLE_STEP}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/examples
-    COMMAND asmplan_example_cad ${ASMPLAN_EXAMPLE_STEP}
+    # Under ASan, LeakSanitizer skips what OpenCASCADE itself never frees (tests/lsan.supp).
+    COMMAND ${CMAKE_COMMAND} -E env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0"
+            $<TARGET_FILE:asmplan_example_cad> ${ASMPLAN_EXAMPLE_STEP}
     DEPENDS asmplan_example_cad
     COMMENT "Writing the CAD example ${ASMPLAN_EXAMPLE_STEP}")
   add_custom_target(example_cad ALL DEPENDS ${ASMPLAN_EXAMPLE_STEP})
@@ -287,12 +289,13 @@ endif()
 
 # The man page and the bash completion, written from the command-line definition.
 set(ASMPLAN_CLI_DOCS ${CMAKE_BINARY_DIR}/asmplan.1 ${CMAKE_BINARY_DIR}/asmplan.bash-completion ${CMAKE_BINARY_DIR}/_asmplan
-    ${CMAKE_BINARY_DIR}/asmplan.fish)
+    ${CMAKE_BINARY_DIR}/asmplan.fish ${CMAKE_BINARY_DIR}/asmplan.1.gz)
 add_custom_command(OUTPUT ${ASMPLAN_CLI_DOCS}
   COMMAND asmplan_docs man > ${CMAKE_BINARY_DIR}/asmplan.1
   COMMAND asmplan_docs bash-completion > ${CMAKE_BINARY_DIR}/asmplan.bash-completion
   COMMAND asmplan_docs zsh-completion > ${CMAKE_BINARY_DIR}/_asmplan
   COMMAND asmplan_docs fish-completion > ${CMAKE_BINARY_DIR}/asmplan.fish
+  COMMAND gzip -9n -c ${CMAKE_BINARY_DIR}/asmplan.1 > ${CMAKE_BINARY_DIR}/asmplan.1.gz
   DEPENDS asmplan_docs
   COMMENT "Writing the man page and the bash, zsh and fish completions")
 add_custom_target(cli_docs ALL DEPENDS ${ASMPLAN_CLI_DOCS})
@@ -306,45 +309,38 @@ endif()
 include(CMakePackageConfigHelpers)
 set(ASMPLAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/asmplan)
 set(ASMPLAN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/asmplan)
-install(TARGETS asmplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Two components, which the Debian package splits: `runtime` (the program, its rules and data,
+# the man page, completions and example) and `dev` (the static libraries, headers, CMake package).
+install(TARGETS asmplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(TARGETS asmplan_core asmplan_cad asmplan_rules asmplan_robot asmplan_lib EXPORT asmplanTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 # The public API is planning/, model/, solvers/ and util/ (documented with ///; docs/api.md). The
 # headers they include are installed with them, so an installed header always compiles.
 include(cmake/public_headers.cmake)
 asmplan_public_headers(ASMPLAN_PUBLIC_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/src planning model solvers util)
 foreach(header ${ASMPLAN_PUBLIC_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)
-  install(FILES src/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/asmplan/${folder})
+  install(FILES src/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/asmplan/${folder} COMPONENT dev)
 endforeach()
-install(EXPORT asmplanTargets NAMESPACE asmplan:: DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR})
+install(EXPORT asmplanTargets NAMESPACE asmplan:: DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR} COMPONENT dev)
 configure_package_config_file(cmake/asmplanConfig.cmake.in ${CMAKE_BINARY_DIR}/asmplanConfig.cmake
                               INSTALL_DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR} PATH_VARS ASMPLAN_INSTALL_DATADIR)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/asmplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/asmplanConfig.cmake ${CMAKE_BINARY_DIR}/asmplanConfigVersion.cmake
-        DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR})
-install(DIRECTORY rules/ DESTINATION ${ASMPLAN_INSTALL_DATADIR}/rules FILES_MATCHING PATTERN "*.clp")
-install(DIRECTORY data/ DESTINATION ${ASMPLAN_INSTALL_DATADIR}/data)
+        DESTINATION ${ASMPLAN_INSTALL_CMAKEDIR} COMPONENT dev)
+install(DIRECTORY rules/ DESTINATION ${ASMPLAN_INSTALL_DATADIR}/rules COMPONENT runtime FILES_MATCHING PATTERN "*.clp")
+install(DIRECTORY data/ DESTINATION ${ASMPLAN_INSTALL_DATADIR}/data COMPONENT runtime)
 if(ASMPLAN_WITH_CAD)
-  install(FILES ${ASMPLAN_EXAMPLE_STEP} DESTINATION ${ASMPLAN_INSTALL_DATADIR}/examples)
+  install(FILES ${ASMPLAN_EXAMPLE_STEP} DESTINATION ${ASMPLAN_INSTALL_DATADIR}/examples COMPONENT runtime)
 endif()
-install(FILES ${CMAKE_BINARY_DIR}/asmplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_BINARY_DIR}/asmplan.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
 install(FILES ${CMAKE_BINARY_DIR}/asmplan.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
-        RENAME asmplan)
-install(FILES ${CMAKE_BINARY_DIR}/_asmplan DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
-install(FILES ${CMAKE_BINARY_DIR}/asmplan.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+        RENAME asmplan COMPONENT runtime)
+install(FILES ${CMAKE_BINARY_DIR}/_asmplan DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions COMPONENT runtime)
+install(FILES ${CMAKE_BINARY_DIR}/asmplan.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d COMPONENT runtime)
 
-# A Debian package: cpack -G DEB in the build directory.
-set(CPACK_GENERATOR DEB)
-set(CPACK_PACKAGE_NAME asmplan)
-set(CPACK_PACKAGE_CONTACT "asmplan maintainers")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "robotic assembly planning: tools, sequences, robot programs")
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libclips (>= 6.30), libsqlite3-0, libfmt9, libstdc++6")
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "graphviz, python3-numpy")
-include(CPack)
+# The Debian packages asmplan and asmplan-dev: `cpack` in the build directory (cmake/debian_package.cmake).
+include(cmake/debian_package.cmake)
 
 if(ASMPLAN_BUILD_TESTS)
   enable_testing()

@@ -3,13 +3,14 @@
 # `make test` is what CI runs: the suite; the API reference (Doxygen, warnings fail it); the
 # layout and clang-tidy checks of what changed since .ci/lint-base; the
 # build without the optional components (no OpenCASCADE, FCL or cpp-httplib to be found) and
-# its suite; the suite again under ASan + UBSan (clang); and every fuzz target for
-# FUZZ_SECONDS each. `make check` is the quick everyday run (the suite alone).
+# its suite; the Debian packages, lintian-clean and installed into a fresh Debian 12 root
+# where they plan (scripts/test-deb.sh); the suite again under ASan + UBSan (clang); and every
+# fuzz target for FUZZ_SECONDS each. `make check` is the quick everyday run (the suite alone).
 BUILD ?= build
 JOBS ?= 2
 FUZZ_SECONDS ?= 20
 
-.PHONY: deps build demo check api lint minimal test asan fuzz bench clean
+.PHONY: deps build demo check api lint minimal deb test asan fuzz bench clean
 
 # ccache, when installed (scripts/install-deps.sh installs it): the build without the optional
 # components compiles the same files with the same flags, and reuses the full build's objects.
@@ -49,13 +50,17 @@ minimal: build
 	cmake --build build-minimal -j $(JOBS)
 	cd build-minimal && ctest --output-on-failure -j $(JOBS)
 
+# The .deb packages: built, checked by lintian, installed with apt into a debootstrapped root.
+deb: build
+	bash scripts/test-deb.sh $(BUILD)
+
 asan: deps
 	cmake --workflow --preset asan
 
 fuzz: asan
 	bash scripts/fuzz.sh build-asan $(FUZZ_SECONDS)
 
-test: check api lint minimal fuzz
+test: check api lint minimal deb fuzz
 
 bench: build
 	$(BUILD)/bench/asmplan_bench

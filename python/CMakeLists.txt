@@ -17,5 +17,5 @@ target_compile_definitions(asmplan_python PRIVATE ASMPLAN_VERSION="${PROJECT_VER
 # lib/python3/dist-packages is where Debian's python3 looks under /usr and /usr/local; for
 # another prefix, add PREFIX/lib/python3/dist-packages to PYTHONPATH (docs/python.md).
 set(ASMPLAN_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING "where the Python module is installed")
-install(TARGETS asmplan_python LIBRARY DESTINATION ${ASMPLAN_INSTALL_PYTHONDIR})
+install(TARGETS asmplan_python LIBRARY DESTINATION ${ASMPLAN_INSTALL_PYTHONDIR} COMPONENT python)
 set(ASMPLAN_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)

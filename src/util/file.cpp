@@ -185,7 +185,10 @@ namespace {
 std::string stage_file(const std::string& path, const std::string& content, const std::string& temp) {
     const fs::path target(path);
     const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+    // The unnamed file is named through /proc/self/fd; without /proc (a chroot, a minimal
+    // container) the temporary file has its name from the start.
+    static const bool proc_mounted = ::access("/proc/self/fd", X_OK) == 0;
+    int fd = proc_mounted ? ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644) : -1;
     const bool unnamed = fd >= 0;
     if (!unnamed) fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) throw IoError(fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno)));
@@ -284,6 +287,7 @@ std::vector<std::string> write_file_set_atomic(const std::string& dir, const std
         throw IoError(fmt::format("{}: cannot create the directory: {}", dir, std::strerror(error)));
     }
     std::vector<std::string> written;
+    written.reserve(files.size());
     for (const auto& f : files) written.push_back((clean / f.name).string());
     return written;
 }

@@ -22,7 +22,7 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(installed bin/asmplan lib/libasmplan.a lib/libasmplan_core.a lib/cmake/asmplan/asmplanConfig.cmake
                   include/asmplan/planning/planner.hpp include/asmplan/solvers/registry.hpp
                   share/asmplan/rules/resource-selection.clp share/asmplan/rules/task-planning.clp
-                  share/asmplan/data/products/motor_drive.json share/man/man1/asmplan.1
+                  share/asmplan/data/products/motor_drive.json share/man/man1/asmplan.1.gz
                   share/bash-completion/completions/asmplan)
   if(NOT EXISTS ${prefix}/${installed})
     message(FATAL_ERROR "not installed: ${installed}")
@@ -101,7 +101,11 @@ if(DPKG_DEB)
     message(FATAL_ERROR "cpack wrote no .deb")
   endif()
   run(${DPKG_DEB} -I ${deb})
-  expect("${out}" "Depends: libclips")
+  # The dependencies dpkg-shlibdeps computed from what the program links (CLIPS is linked
+  # statically: Debian's libclips-dev ships only libclips.a).
+  expect("${out}" "libfmt9")
+  expect("${out}" "libsqlite3-0")
+  expect("${out}" "libstdc\\+\\+6")
   run(${DPKG_DEB} -x ${deb} ${WORK_DIR}/deb/root)
   run(${WORK_DIR}/deb/root/usr/bin/asmplan --version)
   expect("${out}" "rules: ${WORK_DIR}/deb/root/usr/share/asmplan/rules\n")
