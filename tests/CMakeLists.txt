@@ -101,6 +101,15 @@ if(TARGET asmplan_python)
   set_tests_properties(Python.Module PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ASMPLAN_CLI=$<TARGET_FILE:asmplan>;ASMPLAN_SOURCE=${PROJECT_SOURCE_DIR};ASMPLAN_BINARY_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+# docs/python.md is a transcript: every example prints what the page shows (one of them imports
+# the build's STEP example, so the page is a build with CAD's).
+if(TARGET asmplan_python AND ASMPLAN_WITH_CAD)
+  add_test(NAME Python.TheDocsPageRunsAsADoctest
+           COMMAND ${ASMPLAN_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/doctest_markdown.py ${PROJECT_SOURCE_DIR}/docs/python.md
+                   ${PROJECT_SOURCE_DIR} build=${CMAKE_BINARY_DIR})
+  set_tests_properties(Python.TheDocsPageRunsAsADoctest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+endif()
 
 # The installed tree (tests/install/install_test.cmake): the CMake package from a separate
 # project, and a copied prefix with no source tree behind it.

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include "util/file.hpp"
 #include "util/errors.hpp"
@@ -27,11 +28,97 @@ namespace py = pybind11;
 using nlohmann::json;
 
 namespace asmplan {
+// A path argument: a str or an os.PathLike such as pathlib.Path, as Python's own open() takes.
+struct PathArg {
+    std::string text;
+};
+}  // namespace asmplan
+
+namespace pybind11::detail {
+template <>
+struct type_caster<asmplan::PathArg> {
+    PYBIND11_TYPE_CASTER(asmplan::PathArg, const_name("str | os.PathLike[str]"));
+    bool load(handle source, bool) {
+        if (!PyUnicode_Check(source.ptr()) && !hasattr(source, "__fspath__")) return false;
+        PyObject* text = PyOS_FSPath(source.ptr());
+        if (!text) {
+            PyErr_Clear();
+            return false;
+        }
+        const object owned = reinterpret_steal<object>(text);
+        if (!PyUnicode_Check(owned.ptr())) return false;  // a bytes path: asmplan's paths are text
+        value.text = owned.cast<std::string>();
+        return true;
+    }
+    static handle cast(const asmplan::PathArg& path, return_value_policy, handle) {
+        return PyUnicode_FromString(path.text.c_str());
+    }
+};
+}  // namespace pybind11::detail
+
+namespace asmplan {
 namespace {
 
 // How Python spells a field of a request (util/errors.hpp's FieldMessage): the keyword
 // argument itself, `time_limit`: the request fields are named as the keywords are.
 std::string keyword_spelling(const std::string& field) { return field; }
+
+// The path's text; an embedded NUL (which the operating system would cut the path at) is refused.
+std::string path_text(const PathArg& path, const std::string& keyword) {
+    if (path.text.find('\0') != std::string::npos) throw RequestError(keyword, "a path may not contain a NUL character");
+    return path.text;
+}
+
+std::string path_text(const std::optional<PathArg>& path, const std::string& keyword) {
+    return path ? path_text(*path, keyword) : std::string();
+}
+
+// Runs `work` (a search) on a thread of its own while this thread, holding the interpreter's
+// lock between waits, lets Python's signal handlers run: Ctrl-C sets `stop`, the search ends
+// with its best so far, and `finish` turns that into the value KeyboardInterrupt carries as
+// `.result`. Progress callbacks take the lock from the search's thread.
+template <class Result>
+Result interruptible(std::atomic<bool>& stop, const std::function<Result()>& work,
+                     const std::function<py::object(const Result&)>& finish) {
+    std::optional<Result> result;
+    std::exception_ptr error;
+    bool interrupted = false;
+    std::atomic<bool> done{false};
+    std::thread worker([&] {
+        try {
+            result = work();
+        } catch (...) {
+            error = std::current_exception();
+        }
+        done = true;
+    });
+    while (!done) {
+        {
+            py::gil_scoped_release release;
+            for (int k = 0; k < 50 && !done; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        if (!interrupted && PyErr_CheckSignals() != 0) {
+            // The handler raised (KeyboardInterrupt for SIGINT): stop the search, keep its best.
+            PyErr_Clear();
+            interrupted = true;
+            stop = true;
+        }
+    }
+    {
+        py::gil_scoped_release release;
+        worker.join();
+    }
+    if (error) std::rethrow_exception(error);
+    if (interrupted) {
+        py::object exception =
+            py::module_::import("builtins")
+                .attr("KeyboardInterrupt")("interrupted: the search stopped at the request; .result holds the best found so far");
+        exception.attr("result") = finish(*result);
+        PyErr_SetObject(PyExc_KeyboardInterrupt, exception.ptr());
+        throw py::error_already_set();
+    }
+    return std::move(*result);
+}
 
 py::object to_python(const json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
@@ -53,13 +140,13 @@ struct PyProduct {
 };
 
 // A product JSON file, a TSPLIB .sop file or a STEP assembly (imported with the defaults).
-PyProduct load_product(const std::string& path) { return PyProduct(read_product(ProductSource{path, {}, {}})); }
+PyProduct load_product(const PathArg& path) { return PyProduct(read_product(ProductSource{path_text(path, "path"), {}, {}})); }
 
 // A STEP assembly with the import's options (docs/cad-import.md).
-PyProduct import_cad_file(const std::string& path, double tolerance, const std::string& base, double density, int threads,
+PyProduct import_cad_file(const PathArg& path, double tolerance, const std::string& base, double density, int threads,
                           const std::string& subassemblies) {
     CadImportRequest request;
-    request.path = path;
+    request.path = path_text(path, "path");
     request.options.tolerance = tolerance;
     request.options.base_part = base;
     request.options.default_density = density;
@@ -68,12 +155,12 @@ PyProduct import_cad_file(const std::string& path, double tolerance, const std::
     return PyProduct(import_cad_product(request).product);
 }
 
-PyProduct load_product_from_db(const std::string& db, const std::string& name) {
-    return PyProduct(read_product(ProductSource{"", db, name}));
+PyProduct load_product_from_db(const PathArg& db, const std::string& name) {
+    return PyProduct(read_product(ProductSource{"", path_text(db, "db"), name}));
 }
 
-PyProduct product_from_dict(const py::dict& document, const std::string& source, const std::string& base_dir) {
-    return PyProduct(parse_product_document(from_python(document).dump(), source, base_dir));
+PyProduct product_from_dict(const py::dict& document, const std::string& source, const PathArg& base_dir) {
+    return PyProduct(parse_product_document(from_python(document).dump(), source, path_text(base_dir, "base_dir")));
 }
 
 // A product from lists or numpy arrays: the same reader and checks as a product file.
@@ -172,25 +259,34 @@ py::dict py_solve(const PyProduct& p, const std::string& algorithm, const std::s
     request.stop.max_iterations = max_iterations;
     request.stop.stop_now = &stop_now;
     request.observer = &observer;
-    SolveOutcome outcome;
-    {
-        py::gil_scoped_release release;
-        outcome = asmplan::solve(*p.problem, request);
-    }
+    const SolveOutcome outcome = interruptible<SolveOutcome>(
+        stop_now, [&] { return asmplan::solve(*p.problem, request); },
+        [&](const SolveOutcome& best) { return to_python(to_json(*p.problem, best, history)); });
     observer.rethrow();
     return to_python(to_json(*p.problem, outcome, history));
 }
 
+// Parameters as solve takes them, {"key": value} or {"algo.key": value}, as `key=value` texts.
+std::vector<std::string> parameter_texts(const py::object& params) {
+    if (params.is_none()) return {};
+    if (!py::isinstance<py::dict>(params))
+        throw RequestError("params", "expected a dict such as {\"population\": 50} or {\"ga.population\": 50}");
+    std::vector<std::string> texts;
+    for (const auto& [key, value] : params.cast<py::dict>())
+        texts.push_back(py::str(key).cast<std::string>() + "=" + py::str(value).cast<std::string>());
+    return texts;
+}
+
 py::dict py_compare(const PyProduct& p, const std::vector<std::string>& algorithms, const std::string& objective, int runs,
-                 std::uint64_t seed, int threads, const std::vector<std::string>& params, const std::string& preset,
-                 double time_limit, std::uint64_t max_evaluations, bool history, const py::object& progress) {
+                    std::uint64_t seed, int threads, const py::object& params, const std::string& preset, double time_limit,
+                    std::uint64_t max_evaluations, bool history, const py::object& progress) {
     CompareRequest request;
     request.objective = objective;
     request.config.algorithms = algorithms;
     request.config.runs = runs;
     request.config.base_seed = seed;
     request.config.threads = threads;
-    request.config.params = params;
+    request.config.params = parameter_texts(params);
     request.config.preset = preset;
     request.config.stop.max_seconds = time_limit;
     request.config.stop.max_evaluations = max_evaluations;
@@ -207,22 +303,21 @@ py::dict py_compare(const PyProduct& p, const std::vector<std::string>& algorith
                 error = std::current_exception();
             }
         };
-    CompareOutcome outcome;
-    {
-        py::gil_scoped_release release;
-        outcome = asmplan::compare(*p.problem, request);
-    }
+    std::atomic<bool> stop_now{false};
+    request.config.stop.stop_now = &stop_now;
+    const CompareOutcome outcome = interruptible<CompareOutcome>(
+        stop_now, [&] { return asmplan::compare(*p.problem, request); },
+        [&](const CompareOutcome& done) { return to_python(to_json(*p.problem, done, history)); });
     if (error) std::rethrow_exception(error);
     return to_python(to_json(*p.problem, outcome, history));
 }
 
-ResourceCatalogue catalogue_from(const std::optional<std::string>& path) {
-    return find_catalogue({}, path.value_or(""));
-}
+ResourceCatalogue catalogue_from(const std::optional<PathArg>& path) { return find_catalogue({}, path_text(path, "catalogue")); }
 
-py::tuple select_tools_for(const PyProduct& p, const std::optional<std::string>& catalogue, double mu, bool allow_unassigned,
-                           const std::string& rules) {
-    const ToolSelection chosen = select_tools(p.product, catalogue_from(catalogue), {rules, mu, allow_unassigned});
+py::tuple select_tools_for(const PyProduct& p, const std::optional<PathArg>& catalogue, double mu, bool allow_unassigned,
+                           const std::optional<PathArg>& rules) {
+    const ToolSelection chosen =
+        select_tools(p.product, catalogue_from(catalogue), {path_text(rules, "rules"), mu, allow_unassigned});
     return py::make_tuple(PyProduct(chosen.product), to_python(to_json(chosen)));
 }
 
@@ -237,18 +332,19 @@ struct PyPlan {
         return files;
     }
     // As the CLI writes them: the job set whole or not at all.
-    std::vector<std::string> write_programs(const std::string& dir) const {
+    std::vector<std::string> write_programs(const PathArg& dir) const {
         std::vector<NamedText> set;
+        set.reserve(result.execution.files.size());
         for (const auto& f : result.execution.files) set.push_back({f.name, f.content});
-        return write_file_set_atomic(dir, set);
+        return write_file_set_atomic(path_text(dir, "directory"), set);
     }
     std::string report_html() const { return asmplan::report_html(result); }
-    void write_report(const std::string& path) const { write_text_file_atomic(path, report_html()); }
+    void write_report(const PathArg& path) const { write_text_file_atomic(path_text(path, "path"), report_html()); }
 };
 
 PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed, bool select,
-               const std::optional<std::string>& catalogue, double mu, bool allow_unassigned,
-               const std::optional<std::string>& workcell, const std::string& dialect, const std::string& date, int best) {
+               const std::optional<PathArg>& catalogue, double mu, bool allow_unassigned, const std::optional<PathArg>& workcell,
+               const std::string& dialect, const std::string& date, int best) {
     PlanRequest request;
     if (select) {
         request.catalogue = catalogue_from(catalogue);
@@ -258,18 +354,19 @@ PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::stri
     request.solve.objective = objective;
     request.solve.options.seed = seed;
     request.solve.options.best_count = best;
-    request.program = {require_workcell(p.product, workcell.value_or("")), dialect, date, ""};
+    request.program = {require_workcell(p.product, path_text(workcell, "workcell")), dialect, date, ""};
+    std::atomic<bool> stop_now{false};
+    request.solve.stop.stop_now = &stop_now;
     PyPlan out;
-    {
-        py::gil_scoped_release release;
-        out.result = asmplan::plan(p.product, request);
-    }
+    out.result = interruptible<PlanResult>(
+        stop_now, [&] { return asmplan::plan(p.product, request); },
+        [](const PlanResult& done) { return py::cast(PyPlan{done}); });
     return out;
 }
 
 py::dict py_pareto(const PyProduct& p, const std::string& criteria, const std::string& algorithm, std::uint64_t seed,
                    const std::map<std::string, py::object>& params, double time_limit, std::uint64_t max_evaluations,
-                   const std::optional<std::string>& workcell) {
+                   const std::optional<PathArg>& workcell) {
     ParetoRequest request;
     request.criteria = criteria;
     request.algorithm = algorithm;
@@ -277,29 +374,29 @@ py::dict py_pareto(const PyProduct& p, const std::string& criteria, const std::s
     for (const auto& [key, value] : params) request.params[key] = py::str(value).cast<std::string>();
     request.stop.max_seconds = time_limit;
     request.stop.max_evaluations = max_evaluations;
-    if (const auto cell = find_workcell(p.product, workcell.value_or("")))
+    if (const auto cell = find_workcell(p.product, path_text(workcell, "workcell")))
         request.program = ProgramRequest{*cell, "", "2000/01/01 00:00", ""};
-    ParetoOutcome outcome;
-    {
-        py::gil_scoped_release release;
-        outcome = pareto_front(*p.problem, request);
-    }
+    std::atomic<bool> stop_now{false};
+    request.stop.stop_now = &stop_now;
+    const ParetoOutcome outcome = interruptible<ParetoOutcome>(
+        stop_now, [&] { return pareto_front(*p.problem, request); },
+        [&](const ParetoOutcome& front) { return to_python(to_json(*p.problem, front)); });
     return to_python(to_json(*p.problem, outcome));
 }
 
 std::string py_report(const PyProduct& p, const std::optional<std::vector<int>>& sequence, const std::string& objective,
-                      const std::optional<std::string>& workcell, const py::object& comparison, const std::string& pareto) {
+                      const std::optional<PathArg>& workcell, const py::object& comparison, const std::string& pareto) {
     ReportRequest request;
     request.pareto = pareto;
     if (sequence) request.sequence = sequence_from_ids(*p.problem, *sequence);
     request.objective = objective;
-    request.workcell = find_workcell(p.product, workcell.value_or(""));
+    request.workcell = find_workcell(p.product, path_text(workcell, "workcell"));
     if (!comparison.is_none()) request.comparison = from_python(comparison);
     return report_html(*p.problem, request);
 }
 
-py::dict py_check_program(const std::string& path, const std::optional<std::string>& workcell) {
-    return to_python(to_json(check_program({path, workcell.value_or("")})));
+py::dict py_check_program(const PathArg& path, const std::optional<PathArg>& workcell) {
+    return to_python(to_json(check_program({path_text(path, "path"), path_text(workcell, "workcell")})));
 }
 
 }  // namespace
@@ -344,16 +441,22 @@ PYBIND11_MODULE(asmplan, m) {
         .def_property_readonly("name", [](const PyProduct& p) { return p.product.name; })
         .def_property_readonly("source", [](const PyProduct& p) { return p.product.source; })
         .def_property_readonly("size", [](const PyProduct& p) { return p.product.size(); })
-        .def_property_readonly("part_names", [](const PyProduct& p) -> std::vector<std::string> {
-            std::vector<std::string> names;
-            for (const Part& part : p.product.parts) names.push_back(part.name);
-            return names;
-        })
+        .def_property_readonly("part_names",
+                               [](const PyProduct& p) -> std::vector<std::string> {
+                                   std::vector<std::string> names;
+                                   for (const Part& part : p.product.parts) names.push_back(part.name);
+                                   return names;
+                               })
         .def_property_readonly("is_shell", [](const PyProduct& p) { return p.problem->is_shell(); })
-        .def("to_dict", [](const PyProduct& p) { return to_python(product_document(p.product)); }, "the product file as a dict")
-        .def("write", [](const PyProduct& p, const std::string& path) { write_product(path, p.product); }, py::arg("path"))
+        .def(
+            "to_dict", [](const PyProduct& p) { return to_python(product_document(p.product)); }, "the product file as a dict")
+        .def(
+            "write", [](const PyProduct& p, const PathArg& path) { write_product(path_text(path, "path"), p.product); },
+            py::arg("path"))
         .def("__len__", [](const PyProduct& p) { return p.product.size(); })
-        .def("__repr__", [](const PyProduct& p) { return fmt::format("<asmplan.Product '{}', {} parts>", p.product.name, p.product.size()); });
+        .def("__repr__", [](const PyProduct& p) {
+            return fmt::format("<asmplan.Product '{}', {} parts>", p.product.name, p.product.size());
+        });
 
     py::class_<PyPlan>(m, "Plan", "A finished plan: tools, sequence, task plan, robot programs, cycle time")
         .def_property_readonly("sequence", [](const PyPlan& p) { return ids_from_sequence(p.result.solve.result.best); })
@@ -373,8 +476,8 @@ PYBIND11_MODULE(asmplan, m) {
           py::arg("subassemblies") = cad_defaults.subassemblies,
           "a product derived from a STEP assembly: interference, contact, fastening, attributes (docs/cad-import.md)");
     m.def("load_product_from_db", &load_product_from_db, py::arg("db"), py::arg("name"), "a product from an asmplan database");
-    m.def("product_from_dict", &product_from_dict, py::arg("document"), py::arg("source") = "<dict>", py::arg("base_dir") = ".",
-          "a product from a dict in the product file format");
+    m.def("product_from_dict", &product_from_dict, py::arg("document"), py::arg("source") = "<dict>",
+          py::arg("base_dir") = PathArg{"."}, "a product from a dict in the product file format");
     m.def("product_from_arrays", &product_from_arrays, py::arg("name"), py::arg("precedence"), py::arg("tools") = py::none(),
           py::arg("directions") = py::none(), py::arg("names") = py::none(), py::arg("base") = py::none(),
           py::arg("stability") = py::none(), py::arg("interference") = py::none(), py::arg("contact") = py::none(),
@@ -402,11 +505,11 @@ PYBIND11_MODULE(asmplan, m) {
     m.def("compare", &py_compare, py::arg("product"), py::arg("algorithms") = compare_default_algorithms,
           py::arg("objective") = solve_defaults.objective, py::arg("runs") = compare_defaults.runs,
           py::arg("seed") = compare_defaults.base_seed, py::arg("threads") = compare_defaults.threads,
-          py::arg("params") = std::vector<std::string>{}, py::arg("preset") = "", py::arg("time_limit") = 0.0,
-          py::arg("max_evaluations") = 0, py::arg("history") = false, py::arg("progress") = py::none(),
+          py::arg("params") = py::dict(), py::arg("preset") = "", py::arg("time_limit") = 0.0, py::arg("max_evaluations") = 0,
+          py::arg("history") = false, py::arg("progress") = py::none(),
           "independent seeded runs of several algorithms; progress(runs_done, runs_total, best_cost)");
     m.def("select_tools", &select_tools_for, py::arg("product"), py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(),
-          py::arg("allow_unassigned") = false, py::arg("rules") = "",
+          py::arg("allow_unassigned") = false, py::arg("rules") = py::none(),
           "(product with the chosen tools, selection report) by the CLIPS rules");
     m.def("plan", &py_plan, py::arg("product"), py::arg("algorithm") = solve_defaults.algorithm,
           py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,

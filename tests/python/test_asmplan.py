@@ -286,6 +286,47 @@ def without_clock(value):
     return value
 
 
+class AsPythonExpects(unittest.TestCase):
+    """Paths, parameters and Ctrl-C as a Python user expects them (docs/python.md)."""
+
+    def test_paths_may_be_pathlib_paths(self):
+        import pathlib
+        path = pathlib.Path(product_path("motor_drive"))
+        self.assertEqual(asmplan.load_product(path).name, "motor_drive")
+        with tempfile.TemporaryDirectory() as tmp:
+            out = pathlib.Path(tmp) / "copy.json"
+            asmplan.load_product(path).write(out)
+            self.assertEqual(asmplan.load_product(out).size, 12)
+        with self.assertRaisesRegex(asmplan.UsageError, "path: a path may not contain a NUL character"):
+            asmplan.load_product(product_path("motor_drive") + "\0.txt")
+        with self.assertRaises(TypeError):
+            asmplan.load_product(b"/tmp/x.json")
+
+    def test_compare_takes_params_as_solve_does(self):
+        product = asmplan.load_product(product_path("motor_drive"))
+        small = asmplan.compare(product, ["ga"], runs=2, params={"population": 10, "generations": 5})
+        solo = asmplan.solve(product, "ga", seed=small["runs"][0]["seed"], params={"population": 10, "generations": 5})
+        self.assertEqual(small["runs"][0]["evaluations"], solo["evaluations"])
+        self.assertEqual(small["runs"][0]["sequence"], solo["sequence"])
+        with self.assertRaisesRegex(asmplan.UsageError, "params: expected a dict"):
+            asmplan.compare(product, ["ga"], params=["population=10"])
+
+    def test_ctrl_c_stops_the_search_and_keeps_its_best(self):
+        import signal
+        import threading
+        product = asmplan.load_product(product_path("rocker_arm"))
+        timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
+        started = time.monotonic()
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt) as caught:
+            asmplan.solve(product, "random", params={"samples": 10**12}, time_limit=120)
+        timer.join()
+        self.assertLess(time.monotonic() - started, 30)
+        best = caught.exception.result
+        self.assertEqual(sorted(best["sequence"]), list(range(1, 21)))
+        self.assertTrue(asmplan.evaluate(product, best["sequence"])["metrics"]["feasible"])
+
+
 class ThreeFaces(unittest.TestCase):
     """The command line, Python and the server are faces of one planning layer: the same
     product gives the same JSON for check, solve and plan through each (docs/design.md)."""
