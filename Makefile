@@ -4,13 +4,14 @@
 # layout and clang-tidy checks of what changed since .ci/lint-base; the
 # build without the optional components (no OpenCASCADE, FCL or cpp-httplib to be found) and
 # its suite; the Debian packages, lintian-clean and installed into a fresh Debian 12 root
-# where they plan (scripts/test-deb.sh); the suite again under ASan + UBSan (clang); and every
+# where they plan (scripts/test-deb.sh); the Python wheel, installed into a fresh virtual
+# environment where docs/python.md passes as a doctest (scripts/test-wheel.sh); the suite again under ASan + UBSan (clang); and every
 # fuzz target for FUZZ_SECONDS each. `make check` is the quick everyday run (the suite alone).
 BUILD ?= build
 JOBS ?= 2
 FUZZ_SECONDS ?= 20
 
-.PHONY: deps build demo check api lint minimal deb test asan fuzz bench clean
+.PHONY: deps build demo check api lint minimal deb wheel test asan fuzz bench clean
 
 # ccache, when installed (scripts/install-deps.sh installs it): the build without the optional
 # components compiles the same files with the same flags, and reuses the full build's objects.
@@ -54,13 +55,17 @@ minimal: build
 deb: build
 	bash scripts/test-deb.sh $(BUILD)
 
+# The Python wheel: built offline, installed with pip into a fresh virtual environment.
+wheel: build
+	bash scripts/test-wheel.sh $(BUILD)
+
 asan: deps
 	cmake --workflow --preset asan
 
 fuzz: asan
 	bash scripts/fuzz.sh build-asan $(FUZZ_SECONDS)
 
-test: check api lint minimal deb fuzz
+test: check api lint minimal deb wheel fuzz
 
 bench: build
 	$(BUILD)/bench/asmplan_bench

@@ -17,6 +17,7 @@
 
 #include "util/file.hpp"
 #include "util/errors.hpp"
+#include "util/data_paths.hpp"
 #include "planning/cad_import.hpp"
 #include "planning/listings.hpp"
 #include "planning/planner.hpp"
@@ -402,12 +403,17 @@ py::dict py_check_program(const PathArg& path, const std::optional<PathArg>& wor
 }  // namespace
 }  // namespace asmplan
 
-PYBIND11_MODULE(asmplan, m) {
+PYBIND11_MODULE(_asmplan, m) {
     using namespace asmplan;
     m.doc() = "asmplan: robotic assembly planning — tools, sequences, robot programs (docs/python.md)";
     m.attr("__version__") = ASMPLAN_VERSION;
     // Whether this build reads STEP files (cmake -DASMPLAN_WITH_CAD); import_cad raises ValueError without.
     m.attr("cad_available") = cad_import_available();
+    // The package's __init__ points the data lookup at the rules and data a wheel carries.
+    m.def(
+        "_set_share_dir", [](const PathArg& dir) { set_share_dir(path_text(dir, "dir")); }, py::arg("dir"));
+    m.def("data_dir", &default_data_dir, "where the bundled products, robots, workcells and catalogue are read from");
+    m.def("rules_dir", &default_rules_dir, "where the CLIPS rules are read from");
 
     // The same classes as the C++ errors; messages name the file, the field and the problem.
     static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);

@@ -302,6 +302,21 @@ class AsPythonExpects(unittest.TestCase):
         with self.assertRaises(TypeError):
             asmplan.load_product(b"/tmp/x.json")
 
+    def test_the_type_stubs_name_every_function_with_its_keywords(self):
+        import ast
+        import inspect
+        stub_path = os.path.join(os.path.dirname(asmplan.__file__), "__init__.pyi")
+        with open(stub_path, encoding="utf-8") as f:
+            tree = ast.parse(f.read())
+        stubs = {node.name: node for node in tree.body if isinstance(node, (ast.FunctionDef, ast.ClassDef))}
+        for name in ["load_product", "solve", "compare", "plan", "pareto", "select_tools", "check", "evaluate", "report",
+                     "import_cad", "product_from_arrays", "check_program", "Product", "Plan", "NoPlan", "UsageError"]:
+            self.assertIn(name, stubs, name)
+        keywords = [a.arg for a in stubs["solve"].args.args]
+        self.assertEqual(keywords[:4], ["product", "algorithm", "objective", "seed"])
+        self.assertIn("time_limit", keywords)
+        self.assertEqual(asmplan.Product.__module__, "asmplan")
+
     def test_compare_takes_params_as_solve_does(self):
         product = asmplan.load_product(product_path("motor_drive"))
         small = asmplan.compare(product, ["ga"], runs=2, params={"population": 10, "generations": 5})

@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+"""Writes the type stubs of the asmplan package from the built module's own signatures.
+
+usage: make_stubs.py PACKAGE_PARENT_DIR OUT.pyi
+
+pybind11 puts each function's signature on the first line of its docstring
+("solve(product: asmplan._asmplan.Product, algorithm: str = 'auto', ...) -> dict"); the stub
+repeats it with defaults as `...`, so the stubs can never drift from the module.
+"""
+import inspect
+import sys
+
+
+def split_top(text, separator=","):
+    parts, depth, current = [], 0, ""
+    for c in text:
+        if c in "[(":
+            depth += 1
+        elif c in "])":
+            depth -= 1
+        if c == separator and depth == 0:
+            parts.append(current.strip())
+            current = ""
+        else:
+            current += c
+    if current.strip():
+        parts.append(current.strip())
+    return parts
+
+
+def clean(type_text):
+    return type_text.replace("asmplan._asmplan.", "").replace("numpy.ndarray", "Any")
+
+
+def signature(doc, name):
+    """The (parameters, return type) of a pybind11 docstring's first line, or None."""
+    first = (doc or "").splitlines()[0] if doc else ""
+    if not first.startswith(name + "("):
+        return None
+    inside = first[len(name) + 1:]
+    depth, end = 1, 0
+    for end, c in enumerate(inside):
+        depth += c == "("
+        depth -= c == ")"
+        if depth == 0:
+            break
+    params = []
+    for p in split_top(inside[:end]):
+        head, _, default = p.partition(" = ")
+        params.append(clean(head) + (" = ..." if default else ""))
+    returns = inside[end + 1:].strip()
+    returns = clean(returns[2:].strip()) if returns.startswith("->") else "None"
+    return params, returns
+
+
+def summary(doc):
+    lines = (doc or "").splitlines()
+    text = " ".join(line.strip() for line in lines[1:] if line.strip())
+    return text.replace('"""', "'''")
+
+
+def function_stub(name, obj, indent=""):
+    sig = signature(obj.__doc__, name)
+    if sig is None:
+        return f"{indent}def {name}(*args: Any, **kwargs: Any) -> Any: ...\n"
+    params, returns = sig
+    text = f"{indent}def {name}({', '.join(params)}) -> {returns}:"
+    doc = summary(obj.__doc__)
+    return text + (f'\n{indent}    """{doc}"""\n' if doc else " ...\n")
+
+
+def main():
+    sys.path.insert(0, sys.argv[1])
+    import asmplan
+    module = asmplan._asmplan
+    out = ["# The type stubs of asmplan, written from the module's own signatures (python/make_stubs.py).",
+           "import os", "from typing import Any, Callable, Dict, List, Optional, Tuple", "",
+           "__version__: str", "cad_available: bool", ""]
+    for name, value in sorted(vars(module).items()):
+        if name.startswith("_"):
+            continue
+        if isinstance(value, type) and issubclass(value, BaseException):
+            base = value.__mro__[1].__name__
+            out.append(f"class {name}({base}): ...\n")
+        elif isinstance(value, type):
+            out.append(f"class {name}:")
+            doc = summary("x\n" + (value.__doc__ or ""))
+            if doc:
+                out.append(f'    """{doc}"""')
+            for member, attribute in sorted(vars(value).items()):
+                if isinstance(attribute, property):
+                    getter = attribute.fget
+                    sig = signature(getter.__doc__, "(self") if getter else None
+                    returns = "Any"
+                    first = (getter.__doc__ or "").splitlines()[0] if getter and getter.__doc__ else ""
+                    if "->" in first:
+                        returns = clean(first.split("->", 1)[1].strip())
+                    out.append(f"    @property\n    def {member}(self) -> {returns}: ...")
+                elif callable(attribute) and (not member.startswith("_") or member in ("__len__", "__repr__")):
+                    out.append(function_stub(member, attribute, "    ").rstrip("\n"))
+            out.append("")
+        elif callable(value):
+            out.append(function_stub(name, value))
+    with open(sys.argv[2], "w", encoding="utf-8") as f:
+        f.write("\n".join(out) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
