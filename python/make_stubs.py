@@ -55,9 +55,21 @@ def signature(doc, name):
 
 
 def summary(doc):
-    lines = (doc or "").splitlines()
-    text = " ".join(line.strip() for line in lines[1:] if line.strip())
-    return text.replace('"""', "'''")
+    """The docstring after its signature line."""
+    lines = (doc or "").splitlines()[1:]
+    while lines and not lines[0].strip():
+        lines.pop(0)
+    while lines and not lines[-1].strip():
+        lines.pop()
+    return inspect.cleandoc("\n".join(lines)).replace('"""', "'''") if lines else ""
+
+
+def docstring(doc, indent):
+    """A docstring block for the stub, on one line or several."""
+    if "\n" not in doc:
+        return f'{indent}"""{doc}"""'
+    body = "\n".join((indent + line) if line else "" for line in doc.splitlines())
+    return f'{indent}"""\n{body}\n{indent}"""'
 
 
 def function_stub(name, obj, indent=""):
@@ -67,7 +79,7 @@ def function_stub(name, obj, indent=""):
     params, returns = sig
     text = f"{indent}def {name}({', '.join(params)}) -> {returns}:"
     doc = summary(obj.__doc__)
-    return text + (f'\n{indent}    """{doc}"""\n' if doc else " ...\n")
+    return text + ("\n" + docstring(doc, indent + "    ") + "\n" if doc else " ...\n")
 
 
 def main():
@@ -87,7 +99,7 @@ def main():
             out.append(f"class {name}:")
             doc = summary("x\n" + (value.__doc__ or ""))
             if doc:
-                out.append(f'    """{doc}"""')
+                out.append(docstring(doc, "    "))
             for member, attribute in sorted(vars(value).items()):
                 if isinstance(attribute, property):
                     getter = attribute.fget

@@ -24,6 +24,7 @@
 #include "planning/program_check.hpp"
 #include "planning/report.hpp"
 #include "planning/sources.hpp"
+#include "python/docstrings.hpp"
 
 namespace py = pybind11;
 using nlohmann::json;
@@ -475,33 +476,32 @@ PYBIND11_MODULE(_asmplan, m) {
         .def("report_html", &PyPlan::report_html)
         .def("write_report", &PyPlan::write_report, py::arg("path"));
 
-    m.def("load_product", &load_product, py::arg("path"), "read and validate a product JSON file (or a .sop or STEP file)");
+    // The docstrings (python/docstrings.hpp), kept for the module's lifetime.
+    static const std::string solve_doc = python_docs::solve(), plan_doc = python_docs::plan(),
+                             compare_doc = python_docs::compare(), select_doc = python_docs::select_tools(),
+                             report_doc = python_docs::report(), pareto_doc = python_docs::pareto(),
+                             load_doc = python_docs::load_product(), cad_doc = python_docs::import_cad(),
+                             arrays_doc = python_docs::product_from_arrays(), check_doc = python_docs::check(),
+                             evaluate_doc = python_docs::evaluate(), program_doc = python_docs::check_program();
+    m.def("load_product", &load_product, py::arg("path"), load_doc.c_str());
     const CadImportRequest cad_defaults;
-    m.def("import_cad", &import_cad_file, py::arg("path"), py::arg("tolerance") = cad_defaults.options.tolerance, py::arg("base") = "",
-          py::arg("density") = cad_defaults.options.default_density, py::arg("threads") = cad_defaults.options.threads,
-          py::arg("subassemblies") = cad_defaults.subassemblies,
-          "a product derived from a STEP assembly: interference, contact, fastening, attributes (docs/cad-import.md)");
+    m.def("import_cad", &import_cad_file, py::arg("path"), py::arg("tolerance") = cad_defaults.options.tolerance,
+          py::arg("base") = "", py::arg("density") = cad_defaults.options.default_density,
+          py::arg("threads") = cad_defaults.options.threads, py::arg("subassemblies") = cad_defaults.subassemblies,
+          cad_doc.c_str());
     m.def("load_product_from_db", &load_product_from_db, py::arg("db"), py::arg("name"), "a product from an asmplan database");
     m.def("product_from_dict", &product_from_dict, py::arg("document"), py::arg("source") = "<dict>",
           py::arg("base_dir") = PathArg{"."}, "a product from a dict in the product file format");
     m.def("product_from_arrays", &product_from_arrays, py::arg("name"), py::arg("precedence"), py::arg("tools") = py::none(),
           py::arg("directions") = py::none(), py::arg("names") = py::none(), py::arg("base") = py::none(),
           py::arg("stability") = py::none(), py::arg("interference") = py::none(), py::arg("contact") = py::none(),
-          py::arg("transition_cost") = py::none(),
-          "a product from lists or numpy arrays: precedence[i][j] = 1 when part j+1 comes before part i+1");
-    m.def("check", &check, py::arg("product"), "validation issues and a feasible sequence (or why none exists)");
+          py::arg("transition_cost") = py::none(), arrays_doc.c_str());
+    m.def("check", &check, py::arg("product"), check_doc.c_str());
     m.def("evaluate", &py_evaluate, py::arg("product"), py::arg("sequence"), py::arg("objectives") = std::vector<std::string>{},
-          "the metrics of a sequence (part ids) and the value of each objective");
+          evaluate_doc.c_str());
     // The defaults are the request's own (planning/planner.hpp, planning/defaults.hpp).
     const SolveRequest solve_defaults;
     const CompareConfig compare_defaults;
-    static const std::string solve_doc =
-        "the best sequence found by an algorithm; progress(evaluations, seconds, best_cost) on each improvement; best=K also "
-        "returns the K best in 'ranked'. algorithm " +
-        describe_auto_algorithm() + "; objective " + describe_auto_objective();
-    static const std::string plan_doc = "the whole pipeline: tools, sequence, task plan, robot program, cycle time. algorithm " +
-                                        describe_auto_algorithm() + "; objective " + describe_auto_objective() + "; dialect " +
-                                        describe_default_dialect() + "; mu: " + describe_mu();
     m.def("solve", &py_solve, py::arg("product"), py::arg("algorithm") = solve_defaults.algorithm,
           py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,
           py::arg("params") = std::map<std::string, py::object>{}, py::arg("preset") = "", py::arg("time_limit") = 0.0,
@@ -512,27 +512,20 @@ PYBIND11_MODULE(_asmplan, m) {
           py::arg("objective") = solve_defaults.objective, py::arg("runs") = compare_defaults.runs,
           py::arg("seed") = compare_defaults.base_seed, py::arg("threads") = compare_defaults.threads,
           py::arg("params") = py::dict(), py::arg("preset") = "", py::arg("time_limit") = 0.0, py::arg("max_evaluations") = 0,
-          py::arg("history") = false, py::arg("progress") = py::none(),
-          "independent seeded runs of several algorithms; progress(runs_done, runs_total, best_cost)");
+          py::arg("history") = false, py::arg("progress") = py::none(), compare_doc.c_str());
     m.def("select_tools", &select_tools_for, py::arg("product"), py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(),
-          py::arg("allow_unassigned") = false, py::arg("rules") = py::none(),
-          "(product with the chosen tools, selection report) by the CLIPS rules");
+          py::arg("allow_unassigned") = false, py::arg("rules") = py::none(), select_doc.c_str());
     m.def("plan", &py_plan, py::arg("product"), py::arg("algorithm") = solve_defaults.algorithm,
           py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,
           py::arg("select_tools") = false, py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(),
           py::arg("allow_unassigned") = false, py::arg("workcell") = py::none(), py::arg("dialect") = "", py::arg("date") = "",
           py::arg("best") = solve_defaults.options.best_count, plan_doc.c_str());
     m.def("report", &py_report, py::arg("product"), py::arg("sequence") = py::none(), py::arg("objective") = "",
-          py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), py::arg("pareto") = "",
-          "the HTML report as a string; pareto='direction,tool' adds the front over those criteria");
-    static const std::string pareto_doc = "the Pareto front over two to four criteria (" + describe_criteria() + "), algorithm " +
-                                          describe_auto_pareto() + "; each point with its values and one sequence";
+          py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), py::arg("pareto") = "", report_doc.c_str());
     m.def("pareto", &py_pareto, py::arg("product"), py::arg("criteria"), py::arg("algorithm") = "auto", py::arg("seed") = 1,
           py::arg("params") = std::map<std::string, py::object>{}, py::arg("time_limit") = 0.0, py::arg("max_evaluations") = 0,
           py::arg("workcell") = py::none(), pareto_doc.c_str());
-    m.def("check_program", &py_check_program, py::arg("path"), py::arg("workcell") = py::none(),
-          "a robot program checked by its controller's rules: an INFORM job set (.JBI, against the cell's arm when a workcell "
-          "is given), a KRL module (.src with its .dat) or a URScript program (.script)");
+    m.def("check_program", &py_check_program, py::arg("path"), py::arg("workcell") = py::none(), program_doc.c_str());
     m.def("algorithms", []() -> std::vector<std::string> {
         std::vector<std::string> ids;
         for (const auto& info : algorithms()) ids.push_back(info.id);

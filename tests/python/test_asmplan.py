@@ -317,6 +317,21 @@ class AsPythonExpects(unittest.TestCase):
         self.assertIn("time_limit", keywords)
         self.assertEqual(asmplan.Product.__module__, "asmplan")
 
+    def test_every_call_documents_its_parameters(self):
+        import inspect
+        for name in ["load_product", "import_cad", "product_from_arrays", "evaluate", "solve", "compare", "select_tools",
+                     "plan", "report", "pareto", "check_program"]:
+            doc = getattr(asmplan, name).__doc__
+            self.assertIn("Parameters:", doc, name)
+            # Every keyword of the signature is described.
+            signature = doc.splitlines()[0]
+            keywords = [part.split(":")[0].strip() for part in signature[signature.index("(") + 1:signature.rindex(")")].split(", ")
+                        if ":" in part]
+            described = doc[doc.index("Parameters:"):]
+            for keyword in keywords:
+                if keyword.isidentifier():
+                    self.assertRegex(described, r"\b" + keyword + r"\b", f"{name}: {keyword} is not described")
+
     def test_compare_takes_params_as_solve_does(self):
         product = asmplan.load_product(product_path("motor_drive"))
         small = asmplan.compare(product, ["ga"], runs=2, params={"population": 10, "generations": 5})
