@@ -25,7 +25,7 @@ void add_serve_command(CLI::App& app, CommandTable& table, Context& context) {
         ->capture_default_str()
         ->check(CLI::Range(1, 64));
     cmd->footer("Stops on Ctrl-C (SIGINT) or SIGTERM.\nExample: asmplan serve --db build/asmplan.db --port 8080, then open http://127.0.0.1:8080/");
-    table.add(cmd, [a, &context] { return serve(*a, context.out); });
+    table.add(cmd, [a, &context] { return serve(*a, context.out, context.err); });
 }
 
 }  // namespace asmplan::cli

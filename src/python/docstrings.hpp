@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "objective/criteria.hpp"
+#include "planning/pareto.hpp"
 #include "planning/defaults.hpp"
 
 namespace asmplan::python_docs {

@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <regex>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -48,6 +49,7 @@ struct Job {
     std::uint64_t seed = 1;
     double seconds = serve_default_seconds;
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+    std::optional<std::chrono::steady_clock::time_point> finished;  // set when the job ends (guarded by mutex)
     std::atomic<bool> stop{false};
     std::thread thread;
 
@@ -174,7 +176,18 @@ public:
         server.Get("/report", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { report(req, res); }); });
         server.Get("/compare", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { compare(req, res); }); });
         server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
-            if (res.body.empty()) send_json(res, {{"error", fmt::format("no such page: {} {}", req.method, excerpt_path(req.path))}}, res.status);
+            if (!res.body.empty()) return;
+            // A known path asked with another method is 405 with the methods it takes.
+            if (res.status == 404)
+                if (const std::string allowed = allowed_methods(req.path); !allowed.empty()) {
+                    res.set_header("Allow", allowed);
+                    send_json(res,
+                              {{"error",
+                                fmt::format("{} takes {}, not {}", excerpt_path(req.path), allowed, excerpt_path(req.method))}},
+                              405);
+                    return;
+                }
+            send_json(res, {{"error", status_message(res.status, req)}}, res.status);
         });
     }
 
@@ -183,6 +196,30 @@ private:
     static std::string json_spelling(const std::string& field) { return "'" + field + "'"; }
 
     static std::string excerpt_path(const std::string& path) { return path.size() > 100 ? path.substr(0, 100) + "..." : path; }
+
+    // The methods each path of routes() takes.
+    static std::string allowed_methods(const std::string& path) {
+        static const std::vector<std::pair<std::regex, std::string>> table{
+            {std::regex(
+                 "/|/api/products|/api/algorithms|/api/objectives|/api/plans|/api/check|/api/jobs/[0-9]{1,18}|/report|/compare"),
+             "GET, HEAD"},
+            {std::regex("/api/solve|/api/plan"), "POST"}};
+        for (const auto& [pattern, methods] : table)
+            if (std::regex_match(path, pattern)) return methods;
+        return "";
+    }
+
+    // What an error status httplib set itself means, for the page and a script.
+    static std::string status_message(int status, const httplib::Request& req) {
+        switch (status) {
+            case 400: return "malformed request";
+            case 404: return fmt::format("no such page: {} {}", excerpt_path(req.method), excerpt_path(req.path));
+            case 413: return "the request body is larger than 64 KiB";
+            case 414: return "the request line is longer than this server reads";
+            case 431: return "the request's headers are larger than this server reads";
+            default: return fmt::format("HTTP {}", status);
+        }
+    }
 
     template <class F>
     void guarded(httplib::Response& res, F&& body) {
@@ -295,18 +332,22 @@ private:
             job.plan_id = plan_id;
             job.evaluations = evaluations;
             job.status = "done";
+            job.finished = std::chrono::steady_clock::now();
         } catch (const RequestError& e) {
             std::lock_guard lock(job.mutex);
             job.error = e.message().render(json_spelling);
             job.status = "failed";
+            job.finished = std::chrono::steady_clock::now();
         } catch (const NoPlan& e) {
             std::lock_guard lock(job.mutex);
             job.error = e.message.empty() ? e.what() : e.message.render(json_spelling);
             job.status = "failed";
+            job.finished = std::chrono::steady_clock::now();
         } catch (const std::exception& e) {
             std::lock_guard lock(job.mutex);
             job.error = e.what();
             job.status = "failed";
+            job.finished = std::chrono::steady_clock::now();
         }
     }
 
@@ -319,7 +360,9 @@ private:
             job = it->second;
         }
         std::lock_guard lock(job->mutex);
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - job->started).count();
+        // A finished job's time stays what it took.
+        const double elapsed =
+            std::chrono::duration<double>(job->finished.value_or(std::chrono::steady_clock::now()) - job->started).count();
         json j{{"job", job->id},
                {"kind", job->plan ? "plan" : "solve"},
                {"product", job->product},
@@ -390,7 +433,11 @@ private:
 
 }  // namespace
 
-int serve(const ServeOptions& options, std::ostream& out) {
+bool loopback_host(const std::string& host) {
+    return host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0;
+}
+
+int serve(const ServeOptions& options, std::ostream& out, std::ostream& err) {
     // SIGINT and SIGTERM are taken by one thread that stops the server: the request threads
     // (started below, inheriting the mask) never see them.
     sigset_t signals;
@@ -415,6 +462,20 @@ int serve(const ServeOptions& options, std::ostream& out) {
     });
     server.new_task_queue = [] { return new httplib::ThreadPool(4); };
     service.routes(server);
+    // One line per request on stderr: who, what, and the answer's status and size.
+    std::mutex log_mutex;
+    server.set_logger([&err, &log_mutex](const httplib::Request& req, const httplib::Response& res) {
+        const std::string target = req.target.size() > 200 ? req.target.substr(0, 200) + "..." : req.target;
+        std::lock_guard lock(log_mutex);
+        err << fmt::format("{} \"{} {}\" {} {}\n", req.remote_addr, req.method.substr(0, 16), target, res.status, res.body.size())
+            << std::flush;
+    });
+    if (!loopback_host(options.host))
+        err << fmt::format(
+                   "asmplan: warning: listening on {}: every machine that can reach this one can run solves and read "
+                   "the database's products and plans; serve has no authentication (docs/serve.md)\n",
+                   options.host)
+            << std::flush;
     int port = options.port;
     if (port == 0) port = server.bind_to_any_port(options.host);
     else if (!server.bind_to_port(options.host, port)) port = -1;

@@ -26,9 +26,13 @@ struct ServeOptions {
     int max_jobs = serve_max_jobs;           // solves and plans running at once; more get 503
 };
 
-// Serves until SIGINT or SIGTERM (or until `stop` is set from the ready callback's caller).
-// Prints "serving http://HOST:PORT/" on `out` once listening. Returns 0 after a clean stop;
-// throws InputError when the database cannot be opened or the address not bound.
-int serve(const ServeOptions& options, std::ostream& out);
+// Serves until SIGINT or SIGTERM. Prints "serving http://HOST:PORT/" on `out` once listening,
+// and on `err` one line per request (address, request line, status, size) and a warning when
+// the address is not a loopback one. Returns 0 after a clean stop; throws InputError when the
+// database cannot be opened or the address not bound.
+int serve(const ServeOptions& options, std::ostream& out, std::ostream& err);
+
+// Whether an address reaches this machine only: 127.0.0.0/8, ::1, localhost.
+bool loopback_host(const std::string& host);
 
 }  // namespace asmplan

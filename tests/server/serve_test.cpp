@@ -21,6 +21,7 @@
 #include "../support/cli_run.hpp"
 #include "../support/paths.hpp"
 #include "../support/binary_dir.hpp"
+#include "server/server.hpp"
 
 extern char** environ;
 
@@ -136,7 +137,34 @@ TEST_F(Serve, BadRequestsGetA4xxWithAMessage) {
     expect_error(c.Get("/api/plans?product=%3Cscript%3E"), 404, "no product named '<script>'");
     expect_error(c.Get("/no/such/page"), 404, "no such page: GET /no/such/page");
     // A body over the limit is refused before it is read whole.
-    expect_error(c.Post("/api/solve", std::string(100000, ' '), "application/json"), 413, "");
+    expect_error(c.Post("/api/solve", std::string(100000, ' '), "application/json"), 413, "larger than 64 KiB");
+}
+
+// Each status says what it is: a known path asked with another method is 405 naming the
+// methods it takes, an overlong request line 414; and every request is logged on stderr.
+TEST_F(Serve, StatusCodesSayWhatIsWrongAndEveryRequestIsLogged) {
+    auto c = client();
+    const auto wrong_method = c.Get("/api/solve");
+    expect_error(wrong_method, 405, "/api/solve takes POST, not GET");
+    EXPECT_EQ(wrong_method->get_header_value("Allow"), "POST");
+    const auto post_to_page = c.Post("/api/products", "{}", "application/json");
+    expect_error(post_to_page, 405, "takes GET, HEAD");
+    expect_error(c.Get("/api/" + std::string(20000, 'a')), 414, "request line is longer");
+    expect_error(c.Get("/no/such/page"), 404, "no such page: GET /no/such/page");
+    c.Get("/api/algorithms");
+    const std::string log = testing::file_text(dir_->path("serve.log"));
+    EXPECT_NE(log.find("\"GET /api/algorithms\" 200"), std::string::npos) << log;
+    EXPECT_NE(log.find("\"GET /api/solve\" 405"), std::string::npos) << log;
+}
+
+// A finished job's elapsed time is what it took; it does not keep growing.
+TEST_F(Serve, AFinishedJobsTimeStaysWhatItTook) {
+    const json done = solve({{"product", "motor_drive"}, {"algorithm", "exact"}});
+    ASSERT_EQ(done["status"], "done") << done.dump();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    auto c = client();
+    const json later = json::parse(c.Get("/api/jobs/" + std::to_string(done["job"].get<int>()))->body);
+    EXPECT_EQ(later["elapsed"], done["elapsed"]);
 }
 
 // No other site can use the server: a foreign Host (a DNS-rebinding page) is refused, a write
@@ -230,6 +258,22 @@ TEST_F(Serve, StopsCleanlyOnSigterm) {
     // And the database it wrote is whole.
     const testing::CliResult plans = testing::run({"db", "plans", db_, "motor_drive"});
     EXPECT_EQ(plans.code, 0) << plans.err;
+}
+
+TEST(ServeCli, AnAddressBeyondLoopbackIsWarnedOf) {
+    EXPECT_TRUE(loopback_host("127.0.0.1"));
+    EXPECT_TRUE(loopback_host("::1"));
+    EXPECT_TRUE(loopback_host("localhost"));
+    EXPECT_FALSE(loopback_host("0.0.0.0"));
+    EXPECT_FALSE(loopback_host("192.168.1.5"));
+    // The warning comes before the server listens: a busy port makes the run end right after it.
+    httplib::Server holder;
+    const int port = holder.bind_to_any_port("0.0.0.0");
+    ASSERT_GT(port, 0);
+    const testing::CliResult r = testing::run(
+        {"serve", "--db", testing::binary_dir() + "/asmplan.db", "--host", "0.0.0.0", "--port", std::to_string(port)});
+    EXPECT_NE(r.err.find("warning: listening on 0.0.0.0"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no authentication"), std::string::npos) << r.err;
 }
 
 TEST(ServeCli, AMissingDatabaseOrBusyPortIsAClearError) {
