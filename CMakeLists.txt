@@ -94,6 +94,7 @@ asmplan_component(asmplan_core
   src/io/sop.cpp
   src/io/sqlite.cpp
   src/io/product_store.cpp
+  src/io/plan_store.cpp
   src/io/robot_json.cpp
   src/objective/metrics.cpp
   src/objective/objective.cpp

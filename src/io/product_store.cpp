@@ -3,8 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <map>
 
@@ -194,15 +192,6 @@ CREATE TABLE IF NOT EXISTS part_mounting (
 );
 )sql",
 };
-
-std::string now_utc() {
-    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buffer[32];
-    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buffer;
-}
 
 int pragma_int(Database& db, const std::string& pragma) {
     Statement s = db.prepare("PRAGMA " + pragma);
@@ -650,49 +639,6 @@ std::optional<Workcell> ProductStore::load_workcell(const std::string& product) 
     s.bind(1, pid);
     if (!s.step()) return std::nullopt;
     return parse_workcell(s.text(0), fmt::format("{} (workcell of '{}')", db_.path(), product));
-}
-
-std::int64_t ProductStore::save_plan(const SavedPlan& plan) {
-    const std::int64_t pid = product_id(plan.product);
-    Transaction t(db_);
-    Statement s = db_.prepare(
-        "INSERT INTO plans (product_id, created, algorithm, objective, seed, options, sequence, value, status, metrics, "
-        "seconds, program) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    s.bind(1, pid).bind(2, plan.created.empty() ? now_utc() : plan.created).bind(3, plan.algorithm)
-        .bind(4, plan.objective).bind(5, static_cast<std::int64_t>(plan.seed)).bind(6, plan.options.dump())
-        .bind(7, nlohmann::json(plan.sequence).dump()).bind(8, plan.value).bind(9, plan.status)
-        .bind(10, plan.metrics.dump()).bind(11, plan.seconds).bind(12, plan.program);
-    s.run();
-    const std::int64_t id = db_.last_insert_id();
-    t.commit();
-    return id;
-}
-
-std::vector<SavedPlan> ProductStore::list_plans(const std::string& product) {
-    const std::int64_t pid = product_id(product);
-    std::vector<SavedPlan> out;
-    Statement s = db_.prepare(
-        "SELECT id, created, algorithm, objective, seed, options, sequence, value, status, metrics, seconds, program "
-        "FROM plans WHERE product_id = ? ORDER BY id");
-    s.bind(1, pid);
-    while (s.step()) {
-        SavedPlan p;
-        p.id = s.integer(0);
-        p.product = product;
-        p.created = s.text(1);
-        p.algorithm = s.text(2);
-        p.objective = s.text(3);
-        p.seed = static_cast<std::uint64_t>(s.integer(4));
-        p.options = nlohmann::json::parse(s.text(5));
-        p.sequence = nlohmann::json::parse(s.text(6)).get<std::vector<int>>();
-        p.value = s.real(7);
-        p.status = s.text(8);
-        p.metrics = nlohmann::json::parse(s.text(9));
-        p.seconds = s.real(10);
-        p.program = s.text(11);
-        out.push_back(std::move(p));
-    }
-    return out;
 }
 
 }  // namespace asmplan

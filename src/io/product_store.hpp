@@ -75,8 +75,11 @@ public:
     void save_workcell(const std::string& product, const Workcell& cell);
     std::optional<Workcell> load_workcell(const std::string& product);
 
+    // The saved plans (io/plan_store.cpp): an identical plan is saved once (its id returned).
     std::int64_t save_plan(const SavedPlan& plan);
     std::vector<SavedPlan> list_plans(const std::string& product);
+    // False when the product has no plan of that id.
+    bool delete_plan(const std::string& product, std::int64_t id);
 
     int schema_version();
     Database& database() { return db_; }

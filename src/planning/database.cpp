@@ -18,7 +18,7 @@ Product import_product_file(const std::string& db, const std::string& path, cons
 }
 
 Workcell import_workcell_file(const std::string& db, const std::string& product, const std::string& path) {
-    const Workcell cell = read_workcell_file(path);
+    Workcell cell = read_workcell_file(path);
     ProductStore store(db, true);
     store.save_workcell(product, cell);
     return cell;
@@ -60,6 +60,10 @@ nlohmann::json to_json(const std::vector<SavedPlan>& plans) {
 }
 
 std::int64_t save_plan(const std::string& db, const SavedPlan& plan) { return ProductStore(db, true).save_plan(plan); }
+
+bool delete_plan(const std::string& db, const std::string& product, std::int64_t id) {
+    return ProductStore(db, true).delete_plan(product, id);
+}
 
 SavedPlan saved_plan(const std::string& product, const PlanResult& plan, nlohmann::json options) {
     options["dialect"] = plan.execution.dialect;

@@ -37,7 +37,11 @@ nlohmann::json to_json(const SavedPlan& plan);
 nlohmann::json to_json(const std::vector<SavedPlan>& plans);
 
 /// Stores a plan; returns its id.
+/// Saves a plan and returns its id; a plan identical to a saved one (algorithm, objective,
+/// seed, options, sequence, program) is not saved twice: that one's id is returned.
 std::int64_t save_plan(const std::string& db, const SavedPlan& plan);
+/// Deletes a saved plan of the product; false when it has none of that id.
+bool delete_plan(const std::string& db, const std::string& product, std::int64_t id);
 
 /// A finished plan as the database keeps it: the solve with `options`, the dialect, the cycle
 /// time and the main program file.

@@ -173,6 +173,9 @@ public:
         server.Post("/api/solve", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res, false); }); });
         server.Post("/api/plan", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res, true); }); });
         server.Get(R"(/api/jobs/(\d{1,18}))", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { job(req, res); }); });
+        server.Delete(R"(/api/plans/(\d{1,18}))", [this](const httplib::Request& req, httplib::Response& res) {
+            guarded(res, [&] { remove_plan(req, res); });
+        });
         server.Get("/report", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { report(req, res); }); });
         server.Get("/compare", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { compare(req, res); }); });
         server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
@@ -203,7 +206,8 @@ private:
             {std::regex(
                  "/|/api/products|/api/algorithms|/api/objectives|/api/plans|/api/check|/api/jobs/[0-9]{1,18}|/report|/compare"),
              "GET, HEAD"},
-            {std::regex("/api/solve|/api/plan"), "POST"}};
+            {std::regex("/api/solve|/api/plan"), "POST"},
+            {std::regex("/api/plans/[0-9]{1,18}"), "DELETE"}};
         for (const auto& [pattern, methods] : table)
             if (std::regex_match(path, pattern)) return methods;
         return "";
@@ -254,6 +258,20 @@ private:
     void plans(const httplib::Request& req, httplib::Response& res) {
         if (!req.has_param("product")) throw HttpError(400, "'product' is required");
         send_json(res, to_json(saved(req.get_param_value("product"))));
+    }
+
+    void remove_plan(const httplib::Request& req, httplib::Response& res) {
+        if (!req.has_param("product")) throw HttpError(400, "'product' is required");
+        const std::string product = req.get_param_value("product");
+        load(product);  // 404 for an unknown product
+        const std::int64_t id = std::stoll(req.matches[1]);
+        bool deleted = false;
+        {
+            std::lock_guard write(write_mutex_);
+            deleted = delete_plan(options_.db, product, id);
+        }
+        if (!deleted) throw HttpError(404, fmt::format("product '{}' has no saved plan {}", product, id));
+        send_json(res, {{"deleted", id}});
     }
 
     void check(const httplib::Request& req, httplib::Response& res) {

@@ -147,6 +147,18 @@ TEST(CommandLine, DbSubcommandsTakeTheDatabaseAsDbToo) {
     EXPECT_EQ(run({"db", "show", db, "motor_drive"}).out, run({"db", "show", "motor_drive", "--db", db}).out);
 }
 
+TEST(CommandLine, TheSameSolveSavedTwiceIsOnePlan) {
+    testing::ScratchDir dir;
+    const std::string db = dir.path("plant.db");
+    ASSERT_EQ(run({"db", "init", db}).code, exit_ok);
+    ASSERT_EQ(run({"db", "import", db, testing::product_path("motor_drive"), "--add-tools"}).code, exit_ok);
+    for (int k = 0; k < 2; ++k)
+        ASSERT_EQ(run({"solve", "--db", db, "--product", "motor_drive", "--save", "--algo", "ga"}).code, exit_ok);
+    ASSERT_EQ(run({"solve", "--db", db, "--product", "motor_drive", "--save", "--algo", "ga", "--seed", "2"}).code, exit_ok);
+    const json plans = json::parse(run({"db", "plans", db, "motor_drive", "--json"}).out);
+    EXPECT_EQ(plans.size(), 2u) << plans.dump();
+}
+
 TEST(CommandLine, PlanWithoutOutSaysItWroteNothing) {
     const testing::CliResult r = run({"plan", testing::product_path("punching_machine"), "--algo", "exact"});
     ASSERT_EQ(r.code, exit_ok) << r.err;

@@ -160,7 +160,9 @@ TEST_F(StoreTest, OneProcessPlansWhileAnotherImports) {
     int planner_failures = 0;
     for (int k = 0; k < 30; ++k) {
         std::string err;
-        if (cli({"solve", "--db", db_, "--product", "motor_drive", "--algo", "exact", "--save"}, &err) != exit_ok) {
+        // A seed each: the same plan saved twice is one plan (io/plan_store.cpp); here every save must land.
+        if (cli({"solve", "--db", db_, "--product", "motor_drive", "--algo", "exact", "--seed", std::to_string(k), "--save"},
+                &err) != exit_ok) {
             ++planner_failures;
             ADD_FAILURE() << err;
         }

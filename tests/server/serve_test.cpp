@@ -152,9 +152,40 @@ TEST_F(Serve, StatusCodesSayWhatIsWrongAndEveryRequestIsLogged) {
     expect_error(c.Get("/api/" + std::string(20000, 'a')), 414, "request line is longer");
     expect_error(c.Get("/no/such/page"), 404, "no such page: GET /no/such/page");
     c.Get("/api/algorithms");
-    const std::string log = testing::file_text(dir_->path("serve.log"));
+    // The server logs a request after answering it: the line may come a moment later.
+    std::string log;
+    for (int k = 0; k < 100; ++k) {
+        log = testing::file_text(dir_->path("serve.log"));
+        if (log.find("\"GET /api/algorithms\" 200") != std::string::npos) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     EXPECT_NE(log.find("\"GET /api/algorithms\" 200"), std::string::npos) << log;
     EXPECT_NE(log.find("\"GET /api/solve\" 405"), std::string::npos) << log;
+}
+
+// The same request twice is one saved plan; a saved plan can be deleted, once.
+TEST_F(Serve, SavedPlansAreNotDuplicatedAndCanBeDeleted) {
+    const json request{{"product", "wall_rack"}, {"algorithm", "exact"}};
+    const json first = solve(request);
+    const json second = solve(request);
+    ASSERT_EQ(first["status"], "done") << first.dump();
+    ASSERT_GT(first["plan"].get<int>(), 0);
+    EXPECT_EQ(second["plan"], first["plan"]);
+    auto c = client();
+    const std::string id = std::to_string(first["plan"].get<int>());
+    const auto count = [&] {
+        int n = 0;
+        for (const json& p : json::parse(c.Get("/api/plans?product=wall_rack")->body)) n += p["id"] == first["plan"];
+        return n;
+    };
+    EXPECT_EQ(count(), 1);
+    expect_error(c.Delete("/api/plans/" + id + "?product=wall_rack", "", "text/plain"), 415, "application/json");
+    const auto deleted = c.Delete("/api/plans/" + id + "?product=wall_rack", "", "application/json");
+    ASSERT_TRUE(deleted);
+    EXPECT_EQ(deleted->status, 200) << deleted->body;
+    EXPECT_EQ(count(), 0);
+    expect_error(c.Delete("/api/plans/" + id + "?product=wall_rack", "", "application/json"), 404, "no saved plan " + id);
+    expect_error(c.Get("/api/plans/" + id), 405, "takes DELETE");
 }
 
 // A finished job's elapsed time is what it took; it does not keep growing.
