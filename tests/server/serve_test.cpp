@@ -154,7 +154,7 @@ TEST_F(Serve, StatusCodesSayWhatIsWrongAndEveryRequestIsLogged) {
     c.Get("/api/algorithms");
     // The server logs a request after answering it: the line may come a moment later.
     std::string log;
-    for (int k = 0; k < 100; ++k) {
+    for (int k = 0; k < 250; ++k) {  // up to 5 s, for the sanitizer build
         log = testing::file_text(dir_->path("serve.log"));
         if (log.find("\"GET /api/algorithms\" 200") != std::string::npos) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
