@@ -33,6 +33,8 @@ find_path(CLIPS_INCLUDE_DIR clips/clips.h REQUIRED)
 # task plans, programs. cad fits cylinders with Eigen too.
 find_package(orocos_kdl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# zlib compresses the still pictures (PNG) the report embeds.
+find_package(ZLIB REQUIRED)
 # The command line.
 find_package(CLI11 REQUIRED)
 # cad: OpenCASCADE (Debian libocct-*-dev) reads STEP assemblies and meshes them; FCL
@@ -73,6 +75,7 @@ asmplan_component(asmplan_core
   src/util/data_paths.cpp
   src/util/file.cpp
   src/util/json_fields.cpp
+  src/util/version.cpp
   src/model/direction.cpp
   src/model/product.cpp
   src/model/validation.cpp
@@ -130,6 +133,7 @@ target_link_libraries(asmplan_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json 
 # share/asmplan beside the installed program, or this source tree (src/util/data_paths.hpp).
 target_compile_definitions(asmplan_core PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"
                                                 ASMPLAN_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+set_source_files_properties(src/util/version.cpp PROPERTIES COMPILE_DEFINITIONS ASMPLAN_VERSION="${PROJECT_VERSION}")
 
 # Without OpenCASCADE the CAD layer keeps its plain data and refuses STEP files, saying why.
 if(ASMPLAN_WITH_CAD)
@@ -185,6 +189,8 @@ asmplan_component(asmplan_lib
   src/report/precedence_graph.cpp
   src/report/svg_chart.cpp
   src/report/charts.cpp
+  src/report/png.cpp
+  src/report/still_image.cpp
   src/report/assembly_view.cpp
   src/report/html_report.cpp
   src/planning/defaults.cpp
@@ -199,7 +205,7 @@ asmplan_component(asmplan_lib
   src/planning/listings.cpp
   src/planning/report.cpp
 )
-target_link_libraries(asmplan_lib PUBLIC asmplan_core asmplan_cad asmplan_rules asmplan_robot)
+target_link_libraries(asmplan_lib PUBLIC asmplan_core asmplan_cad asmplan_rules asmplan_robot PRIVATE ZLIB::ZLIB)
 add_library(asmplan::asmplan ALIAS asmplan_lib)
 set_target_properties(asmplan_lib PROPERTIES OUTPUT_NAME asmplan EXPORT_NAME asmplan)
 set_target_properties(asmplan_core PROPERTIES OUTPUT_NAME asmplan_core EXPORT_NAME core)
@@ -240,7 +246,6 @@ target_precompile_headers(asmplan_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> 
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(asmplan_cli PRIVATE -Wno-restrict)
 endif()
-target_compile_definitions(asmplan_cli PRIVATE ASMPLAN_VERSION="${PROJECT_VERSION}")
 add_executable(asmplan_docs apps/asmplan_docs/main.cpp)
 target_link_libraries(asmplan_docs PRIVATE asmplan_cli)
 

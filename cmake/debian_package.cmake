@@ -59,7 +59,7 @@ same objective, and serves a local web page to plan from a browser.")
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME asmplan-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
-set(ASMPLAN_DEV_DEPENDS "asmplan (= ${PROJECT_VERSION}-${CPACK_DEBIAN_PACKAGE_RELEASE}), libfmt-dev, nlohmann-json3-dev, libsqlite3-dev, libclips-dev")
+set(ASMPLAN_DEV_DEPENDS "asmplan (= ${PROJECT_VERSION}-${CPACK_DEBIAN_PACKAGE_RELEASE}), libfmt-dev, nlohmann-json3-dev, libsqlite3-dev, libclips-dev, zlib1g-dev")
 if(ASMPLAN_WITH_CAD)
   string(APPEND ASMPLAN_DEV_DEPENDS ", libocct-data-exchange-dev, libocct-modeling-algorithms-dev, libocct-ocaf-dev,"
          " libfcl-dev, libeigen3-dev")

@@ -21,7 +21,6 @@ add_custom_command(TARGET asmplan_python POST_BUILD
   COMMENT "Writing the type stubs of the asmplan package")
 target_link_libraries(asmplan_python PRIVATE asmplan_lib)
 target_compile_options(asmplan_python PRIVATE -Wall -Wextra -Werror)
-target_compile_definitions(asmplan_python PRIVATE ASMPLAN_VERSION="${PROJECT_VERSION}")
 
 # lib/python3/dist-packages is where Debian's python3 looks under /usr and /usr/local; for
 # another prefix, add PREFIX/lib/python3/dist-packages to PYTHONPATH (docs/python.md).

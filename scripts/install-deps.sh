@@ -17,7 +17,7 @@ packages=(g++ cmake make libfmt-dev nlohmann-json3-dev libcli11-dev libsqlite3-d
           graphviz chromium libcpp-httplib-dev pkg-config zsh fish
           libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
           libocct-ocaf-dev libocct-visualization-dev libtbb-dev libfcl-dev libeigen3-dev libjs-three liborocos-kdl-dev ccache doxygen
-          debootstrap lintian python3-build python3-setuptools python3-wheel python3-venv python3-pip)
+          debootstrap lintian python3-build python3-setuptools python3-wheel python3-venv python3-pip poppler-utils zlib1g-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -33,6 +33,8 @@ add_executable(asmplan_tests
   cli/completion_test.cpp
   planning/planner_test.cpp
   report/report_test.cpp
+  report/still_image_test.cpp
+  report/printed_report_test.cpp
   kbs/resource_selection_test.cpp
   taskplan/task_plan_test.cpp
   robot/program_test.cpp
@@ -44,7 +46,7 @@ add_executable(asmplan_tests
   taskplan/joint_targets_test.cpp
   taskplan/mounting_test.cpp
 )
-target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtest_main)
+target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtest_main ZLIB::ZLIB)
 # The optional components' own tests: the CAD tests build their assemblies with OpenCASCADE
 # (tests/support/step_builder.hpp), the server's talk HTTP to it. A build without them runs
 # the rest, and the tests that meet a STEP file or `serve` check the refusal instead.

@@ -7,10 +7,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <string_view>
 
 #include "cli/common.hpp"
 #include "planning/cad_import.hpp"
 #include "util/file.hpp"
+#include "util/version.hpp"
 #include "util/json_fields.hpp"
 #include "util/errors.hpp"
 #include "util/data_paths.hpp"
@@ -26,7 +29,7 @@ std::string version_text() {
     std::string components = "core, rules, robot";
     if (cad_import_available()) components += ", cad";
     if (server_built()) components += ", server";
-    return fmt::format("asmplan {}\ncomponents: {}\nrules: {}\ndata: {}\n", ASMPLAN_VERSION, components, default_rules_dir(),
+    return fmt::format("asmplan {}\ncomponents: {}\nrules: {}\ndata: {}\n", asmplan_version(), components, default_rules_dir(),
                        default_data_dir());
 }
 
@@ -88,6 +91,25 @@ bool json_requested(const CLI::App& app) {
     return option && option->count() > 0;
 }
 
+// "asmplan" and the arguments, each one that a POSIX shell would split or expand in single
+// quotes.
+std::string quoted_command_line(const std::vector<std::string>& args) {
+    std::string out = "asmplan";
+    for (const std::string& a : args) {
+        const bool plain = !a.empty() && std::all_of(a.begin(), a.end(), [](unsigned char c) {
+            return std::isalnum(c) != 0 || std::string_view("_./=:,@%+-").find(static_cast<char>(c)) != std::string_view::npos;
+        });
+        if (plain) {
+            out += " " + a;
+            continue;
+        }
+        out += " '";
+        for (char c : a) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        out += "'";
+    }
+    return out;
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& raw_out, std::ostream& raw_err, bool terminal) {
@@ -99,6 +121,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& raw_out, std::os
     CLI::App app{"asmplan: robotic assembly planning — tools, sequences, robot programs"};
     CommandTable table;
     Context context{out, err, terminal};
+    context.command_line = quoted_command_line(args);
     build_cli(app, table, context);
 
     const std::vector<std::string> given = database_option_as_file(args);

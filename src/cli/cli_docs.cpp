@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli/cli_definition.hpp"
+#include "util/version.hpp"
 
 namespace asmplan {
 
@@ -67,7 +68,7 @@ void example(std::string& out, const std::string& what, const std::string& comma
 
 std::string man_page() {
     Definition d;
-    std::string out = fmt::format(".TH ASMPLAN 1 \"\" \"asmplan {}\" \"User Commands\"\n", ASMPLAN_VERSION);
+    std::string out = fmt::format(".TH ASMPLAN 1 \"\" \"asmplan {}\" \"User Commands\"\n", asmplan_version());
     out += ".SH NAME\nasmplan \\- robotic assembly planning: tools, sequences, robot programs\n";
     out += ".SH SYNOPSIS\n.B asmplan\n[\\fIOPTIONS\\fR] \\fISUBCOMMAND\\fR [\\fIARGS\\fR]\n";
     out +=
@@ -102,6 +103,9 @@ std::string man_page() {
     out +=
         ".TP\n.B ASMPLAN_THREE_JS\nthe three.js file the report's 3D view embeds (default "
         "/usr/share/javascript/three/three.min.js).\n";
+    out +=
+        ".TP\n.B SOURCE_DATE_EPOCH\nseconds since 1970: the date a report's footer gives instead of now, so that the same "
+        "input makes the same file (reproducible-builds.org).\n";
     out += ".TP\n.B PATH\nwhere Graphviz's dot is looked for (graph \\-\\-layout auto or graphviz).\n";
     out += ".SH EXIT STATUS\n";
     out += ".TP\n.B 0\nsuccess.\n";

@@ -28,6 +28,7 @@ struct Context {
     std::ostream& err;
     bool terminal = false;
     bool quiet = false;
+    std::string command_line = {};  // as a shell would take it back, for the files that say what wrote them
     bool show_progress() const { return terminal && !quiet; }
 };
 

@@ -80,7 +80,8 @@ int eval(const ProductSource& path, const std::string& sequence_text, const std:
     return m.feasible ? exit_ok : exit_no_plan;
 }
 
-int report(const ReportArgs& a, std::ostream& out) {
+int report(const ReportArgs& a, const Context& context) {
+    std::ostream& out = context.out;
     if (a.out_file.empty()) throw UsageError("--out FILE is required");
     ReportRequest request;
     // A STEP product is shown in 3D, from the meshes of the same import.
@@ -102,6 +103,11 @@ int report(const ReportArgs& a, std::ostream& out) {
     request.pareto = a.pareto;
     // No layout for this product: the report leaves out the task plan and cycle time.
     request.workcell = find_workcell(loaded.product, a.workcell, a.source);
+    request.source.input = describe_source(a.source);
+    if (!a.plan_file.empty()) request.source.input += ", plan " + a.plan_file;
+    if (!a.compare_file.empty()) request.source.input += ", comparison " + a.compare_file;
+    if (!a.workcell.empty()) request.source.input += ", workcell " + a.workcell;
+    request.source.command = context.command_line;
     write_text_file_atomic(a.out_file, report_html(pb, request));
     out << fmt::format("wrote {}\n", a.out_file);
     return exit_ok;
@@ -202,7 +208,7 @@ void add_report_command(CLI::App& app, CommandTable& table, Context& context) {
                     "also show the Pareto front over these criteria, e.g. direction,tool (" + describe_auto_pareto() + ")");
     cmd->add_option("--out,-o", a->out_file, "the HTML file to write")->required();
     cmd->footer("Example: asmplan report data/products/punching_machine.json --plan plan.json --out report.html");
-    table.add(cmd, [a, &context] { return report(*a, context.out); });
+    table.add(cmd, [a, &context] { return report(*a, context); });
 }
 
 void add_graph_command(CLI::App& app, CommandTable& table, Context& context) {

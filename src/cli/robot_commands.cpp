@@ -77,9 +77,16 @@ int program(const ProgramArgs& a, std::ostream& out) {
     ProgramRequest request{require_workcell(loaded.product, a.output.workcell, a.source), a.output.dialect, a.output.date, a.rules};
     const Execution e = execute_sequence(pb, seq, request);
     if (a.output.out_dir.empty()) throw UsageError("--out DIR is required to write the program");
-    write_files(a.output.out_dir, e.files, out);
-    if (a.json) out << cycle_time_to_json(e.cycle).dump(2) << "\n";
-    else out << cycle_time_report(e.cycle);
+    // Under --json, stdout is one JSON document: the files written are in it.
+    std::ostringstream silent;
+    const std::vector<std::string> written = write_files(a.output.out_dir, e.files, a.json ? silent : out);
+    if (a.json) {
+        nlohmann::json j = cycle_time_to_json(e.cycle);
+        j["written"] = written;
+        out << j.dump(2) << "\n";
+    } else {
+        out << cycle_time_report(e.cycle);
+    }
     return exit_ok;
 }
 

@@ -4,17 +4,78 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <ctime>
 #include <map>
 
 #include "report/charts.hpp"
 #include "report/html_report.hpp"
 #include "report/precedence_graph.hpp"
 #include "solvers/registry.hpp"
+#include "util/errors.hpp"
+#include "util/terminal_text.hpp"
+#include "util/version.hpp"
 
 namespace asmplan {
 
+namespace {
+
+// The cycle time of a feasible sequence in a workcell, as `plan` estimates it.
+std::optional<double> cycle_seconds(const Problem& problem, const std::vector<int>& sequence, const Workcell& cell) {
+    const Metrics m = evaluate(problem, sequence, true);
+    if (!m.feasible) return std::nullopt;
+    const TaskPlan tasks = plan_tasks(problem, sequence, m, cell);
+    return estimate_cycle_time(build_motions(tasks, cell), cell).total;
+}
+
+// Per algorithm of a comparison, the cycle time of its best feasible run's sequence.
+std::map<std::string, double> comparison_cycles(const Problem& problem, const nlohmann::json& comparison, const Workcell& cell) {
+    std::map<std::string, std::pair<double, std::vector<int>>> best;  // algorithm -> cost, part ids
+    if (!comparison.contains("runs") || !comparison["runs"].is_array()) return {};
+    for (const auto& run : comparison["runs"]) {
+        if (!run.is_object() || !run.value("feasible", false) || !run.contains("sequence") || !run["sequence"].is_array() ||
+            !run.contains("cost") || !run["cost"].is_number() || !run.contains("algorithm") || !run["algorithm"].is_string())
+            continue;
+        const double cost = run["cost"].get<double>();
+        const std::string algorithm = run["algorithm"].get<std::string>();
+        const auto found = best.find(algorithm);
+        if (found != best.end() && found->second.first <= cost) continue;
+        std::vector<int> ids;
+        for (const auto& id : run["sequence"])
+            if (id.is_number_integer()) ids.push_back(id.get<int>());
+        best[algorithm] = {cost, ids};
+    }
+    std::map<std::string, double> out;
+    for (const auto& [algorithm, run] : best)
+        if (const auto seconds = cycle_seconds(problem, sequence_from_ids(problem, run.second), cell)) out[algorithm] = *seconds;
+    return out;
+}
+
+}  // namespace
+
+ReportOrigin report_origin(const ReportSource& source) {
+    std::time_t when = std::time(nullptr);
+    if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr && *epoch != '\0') {
+        const std::string text = epoch;
+        const bool digits =
+            text.size() <= 12 && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+        if (!digits)
+            throw InputError(
+                fmt::format("SOURCE_DATE_EPOCH='{}' is not a number of seconds since 1970", escape_controls(text.substr(0, 40))));
+        when = static_cast<std::time_t>(std::stoll(text));
+    }
+    std::tm utc{};
+    gmtime_r(&when, &utc);
+    char date[40];
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", &utc);
+    return {asmplan_version(), date, escape_controls(source.input), escape_controls(source.command)};
+}
+
 std::string report_html(const Problem& problem, const ReportRequest& request) {
     ReportInput in;
+    in.origin = report_origin(request.source);
     in.problem = &problem;
     in.comparison = request.comparison;
     in.geometry = request.geometry.get();
@@ -52,11 +113,14 @@ std::string report_html(const Problem& problem, const ReportRequest& request) {
             in.cycle = estimate_cycle_time(*in.motions, *request.workcell);
         }
     }
+    if (in.comparison && request.workcell)
+        in.comparison_cycle_seconds = comparison_cycles(problem, *in.comparison, *request.workcell);
     return html_report(in);
 }
 
-std::string report_html(const PlanResult& plan, const std::optional<nlohmann::json>& comparison) {
+std::string report_html(const PlanResult& plan, const ReportSource& source, const std::optional<nlohmann::json>& comparison) {
     ReportInput in;
+    in.origin = report_origin(source);
     in.problem = &plan.problem;
     in.comparison = comparison;
     in.objective = plan.solve.objective;
@@ -100,7 +164,9 @@ std::string describe_ranking(bool exact, bool proven) {
     return "the best distinct sequences the run met, not proven";
 }
 
-std::string saved_plans_html(const std::string& name, const Problem& problem, const std::vector<SavedPlan>& plans) {
+std::string saved_plans_html(const std::string& name, const Problem& problem, const std::vector<SavedPlan>& plans,
+                             const std::optional<Workcell>& workcell, const ReportSource& source) {
+    const ReportOrigin origin = report_origin(source);
     std::string head = "<tr><th></th>", rows;
     std::vector<std::string> timelines;
     const std::vector<std::pair<std::string, std::string>> metrics{
@@ -114,23 +180,40 @@ std::string saved_plans_html(const std::string& name, const Problem& problem, co
         row_html["status"] += "<td>" + xml_escape(p.status) + "</td>";
         row_html["seed"] += fmt::format("<td>{}</td>", p.seed);
         for (const auto& [key, label] : metrics)
-            row_html[label] += fmt::format("<td>{}</td>", p.metrics.contains(key) ? p.metrics[key].dump() : "-");
-        row_html["sequence"] += "<td>" + xml_escape(fmt::format("{}", fmt::join(p.sequence, ","))) + "</td>";
-        const Metrics m = evaluate(problem, sequence_from_ids(problem, p.sequence), true);
+            row_html[label] +=
+                "<td>" + (p.metrics.contains(key) && p.metrics[key].is_number() ? p.metrics[key].dump() : std::string("-")) +
+                "</td>";
+        const std::vector<int> sequence = sequence_from_ids(problem, p.sequence);
+        const std::optional<double> cycle = workcell ? cycle_seconds(problem, sequence, *workcell) : std::nullopt;
+        row_html["cycle time (s)"] +=
+            cycle ? fmt::format("<td class=\"cycle\">{:.2f}</td>", *cycle) : std::string("<td class=\"cycle\">-</td>");
+        row_html["sequence"] += "<td class=\"sequence\">" + xml_escape(fmt::format("{}", fmt::join(p.sequence, ", "))) + "</td>";
+        const Metrics m = evaluate(problem, sequence, true);
         std::string svg = timeline_svg(problem, m);
         svg.replace(svg.find("id=\"timeline\""), 13, fmt::format("id=\"timeline-{}\"", p.id));
         timelines.push_back(fmt::format("<div class=\"column\"><h3>plan {}</h3>{}</div>", p.id, svg));
     }
     for (const char* key : {"algorithm", "objective", "value", "status", "seed", "direction changes", "tool changes",
-                            "stability index", "sequence"})
+                            "stability index", "cycle time (s)", "sequence"})
         rows += fmt::format("<tr><th>{}</th>{}</tr>\n", key, row_html[key]);
-    return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>asmplan: compare plans of " +
-                        xml_escape(name) +
-                        "</title><style>body{font-family:Helvetica,Arial,sans-serif;margin:1em}table{border-collapse:collapse}"
-                        "th,td{border:1px solid #ccc;padding:3px 8px;font-size:13px;text-align:left}"
-                        ".columns{display:flex;gap:1em}.column{flex:1;min-width:0}svg{width:100%;height:auto}</style></head><body>"
-                        "<h1>" + xml_escape(name) + ": saved plans side by side</h1><table id=\"comparison\">" + head + "</tr>\n" + rows +
-                        "</table><div class=\"columns\">" + fmt::format("{}", fmt::join(timelines, "")) + "</div></body></html>\n";
+    const std::string footer =
+        fmt::format("<footer class=\"origin\">Written by asmplan {} · {}{}</footer>", xml_escape(origin.version),
+                    xml_escape(origin.date), origin.command.empty() ? "" : " · " + xml_escape(origin.command));
+    return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
+           "content=\"width=device-width, "
+           "initial-scale=1\"><title>asmplan: compare plans of " +
+           xml_escape(name) +
+           "</title><style>body{font-family:Helvetica,Arial,sans-serif;margin:1em}table{border-collapse:collapse}"
+           "th,td{border:1px solid #ccc;padding:3px 8px;font-size:13px;text-align:left}td.sequence{word-break:break-word}"
+           ".table-scroll{overflow-x:auto}.columns{display:flex;flex-wrap:wrap;gap:1em}.column{flex:1 1 300px;min-width:0}"
+           "svg{width:100%;height:auto}footer.origin{margin-top:2em;color:#666;font-size:12px}"
+           "@page{size:A4 landscape;margin:12mm}@media print{.column,tr{break-inside:avoid}}</style></head><body>"
+           "<h1>" +
+           xml_escape(name) + ": saved plans side by side</h1>" +
+           (workcell ? std::string() : std::string("<p>The product has no workcell: no cycle times.</p>")) +
+           "<div class=\"table-scroll\"><table id=\"comparison\">" + head + "</tr>\n" + rows +
+           "</table></div><div class=\"columns\">" + fmt::format("{}", fmt::join(timelines, "")) + "</div>" + footer +
+           "</body></html>\n";
 }
 
 }  // namespace asmplan

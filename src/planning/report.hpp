@@ -16,9 +16,22 @@
 #include "io/product_store.hpp"
 #include "planning/pareto.hpp"
 #include "report/charts.hpp"
+#include "report/html_report.hpp"
 #include "planning/planner.hpp"
 
 namespace asmplan {
+
+/// What a report was made from and how, for its footer (the version and date are added here):
+/// the product and the plan or comparison files, and the command, the call or the request.
+struct ReportSource {
+    std::string input;
+    std::string command;
+};
+
+/// The footer of a report written now: asmplan's version, and the date in UTC, that of
+/// $SOURCE_DATE_EPOCH when it is set (reproducible-builds.org), so a report can be remade
+/// byte for byte.
+ReportOrigin report_origin(const ReportSource& source);
 
 struct ReportRequest {
     /// The sequence to show (0-based); none: what `solve` finds with the automatic algorithm
@@ -36,6 +49,7 @@ struct ReportRequest {
     /// Criteria of a Pareto front to show beside the plan ("direction,tool"; empty: none), found
     /// with the automatic front algorithm (planning/defaults.hpp).
     std::string pareto;
+    ReportSource source;
 };
 
 std::string report_html(const Problem& problem, const ReportRequest& request);
@@ -49,10 +63,14 @@ FrontView front_view(const Problem& problem, const ParetoOutcome& outcome, const
 std::string describe_ranking(bool exact, bool proven);
 
 /// The report of a finished plan: its sequence, task plan and cycle time as planned.
-std::string report_html(const PlanResult& plan, const std::optional<nlohmann::json>& comparison = std::nullopt);
+std::string report_html(const PlanResult& plan, const ReportSource& source,
+                        const std::optional<nlohmann::json>& comparison = std::nullopt);
 
 /// Saved plans of one product side by side (the server's /compare): algorithm, objective,
-/// value, status, seed, the changes, the stability index, the sequence, and each one's timeline.
-std::string saved_plans_html(const std::string& product_name, const Problem& problem, const std::vector<SavedPlan>& plans);
+/// value, status, seed, the changes, the stability index, the cycle time in the product's
+/// workcell (when it has one), the sequence, and each one's timeline, a tool in one colour
+/// throughout.
+std::string saved_plans_html(const std::string& product_name, const Problem& problem, const std::vector<SavedPlan>& plans,
+                             const std::optional<Workcell>& workcell, const ReportSource& source);
 
 }  // namespace asmplan

@@ -42,6 +42,16 @@ std::string bundled_or_file(const std::string& path) {
 
 }  // namespace
 
+std::string describe_source(const ProductSource& source) {
+    if (!source.name.empty()) return fmt::format("product '{}' of the database {}", source.name, source.db);
+    if (source.path.empty()) return "";
+    std::error_code ec;
+    const std::filesystem::path given(source.path);
+    if (!std::filesystem::exists(given, ec) && !given.has_parent_path() && !given.has_extension())
+        return fmt::format("the bundled product {}", source.path);
+    return source.path;
+}
+
 Product read_product(const ProductSource& source, std::shared_ptr<const CadAssembly>* geometry) {
     const bool from_db = !source.db.empty() || !source.name.empty();
     if (from_db && !source.path.empty())

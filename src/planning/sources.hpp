@@ -24,6 +24,10 @@ struct ProductSource {
     std::string name;
 };
 
+/// The source in words, as a report's footer names its input: the file, "the bundled product
+/// X", or "product X of the database D".
+std::string describe_source(const ProductSource& source);
+
 /// Throws UsageError when the source is incomplete or ambiguous, else the reader's errors. A
 /// STEP source's meshes go to `geometry` when it is given (one import serves the product and
 /// the report's 3D view).

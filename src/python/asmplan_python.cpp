@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "util/file.hpp"
+#include "util/version.hpp"
 #include "util/errors.hpp"
 #include "util/data_paths.hpp"
 #include "planning/cad_import.hpp"
@@ -340,7 +341,11 @@ struct PyPlan {
         for (const auto& f : result.execution.files) set.push_back({f.name, f.content});
         return write_file_set_atomic(path_text(dir, "directory"), set);
     }
-    std::string report_html() const { return asmplan::report_html(result); }
+    std::string report_html() const {
+        return asmplan::report_html(
+            result, {result.product.source.empty() ? "product '" + result.product.name + "'" : result.product.source,
+                     "Python: asmplan.Plan.report_html()"});
+    }
     void write_report(const PathArg& path) const { write_text_file_atomic(path_text(path, "path"), report_html()); }
 };
 
@@ -394,6 +399,8 @@ std::string py_report(const PyProduct& p, const std::optional<std::vector<int>>&
     request.objective = objective;
     request.workcell = find_workcell(p.product, path_text(workcell, "workcell"));
     if (!comparison.is_none()) request.comparison = from_python(comparison);
+    request.source = {p.product.source.empty() ? "product '" + p.product.name + "'" : p.product.source,
+                      "Python: asmplan.Product.report()"};
     return report_html(*p.problem, request);
 }
 
@@ -407,7 +414,7 @@ py::dict py_check_program(const PathArg& path, const std::optional<PathArg>& wor
 PYBIND11_MODULE(_asmplan, m) {
     using namespace asmplan;
     m.doc() = "asmplan: robotic assembly planning — tools, sequences, robot programs (docs/python.md)";
-    m.attr("__version__") = ASMPLAN_VERSION;
+    m.attr("__version__") = asmplan_version();
     // Whether this build reads STEP files (cmake -DASMPLAN_WITH_CAD); import_cad raises ValueError without.
     m.attr("cad_available") = cad_import_available();
     // The package's __init__ points the data lookup at the rules and data a wheel carries.

@@ -9,8 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "util/file.hpp"
+#include "report/png.hpp"
 #include "report/precedence_graph.hpp"
+#include "report/still_image.hpp"
+#include "util/file.hpp"
 
 namespace asmplan {
 
@@ -34,6 +36,14 @@ std::string script_safe(const std::string& json) {
 
 double rounded(double x) { return std::round(x * 100.0) / 100.0; }
 
+// Part k's colour, in the 3D view and in its still picture alike.
+const std::vector<Rgb> part_colours{{0x4e, 0x79, 0xa7}, {0xf2, 0x8e, 0x2b}, {0xe1, 0x57, 0x59}, {0x76, 0xb7, 0xb2},
+                                    {0x59, 0xa1, 0x4f}, {0xed, 0xc9, 0x48}, {0xb0, 0x7a, 0xa1}, {0xff, 0x9d, 0xa7},
+                                    {0x9c, 0x75, 0x5f}, {0xba, 0xb0, 0xac}};
+
+// The picture is drawn at twice the canvas's size, so that it prints sharp.
+constexpr int still_width = 1800, still_height = 1040;
+
 // The viewer: a turntable camera (drag to turn, wheel to zoom), play/pause and a step slider.
 // Before its step a part is hidden; during it, it travels in along its direction from a
 // distance of the assembly's size; after, it stays in place.
@@ -46,9 +56,12 @@ constexpr const char* viewer_script = R"JS(
   var gl = null;
   try { gl = probe.getContext('webgl'); } catch (e) { gl = null; }
   if (!gl || typeof THREE === 'undefined') {
-    status.textContent = 'This browser shows no WebGL: the 3D view is off (the sequence is in the tables above).';
+    status.textContent = 'This browser shows no WebGL: the picture is the assembled product (the sequence is in the tables above).';
     return;
   }
+  document.getElementById('asm3d-still').classList.add('screen-hidden');
+  canvas.classList.remove('screen-hidden');
+  document.getElementById('asm3d-controls').classList.remove('screen-hidden');
   var renderer = new THREE.WebGLRenderer({canvas: canvas, antialias: true});
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setSize(canvas.clientWidth || 900, canvas.clientHeight || 520, false);
@@ -61,7 +74,7 @@ constexpr const char* viewer_script = R"JS(
   var lo = data.bounds[0], hi = data.bounds[1];
   var centre = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
   var size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1);
-  var palette = [0x4e79a7, 0xf28e2b, 0xe15759, 0x76b7b2, 0x59a14f, 0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac];
+  var palette = data.palette;
   var meshes = data.parts.map(function (p, k) {
     var g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.Float32BufferAttribute(p.vertices, 3));
@@ -71,9 +84,9 @@ constexpr const char* viewer_script = R"JS(
     scene.add(m);
     return m;
   });
-  var camera = new THREE.PerspectiveCamera(35, (canvas.clientWidth || 900) / (canvas.clientHeight || 520), size / 100, size * 50);
+  var camera = new THREE.PerspectiveCamera(data.view.fov, (canvas.clientWidth || 900) / (canvas.clientHeight || 520), size / 100, size * 50);
   camera.up.set(0, 0, 1);
-  var yaw = -0.9, pitch = 0.55, distance = size * 2.6;
+  var yaw = data.view.yaw, pitch = data.view.pitch, distance = size * data.view.distance_factor;
   function place_camera() {
     camera.position.set(centre.x + distance * Math.cos(pitch) * Math.cos(yaw),
                         centre.y + distance * Math.cos(pitch) * Math.sin(yaw),
@@ -135,14 +148,11 @@ constexpr const char* viewer_script = R"JS(
 }  // namespace
 
 std::string assembly_view_section(const CadAssembly& assembly, const std::vector<ViewStep>& steps) {
-    std::string section = "<h2>Assembly in 3D</h2>\n";
-    const std::string three = three_js_path();
-    if (!std::filesystem::is_regular_file(three)) {
-        return section + fmt::format("<p>The 3D view needs three.js ({}; Debian package libjs-three).</p>\n", xml_escape(three));
-    }
     nlohmann::json data;
     Box3 all;
     nlohmann::json parts = nlohmann::json::array();
+    std::vector<const TriangleMesh*> meshes;
+    meshes.reserve(assembly.parts.size());
     for (const CadPart& p : assembly.parts) {
         std::vector<double> vertices;
         vertices.reserve(p.mesh.vertices.size() * 3);
@@ -154,16 +164,45 @@ std::string assembly_view_section(const CadAssembly& assembly, const std::vector
         triangles.reserve(p.mesh.triangles.size() * 3);
         for (const auto& t : p.mesh.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
         parts.push_back({{"name", p.name}, {"vertices", vertices}, {"triangles", triangles}});
+        meshes.push_back(&p.mesh);
+    }
+    const TurntableView view;
+    const std::string still =
+        png_data_uri(render_still(meshes, part_colours, turntable_camera(all, view), still_width, still_height));
+    // The heading and the figure are kept on one page (div.keep, closed after the figure).
+    std::string section =
+        "<style>.screen-hidden{display:none}img.asm3d-still{display:block;max-width:100%;height:auto;border:1px solid #ccc}"
+        "@media "
+        "print{#asm3d,#asm3d-controls,#asm3d-status{display:none!important}img.asm3d-still{display:block!important}}</style>\n"
+        "<div class=\"keep\"><h2>Assembly in 3D</h2>\n"
+        "<figure class=\"asm3d\"><img id=\"asm3d-still\" class=\"asm3d-still\" width=\"900\" height=\"520\" alt=\"The assembled "
+        "product, each part in its own colour\" src=\"" +
+        still + "\">\n";
+    const std::string three = three_js_path();
+    if (!std::filesystem::is_regular_file(three)) {
+        return section + fmt::format(
+                             "<figcaption>The assembled product. The 3D view that plays the sequence needs three.js ({}; Debian "
+                             "package libjs-three).</figcaption></figure></div>\n",
+                             xml_escape(three));
     }
     data["parts"] = parts;
     data["bounds"] = {{all.min[0], all.min[1], all.min[2]}, {all.max[0], all.max[1], all.max[2]}};
+    data["view"] = {
+        {"yaw", view.yaw}, {"pitch", view.pitch}, {"distance_factor", view.distance_factor}, {"fov", view.vertical_fov_degrees}};
+    nlohmann::json palette = nlohmann::json::array();
+    for (const Rgb& c : part_colours) palette.push_back(c[0] << 16 | c[1] << 8 | c[2]);
+    data["palette"] = palette;
     nlohmann::json list = nlohmann::json::array();
     for (const ViewStep& s : steps) list.push_back({{"part", s.part}, {"name", s.name}, {"tool", s.tool}, {"direction", s.direction}});
     data["steps"] = list;
-    section += "<p>Drag to turn, scroll to zoom. Each part moves in along its assembly direction, in the sequence's order.</p>\n"
-               "<div class=\"asm3d\"><canvas id=\"asm3d\" width=\"900\" height=\"520\" style=\"width:900px;height:520px;border:1px solid #ccc\"></canvas>\n"
-               "<p><button id=\"asm3d-play\" type=\"button\">pause</button> <input id=\"asm3d-step\" type=\"range\" min=\"0\" max=\"0\" value=\"0\"> "
-               "<span id=\"asm3d-caption\"></span> <span id=\"asm3d-status\">Loading the 3D view...</span></p></div>\n";
+    section +=
+        "<canvas id=\"asm3d\" class=\"screen-hidden\" width=\"900\" height=\"520\" "
+        "style=\"width:900px;max-width:100%;height:520px;border:1px solid #ccc\"></canvas>\n"
+        "<figcaption>The assembled product (on paper, and where the browser has no WebGL). On screen: drag to turn, scroll to "
+        "zoom; each part moves in along its assembly direction, in the sequence's order.</figcaption></figure></div>\n"
+        "<p id=\"asm3d-controls\" class=\"screen-hidden\"><button id=\"asm3d-play\" type=\"button\">pause</button> <input "
+        "id=\"asm3d-step\" type=\"range\" min=\"0\" max=\"0\" value=\"0\"> "
+        "<span id=\"asm3d-caption\"></span></p><p id=\"asm3d-status\">Loading the 3D view...</p>\n";
     section += "<script type=\"application/json\" id=\"asm3d-data\">" + script_safe(data.dump()) + "</script>\n";
     section += "<script>" + read_text_file(three) + "</script>\n<script>" + viewer_script + "</script>\n";
     return section;

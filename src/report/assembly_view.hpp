@@ -19,9 +19,10 @@ struct ViewStep {
 // Where three.js is looked for: $ASMPLAN_THREE_JS, else Debian's libjs-three files.
 std::string three_js_path();
 
-// The HTML section (heading, canvas, controls, data and scripts). Without three.js on the
-// machine the section says so and shows nothing else; in a browser without WebGL the page says
-// so instead of failing.
+// The HTML section: heading, a still picture of the assembled product (report/still_image),
+// the canvas, controls, data and scripts. The still is what paper shows, and what the screen
+// shows until WebGL runs; without three.js on the machine the section says so and shows the
+// still alone; in a browser without WebGL the page says so instead of failing.
 std::string assembly_view_section(const CadAssembly& assembly, const std::vector<ViewStep>& steps);
 
 }  // namespace asmplan

@@ -57,6 +57,10 @@ std::pair<std::string, double> legend_row(double x0, double y0, double width, co
 
 }  // namespace
 
+std::string tool_colour(int tool) {
+    return tool >= 0 ? palette[static_cast<std::size_t>(tool) % palette.size()] : std::string("#7f7f7f");
+}
+
 const std::vector<std::pair<std::string, std::string>>& category_colours() {
     static const std::vector<std::pair<std::string, std::string>> colours{
         {"motion", "#4e79a7"},     {"gripper", "#59a14f"},   {"fixture", "#edc948"},
@@ -68,15 +72,15 @@ std::string timeline_svg(const Problem& pb, const Metrics& m) {
     const double w = 46, left = 90, top = 24;
     const double plot_width = w * static_cast<double>(m.steps.size());
     const double width = std::max(640.0, left + plot_width + 20);
-    std::map<int, std::size_t> tool_colour;
+    std::vector<int> tools_used;
     for (const StepChoice& s : m.steps)
-        if (!tool_colour.count(s.tool)) tool_colour.emplace(s.tool, tool_colour.size());
+        if (std::find(tools_used.begin(), tools_used.end(), s.tool) == tools_used.end()) tools_used.push_back(s.tool);
     auto tool_name = [&](int tool) { return tool >= 0 ? pb.tool_names[static_cast<std::size_t>(tool)] : std::string("(no tool data)"); };
     // The legend: every tool colour, every direction colour, the two change markers.
     std::vector<std::array<std::string, 3>> entries;
-    entries.reserve(tool_colour.size() + all_directions.size() + 2);
-    for (const auto& [tool, index] : tool_colour)
-        entries.push_back({palette[index % palette.size()], "tool: " + tool_name(tool), "data-tool=\"" + xml_escape(tool_name(tool)) + "\""});
+    entries.reserve(tools_used.size() + all_directions.size() + 2);
+    for (int tool : tools_used)
+        entries.push_back({tool_colour(tool), "tool: " + tool_name(tool), "data-tool=\"" + xml_escape(tool_name(tool)) + "\""});
     std::vector<Direction> used;
     for (const StepChoice& s : m.steps)
         if (std::find(used.begin(), used.end(), s.direction) == used.end()) used.push_back(s.direction);
@@ -96,16 +100,17 @@ std::string timeline_svg(const Problem& pb, const Metrics& m) {
         const StepChoice& s = m.steps[k];
         const double x = left + w * static_cast<double>(k);
         const std::string& name = pb.product->part(s.part).name;
-        out += fmt::format("<g class=\"step\"><title>step {}: part {} {}, tool {}, direction {}</title>"
-                           "<rect class=\"timeline-bar\" x=\"{:.1f}\" y=\"{:.0f}\" width=\"{:.1f}\" height=\"32\" fill=\"{}\"/>"
-                           "<rect class=\"timeline-direction\" x=\"{:.1f}\" y=\"{:.0f}\" width=\"{:.1f}\" height=\"32\" fill=\"{}\"/>"
-                           "<text x=\"{:.1f}\" y=\"{:.0f}\" text-anchor=\"middle\" font-size=\"12\" fill=\"#fff\">{}</text>"
-                           "<text x=\"{:.1f}\" y=\"{:.0f}\" text-anchor=\"middle\" font-size=\"11\" fill=\"#fff\">{}</text></g>\n",
-                           k + 1, s.part, xml_escape(name), xml_escape(tool_name(s.tool)), to_string(s.direction), x, top, w - 2,
-                           palette[tool_colour.at(s.tool) % palette.size()], x, top + 44, w - 2, direction_colour(s.direction),
-                           x + w / 2 - 1, top + 21, s.part, x + w / 2 - 1, top + 65,
-                           pb.is_shell() ? shell_direction_notation(pb, s.part - 1, direction_bit(s.direction), k == 0)
-                                         : std::string(to_string(s.direction)));
+        out += fmt::format(
+            "<g class=\"step\"><title>step {}: part {} {}, tool {}, direction {}</title>"
+            "<rect class=\"timeline-bar\" x=\"{:.1f}\" y=\"{:.0f}\" width=\"{:.1f}\" height=\"32\" fill=\"{}\"/>"
+            "<rect class=\"timeline-direction\" x=\"{:.1f}\" y=\"{:.0f}\" width=\"{:.1f}\" height=\"32\" fill=\"{}\"/>"
+            "<text x=\"{:.1f}\" y=\"{:.0f}\" text-anchor=\"middle\" font-size=\"12\" fill=\"#fff\">{}</text>"
+            "<text x=\"{:.1f}\" y=\"{:.0f}\" text-anchor=\"middle\" font-size=\"11\" fill=\"#fff\">{}</text></g>\n",
+            k + 1, s.part, xml_escape(name), xml_escape(tool_name(s.tool)), to_string(s.direction), x, top, w - 2,
+            tool_colour(s.tool), x, top + 44, w - 2, direction_colour(s.direction), x + w / 2 - 1, top + 21, s.part,
+            x + w / 2 - 1, top + 65,
+            pb.is_shell() ? shell_direction_notation(pb, s.part - 1, direction_bit(s.direction), k == 0)
+                          : std::string(to_string(s.direction)));
         if (k > 0 && s.tool_change)
             out += fmt::format("<line class=\"change-marker tool-change\" x1=\"{0:.1f}\" y1=\"{1:.0f}\" x2=\"{0:.1f}\" y2=\"{2:.0f}\" "
                                "stroke=\"#000\" stroke-width=\"3\"><title>tool change</title></line>\n",
@@ -117,8 +122,9 @@ std::string timeline_svg(const Problem& pb, const Metrics& m) {
         out += fmt::format("<text class=\"tick\" x=\"{:.1f}\" y=\"{:.0f}\" text-anchor=\"middle\" font-size=\"10\">{}</text>\n",
                            x + w / 2 - 1, top + 100, k + 1);
         // The part's name under its column, turned so that long names fit.
-        out += fmt::format("<text class=\"part-name\" transform=\"translate({:.1f},{:.0f}) rotate(50)\" font-size=\"10\">{}</text>\n",
-                           x + w / 2 - 4, top + 110, xml_escape(shortened(name, 22)));
+        out += fmt::format(
+            "<text class=\"part-name\" transform=\"translate({:.1f},{:.0f}) rotate(50)\" font-size=\"10\">{}</text>\n",
+            x + w / 2 - 4, top + 110, xml_escape(part_label(name, 22)));
     }
     return out + legend + "</svg>\n";
 }
@@ -164,7 +170,7 @@ std::string gantt_svg(const Problem& pb, const TaskPlan& plan, const MotionProgr
         std::string label = "set-up";
         if (s > 0 && static_cast<std::size_t>(s) <= plan.sequence.size()) {
             const int part = plan.sequence[static_cast<std::size_t>(s - 1)];
-            label = fmt::format("{}: part {} {}", s, part, shortened(pb.product->part(part).name, 22));
+            label = fmt::format("{}: part {} {}", s, part, part_label(pb.product->part(part).name, 22));
         }
         const double y = top + row * s;
         if (s % 2 == 1) out += fmt::format("<rect x=\"{:.0f}\" y=\"{:.0f}\" width=\"{:.0f}\" height=\"{:.0f}\" fill=\"#f5f5f5\"/>\n", left, y, plot_width, row);
@@ -225,7 +231,7 @@ std::string cycle_steps_svg(const Problem& pb, const TaskPlan& plan, const Cycle
         std::string label = "set-up";
         if (s > 0 && static_cast<std::size_t>(s) <= plan.sequence.size()) {
             const int part = plan.sequence[static_cast<std::size_t>(s - 1)];
-            label = fmt::format("{}: part {} {}", s, part, shortened(pb.product->part(part).name, 22));
+            label = fmt::format("{}: part {} {}", s, part, part_label(pb.product->part(part).name, 22));
         }
         const double y = top + row * r;
         out += fmt::format("<text class=\"row-label\" x=\"{:.0f}\" y=\"{:.0f}\" font-size=\"11\" text-anchor=\"end\">{}</text>"

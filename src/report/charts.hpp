@@ -50,6 +50,11 @@ struct FrontView {
 // tooltip.
 std::string front_svg(const FrontView& front);
 
+// A tool's colour: by its index among the problem's tools (Problem::tool_names), so a tool has
+// the same colour in every plan of a product and on every page that shows one; a step without
+// tool data is grey. The palette has 12 colours: a product with more tools repeats them.
+std::string tool_colour(int tool);
+
 // The colour of each task-time category, in legend order.
 const std::vector<std::pair<std::string, std::string>>& category_colours();
 

@@ -5,8 +5,10 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
+#include <string_view>
 
 #include "constraints/shell.hpp"
 #include "report/assembly_view.hpp"
@@ -32,6 +34,41 @@ std::string table(const std::string& id, const std::vector<std::string>& header,
         out += "</tr>\n";
     }
     return out + "</tbody></table>\n<div class=\"exports\">" + csv_download(id + ".csv", csv_text(header, rows)) + "</div></div>\n";
+}
+
+// A heading kept with what it introduces: on paper they start on the same page (a figure cannot
+// break, so without this a heading can end a page whose figure starts the next).
+std::string kept(const std::string& heading, const std::string& first) {
+    return "<div class=\"keep\">" + heading + first + "</div>\n";
+}
+
+// Text inside a CSS string: anything but letters, digits and plain punctuation is written as a
+// hex escape, so no quote, backslash, newline or "</style>" ends it early.
+std::string css_string(const std::string& text) {
+    std::string out = "\"";
+    for (unsigned char c : text) {
+        if (c >= 0x80 || std::isalnum(c) ||
+            std::string_view(" ,.:/_=+@()#-").find(static_cast<char>(c)) != std::string_view::npos)
+            out += static_cast<char>(c);
+        else out += fmt::format("\\{:x} ", c);
+    }
+    return out + "\"";
+}
+
+// What wrote the page, when, from what and how: at the page's end, and on paper in every page's
+// bottom margin (shortened there, whole at the end), with the page number.
+std::pair<std::string, std::string> origin_footer(const ReportOrigin& o) {
+    const std::string written = fmt::format("asmplan {} · {}", o.version, o.date);
+    std::string html = "<footer class=\"origin\"><p>Written by " + xml_escape(written) + ".</p>";
+    if (!o.input.empty()) html += "<p>Input: <span class=\"origin-input\">" + xml_escape(o.input) + "</span></p>";
+    if (!o.command.empty()) html += "<p>Command: <code class=\"origin-command\">" + xml_escape(o.command) + "</code></p>";
+    html += "</footer>\n";
+    std::string margin = written;
+    if (!o.input.empty()) margin += " · input: " + shortened(o.input, 70);
+    if (!o.command.empty()) margin += " · " + shortened(o.command, 90);
+    const std::string page = "@page{@bottom-left{content:" + css_string(margin + " · page ") +
+                             " counter(page) \" of \" counter(pages);font-size:8px;color:#555;vertical-align:middle;width:100%}}";
+    return {html, page};
 }
 
 // A chart with its SVG download.
@@ -64,32 +101,48 @@ std::string front_section(const FrontView& front) {
     std::string criteria;
     for (const auto& c : front.criteria) criteria += (criteria.empty() ? "" : ", ") + c;
     const bool on_front = front.plan && std::find(front.points.begin(), front.points.end(), *front.plan) != front.points.end();
-    return fmt::format(
-               "<h2>Pareto front: {}</h2>\n<p>{} points, {}. No sequence is better in one criterion without being worse in "
-               "another. {}</p>\n",
-               xml_escape(criteria), front.points.size(), xml_escape(front.how),
-               !front.plan ? ""
-               : on_front  ? "The plan is one of them (ringed)."
-                           : "The plan (ringed) is not on the front: a point of the front beats it.") +
-           chart(front_svg(front), "pareto-front",
-                 fmt::format("The front on {} and {}{}.", xml_escape(front.criteria[0]), xml_escape(front.criteria[1]),
-                             front.criteria.size() > 2 ? "; the table gives every criterion" : "")) +
+    return kept(fmt::format("<h2>Pareto front: {}</h2>\n<p>{} points, {}. No sequence is better in one criterion without being "
+                            "worse in another. {}</p>\n",
+                            xml_escape(criteria), front.points.size(), xml_escape(front.how),
+                            !front.plan ? ""
+                            : on_front  ? "The plan is one of them (ringed)."
+                                        : "The plan (ringed) is not on the front: a point of the front beats it."),
+                chart(front_svg(front), "pareto-front",
+                      fmt::format("The front on {} and {}{}.", xml_escape(front.criteria[0]), xml_escape(front.criteria[1]),
+                                  front.criteria.size() > 2 ? "; the table gives every criterion" : ""))) +
            table("pareto", header, rows, "pareto");
 }
 
 const char* page_style =
     "body{font-family:Helvetica,Arial,sans-serif;margin:1.5em 2em;color:#222}"
-    "table{border-collapse:collapse;margin:0.5em 0 0.3em}th,td{border:1px solid #ccc;padding:3px 8px;font-size:13px;text-align:left}"
+    "table{border-collapse:collapse;margin:0.5em 0 0.3em}th,td{border:1px solid #ccc;padding:3px "
+    "8px;font-size:13px;text-align:left}"
     "th{background:#f3f3f3}svg.chart,svg.graph{display:block;width:100%;height:auto;max-width:100%}"
     "figure{margin:0.5em 0 1.5em}figcaption{font-size:12px;color:#555}"
     "h2{margin-top:1.6em;border-bottom:1px solid #ddd}.provenance{color:#666;font-size:13px}"
     ".exports{margin:0 0 1.2em}.export{font-size:11px;margin-right:0.6em;padding:1px 6px;border:1px solid #999;border-radius:3px;"
     "background:#fafafa;color:#222;text-decoration:none;cursor:pointer}"
-    ".graph-scroll{overflow-x:auto}"
-    "@page{size:A4 landscape;margin:12mm}"
-    "@media print{body{margin:0;font-size:11px}.exports,.export{display:none}h2{break-after:avoid}"
-    "figure,table,svg{break-inside:avoid}details>summary{display:none}details{display:block}"
-    ".graph-scroll{overflow:visible}}";
+    ".graph-scroll{overflow-x:auto}.table-block{overflow-x:auto}"
+    "footer.origin{margin-top:2.5em;border-top:1px solid #ddd;color:#666;font-size:12px}footer.origin p{margin:0.2em 0}"
+    "footer.origin code{white-space:pre-wrap;word-break:break-all}"
+    "@page{size:A4 landscape;margin:12mm 12mm 16mm}"
+    // On paper: folded tables open (the script opens them before printing, ::details-content
+    // for a print without scripts), headings stay with what follows them, rows do not split, a
+    // table's header repeats on each page, and controls that do nothing on paper are gone.
+    "@media print{body{margin:0;font-size:11px}.exports,.export{display:none}h2,h3,summary{break-after:avoid}"
+    ".keep,figure,svg,tr,img{break-inside:avoid}thead{display:table-header-group}"
+    "details::details-content{content-visibility:visible;display:contents}details>summary{list-style:none;font-weight:bold}"
+    ".graph-scroll,.table-block{overflow:visible}}";
+
+// Before printing, every folded table is opened, and closed again after.
+const char* print_script =
+    "<script>(function(){"
+    "window.addEventListener('beforeprint',function(){document.querySelectorAll('details:not([open])').forEach(function(d){"
+    "d.open=true;d.setAttribute('data-opened-to-print','');});});"
+    "window.addEventListener('afterprint',function(){document.querySelectorAll('details[data-opened-to-print]').forEach(function("
+    "d){"
+    "d.open=false;d.removeAttribute('data-opened-to-print');});});"
+    "})();</script>\n";
 
 }  // namespace
 
@@ -107,24 +160,29 @@ std::string html_report(const ReportInput& in) {
                          pb.is_shell() ? fmt::format("±Y ({})", to_string(pb.shell_role[static_cast<std::size_t>(p.id - 1)]))
                                        : directions_of(p),
                          p.operation});
-    body += "<h2>Parts</h2>\n" + table("parts", {"part", "name", "type", "count", "base", "tools", "directions", "operation"}, parts, "parts");
+    body += kept("<h2>Parts</h2>\n",
+                 table("parts", {"part", "name", "type", "count", "base", "tools", "directions", "operation"}, parts, "parts"));
     if (!pb.subassemblies.empty()) {
         std::vector<std::vector<std::string>> subs;
         for (const Subassembly& sub : pb.subassemblies)
             subs.push_back({sub.name, std::string(to_string(sub.kind)), fmt::format("{}", fmt::join(sub.parts, ", "))});
-        body += std::string("<h2>Subassemblies</h2>\n") +
-                (pb.subassemblies_identified ? "<p>Identified by asmplan (Song et al. 2014 section 2).</p>\n" : "") +
-                table("subassemblies", {"subassembly", "kind", "parts"}, subs, "subassemblies");
+        body += kept(std::string("<h2>Subassemblies</h2>\n") +
+                         (pb.subassemblies_identified ? "<p>Identified by asmplan (Song et al. 2014 section 2).</p>\n" : ""),
+                     table("subassemblies", {"subassembly", "kind", "parts"}, subs, "subassemblies"));
     }
-    body += "<h2>Precedence graph</h2>\n<p>An arrow j &rarr; i: part j is assembled before part i (transitive arrows omitted). "
-            "Columns are precedence layers: a part stands one column right of its latest predecessor; the base part is shaded.</p>\n"
-            "<figure class=\"chart-block\"><div class=\"graph-scroll\">" + graph_svg(product, pb, GraphKind::Precedence) +
-            "</div><figcaption><span class=\"exports\">" + svg_download("precedence-graph", "precedence-graph.svg") + "</span></figcaption></figure>\n";
+    body += kept(
+        "<h2>Precedence graph</h2>\n<p>An arrow j &rarr; i: part j is assembled before part i (transitive arrows omitted). "
+        "Columns are precedence layers: a part stands one column right of its latest predecessor; the base part is shaded.</p>\n",
+        "<figure class=\"chart-block\"><div class=\"graph-scroll\">" + graph_svg(product, pb, GraphKind::Precedence) +
+            "</div><figcaption><span class=\"exports\">" + svg_download("precedence-graph", "precedence-graph.svg") +
+            "</span></figcaption></figure>\n");
     if (in.sequence && in.metrics) {
         const Metrics& m = *in.metrics;
-        body += "<h2>Sequence</h2>\n<p class=\"sequence\">" + xml_escape(fmt::format("{}", fmt::join(ids_from_sequence(*in.sequence), ", "))) +
-                (m.feasible ? "" : " <strong>(infeasible)</strong>") + "</p>\n" +
-                chart(timeline_svg(pb, m), "timeline", "Each column is a step: the part, its tool (top row) and its assembly direction (middle row).");
+        body += kept("<h2>Sequence</h2>\n<p class=\"sequence\">" +
+                         xml_escape(fmt::format("{}", fmt::join(ids_from_sequence(*in.sequence), ", "))) +
+                         (m.feasible ? "" : " <strong>(infeasible)</strong>") + "</p>\n",
+                     chart(timeline_svg(pb, m), "timeline",
+                           "Each column is a step: the part, its tool (top row) and its assembly direction (middle row)."));
         std::vector<std::vector<std::string>> steps;
         for (std::size_t k = 0; k < m.steps.size(); ++k) {
             const StepChoice& s = m.steps[k];
@@ -142,7 +200,7 @@ std::string html_report(const ReportInput& in) {
         if (!pb.subassemblies.empty()) rows.push_back({"subassembly separations G", std::to_string(m.separations)});
         if (in.objective)
             rows.push_back({"objective " + in.objective->spec, fmt::format("{:.6f} ({})", in.objective->value(m), in.objective->formula)});
-        body += "<h2>Metrics</h2>\n" + table("metrics", {"metric", "value"}, rows, "metrics");
+        body += kept("<h2>Metrics</h2>\n", table("metrics", {"metric", "value"}, rows, "metrics"));
         if (!in.ranked.empty()) {
             std::vector<std::vector<std::string>> ranked;
             for (std::size_t k = 0; k < in.ranked.size(); ++k) {
@@ -153,11 +211,11 @@ std::string html_report(const ReportInput& in) {
                                   std::to_string(r.metrics.stability_index), fmt::format("{:.6g}", r.metrics.travel),
                                   fmt::format("{}", fmt::join(ids_from_sequence(r.sequence), ", "))});
             }
-            body += fmt::format("<h2>The {} best sequences</h2>\n<p>{}.</p>\n", in.ranked.size(), xml_escape(in.ranking)) +
-                    table("ranked",
-                          {"rank", "plan", "value", "direction changes", "tool changes", "operation changes", "stability index",
-                           "travel", "sequence"},
-                          ranked, "ranked");
+            body += kept(fmt::format("<h2>The {} best sequences</h2>\n<p>{}.</p>\n", in.ranked.size(), xml_escape(in.ranking)),
+                         table("ranked",
+                               {"rank", "plan", "value", "direction changes", "tool changes", "operation changes",
+                                "stability index", "travel", "sequence"},
+                               ranked, "ranked"));
         }
         if (in.front) body += front_section(*in.front);
         if (in.geometry && m.feasible && static_cast<int>(in.geometry->parts.size()) == product.size()) {
@@ -176,7 +234,8 @@ std::string html_report(const ReportInput& in) {
                                  t.part ? product.part(t.part).name : "", t.target, t.tool.empty() ? t.direction : t.tool});
             std::vector<std::vector<std::string>> kinds;
             for (const auto& [kind, s] : c.per_kind) kinds.push_back({kind, fmt::format("{:.2f}", s), fmt::format("{:.0f}%", 100 * s / std::max(1e-9, c.total))});
-            body += fmt::format("<h2>Cycle time: {:.2f} s</h2>\n", c.total) + table("cycle", {"time in", "seconds", "share"}, kinds, "cycle");
+            body += kept(fmt::format("<h2>Cycle time: {:.2f} s</h2>\n", c.total),
+                         table("cycle", {"time in", "seconds", "share"}, kinds, "cycle"));
             if (in.motions) body += chart(gantt_svg(pb, plan, *in.motions, c), "gantt", "The robot's cycle: a bar per task from its start to its end, coloured by what the time is spent on.");
             body += chart(cycle_steps_svg(pb, plan, c), "cycle-steps", "Seconds per step.");
             const TaskChanges changes = count_changes(plan);
@@ -189,9 +248,10 @@ std::string html_report(const ReportInput& in) {
     }
     if (in.comparison) {
         const json& cmp = *in.comparison;
-        body += fmt::format("<h2>Comparison: {} ({})</h2>\n<p>Global best {:.6g} ({}).</p>\n", xml_escape(cmp["objective"].value("spec", "")),
-                            xml_escape(cmp["objective"].value("formula", "")), cmp.value("global_best", 0.0),
-                            xml_escape(cmp.value("global_best_source", "")));
+        const std::string heading =
+            fmt::format("<h2>Comparison: {} ({})</h2>\n<p>Global best {:.6g} ({}).</p>\n",
+                        xml_escape(cmp["objective"].value("spec", "")), xml_escape(cmp["objective"].value("formula", "")),
+                        cmp.value("global_best", 0.0), xml_escape(cmp.value("global_best_source", "")));
         std::vector<std::string> header{""};
         for (const auto& s : cmp["summaries"]) header.push_back(s["algorithm"]);
         std::vector<std::vector<std::string>> rows;
@@ -208,8 +268,18 @@ std::string html_report(const ReportInput& in) {
         row("% of obtaining the optimal sequence", "success_percent", "{:.0f}");
         row("Mean evaluations to the best", "mean_evaluations_to_best", "{:.0f}");
         row("Median time to the optimum (s)", "median_seconds_to_optimum", "{:.6f}");
-        body += table("comparison", header, rows, "comparison") + "<h3>Convergence</h3>\n" +
-                chart(convergence_svg(cmp), "convergence", "Solid: the mean over runs of the best value so far; dashed: the best run.");
+        if (!in.comparison_cycle_seconds.empty()) {
+            std::vector<std::string> r{"Cycle time of the best sequence (s)"};
+            for (const auto& sm : cmp["summaries"]) {
+                const auto found = in.comparison_cycle_seconds.find(sm.value("algorithm", std::string()));
+                r.push_back(found == in.comparison_cycle_seconds.end() ? "-" : fmt::format("{:.2f}", found->second));
+            }
+            rows.push_back(r);
+        }
+        body +=
+            kept(heading, table("comparison", header, rows, "comparison")) +
+            kept("<h3>Convergence</h3>\n", chart(convergence_svg(cmp), "convergence",
+                                                 "Solid: the mean over runs of the best value so far; dashed: the best run."));
         // Every run's history, for plotting elsewhere.
         std::vector<std::vector<std::string>> history;
         for (const auto& r : cmp["runs"])
@@ -221,9 +291,12 @@ std::string html_report(const ReportInput& in) {
             body += "<p>Convergence histories of every run: " +
                     csv_download("histories.csv", csv_text({"algorithm", "run", "seed", "evaluations", "best_cost"}, history), "histories.csv") + "</p>\n";
     }
-    return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>asmplan: " + xml_escape(product.name) +
-           "</title>\n<style>" + page_style + "</style></head>\n<body>\n" + body +
-           "<p class=\"provenance\">Written by asmplan.</p>\n" + export_script() + "</body></html>\n";
+    const auto [footer, page_footer] = origin_footer(in.origin);
+    return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
+           "content=\"width=device-width, "
+           "initial-scale=1\"><title>asmplan: " +
+           xml_escape(product.name) + "</title>\n<style>" + page_style + page_footer + "</style></head>\n<body>\n" + body +
+           footer + export_script() + print_script + "</body></html>\n";
 }
 
 }  // namespace asmplan

@@ -4,9 +4,12 @@
 // timeline coloured by tool and direction with every change marked, the metrics, the cycle as
 // a Gantt chart and per step, the task plan, and for comparisons the convergence curves of
 // every algorithm and the table of Mishra and Deb 2017 Table 2. Every table has a CSV download,
-// every chart an SVG download; the page prints on A4 landscape.
+// every chart an SVG download. The page prints on A4 landscape with everything on paper: folded
+// tables unfolded, a still picture in place of the 3D view, headings kept with what they
+// introduce, and a footer on every page saying what wrote it, when, from what and how.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +26,14 @@
 
 namespace asmplan {
 
+// Who wrote the report, when, from what and how: its footer, on every printed page.
+struct ReportOrigin {
+    std::string version;  // asmplan's
+    std::string date;     // when it was written, "YYYY-MM-DD HH:MM UTC"
+    std::string input;    // the product (a file, a bundled name or a database's), and the plan or comparison shown
+    std::string command;  // the command line, the Python call or the server request that wrote it
+};
+
 // What the report shows, computed by the planning layer (planning/report.hpp): the report
 // formats and never evaluates or plans again.
 struct ReportInput {
@@ -38,6 +49,9 @@ struct ReportInput {
     std::optional<FrontView> front;            // a Pareto front, with the plan's point
     std::optional<nlohmann::json> comparison;  // the JSON of `asmplan compare --json --history`
     const CadAssembly* geometry = nullptr;     // the parts' meshes, for the 3D view of a CAD product
+    // With a comparison and a workcell: per algorithm, the cycle time of its best run's sequence.
+    std::map<std::string, double> comparison_cycle_seconds;
+    ReportOrigin origin;
 };
 
 std::string html_report(const ReportInput& input);

@@ -246,11 +246,13 @@ std::string graph_svg(const Product& product, const Problem& pb, GraphKind kind)
         for (const Part& p : product.parts) {
             const auto& c = d.node[static_cast<std::size_t>(p.id - 1)];
             const double h = d.node_height[static_cast<std::size_t>(p.id - 1)];
-            out += fmt::format("<g class=\"node\"><title>{}: {}</title><rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{}\" height=\"{}\" rx=\"6\" "
-                               "fill=\"{}\" stroke=\"#333\"/><text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" font-size=\"12\" "
-                               "font-weight=\"bold\">{}</text><text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" font-size=\"10\">{}</text></g>\n",
-                               p.id, xml_escape(p.name), c.x - node_width / 2, c.y - h / 2, node_width, h,
-                               p.base ? "#ffd27f" : "#e8f0fe", c.x, c.y - 3, p.id, c.x, c.y + 11, xml_escape(shortened(p.name, 19)));
+            out += fmt::format(
+                "<g class=\"node\"><title>{}: {}</title><rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{}\" height=\"{}\" rx=\"6\" "
+                "fill=\"{}\" stroke=\"#333\"/><text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" font-size=\"12\" "
+                "font-weight=\"bold\">{}</text><text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" "
+                "font-size=\"10\">{}</text></g>\n",
+                p.id, xml_escape(p.name), c.x - node_width / 2, c.y - h / 2, node_width, h, p.base ? "#ffd27f" : "#e8f0fe", c.x,
+                c.y - 3, p.id, c.x, c.y + 11, xml_escape(part_label(p.name, 19)));
         }
         return out + "</svg>\n";
     }

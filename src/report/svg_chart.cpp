@@ -98,9 +98,44 @@ std::string export_script() {
 
 std::string shortened(const std::string& text, std::size_t max) {
     if (text.size() <= max) return text;
-    std::size_t cut = max > 1 ? max - 1 : 0;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
-    return text.substr(0, cut) + "…";
+    // The ellipsis goes in the middle: a name's start and its end (an instance number, a
+    // size) both stay. Neither cut falls inside a UTF-8 character.
+    const std::size_t keep = max > 1 ? max - 1 : 0;
+    std::size_t head = (keep + 1) / 2, tail = text.size() - (keep - head);
+    auto continuation = [&](std::size_t at) { return at < text.size() && (static_cast<unsigned char>(text[at]) & 0xC0) == 0x80; };
+    while (head > 0 && continuation(head)) --head;
+    while (continuation(tail)) ++tail;
+    return text.substr(0, head) + "…" + text.substr(tail);
+}
+
+std::string part_label(const std::string& name, std::size_t max) {
+    std::vector<std::string> path;
+    for (std::size_t at = 0;;) {
+        const std::size_t slash = name.find('/', at);
+        path.push_back(name.substr(at, slash - at));
+        if (slash == std::string::npos) break;
+        at = slash + 1;
+    }
+    std::vector<std::string> parts;  // leaf first, then the assemblies that hold it, innermost first
+    for (auto it = path.rbegin(); it != path.rend(); ++it)
+        if (!it->empty()) parts.push_back(*it);
+    if (parts.empty()) return shortened(name, max);
+    const std::string separator = " · ";
+    auto joined = [&] {
+        std::string label;
+        for (const auto& p : parts) label += (label.empty() ? "" : separator) + p;
+        return label;
+    };
+    std::string label = joined();
+    if (label.size() <= max || parts.size() == 1) return shortened(label, max);
+    // Too long: each holder is cut in the middle to its share, so that its instance number (at
+    // its end) still tells it from its siblings; if the shares are too small, the whole label is.
+    const std::size_t holders = parts.size() - 1;
+    const std::size_t fixed = parts.front().size() + holders * separator.size();
+    const std::size_t share = fixed < max ? (max - fixed) / holders : 0;
+    if (share < 4) return shortened(label, max);
+    for (std::size_t k = 1; k < parts.size(); ++k) parts[k] = shortened(parts[k], share);
+    return joined();
 }
 
 }  // namespace asmplan

@@ -26,7 +26,13 @@ std::string svg_download(const std::string& svg_id, const std::string& name);
 // The script behind svg_download buttons.
 std::string export_script();
 
-// Shortens text to at most `max` characters, with an ellipsis.
+// Shortens text to at most `max` bytes (and an ellipsis), cut in the middle.
 std::string shortened(const std::string& text, std::size_t max);
+
+// A part's name as a chart labels it: a CAD instance path ("nut-bolt-assembly_2/nut_3") is read
+// leaf first ("nut_3 · nut-bolt-assembly_2"), so the part and its instance come before the
+// assemblies that hold it; a label too long has each holder cut in the middle, keeping the
+// instance number at its end ("bolt_1 · nu…1 · l-…1"). About `max` bytes (each cut adds an ellipsis).
+std::string part_label(const std::string& name, std::size_t max);
 
 }  // namespace asmplan

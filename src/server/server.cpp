@@ -413,6 +413,11 @@ private:
         throw HttpError(404, fmt::format("product '{}' has no saved plan {}", product, id));
     }
 
+    // The request a page answers, as its footer names it.
+    static std::string served_request(const httplib::Request& req) {
+        return "asmplan serve: " + req.method + " " + (req.target.size() > 200 ? req.target.substr(0, 200) + "..." : req.target);
+    }
+
     void report(const httplib::Request& req, httplib::Response& res) {
         if (!req.has_param("product") || !req.has_param("plan")) throw HttpError(400, "'product' and 'plan' are required");
         const std::string name = req.get_param_value("product");
@@ -423,6 +428,7 @@ private:
         request.objective = plan.objective;
         ProductSource source{"", options_.db, name};
         request.workcell = find_workcell(checked.product, "", source);
+        request.source = {fmt::format("{}, saved plan {}", describe_source(source), plan.id), served_request(req)};
         res.set_content(report_html(checked.problem, request), "text/html; charset=utf-8");
     }
 
@@ -438,7 +444,10 @@ private:
             at = comma + 1;
         }
         const CheckedProduct checked = check_product(load(name));
-        res.set_content(saved_plans_html(name, checked.problem, chosen), "text/html; charset=utf-8");
+        const ProductSource source{"", options_.db, name};
+        res.set_content(saved_plans_html(name, checked.problem, chosen, find_workcell(checked.product, "", source),
+                                         {describe_source(source), served_request(req)}),
+                        "text/html; charset=utf-8");
     }
 
     ServeOptions options_;

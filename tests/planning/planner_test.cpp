@@ -50,7 +50,7 @@ TEST(Planner, ThePlanIsItsStagesRunOneByOne) {
     EXPECT_EQ(plan.execution.tasks.tasks.size(), e.tasks.tasks.size());
 
     // The report of the plan shows the plan's cycle time, not one computed again differently.
-    const std::string html = report_html(plan);
+    const std::string html = report_html(plan, {"punching_machine", "planner_test"});
     EXPECT_NE(html.find(fmt::format("Cycle time: {:.2f} s", plan.execution.cycle.total)), std::string::npos);
 }
 

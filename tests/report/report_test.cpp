@@ -271,12 +271,21 @@ TEST_F(Report, AStepAssemblyIsShownIn3DAndPlaysItsSequence) {
         EXPECT_EQ(data["parts"][k]["vertices"].size() % 3, 0u);
         EXPECT_GT(data["parts"][k]["triangles"].size(), 0u);
     }
+    // The timeline's labels tell all 18 parts apart (AS1 repeats nut_3, bolt_1 and the like in
+    // each nut-bolt subassembly): leaf first, cut in the middle.
+    std::set<std::string> labels;
+    const std::regex label("class=\"part-name\"[^>]*>([^<]*)</text>");
+    for (std::sregex_iterator it(html.begin(), html.end(), label), end; it != end; ++it) labels.insert((*it)[1]);
+    EXPECT_EQ(labels.size(), 18u);
     const Browser b = open_in_chromium(path("as1.html"), "report-as1-3d.png");
     EXPECT_EQ(b.code, 0);
     expect_no_console_errors(b.log);
-    // The viewer ran: its caption names a step, and the status line is cleared.
+    // The viewer ran: its caption names a step, the status line is cleared, and the canvas took
+    // the still picture's place on screen.
     EXPECT_NE(b.dom.find("id=\"asm3d-caption\">step "), std::string::npos) << b.dom.substr(b.dom.find("asm3d-caption"), 300);
-    EXPECT_NE(b.dom.find("id=\"asm3d-status\"></span>"), std::string::npos);
+    EXPECT_NE(b.dom.find("id=\"asm3d-status\"></p>"), std::string::npos);
+    EXPECT_NE(b.dom.find("id=\"asm3d-still\" class=\"asm3d-still screen-hidden\""), std::string::npos);
+    EXPECT_NE(b.dom.find("<canvas id=\"asm3d\" class=\"\""), std::string::npos);
     EXPECT_GT(b.screenshot_bytes, 20000u);
 }
 
@@ -311,6 +320,26 @@ TEST_F(Report, AComparisonOfAllAlgorithmsDrawsOneCurveEach) {
     EXPECT_EQ(histories.rfind("algorithm,run,seed,evaluations,best_cost\r\n", 0), 0u);
     EXPECT_EQ(count(histories, "\r\n"), points + 1);
     EXPECT_FALSE(csv_of(html, "comparison.csv").empty());
+    // With the product's cell, each algorithm's best sequence has its cycle time: for the GA, what
+    // `program` reports for the sequence of its lowest-cost run.
+    const std::string comparison_csv = csv_of(html, "comparison.csv");
+    const auto cycle_row = comparison_csv.find("Cycle time of the best sequence (s),");
+    ASSERT_NE(cycle_row, std::string::npos) << comparison_csv;
+    std::vector<std::string> cells;
+    std::stringstream row(comparison_csv.substr(cycle_row, comparison_csv.find("\r\n", cycle_row) - cycle_row));
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), algos.size() + 1);
+    const nlohmann::json* best_ga = nullptr;
+    for (const auto& r : cmp["runs"])
+        if (r["algorithm"] == "ga" && r["feasible"] == true &&
+            (!best_ga || r["cost"].get<double>() < (*best_ga)["cost"].get<double>()))
+            best_ga = &r;
+    ASSERT_NE(best_ga, nullptr);
+    std::string ids;
+    for (const auto& id : (*best_ga)["sequence"]) ids += (ids.empty() ? "" : ",") + std::to_string(id.get<int>());
+    std::string program;
+    cli({"program", testing::product_path("punching_machine"), "--sequence", ids, "--out", path("program"), "--json"}, &program);
+    EXPECT_NEAR(std::stod(cells[1]), nlohmann::json::parse(program)["total_seconds"].get<double>(), 0.005) << cells[1];
     const Browser b = open_in_chromium(path("cmp.html"), "report-compare.png");
     EXPECT_EQ(b.code, 0) << b.log;
     expect_no_console_errors(b.log);

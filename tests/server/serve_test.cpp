@@ -14,16 +14,19 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
+#include <set>
 #include <thread>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "../support/cli_run.hpp"
+#include "../support/devtools.hpp"
 #include "../support/paths.hpp"
 #include "../support/binary_dir.hpp"
 #include "server/server.hpp"
-
-extern char** environ;
 
 namespace asmplan {
 namespace {
@@ -249,6 +252,39 @@ TEST_F(Serve, ASolveIsAJobSavedAsAPlanWithItsReport) {
     EXPECT_NE(side->body.find("data-plan=\"" + std::to_string(plan) + "\""), std::string::npos);
     EXPECT_NE(side->body.find("id=\"timeline-" + std::to_string(second["plan"].get<int>()) + "\""), std::string::npos);
     EXPECT_NE(side->body.find("<td>ga</td>"), std::string::npos);
+    // Each plan's cycle time in the product's cell: what `program` reports for its sequence.
+    const std::regex cycle_cell("<td class=\"cycle\">([0-9.]+)</td>");
+    std::vector<double> shown;
+    for (std::sregex_iterator it(side->body.begin(), side->body.end(), cycle_cell), end; it != end; ++it)
+        shown.push_back(std::stod((*it)[1]));
+    ASSERT_EQ(shown.size(), 2u) << side->body.substr(0, 3000);
+    const std::vector<json> sequences{done["result"]["sequence"], second["result"]["sequence"]};
+    for (std::size_t k = 0; k < 2; ++k) {
+        std::string ids;
+        for (const auto& id : sequences[k]) ids += (ids.empty() ? "" : ",") + std::to_string(id.get<int>());
+        const testing::CliResult program = testing::run({"program", testing::product_path("motor_drive"), "--sequence", ids,
+                                                         "--out", dir_->path("program" + std::to_string(k)), "--json"});
+        ASSERT_EQ(program.code, 0) << program.err;
+        EXPECT_NEAR(shown[k], json::parse(program.out)["total_seconds"].get<double>(), 0.005) << ids;
+    }
+    // A tool has one colour in both timelines, and two tools never share one.
+    std::map<std::string, std::set<std::string>> colours_of_tool;
+    std::map<std::string, std::set<std::string>> tools_of_colour;
+    const std::regex legend_entry("<g class=\"legend-entry\" data-tool=\"([^\"]*)\"><rect [^>]*fill=\"(#[0-9a-f]{6})\"");
+    int timelines = 0;
+    for (auto at = side->body.find("<svg "); at != std::string::npos; at = side->body.find("<svg ", at + 1)) {
+        const std::string svg = side->body.substr(at, side->body.find("</svg>", at) - at);
+        if (svg.find("id=\"timeline-") == std::string::npos) continue;
+        ++timelines;
+        for (std::sregex_iterator it(svg.begin(), svg.end(), legend_entry), end; it != end; ++it) {
+            colours_of_tool[(*it)[1]].insert((*it)[2]);
+            tools_of_colour[(*it)[2]].insert((*it)[1]);
+        }
+    }
+    EXPECT_EQ(timelines, 2);
+    EXPECT_GE(colours_of_tool.size(), 2u) << "motor_drive uses several tools";
+    for (const auto& [tool, colours] : colours_of_tool) EXPECT_EQ(colours.size(), 1u) << tool;
+    for (const auto& [colour, tools] : tools_of_colour) EXPECT_EQ(tools.size(), 1u) << colour;
 }
 
 TEST_F(Serve, ABrowserRunsASolveWithTheProgressBarAndSeesTheResult) {
@@ -268,6 +304,79 @@ TEST_F(Serve, ABrowserRunsASolveWithTheProgressBarAndSeesTheResult) {
     ASSERT_TRUE(fs::exists(png));
     EXPECT_GT(fs::file_size(png), 10000u);
     fs::copy_file(png, fs::path(testing::binary_dir()) / "serve.png", fs::copy_options::overwrite_existing);
+}
+
+// What of a laid-out document lies beyond its width: every visible element whose box crosses
+// the left or right edge, except inside a box that scrolls or clips it (that box is checked
+// itself), and the document's scroll width.
+const char* layout_probe = R"JS(
+(function (doc) {
+  const win = doc.defaultView, width = doc.documentElement.clientWidth;
+  function clipped(e) {
+    for (let a = e.parentElement; a && a !== doc.body; a = a.parentElement) {
+      if (a.namespaceURI === 'http://www.w3.org/2000/svg') return true;
+      const o = win.getComputedStyle(a).overflowX;
+      if (o === 'auto' || o === 'scroll' || o === 'hidden') return true;
+    }
+    return false;
+  }
+  const outside = [];
+  for (const e of doc.body.querySelectorAll('*')) {
+    const r = e.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0) continue;
+    const style = win.getComputedStyle(e);
+    if (style.display === 'none' || style.visibility === 'hidden' || clipped(e)) continue;
+    if (r.right > width + 1 || r.left < -1)
+      outside.push(e.tagName.toLowerCase() + (e.id ? '#' + e.id : '') + ' ' + Math.round(r.left) + '..' + Math.round(r.right));
+  }
+  const box = (id) => { const e = doc.getElementById(id); if (!e) return null; const r = e.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; };
+  return {width: width, scroll_width: doc.documentElement.scrollWidth, outside: outside.slice(0, 20), plans: box('plans'), view: box('view'),
+          run: box('run')};
+})
+)JS";
+
+// The page as a phone (360 px) and a desktop (1400 px) show it, asked through the DevTools
+// protocol: nothing reaches beyond the screen's width, the Run button and the plans are on screen;
+// on the phone the report comes below the plans, on the desktop beside them; the report and the
+// comparison the frame shows fit their frame too.
+TEST_F(Serve, ThePageFitsA360PxPhoneAndA1400PxScreen) {
+    ASSERT_EQ(std::system("command -v chromium > /dev/null 2>&1"), 0) << "chromium is not installed";
+    const json first = solve({{"product", "motor_drive"}, {"algorithm", "ga"}, {"seconds", 0.2}, {"seed", 11}});
+    const json second = solve({{"product", "motor_drive"}, {"algorithm", "sa"}, {"seconds", 0.2}, {"seed", 12}});
+    ASSERT_EQ(first["status"], "done");
+    ASSERT_EQ(second["status"], "done");
+    testing::DevToolsBrowser browser(dir_->path("devtools-profile"), dir_->path("devtools.log"));
+    for (const int width : {360, 1400}) {
+        SCOPED_TRACE(fmt::format("{} px", width));
+        const std::string session = browser.open_page(width, 800);
+        ASSERT_TRUE(browser.navigate_until(session, url_ + "?product=motor_drive",
+                                           "document.querySelectorAll('#plans tbody tr').length >= 2"))
+            << testing::file_text(dir_->path("devtools.log"));
+        const json page = browser.evaluate(session, std::string(layout_probe) + "(document)");
+        EXPECT_EQ(page["width"], width) << page.dump();
+        EXPECT_LE(page["scroll_width"].get<int>(), width) << page.dump();
+        EXPECT_TRUE(page["outside"].empty()) << page.dump();
+        EXPECT_LE(page["run"][2].get<double>(), width) << "the Run button is on screen";
+        const auto& plans = page["plans"];
+        const auto& view = page["view"];
+        if (width < 600)
+            EXPECT_GE(view[1].get<double>(), plans[3].get<double>()) << "the report below the plans: " << page.dump();
+        else EXPECT_GE(view[0].get<double>(), plans[2].get<double>()) << "the report beside the plans: " << page.dump();
+        // The report of a plan, and the comparison of two, in the frame.
+        const std::string frame = "document.getElementById('view').contentDocument";
+        browser.evaluate(session, "document.querySelector('#plans tbody tr button').click()");
+        ASSERT_TRUE(browser.wait_until(session, frame + ".querySelector('footer.origin') !== null"));
+        const json report = browser.evaluate(session, std::string(layout_probe) + "(" + frame + ")");
+        EXPECT_LE(report["scroll_width"].get<int>(), report["width"].get<int>()) << report.dump();
+        EXPECT_TRUE(report["outside"].empty()) << report.dump();
+        browser.evaluate(session,
+                         "document.querySelectorAll('#plans tbody input').forEach((c, k) => { c.checked = k < 2; }), "
+                         "document.getElementById('compare').click()");
+        ASSERT_TRUE(browser.wait_until(session, frame + ".getElementById('comparison') !== null"));
+        const json comparison = browser.evaluate(session, std::string(layout_probe) + "(" + frame + ")");
+        EXPECT_LE(comparison["scroll_width"].get<int>(), comparison["width"].get<int>()) << comparison.dump();
+        EXPECT_TRUE(comparison["outside"].empty()) << comparison.dump();
+    }
 }
 
 // Last (gtest runs a suite's tests in order): the server stops cleanly on SIGTERM.
