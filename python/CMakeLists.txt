@@ -19,6 +19,8 @@ add_custom_command(TARGET asmplan_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1 ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py
           ${CMAKE_BINARY_DIR}/python ${ASMPLAN_PYTHON_PACKAGE}/__init__.pyi
   COMMENT "Writing the type stubs of the asmplan package")
+# A change to the stub writer relinks the module, which rewrites the stubs.
+set_property(TARGET asmplan_python APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py)
 target_link_libraries(asmplan_python PRIVATE asmplan_lib)
 target_compile_options(asmplan_python PRIVATE -Wall -Wextra -Werror)
 

@@ -33,6 +33,27 @@ def clean(type_text):
     return type_text.replace("asmplan._asmplan.", "").replace("numpy.ndarray", "Any")
 
 
+# What the module takes where its signature says "object" (a py::object it checks itself, to
+# refuse the wrong kind with a message that names the parameter rather than pybind11's TypeError).
+TAKES = {
+    "params": "Dict[str, object]",
+    "progress": "Optional[Callable[..., object]]",
+    "comparison": "Optional[Dict[str, Any]]",
+    "names": "Optional[List[str]]",
+}
+# product_from_arrays: matrices as lists of lists or numpy arrays, or None.
+TAKES.update({name: "Any" for name in ("precedence", "tools", "directions", "base", "stability", "interference",
+                                        "contact", "transition_cost")})
+
+
+def typed(head):
+    """A parameter "name: type" with the type the module takes when pybind11 says "object"."""
+    name, _, type_text = head.partition(": ")
+    if type_text == "object" and name in TAKES:
+        return f"{name}: {TAKES[name]}"
+    return head
+
+
 def signature(doc, name):
     """The (parameters, return type) of a pybind11 docstring's first line, or None."""
     first = (doc or "").splitlines()[0] if doc else ""
@@ -48,7 +69,7 @@ def signature(doc, name):
     params = []
     for p in split_top(inside[:end]):
         head, _, default = p.partition(" = ")
-        params.append(clean(head) + (" = ..." if default else ""))
+        params.append(typed(clean(head)) + (" = ..." if default else ""))
     returns = inside[end + 1:].strip()
     returns = clean(returns[2:].strip()) if returns.startswith("->") else "None"
     return params, returns

@@ -206,6 +206,47 @@ TEST(PrintedReport, ACadProductsAssemblyPrintsAsAPicture) {
         EXPECT_NE(all_text(printed).find(name), std::string::npos) << name;
 }
 
+// The footer carries text from the command line into HTML and into a CSS string: a file name
+// made to end both early changes neither. SOURCE_DATE_EPOCH sets the date; a bad one is refused.
+TEST(PrintedReport, TheFooterEscapesWhatItQuotesAndTakesItsDateFromSourceDateEpoch) {
+    testing::ScratchDir dir("asmplan_print");
+    const std::string product_file = testing::product_path("motor_drive");
+    const testing::CliResult solved = testing::run({"solve", product_file, "--json"});
+    ASSERT_EQ(solved.code, 0) << solved.err;
+    // Folders "p\"x';}<" and "style><script>alert(1)<" make the path hold "</style>" and "</script>".
+    fs::create_directories(dir.path("p\"x';}</style><script>alert(1)<"));
+    const std::string plan_file = dir.write("p\"x';}</style><script>alert(1)</script>.json", solved.out);
+    const std::string html = dir.path("report.html");
+    ASSERT_EQ(::setenv("SOURCE_DATE_EPOCH", "86400", 1), 0);
+    const testing::CliResult reported = testing::run({"report", product_file, "--plan", plan_file, "--out", html});
+    ::unsetenv("SOURCE_DATE_EPOCH");
+    ASSERT_EQ(reported.code, 0) << reported.err;
+    const std::string page = testing::file_text(html);
+    const auto style_start = page.find("<style>"), style_end = page.find("</style>");
+    ASSERT_NE(style_end, std::string::npos);
+    EXPECT_EQ(page.find("</style>", style_end + 1), std::string::npos) << "one style element, ended once";
+    EXPECT_EQ(page.find("alert(1)</script>"), std::string::npos);
+    const std::string style = page.substr(style_start + 7, style_end - style_start - 7);
+    EXPECT_EQ(style.find("<"), std::string::npos) << "no markup inside the style element";
+    // In the CSS string every quote and brace is a hex escape, so the margin box reads back the
+    // name as given; in the HTML the name is escaped text.
+    EXPECT_NE(style.find("\\3c script\\3e alert(1)\\3c /script\\3e .json"), std::string::npos)
+        << style.substr(style.find("@bottom-left"), 400);
+    EXPECT_EQ(style.find("';}"), std::string::npos);
+    EXPECT_NE(page.find("p&quot;x';}&lt;/style&gt;&lt;script&gt;alert(1)&lt;/script&gt;.json"), std::string::npos);
+    EXPECT_NE(page.find("asmplan " + std::string(asmplan_version()) + " · 1970-01-02 00:00 UTC"), std::string::npos);
+    // The command as a shell would take it back: the odd name in single quotes.
+    EXPECT_NE(page.find("--plan '" + dir.path("p&quot;x'\\''")), std::string::npos) << page.substr(page.find("Command:"), 300);
+
+    ASSERT_EQ(::setenv("SOURCE_DATE_EPOCH", "yesterday", 1), 0);
+    const testing::CliResult refused =
+        testing::run({"report", product_file, "--plan", plan_file, "--out", dir.path("other.html")});
+    ::unsetenv("SOURCE_DATE_EPOCH");
+    EXPECT_EQ(refused.code, exit_bad_input);
+    EXPECT_NE(refused.err.find("SOURCE_DATE_EPOCH='yesterday' is not a number of seconds"), std::string::npos) << refused.err;
+    EXPECT_FALSE(fs::exists(dir.path("other.html")));
+}
+
 TEST(Labels, CadInstancePathsReadLeafFirstAndAreCutInTheMiddle) {
     EXPECT_EQ(part_label("nut-bolt-assembly_2/nut_3", 40), "nut_3 · nut-bolt-assembly_2");
     EXPECT_EQ(part_label("a/b/c", 40), "c · b · a");
