@@ -11,6 +11,7 @@ add_executable(asmplan_tests
   io/product_json_test.cpp
   io/product_store_test.cpp
   io/sop_test.cpp
+  io/blocking_open_test.cpp
   objective/metrics_test.cpp
   objective/objective_test.cpp
   solvers/exact_test.cpp

@@ -2,10 +2,29 @@
 #include "io/sqlite.hpp"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 
 namespace asmplan {
 
+namespace {
+
+// SQLite opens the database and its side files with a blocking open(2): a FIFO there (or a
+// device) would hang the command for ever. What is there must be a regular file, or nothing.
+void require_regular_or_absent(const std::string& path, const std::string& database) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return;
+    if (S_ISREG(st.st_mode)) return;
+    if (path == database)
+        throw DatabaseError(fmt::format("{}: is not a database: not a regular file ({})", path,
+                                        S_ISDIR(st.st_mode) ? "a folder" : "a FIFO, socket or device"));
+    throw DatabaseError(fmt::format("{}: cannot open the database: its side file {} is not a regular file ({})", database, path,
+                                    S_ISDIR(st.st_mode) ? "a folder" : "a FIFO, socket or device"));
+}
+
+}  // namespace
+
 Database::Database(const std::string& path, Mode mode) : path_(path) {
+    for (const char* side : {"", "-journal", "-wal", "-shm"}) require_regular_or_absent(path + side, path);
     int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY
                 : mode == Mode::ReadWrite ? SQLITE_OPEN_READWRITE
                                           : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
