@@ -84,6 +84,8 @@ std::string describe_default_dialect();
 inline constexpr double serve_default_seconds = 2;
 inline constexpr double serve_max_seconds = 60;
 inline constexpr int serve_max_jobs = 2;
+/// Finished jobs `serve` keeps for /api/jobs/ID (their results); older ones are forgotten.
+inline constexpr int serve_finished_jobs_kept = 64;
 std::string describe_serve_seconds(double max_seconds);
 
 }  // namespace asmplan

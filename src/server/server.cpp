@@ -17,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <regex>
+#include <system_error>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -293,6 +294,8 @@ private:
         job->seconds = number_field(body, "seconds", serve_default_seconds, 0.01, options_.max_seconds);
         job->seed = static_cast<std::uint64_t>(number_field(body, "seed", 1, 0, 9007199254740991.0));
         if (job->algorithm != "auto") find_algorithm(job->algorithm);  // an unknown id is an InputError naming the known ones
+        // Admission before the product is loaded: a request beyond max_jobs costs no memory.
+        Admission admitted(*this);
         // Checked here, so that a bad objective is this request's 400 and not a failed job.
         const CheckedProduct checked = check_product(load(job->product));
         make_objective(resolve_objective_spec(job->objective, checked.problem), checked.problem);
@@ -300,16 +303,70 @@ private:
         std::optional<Workcell> cell;
         if (plan) cell = require_workcell(checked.product, "", ProductSource{"", options_.db, job->product});
         std::lock_guard lock(mutex_);
-        int running = 0;
-        for (const auto& [id, j] : jobs_) {
-            std::lock_guard job_lock(j->mutex);
-            running += j->status == "running";
-        }
-        if (running >= options_.max_jobs) throw HttpError(503, fmt::format("{} solves are running; try again when one ends", running));
         job->id = ++last_id_;
+        try {
+            job->thread = std::thread([this, job, checked, cell] { run(*job, checked, cell); });
+        } catch (const std::system_error&) {
+            // No thread to be had (a process limit): this request fails, the job never existed.
+            throw HttpError(503, "the server cannot start another thread now; try again later");
+        }
         jobs_[job->id] = job;
-        job->thread = std::thread([this, job, checked, cell] { run(*job, checked, cell); });
+        admitted.started();
         send_json(res, {{"job", job->id}}, 202);
+    }
+
+    // A place among the max_jobs running, held from before the product is loaded until the
+    // job's thread has started (or the request has failed). Finished jobs are reaped first.
+    class Admission {
+    public:
+        explicit Admission(Service& service) : service_(service) {
+            std::lock_guard lock(service_.mutex_);
+            service_.reap();
+            int running = service_.pending_;
+            for (const auto& [id, j] : service_.jobs_) {
+                std::lock_guard job_lock(j->mutex);
+                running += j->status == "running";
+            }
+            if (running >= service_.options_.max_jobs)
+                throw HttpError(503, fmt::format("{} solves are running; try again when one ends", running));
+            ++service_.pending_;
+        }
+        ~Admission() {
+            if (counted_) {
+                std::lock_guard lock(service_.mutex_);
+                --service_.pending_;
+            }
+        }
+        // The job is in jobs_ and counts as running itself. Called with mutex_ held.
+        void started() {
+            --service_.pending_;
+            counted_ = false;
+        }
+        Admission(const Admission&) = delete;
+        Admission& operator=(const Admission&) = delete;
+
+    private:
+        Service& service_;
+        bool counted_ = true;
+    };
+
+    // Joins the threads of finished jobs and forgets all but the newest finished ones, so that
+    // a long-running server holds a bounded number of threads and results. Called with mutex_.
+    void reap() {
+        std::vector<std::uint64_t> finished;
+        for (auto& [id, job] : jobs_) {
+            bool done = false;
+            {
+                std::lock_guard job_lock(job->mutex);
+                done = job->status != "running";
+            }
+            if (!done) continue;
+            // The thread has set its status and only returns now.
+            if (job->thread.joinable()) job->thread.join();
+            finished.push_back(id);
+        }
+        const std::size_t kept = static_cast<std::size_t>(serve_finished_jobs_kept);
+        for (std::size_t k = 0; k + kept < finished.size(); ++k) jobs_.erase(finished[k]);  // ids ascend: oldest first
     }
 
     void run(Job& job, const CheckedProduct& checked, const std::optional<Workcell>& cell) {
@@ -373,8 +430,14 @@ private:
         std::shared_ptr<Job> job;
         {
             std::lock_guard lock(mutex_);
-            const auto it = jobs_.find(std::stoull(req.matches[1]));
-            if (it == jobs_.end()) throw HttpError(404, fmt::format("no job {}", req.matches[1].str()));
+            const std::uint64_t id = std::stoull(req.matches[1]);
+            const auto it = jobs_.find(id);
+            if (it == jobs_.end())
+                throw HttpError(404, id > 0 && id <= last_id_
+                                         ? fmt::format("job {} has ended and is forgotten (the server keeps the last {} finished "
+                                                       "jobs); its plan, if it found one, is saved",
+                                                       id, serve_finished_jobs_kept)
+                                         : fmt::format("no job {}", req.matches[1].str()));
             job = it->second;
         }
         std::lock_guard lock(job->mutex);
@@ -455,6 +518,7 @@ private:
     std::mutex mutex_;  // guards jobs_ and last_id_
     std::map<std::uint64_t, std::shared_ptr<Job>> jobs_;
     std::uint64_t last_id_ = 0;
+    int pending_ = 0;  // admitted requests whose job has not started yet (guarded by mutex_)
     std::mutex write_mutex_;
 };
 

@@ -16,7 +16,9 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <iostream>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -377,6 +379,66 @@ TEST_F(Serve, ThePageFitsA360PxPhoneAndA1400PxScreen) {
         EXPECT_LE(comparison["scroll_width"].get<int>(), comparison["width"].get<int>()) << comparison.dump();
         EXPECT_TRUE(comparison["outside"].empty()) << comparison.dump();
     }
+}
+
+// The server's process as the kernel counts it: threads, mappings, address space, resident memory.
+struct ProcessFigures {
+    long threads = 0, mappings = 0, size_kib = 0, resident_kib = 0;
+};
+ProcessFigures process_figures(pid_t pid) {
+    ProcessFigures f;
+    std::istringstream status(testing::file_text(fmt::format("/proc/{}/status", pid)));
+    for (std::string line; std::getline(status, line);) {
+        std::istringstream fields(line);
+        std::string key;
+        long value = 0;
+        fields >> key >> value;
+        if (key == "Threads:") f.threads = value;
+        if (key == "VmSize:") f.size_kib = value;
+        if (key == "VmRSS:") f.resident_kib = value;
+    }
+    const std::string maps = testing::file_text(fmt::format("/proc/{}/maps", pid));
+    f.mappings = static_cast<long>(std::count(maps.begin(), maps.end(), '\n'));
+    return f;
+}
+
+// Issue 31, item 2: a server that runs for long holds a bounded number of threads, mappings and
+// results. 2,000 solves one after another: finished jobs' threads are joined, only the newest
+// finished jobs are kept (an older one is 404 saying so), and the figures after the last solve
+// are those after the 200th (a thread left unjoined keeps its 8 MiB stack mapped: 2,000 of them
+// would add gigabytes of address space and thousands of mappings).
+TEST_F(Serve, TwoThousandSolvesLeaveThreadsAndMemoryBounded) {
+    auto c = client();
+    std::uint64_t first_job = 0;
+    auto one = [&](int k) {
+        auto started = c.Post("/api/solve", json{{"product", "motor_drive"}, {"algorithm", "exact"}, {"seed", k % 3}}.dump(),
+                              "application/json");
+        ASSERT_TRUE(started);
+        ASSERT_EQ(started->status, 202) << started->body;
+        const std::uint64_t job = json::parse(started->body)["job"].get<std::uint64_t>();
+        if (first_job == 0) first_job = job;
+        for (int tries = 0; tries < 20000; ++tries) {
+            auto r = c.Get("/api/jobs/" + std::to_string(job));
+            ASSERT_TRUE(r);
+            if (json::parse(r->body)["status"] != "running") return;
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        FAIL() << "job " << job << " never ended";
+    };
+    for (int k = 0; k < 200; ++k) ASSERT_NO_FATAL_FAILURE(one(k));
+    const ProcessFigures before = process_figures(pid_);
+    for (int k = 200; k < 2000; ++k) ASSERT_NO_FATAL_FAILURE(one(k));
+    const ProcessFigures after = process_figures(pid_);
+    std::cout << fmt::format(
+        "after 200 and 2,000 solves: threads {} -> {}, mappings {} -> {}, VmSize {} -> {} KiB, VmRSS {} -> {} KiB\n",
+        before.threads, after.threads, before.mappings, after.mappings, before.size_kib, after.size_kib, before.resident_kib,
+        after.resident_kib);
+    EXPECT_LE(after.threads, before.threads + 2);
+    EXPECT_LE(after.mappings, before.mappings + 20);
+    EXPECT_LE(after.size_kib, before.size_kib + 64 * 1024);
+    EXPECT_LE(after.resident_kib, before.resident_kib + 32 * 1024);
+    expect_error(c.Get("/api/jobs/" + std::to_string(first_job)), 404, "has ended and is forgotten");
+    expect_error(c.Get("/api/jobs/999999999"), 404, "no job 999999999");
 }
 
 // Last (gtest runs a suite's tests in order): the server stops cleanly on SIGTERM.
