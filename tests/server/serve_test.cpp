@@ -289,19 +289,56 @@ TEST_F(Serve, ASolveIsAJobSavedAsAPlanWithItsReport) {
     for (const auto& [colour, tools] : tools_of_colour) EXPECT_EQ(tools.size(), 1u) << colour;
 }
 
+// A link fills in the form but starts nothing (a GET that any site can make a browser send must
+// not run a solve); pressing Run does: the progress bar ends full and the result says which plan
+// it was saved as.
 TEST_F(Serve, ABrowserRunsASolveWithTheProgressBarAndSeesTheResult) {
     ASSERT_EQ(std::system("command -v chromium > /dev/null 2>&1"), 0) << "chromium is not installed";
     const std::string page = url_ + "?product=wall_rack&algorithm=ga&objective=lakshman&seconds=0.5&seed=3&run=1";
-    const std::string flags = "--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars --enable-logging=stderr "
-                              "--v=0 --virtual-time-budget=30000 --user-data-dir='" + dir_->path("profile") + "'";
-    const std::string dom = dir_->path("dom.html"), log = dir_->path("chromium.log"), png = dir_->path("serve.png");
-    ASSERT_EQ(std::system(("timeout 120 chromium " + flags + " --dump-dom '" + page + "' > '" + dom + "' 2> '" + log + "'").c_str()), 0)
-        << testing::file_text(log);
-    const std::string html = testing::file_text(dom);
-    EXPECT_NE(html.find("id=\"result\" data-status=\"done\""), std::string::npos) << html.substr(0, 3000);
-    EXPECT_NE(html.find("(saved as plan "), std::string::npos);
-    EXPECT_NE(html.find("<progress id=\"progress\" max=\"1\" value=\"1\""), std::string::npos) << "the bar ends full";
-    EXPECT_EQ(testing::file_text(log).find("Uncaught"), std::string::npos) << testing::file_text(log);
+    auto solves_logged = [&] {
+        const std::string log = testing::file_text(dir_->path("serve.log"));
+        std::size_t n = 0;
+        for (auto at = log.find("\"POST /api/solve\""); at != std::string::npos; at = log.find("\"POST /api/solve\"", at + 1))
+            ++n;
+        return n;
+    };
+    const std::size_t solves_before = solves_logged();
+    testing::DevToolsBrowser browser(dir_->path("run-profile"), dir_->path("run.log"));
+    const std::string session = browser.open_page(1400, 1000);
+    ASSERT_TRUE(
+        browser.navigate_until(session, page, "document.getElementById('progress-text').textContent.includes('press Run')"))
+        << testing::file_text(dir_->path("run.log"));
+    EXPECT_EQ(browser.evaluate(session, "document.getElementById('product').value"), "wall_rack");
+    EXPECT_EQ(browser.evaluate(session, "document.getElementById('seconds').value"), "0.5");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_EQ(browser.evaluate(session, "document.getElementById('result').dataset.status"), "idle")
+        << "the link started a solve";
+    EXPECT_EQ(solves_logged(), solves_before) << "the server was asked for no solve";
+    browser.evaluate(session, "document.getElementById('run').click()");
+    ASSERT_TRUE(browser.wait_until(session,
+                                   "document.getElementById('result').dataset.status !== 'running' && "
+                                   "document.getElementById('result').dataset.status !== 'idle'",
+                                   60))
+        << browser
+               .evaluate(
+                   session,
+                   "document.getElementById('result').dataset.status + ' | ' + document.getElementById('error').textContent + ' "
+                   "| ' + document.getElementById('progress-text').textContent")
+               .dump()
+        << testing::file_text(dir_->path("serve.log")).substr(0, 3000);
+    EXPECT_EQ(browser.evaluate(session, "document.getElementById('result').dataset.status"), "done")
+        << browser.evaluate(session, "document.getElementById('error').textContent").dump();
+    EXPECT_NE(
+        browser.evaluate(session, "document.getElementById('result').textContent").get<std::string>().find("(saved as plan "),
+        std::string::npos);
+    EXPECT_EQ(browser.evaluate(session, "document.getElementById('progress').value"), 1) << "the bar ends full";
+    EXPECT_EQ(testing::file_text(dir_->path("run.log")).find("Uncaught"), std::string::npos)
+        << testing::file_text(dir_->path("run.log"));
+    const std::string flags =
+        "--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars "
+        "--virtual-time-budget=5000 --user-data-dir='" +
+        dir_->path("profile") + "'";
+    const std::string png = dir_->path("serve.png");
     std::system(("timeout 120 chromium " + flags + " --window-size=1400,1000 --screenshot='" + png + "' '" + page + "' > /dev/null 2>&1").c_str());
     ASSERT_TRUE(fs::exists(png));
     EXPECT_GT(fs::file_size(png), 10000u);
