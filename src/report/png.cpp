@@ -46,8 +46,9 @@ std::string png_bytes(const RgbImage& image) {
     for (int y = 0; y < image.height; ++y) {
         raw += static_cast<char>(2);
         const std::uint8_t* line = image.at(0, y);
+        const std::uint8_t* above = y > 0 ? image.at(0, y - 1) : nullptr;
         for (std::size_t k = 0; k < row; ++k)
-            raw += static_cast<char>(static_cast<std::uint8_t>(line[k] - (y > 0 ? line[k - row] : 0)));
+            raw += static_cast<char>(static_cast<std::uint8_t>(line[k] - (above ? above[k] : 0)));
     }
     uLongf size = compressBound(static_cast<uLong>(raw.size()));
     std::string compressed(size, '\0');

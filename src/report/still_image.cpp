@@ -95,10 +95,14 @@ RgbImage render_still(const std::vector<const TriangleMesh*>& meshes, const std:
             const Projected &p0 = projected[a], &p1 = projected[b], &p2 = projected[c];
             const double area = (p1.x - p0.x) * (p2.y - p0.y) - (p1.y - p0.y) * (p2.x - p0.x);
             if (std::abs(area) < 1e-12) continue;
-            const int x_lo = std::max(0, static_cast<int>(std::floor(std::min({p0.x, p1.x, p2.x}))));
-            const int x_hi = std::min(width - 1, static_cast<int>(std::ceil(std::max({p0.x, p1.x, p2.x}))));
-            const int y_lo = std::max(0, static_cast<int>(std::floor(std::min({p0.y, p1.y, p2.y}))));
-            const int y_hi = std::min(height - 1, static_cast<int>(std::ceil(std::max({p0.y, p1.y, p2.y}))));
+            if (!std::isfinite(area) || !std::isfinite(p0.inverse_depth + p1.inverse_depth + p2.inverse_depth)) continue;
+            // Clamped to the picture as doubles first: a vertex near the eye projects far outside,
+            // beyond what an int holds.
+            auto clamp_to = [](double v, int high) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(high))); };
+            const int x_lo = clamp_to(std::floor(std::min({p0.x, p1.x, p2.x})), width - 1);
+            const int x_hi = clamp_to(std::ceil(std::max({p0.x, p1.x, p2.x})), width - 1);
+            const int y_lo = clamp_to(std::floor(std::min({p0.y, p1.y, p2.y})), height - 1);
+            const int y_hi = clamp_to(std::ceil(std::max({p0.y, p1.y, p2.y})), height - 1);
             for (int y = y_lo; y <= y_hi; ++y)
                 for (int x = x_lo; x <= x_hi; ++x) {
                     const double px = x + 0.5, py = y + 0.5;
