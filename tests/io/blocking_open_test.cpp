@@ -10,6 +10,7 @@
 
 #include "../support/cli_run.hpp"
 #include "../support/paths.hpp"
+#include "planning/cad_import.hpp"
 #include "util/errors.hpp"
 
 namespace asmplan {
@@ -34,11 +35,15 @@ TEST(BlockingOpen, AFifoInPlaceOfAnyInputIsRefusedAtOnce) {
     expect_refused(testing::run({"db", "list", db}), db, "not a regular file");
     expect_refused(testing::run({"db", "list", "--db", db}), db, "not a regular file");
     expect_refused(testing::run({"check", "--db", db, "--product", "motor_drive"}), db, "not a regular file");
-    expect_refused(testing::run({"serve", "--db", db, "--port", "0"}), db, "not a regular file");
+    // (A build without the server has a serve command that takes no options.)
+    if (testing::run({"serve", "--help"}).out.find("--db") != std::string::npos)
+        expect_refused(testing::run({"serve", "--db", db, "--port", "0"}), db, "not a regular file");
     expect_refused(testing::run({"db", "import", db, product}), db, "not a regular file");
     for (const char* name : {"p.json", "p.stp", "p.sop"}) {
         const std::string p = fifo(name);
-        expect_refused(testing::run({"check", p}), p, "not a regular file");
+        // A build without CAD refuses a STEP file by its name, before opening it.
+        expect_refused(testing::run({"check", p}), p,
+                       std::string(name) == "p.stp" && !cad_import_available() ? "without CAD support" : "not a regular file");
     }
     const std::string job = fifo("MOTOR.JBI");
     expect_refused(testing::run({"program", "--check", job}), job, "not a regular file");
