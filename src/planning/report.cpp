@@ -22,9 +22,9 @@ namespace asmplan {
 
 namespace {
 
-// The cycle time of a feasible sequence in a workcell, as `plan` estimates it.
-std::optional<double> cycle_seconds(const Problem& problem, const std::vector<int>& sequence, const Workcell& cell) {
-    const Metrics m = evaluate(problem, sequence, true);
+// The cycle time of a feasible sequence (with its metrics) in a workcell, as `plan` estimates it.
+std::optional<double> cycle_seconds(const Problem& problem, const std::vector<int>& sequence, const Metrics& m,
+                                    const Workcell& cell) {
     if (!m.feasible) return std::nullopt;
     const TaskPlan tasks = plan_tasks(problem, sequence, m, cell);
     return estimate_cycle_time(build_motions(tasks, cell), cell).total;
@@ -48,8 +48,11 @@ std::map<std::string, double> comparison_cycles(const Problem& problem, const nl
         best[algorithm] = {cost, ids};
     }
     std::map<std::string, double> out;
-    for (const auto& [algorithm, run] : best)
-        if (const auto seconds = cycle_seconds(problem, sequence_from_ids(problem, run.second), cell)) out[algorithm] = *seconds;
+    for (const auto& [algorithm, run] : best) {
+        const std::vector<int> sequence = sequence_from_ids(problem, run.second);
+        if (const auto seconds = cycle_seconds(problem, sequence, evaluate(problem, sequence, true), cell))
+            out[algorithm] = *seconds;
+    }
     return out;
 }
 
@@ -184,11 +187,11 @@ std::string saved_plans_html(const std::string& name, const Problem& problem, co
                 "<td>" + (p.metrics.contains(key) && p.metrics[key].is_number() ? p.metrics[key].dump() : std::string("-")) +
                 "</td>";
         const std::vector<int> sequence = sequence_from_ids(problem, p.sequence);
-        const std::optional<double> cycle = workcell ? cycle_seconds(problem, sequence, *workcell) : std::nullopt;
+        const Metrics m = evaluate(problem, sequence, true);
+        const std::optional<double> cycle = workcell ? cycle_seconds(problem, sequence, m, *workcell) : std::nullopt;
         row_html["cycle time (s)"] +=
             cycle ? fmt::format("<td class=\"cycle\">{:.2f}</td>", *cycle) : std::string("<td class=\"cycle\">-</td>");
         row_html["sequence"] += "<td class=\"sequence\">" + xml_escape(fmt::format("{}", fmt::join(p.sequence, ", "))) + "</td>";
-        const Metrics m = evaluate(problem, sequence, true);
         std::string svg = timeline_svg(problem, m);
         svg.replace(svg.find("id=\"timeline\""), 13, fmt::format("id=\"timeline-{}\"", p.id));
         timelines.push_back(fmt::format("<div class=\"column\"><h3>plan {}</h3>{}</div>", p.id, svg));

@@ -110,6 +110,9 @@ const httplib::Headers& security_headers() {
     return headers;
 }
 
+// A request's path or target as a message or the log quotes it: at most `max` bytes, then "...".
+std::string excerpt(const std::string& text, std::size_t max) { return text.size() > max ? text.substr(0, max) + "..." : text; }
+
 void send_json(httplib::Response& res, const json& body, int status = 200) {
     res.status = status;
     res.set_content(body.dump(), "application/json");
@@ -187,7 +190,7 @@ public:
                     res.set_header("Allow", allowed);
                     send_json(res,
                               {{"error",
-                                fmt::format("{} takes {}, not {}", excerpt_path(req.path), allowed, excerpt_path(req.method))}},
+                                fmt::format("{} takes {}, not {}", excerpt(req.path, 100), allowed, excerpt(req.method, 100))}},
                               405);
                     return;
                 }
@@ -198,8 +201,6 @@ public:
 private:
     // How the server spells a field of a request (util/errors.hpp's FieldMessage): the JSON field.
     static std::string json_spelling(const std::string& field) { return "'" + field + "'"; }
-
-    static std::string excerpt_path(const std::string& path) { return path.size() > 100 ? path.substr(0, 100) + "..." : path; }
 
     // The methods each path of routes() takes.
     static std::string allowed_methods(const std::string& path) {
@@ -218,7 +219,7 @@ private:
     static std::string status_message(int status, const httplib::Request& req) {
         switch (status) {
             case 400: return "malformed request";
-            case 404: return fmt::format("no such page: {} {}", excerpt_path(req.method), excerpt_path(req.path));
+            case 404: return fmt::format("no such page: {} {}", excerpt(req.method, 100), excerpt(req.path, 100));
             case 413: return "the request body is larger than 64 KiB";
             case 414: return "the request line is longer than this server reads";
             case 431: return "the request's headers are larger than this server reads";
@@ -478,7 +479,7 @@ private:
 
     // The request a page answers, as its footer names it.
     static std::string served_request(const httplib::Request& req) {
-        return "asmplan serve: " + req.method + " " + (req.target.size() > 200 ? req.target.substr(0, 200) + "..." : req.target);
+        return "asmplan serve: " + req.method + " " + excerpt(req.target, 200);
     }
 
     void report(const httplib::Request& req, httplib::Response& res) {
@@ -556,7 +557,7 @@ int serve(const ServeOptions& options, std::ostream& out, std::ostream& err) {
     // One line per request on stderr: who, what, and the answer's status and size.
     std::mutex log_mutex;
     server.set_logger([&err, &log_mutex](const httplib::Request& req, const httplib::Response& res) {
-        const std::string target = req.target.size() > 200 ? req.target.substr(0, 200) + "..." : req.target;
+        const std::string target = excerpt(req.target, 200);
         std::lock_guard lock(log_mutex);
         err << fmt::format("{} \"{} {}\" {} {}\n", req.remote_addr, req.method.substr(0, 16), target, res.status, res.body.size())
             << std::flush;
