@@ -76,6 +76,7 @@ asmplan_component(asmplan_core
   src/util/file.cpp
   src/util/json_fields.cpp
   src/util/version.cpp
+  src/util/child_process.cpp
   src/model/direction.cpp
   src/model/product.cpp
   src/model/validation.cpp
@@ -140,6 +141,8 @@ if(ASMPLAN_WITH_CAD)
   asmplan_component(asmplan_cad
     src/cad/cad_model.cpp
     src/cad/step_reader.cpp
+    src/cad/cad_model_bytes.cpp
+    src/cad/step_part21.cpp
     src/cad/shape_analysis.cpp
     src/cad/sweep_interference.cpp
     src/cad/contact.cpp
@@ -150,7 +153,7 @@ if(ASMPLAN_WITH_CAD)
   target_link_libraries(asmplan_cad PUBLIC asmplan_core PRIVATE ${ASMPLAN_OCCT_LIBRARIES} fcl Eigen3::Eigen)
   target_include_directories(asmplan_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 else()
-  asmplan_component(asmplan_cad src/cad/cad_model.cpp src/cad/cad_unavailable.cpp)
+  asmplan_component(asmplan_cad src/cad/cad_model.cpp src/cad/step_part21.cpp src/cad/cad_unavailable.cpp)
   target_link_libraries(asmplan_cad PUBLIC asmplan_core)
 endif()
 

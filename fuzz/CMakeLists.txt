@@ -2,7 +2,7 @@
 # libFuzzer targets, one per reader (docs/reliability.md). Built with clang when
 # ASMPLAN_BUILD_FUZZERS is on (the asan preset); run by scripts/fuzz.sh.
 # Each links the smallest component its reader lives in.
-set(ASMPLAN_FUZZERS product_json csv workcell catalogue plan compare jbi krl urscript relation_matrix sop)
+set(ASMPLAN_FUZZERS product_json csv workcell catalogue plan compare jbi krl urscript relation_matrix sop step_part21)
 set(product_json_component asmplan_core)
 set(csv_component asmplan_core)
 set(workcell_component asmplan_core)
@@ -14,6 +14,7 @@ set(krl_component asmplan_robot)
 set(urscript_component asmplan_robot)
 set(relation_matrix_component asmplan_core)
 set(sop_component asmplan_core)
+set(step_part21_component asmplan_cad)
 foreach(name ${ASMPLAN_FUZZERS})
   add_executable(${name}_fuzzer ${name}_fuzzer.cpp)
   target_link_libraries(${name}_fuzzer PRIVATE ${${name}_component})

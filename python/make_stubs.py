@@ -114,8 +114,8 @@ def main():
         if name.startswith("_"):
             continue
         if isinstance(value, type) and issubclass(value, BaseException):
-            base = value.__mro__[1].__name__
-            out.append(f"class {name}({base}): ...\n")
+            bases = ", ".join(base.__name__ for base in value.__bases__)
+            out.append(f"class {name}({bases}): ...\n")
         elif isinstance(value, type):
             out.append(f"class {name}:")
             doc = summary("x\n" + (value.__doc__ or ""))

@@ -21,6 +21,8 @@ seed_into workcell data/workcells/*.json
 seed_into catalogue data/resources/*.json
 # The public SOP instances stay outside the project, in ../shared/sop when it is there.
 seed_into sop ../shared/sop/*.sop
+# STEP: the project's own bracket assembly as the build writes it, and AS1 from ../shared/cad.
+seed_into step_part21 "$build/examples/bracket_assembly.stp" build/examples/bracket_assembly.stp ../shared/cad/as1-oc-214.stp
 asmplan="$build/asmplan"
 out="$work/outputs"
 rm -rf "$out" && mkdir -p "$out"

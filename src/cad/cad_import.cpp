@@ -78,7 +78,10 @@ double round_to(double x, double step) { return std::round(x / step) * step; }
 
 CadImport import_cad(const std::string& path, const CadImportOptions& options) {
     if (!(options.tolerance > 0) || options.tolerance > 100) throw RequestError("tolerance", "must be in (0, 100] mm");
-    if (!(options.default_density > 0)) throw RequestError("density", "must be positive");
+    // Osmium, the densest element, is 2.26e-5 kg/mm^3: beyond 1e-4 (100 g/cm^3) is a slip of the unit.
+    if (!(options.default_density > 0) || !(options.default_density <= 1e-4))
+        throw RequestError("density",
+                           fmt::format("must be in (0, 1e-4] kg/mm^3 (steel is 7.85e-6), not {:g}", options.default_density));
     if (options.directions.empty()) throw RequestError("directions", "needs at least one direction");
     CadImport out;
     auto t0 = std::chrono::steady_clock::now();

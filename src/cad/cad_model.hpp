@@ -76,4 +76,9 @@ struct CadAssembly {
     double linear_deflection = 0;     // of the meshes, mm
 };
 
+/// The assembly as bytes and back (cad/cad_model_bytes.cpp): how the STEP reader's child
+/// process hands its result to the caller. Decoding throws ParseError on bytes cut short.
+std::string cad_assembly_to_bytes(const CadAssembly& assembly);
+CadAssembly cad_assembly_from_bytes(const std::string& bytes);
+
 }  // namespace asmplan

@@ -3,6 +3,11 @@
 // placements that the plain STEPControl_Reader flattens away. Each part definition is meshed
 // once (BRepMesh) and its triangles are placed per instance, so eight instances of one nut cost
 // one meshing.
+//
+// What OpenCASCADE sees is first held to the bounds of cad/step_part21 (nesting, entities, units,
+// sizes), and it reads in a child process (util/child_process): a fault inside it ends that
+// process, and the file is reported unreadable, where converting the fault to an exception (as
+// OpenCASCADE's own signal handlers do) would carry on in whatever state the fault left.
 #include "cad/step_reader.hpp"
 
 #include <fmt/format.h>
@@ -10,20 +15,12 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
 
-// OpenCASCADE's Debian build converts signals to exceptions (OCC_CONVERT_SIGNALS); the macro
-// must be seen before Standard_ErrorHandler.hxx for OCC_CATCH_SIGNALS to do the same here.
-#ifndef OCC_CONVERT_SIGNALS
-#define OCC_CONVERT_SIGNALS
-#endif
-#include <Standard_ErrorHandler.hxx>
-#include <OSD.hxx>
-
-#include <csignal>
-#include <mutex>
+#include <sstream>
 
 #include <BRepBndLib.hxx>
 #include <BRepCheck_Analyzer.hxx>
@@ -51,9 +48,11 @@
 #include <XCAFDoc_MaterialTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
-#include "util/file.hpp"
 #include "cad/quiet_messenger.hpp"
+#include "cad/step_part21.hpp"
+#include "util/child_process.hpp"
 #include "util/errors.hpp"
+#include "util/file.hpp"
 
 namespace asmplan {
 
@@ -117,6 +116,12 @@ struct Reader {
         double x0, y0, z0, x1, y1, z1;
         box.Get(x0, y0, z0, x1, y1, z1);
         p.local_size = {x1 - x0, y1 - y0, z1 - z0};
+        // Before meshing at a fraction of a millimetre: a part a kilometre wide would take hours.
+        const double widest = std::max({p.local_size[0], p.local_size[1], p.local_size[2]});
+        if (box.IsVoid() || !std::isfinite(widest) || widest > options.max_part_size)
+            throw ValidationError(fmt::format(
+                "{}: part '{}' is {} wide; asmplan takes parts up to {:g} mm (is the file's unit right?)", path, part_name,
+                std::isfinite(widest) && !box.IsVoid() ? fmt::format("{:g} mm", widest) : "unmeasurably", options.max_part_size));
         BRepMesh_IncrementalMesh mesher(shape, options.linear_deflection, false, options.angular_deflection, false);
         if (!mesher.IsDone())
             throw ValidationError(fmt::format("{}: part '{}' could not be meshed", path, part_name));
@@ -152,6 +157,9 @@ struct Reader {
         std::pair<std::optional<double>, std::string> m;
         // OpenCASCADE keeps a STEP material density in g/cm^3.
         const double density = XCAFDoc_MaterialTool::GetDensityForShape(definition);
+        if (!std::isfinite(density) || density < 0 || density > 100)
+            throw ValidationError(fmt::format("{}: part '{}' has a material density of {:g} g/cm^3; a density is in (0, 100]",
+                                              path, clean_name(label_name(definition)), density));
         if (density > 0) m.first = density * 1e-6;
         return materials.emplace(key, m).first->second;
     }
@@ -211,53 +219,11 @@ struct Reader {
     }
 };
 
-// A corrupt file (a reference to an entity that is not there) makes OpenCASCADE's translators
-// dereference a null handle. Its own signal handlers turn that fault into a Standard_Failure,
-// which its transfer loop or the catch below takes, instead of ending the process: they are set
-// for the read of one file, for the fault signals only, and the process's handlers (ASan's, the
-// CLI's SIGINT cleanup) come back afterwards. One read at a time: the handlers and the STEP
-// reader's static settings are process-wide.
-class FaultsAsExceptions {
-public:
-    FaultsAsExceptions() {
-        for (std::size_t k = 0; k < all.size(); ++k) sigaction(all[k], nullptr, &saved_[k]);
-        OSD::SetSignal(OSD_SignalMode_Set, false);
-        // Only faults: an interrupt stays the user's.
-        for (std::size_t k = 0; k < all.size(); ++k)
-            if (!is_fault(all[k])) sigaction(all[k], &saved_[k], nullptr);
-    }
-    ~FaultsAsExceptions() {
-        for (std::size_t k = 0; k < all.size(); ++k) sigaction(all[k], &saved_[k], nullptr);
-    }
-    FaultsAsExceptions(const FaultsAsExceptions&) = delete;
-    FaultsAsExceptions& operator=(const FaultsAsExceptions&) = delete;
-
-private:
-    static constexpr std::array<int, 11> all{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGSYS, SIGTRAP, SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGABRT};
-    static bool is_fault(int s) { return s == SIGSEGV || s == SIGBUS || s == SIGFPE || s == SIGILL || s == SIGSYS || s == SIGTRAP; }
-    std::array<struct sigaction, all.size()> saved_{};
-};
-
-std::mutex& reader_mutex() {
-    static std::mutex m;
-    return m;
-}
-
-}  // namespace
-
-CadAssembly read_step_file(const std::string& path, const StepReadOptions& options) {
-    // Through the guarded reader: a regular file of bounded size, recorded as an input so that
-    // no output of the command can replace it (util/file.hpp).
-    const std::string text = read_text_file(path);
-    if (text.substr(0, 256).find("ISO-10303-21") == std::string::npos)
-        throw ParseError(fmt::format("{}: not a STEP file (a STEP file starts with 'ISO-10303-21;')", path));
-    if (!(options.linear_deflection > 0) || !(options.angular_deflection > 0))
-        throw UsageError("the mesh deflections must be positive");
-    std::lock_guard<std::mutex> one_at_a_time(reader_mutex());
+// In the child process: OpenCASCADE reads the text already read and scanned (not the file
+// again, which may have changed since).
+CadAssembly read_in_this_process(const std::string& text, const std::string& path, const StepReadOptions& options) {
     QuietMessenger quiet;
-    FaultsAsExceptions faults;
     try {
-        OCC_CATCH_SIGNALS
         Interface_Static::SetCVal("xstep.cascade.unit", "MM");
         Handle(TDocStd_Document) document;
         XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", document);
@@ -273,7 +239,8 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
         reader.SetMatMode(true);
         reader.SetColorMode(false);
         reader.SetLayerMode(false);
-        if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+        std::istringstream stream(text);
+        if (reader.ChangeReader().ReadStream(path.c_str(), stream) != IFSelect_RetDone)
             throw ParseError(fmt::format("{}: the STEP reader refused the file (syntax or schema error)", path));
         if (!reader.Transfer(document)) throw ParseError(fmt::format("{}: no shape could be transferred from the file", path));
         Reader r{path, options, XCAFDoc_DocumentTool::ShapeTool(document->Main()), {}, {}, {}};
@@ -318,6 +285,26 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
         throw ParseError(fmt::format("{}: the file is corrupt or not readable: OpenCASCADE failed with {} ({})", path,
                                      failure.DynamicType()->Name(), failure.GetMessageString()));
     }
+}
+
+}  // namespace
+
+CadAssembly read_step_file(const std::string& path, const StepReadOptions& options) {
+    // Through the guarded reader: a regular file of bounded size, recorded as an input so that
+    // no output of the command can replace it (util/file.hpp).
+    const std::string text = read_text_file(path);
+    if (text.substr(0, 256).find("ISO-10303-21") == std::string::npos)
+        throw ParseError(fmt::format("{}: not a STEP file (a STEP file starts with 'ISO-10303-21;')", path));
+    if (!(options.linear_deflection > 0) || !(options.angular_deflection > 0))
+        throw UsageError("the mesh deflections must be positive");
+    if (!(options.max_part_size > 0) || !(options.limits.seconds > 0) || options.limits.memory_bytes == 0)
+        throw UsageError("the STEP reader's part size, time and memory limits must be positive");
+    scan_step_part21(text, path);
+    const ChildOutcome outcome =
+        run_in_child([&] { return cad_assembly_to_bytes(read_in_this_process(text, path, options)); }, options.limits, path);
+    if (!outcome.answered)
+        throw ParseError(fmt::format("{}: the file is corrupt or not readable: OpenCASCADE's reader {}", path, outcome.failure));
+    return cad_assembly_from_bytes(outcome.answer);
 }
 
 }  // namespace asmplan

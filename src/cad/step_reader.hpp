@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cad/cad_model.hpp"
+#include "util/child_process.hpp"
 
 namespace asmplan {
 
@@ -15,11 +16,17 @@ struct StepReadOptions {
     // overlap by more than their meshing error.
     double linear_deflection = 0.02;
     double angular_deflection = 0.3;  // radians
+    // A part wider than this is refused before it is meshed: the product file's bound on
+    // positions, 100 m.
+    double max_part_size = 1e5;  // mm
+    // The child process that reads the file: its time and its memory.
+    ChildLimits limits;
 };
 
-// Throws IoError when the file cannot be read, ParseError when it is not STEP, and
-// ValidationError (naming the part) for a leaf with no solid, a broken shape or a shape that
-// cannot be meshed.
+// Throws IoError when the file cannot be read, ParseError when it is not STEP, outside the
+// bounds of cad/step_part21.hpp, or unreadable to OpenCASCADE (a fault, the time or memory limit
+// of its child process), and ValidationError (naming the part) for a leaf with no solid, a
+// broken shape, a part wider than max_part_size or one that cannot be meshed.
 CadAssembly read_step_file(const std::string& path, const StepReadOptions& options = {});
 
 // True for the extensions asmplan takes as STEP: .step, .stp (any case).

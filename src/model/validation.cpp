@@ -168,6 +168,15 @@ ValidationReport validate(const Product& product) {
     if (product.name.empty()) report.error("name", "the product name is empty");
     else if (product.name.size() > 200) report.error("name", fmt::format("the product name is {} bytes; at most 200", product.name.size()));
     if (n > max_supported_parts) report.error("parts", fmt::format("{} parts; at most {} are supported", n, max_supported_parts));
+    // A NUL ends a C string: the rules engine (CLIPS) and every C library would see a shorter
+    // name than the file holds.
+    const auto no_nul = [&report](const std::string& field, const std::string& text) {
+        if (text.find('\0') != std::string::npos) report.error(field, "contains a NUL character");
+    };
+    no_nul("name", product.name);
+    no_nul("description", product.description);
+    for (std::size_t s = 0; s < product.subassemblies.size(); ++s)
+        no_nul(fmt::format("subassemblies[{}].name", s), product.subassemblies[s].name);
 
     std::map<int, int> first_index_of_id;
     int bases = 0;
@@ -195,6 +204,12 @@ ValidationReport validate(const Product& product) {
                     report.error(fmt::format("{}.mounting[{}]", field, m), "a coordinate is not a number in [-100000, 100000] mm");
                     break;
                 }
+        no_nul(field + ".name", p.name);
+        no_nul(field + ".operation", p.operation);
+        for (const auto* text :
+             {&p.attributes.shape, &p.attributes.fastener_type, &p.attributes.specification, &p.attributes.head_type})
+            if (*text) no_nul(field + ".attributes", **text);
+        for (std::size_t t = 0; t < p.tools.size(); ++t) no_nul(fmt::format("{}.tools[{}]", field, t), p.tools[t]);
         if (p.base) ++bases;
         std::set<Direction> seen;
         for (std::size_t d = 0; d < p.directions.size(); ++d)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "io/product_json.hpp"
 #include "model/validation.hpp"
 #include "util/errors.hpp"
 
@@ -26,6 +27,14 @@ CadImportOutcome import_cad_product(const CadImportRequest& request) {
     options.subassemblies = *level;
     CadImport imported = import_cad(request.path, options);
     require_valid(imported.product);
+    // What `check` would do with the file import-cad writes: a product it would refuse is the
+    // importer's fault, said here and never written.
+    try {
+        parse_product(product_to_json(imported.product).dump(), request.path);
+    } catch (const InputError& e) {
+        throw ValidationError(
+            fmt::format("{}: the imported product would not read back ({}); please report this", request.path, e.what()));
+    }
     CadImportOutcome out;
     out.file = request.path;
     out.fastening_precedences = imported.threaded.size();

@@ -114,7 +114,22 @@ int product_document_version() { return product_format_version; }
 
 nlohmann::json product_document(const Product& product) { return product_to_json(product); }
 
-void write_product(const std::string& path, const Product& product) { write_product_file(path, product); }
+void check_not_the_products_file(const std::string& path, const Product& product) {
+    if (product.source.empty()) return;
+    std::error_code error;
+    if (std::filesystem::equivalent(path, product.source, error))
+        throw IoError(fmt::format("{}: is the file product '{}' was read from; refusing to write over it", path, product.name));
+}
+
+void write_product(const std::string& path, const Product& product) {
+    check_not_the_products_file(path, product);
+    write_product_file(path, product);
+}
+
+void write_product_output(const std::string& path, const std::string& content, const Product& product) {
+    check_not_the_products_file(path, product);
+    write_text_file_atomic(path, content);
+}
 
 PlanFile read_plan_file(const std::string& path) { return parse_plan_file(read_text_file(path), path); }
 

@@ -49,9 +49,17 @@ Workcell require_workcell(const Product& product, const std::string& path, const
 Product parse_product_document(const std::string& text, const std::string& source, const std::string& base_dir);
 /// The version of the product format this build writes and reads.
 int product_document_version();
-/// The product as its file holds it, and the file written whole or not at all.
+/// The product as its file holds it, and the file written whole or not at all, never over the
+/// file the product was read from.
 nlohmann::json product_document(const Product& product);
 void write_product(const std::string& path, const Product& product);
+
+/// Throws IoError when `path` is the file `product` was read from (its source). Within one
+/// command the InputScope of util/file.hpp protects every input; an object that outlives the
+/// call that read it (Python's Product and Plan) keeps its own file safe with this.
+void check_not_the_products_file(const std::string& path, const Product& product);
+/// Text made from a product (a report), written whole or not at all and never over its file.
+void write_product_output(const std::string& path, const std::string& content, const Product& product);
 
 /// A plan file (the JSON of `solve --json` or `plan --json`, or {"sequence": [ids]}).
 PlanFile read_plan_file(const std::string& path);

@@ -125,12 +125,24 @@ Result interruptible(std::atomic<bool>& stop, const std::function<Result()>& wor
 
 py::object to_python(const json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
-json from_python(const py::handle& value) {
+// `field` names the argument in errors: NaN and infinity, which a product file cannot hold, and
+// values that are not JSON data are refused as the file reader refuses them.
+json from_python(const py::handle& value, const std::string& field) {
     // numpy arrays and scalars become lists and numbers first, so json.dumps takes them.
     const py::object numpy_default = py::module_::import("builtins").attr("eval")(
         "lambda o: o.tolist() if hasattr(o, 'tolist') else (_ for _ in ()).throw(TypeError(f'{type(o).__name__} is not "
         "JSON data'))");
-    const std::string text = py::module_::import("json").attr("dumps")(value, py::arg("default") = numpy_default).cast<std::string>();
+    std::string text;
+    try {
+        text = py::module_::import("json")
+                   .attr("dumps")(value, py::arg("default") = numpy_default, py::arg("allow_nan") = false)
+                   .cast<std::string>();
+    } catch (py::error_already_set& e) {
+        if (!e.matches(PyExc_ValueError) && !e.matches(PyExc_TypeError)) throw;
+        const std::string why = e.matches(PyExc_ValueError) ? "holds NaN or infinity, which are not numbers a product holds"
+                                                            : e.value().attr("__str__")().cast<std::string>();
+        throw ValidationError(fmt::format("{}: {}", field, why));
+    }
     return json::parse(text);
 }
 
@@ -163,7 +175,7 @@ PyProduct load_product_from_db(const PathArg& db, const std::string& name) {
 }
 
 PyProduct product_from_dict(const py::dict& document, const std::string& source, const PathArg& base_dir) {
-    return PyProduct(parse_product_document(from_python(document).dump(), source, path_text(base_dir, "base_dir")));
+    return PyProduct(parse_product_document(from_python(document, "document").dump(), source, path_text(base_dir, "base_dir")));
 }
 
 // A product from lists or numpy arrays: the same reader and checks as a product file.
@@ -171,13 +183,15 @@ PyProduct product_from_arrays(const std::string& name, const py::object& precede
                               const py::object& directions, const py::object& names, const py::object& base,
                               const py::object& stability, const py::object& interference, const py::object& contact,
                               const py::object& transition_cost) {
+    // The name is also the source that messages start with: a NUL would cut them short.
+    if (name.find('\0') != std::string::npos) throw RequestError("name", "contains a NUL character");
     json doc = {{"format", "asmplan-product"}, {"version", product_document_version()}, {"name", name}};
-    doc["precedence"] = from_python(precedence);
+    doc["precedence"] = from_python(precedence, "precedence");
     if (!doc["precedence"].is_array()) throw ValidationError("precedence: expected an n x n matrix (a list of lists or a numpy array)");
     const std::size_t n = doc["precedence"].size();
-    const json tool_list = tools.is_none() ? json::array() : from_python(tools);
-    const json direction_list = directions.is_none() ? json::array() : from_python(directions);
-    const json name_list = names.is_none() ? json::array() : from_python(names);
+    const json tool_list = tools.is_none() ? json::array() : from_python(tools, "tools");
+    const json direction_list = directions.is_none() ? json::array() : from_python(directions, "directions");
+    const json name_list = names.is_none() ? json::array() : from_python(names, "names");
     auto check_length = [n](const json& list, const char* field) {
         if (!list.is_array() || (!list.empty() && list.size() != n))
             throw ValidationError(fmt::format("{}: expected one entry per part ({}), got {}", field, n, list.dump()));
@@ -185,7 +199,17 @@ PyProduct product_from_arrays(const std::string& name, const py::object& precede
     check_length(tool_list, "tools");
     check_length(direction_list, "directions");
     check_length(name_list, "names");
-    const int base_id = base.is_none() ? 0 : base.cast<int>();
+    // A part id, as the file's "base": true on that part.
+    int base_id = 0;
+    if (!base.is_none()) {
+        if (!py::isinstance<py::int_>(base) || py::isinstance<py::bool_>(base))
+            throw RequestError("base", fmt::format("expected a part id, got {}",
+                                                   py::str(py::type::of(base).attr("__name__")).cast<std::string>()));
+        const long long id = base.cast<long long>();
+        if (id < 1 || id > static_cast<long long>(n))
+            throw RequestError("base", fmt::format("part id {} is not in [1, {}]", id, n));
+        base_id = static_cast<int>(id);
+    }
     json parts = json::array();
     for (std::size_t k = 0; k < n; ++k) {
         json part = {{"id", k + 1}};
@@ -196,10 +220,10 @@ PyProduct product_from_arrays(const std::string& name, const py::object& precede
         parts.push_back(part);
     }
     doc["parts"] = parts;
-    if (!stability.is_none()) doc["stability"] = from_python(stability);
-    if (!interference.is_none()) doc["interference"] = from_python(interference);
-    if (!contact.is_none()) doc["contact"] = from_python(contact);
-    if (!transition_cost.is_none()) doc["transition_cost"] = from_python(transition_cost);
+    if (!stability.is_none()) doc["stability"] = from_python(stability, "stability");
+    if (!interference.is_none()) doc["interference"] = from_python(interference, "interference");
+    if (!contact.is_none()) doc["contact"] = from_python(contact, "contact");
+    if (!transition_cost.is_none()) doc["transition_cost"] = from_python(transition_cost, "transition_cost");
     doc["provenance"] = {{"source", "built in Python with asmplan.product_from_arrays"}};
     return PyProduct(parse_product_document(doc.dump(), name, "."));
 }
@@ -346,7 +370,7 @@ struct PyPlan {
             result, {result.product.source.empty() ? "product '" + result.product.name + "'" : result.product.source,
                      "Python: asmplan.Plan.report_html()"});
     }
-    void write_report(const PathArg& path) const { write_text_file_atomic(path_text(path, "path"), report_html()); }
+    void write_report(const PathArg& path) const { write_product_output(path_text(path, "path"), report_html(), result.product); }
 };
 
 PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed, bool select,
@@ -398,7 +422,7 @@ std::string py_report(const PyProduct& p, const std::optional<std::vector<int>>&
     if (sequence) request.sequence = sequence_from_ids(*p.problem, *sequence);
     request.objective = objective;
     request.workcell = find_workcell(p.product, path_text(workcell, "workcell"));
-    if (!comparison.is_none()) request.comparison = from_python(comparison);
+    if (!comparison.is_none()) request.comparison = from_python(comparison, "comparison");
     request.source = {p.product.source.empty() ? "product '" + p.product.name + "'" : p.product.source,
                       "Python: asmplan.Product.report()"};
     return report_html(*p.problem, request);
@@ -423,31 +447,49 @@ PYBIND11_MODULE(_asmplan, m) {
     m.def("data_dir", &default_data_dir, "where the bundled products, robots, workcells and catalogue are read from");
     m.def("rules_dir", &default_rules_dir, "where the CLIPS rules are read from");
 
-    // The same classes as the C++ errors; messages name the file, the field and the problem.
-    static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
-    static py::exception<ParseError> parse_error(m, "ParseError", input_error.ptr());
-    static py::exception<ValidationError> validation_error(m, "ValidationError", input_error.ptr());
-    static py::exception<IoError> io_error(m, "IoError", input_error.ptr());
-    static py::exception<UsageError> usage_error(m, "UsageError", input_error.ptr());
-    static py::exception<NoPlan> no_plan(m, "NoPlan", PyExc_RuntimeError);
+    // The same classes as the C++ errors, under one asmplan.Error, each also the built-in a
+    // Python user catches: an input error is a ValueError (an IoError also an OSError), a plan
+    // that cannot be made a RuntimeError, an argument of the wrong type a TypeError (raised by
+    // the package's __init__ from pybind11's overload error). Messages are the command line's.
+    const auto error_class = [&m](const char* name, const py::tuple& bases, const char* doc) {
+        PyObject* cls = PyErr_NewExceptionWithDoc((std::string("asmplan.") + name).c_str(), doc, bases.ptr(), nullptr);
+        if (!cls) throw py::error_already_set();
+        m.attr(name) = py::handle(cls);
+        return cls;  // kept for the module's life, as pybind11's own exception types are
+    };
+    static PyObject* error = error_class("Error", py::make_tuple(py::handle(PyExc_Exception)), "Every error asmplan raises.");
+    static PyObject* input_error = error_class("InputError", py::make_tuple(py::handle(error), py::handle(PyExc_ValueError)),
+                                               "Bad input: a file, a field or a value; the message names it.");
+    static PyObject* parse_error =
+        error_class("ParseError", py::make_tuple(py::handle(input_error)), "A file that could not be parsed.");
+    static PyObject* validation_error = error_class("ValidationError", py::make_tuple(py::handle(input_error)),
+                                                    "A file that parsed but breaks a rule of the model.");
+    static PyObject* io_error = error_class("IoError", py::make_tuple(py::handle(input_error), py::handle(PyExc_OSError)),
+                                            "A file that could not be read or written.");
+    static PyObject* usage_error =
+        error_class("UsageError", py::make_tuple(py::handle(input_error)), "An argument out of range or not one of its choices.");
+    static PyObject* no_plan = error_class("NoPlan", py::make_tuple(py::handle(error), py::handle(PyExc_RuntimeError)),
+                                           "No plan can be made; the message says why.");
+    error_class("ArgumentTypeError", py::make_tuple(py::handle(error), py::handle(PyExc_TypeError)),
+                "An argument of the wrong type; the message names it.");
     // pybind11's translator type takes the pointer by value.
-    py::register_exception_translator([](std::exception_ptr error) {  // NOLINT(performance-unnecessary-value-param)
+    py::register_exception_translator([](std::exception_ptr thrown) {  // NOLINT(performance-unnecessary-value-param)
         try {
-            if (error) std::rethrow_exception(error);
+            if (thrown) std::rethrow_exception(thrown);
         } catch (const ParseError& e) {
-            parse_error(e.what());
+            PyErr_SetString(parse_error, e.what());
         } catch (const ValidationError& e) {
-            validation_error(e.what());
+            PyErr_SetString(validation_error, e.what());
         } catch (const IoError& e) {
-            io_error(e.what());
+            PyErr_SetString(io_error, e.what());
         } catch (const RequestError& e) {
-            usage_error(e.message().render(keyword_spelling).c_str());
+            PyErr_SetString(usage_error, e.message().render(keyword_spelling).c_str());
         } catch (const UsageError& e) {
-            usage_error(e.what());
+            PyErr_SetString(usage_error, e.what());
         } catch (const InputError& e) {
-            input_error(e.what());
+            PyErr_SetString(input_error, e.what());
         } catch (const NoPlan& e) {
-            no_plan(e.message.empty() ? e.what() : e.message.render(keyword_spelling).c_str());
+            PyErr_SetString(no_plan, e.message.empty() ? e.what() : e.message.render(keyword_spelling).c_str());
         }
     });
 

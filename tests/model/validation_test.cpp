@@ -116,6 +116,21 @@ TEST(Validation, ValuesOutOfRange) {
     expect_error(three(R"(, "count": 99999999999)"), {"parts[2].count", "integer 99999999999 is out of range"});
 }
 
+// A NUL ends a C string: the rules engine would read "ab" where the file says "ab\0cd"
+// (issue 31). Written as JSON's \u0000, the only way a NUL reaches a name.
+TEST(Validation, ANulInANameIsRefused) {
+    std::string nul_part = three();
+    nul_part.replace(nul_part.find("\"pin\""), 5, "\"p\\u0000in\"");
+    expect_error(nul_part, {"parts[1].name", "contains a NUL character"});
+    std::string nul_tool = three();
+    nul_tool.replace(nul_tool.find("[\"B\"]"), 5, "[\"B\\u0000\"]");
+    expect_error(nul_tool, {"parts[1].tools[0]", "contains a NUL character"});
+    expect_error(three(R"(, "operation": "scr\u0000ew")"), {"parts[2].operation", "contains a NUL character"});
+    std::string nul_product = three();
+    nul_product.replace(nul_product.find("\"t\""), 3, "\"t\\u0000\"");
+    expect_error(nul_product, {"name", "contains a NUL character"});
+}
+
 TEST(Validation, UnknownFieldsAreRefused) {
     expect_error(three(R"(, "colour": "red")"), {"parts[2].colour", "unknown field"});
     expect_error(three(R"(, "attributes": {"colour": "red"})"), {"parts[2].attributes.colour", "unknown field"});

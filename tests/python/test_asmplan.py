@@ -357,6 +357,106 @@ class AsPythonExpects(unittest.TestCase):
         self.assertTrue(asmplan.evaluate(product, best["sequence"])["metrics"]["feasible"])
 
 
+class AsStrictAsTheCommandLine(unittest.TestCase):
+    """Issue 31, item 6: the command line's hostile-option table through the module, the error
+    classes a Python user catches, and inputs that are never written over."""
+
+    def test_the_hostile_option_table_is_refused_as_the_cli_refuses_it(self):
+        path = product_path("punching_machine")
+        product = asmplan.load_product(path)
+        nan = float("nan")
+        # (command-line options, the module's call, words both messages carry), from
+        # tests/cli/hardening_test.cpp NumbersOnTheCommandLineAreFiniteAndInRange.
+        cases = [
+            (["--time-limit", "nan"], lambda: asmplan.solve(product, "ga", time_limit=nan), "time"),
+            (["--time-limit", "inf"], lambda: asmplan.solve(product, "ga", time_limit=float("inf")), "time"),
+            (["--algo", "ga", "-p", "crossover_rate=nan"],
+             lambda: asmplan.solve(product, "ga", params={"crossover_rate": nan}, max_evaluations=10),
+             "`ga.crossover_rate` must be a finite number"),
+            (["--max-evaluations", "-1"], lambda: asmplan.solve(product, "ga", max_evaluations=-1), "evaluations"),
+            (["--max-iterations", "-5"], lambda: asmplan.solve(product, "ga", max_iterations=-5), "iterations"),
+            (["--seed", "18446744073709551616"], lambda: asmplan.solve(product, "ga", seed=2**64), "seed"),
+            (["--objective", "weighted:direction=1e308,tool=1e308"],
+             lambda: asmplan.solve(product, "ga", objective="weighted:direction=1e308,tool=1e308", max_evaluations=10),
+             "must lie in [0, 1e+06]"),
+            (["--select-tools", "--mu", "nan"], lambda: asmplan.select_tools(product, mu=nan), "mu"),
+        ]
+        for options, call, words in cases:
+            cli = subprocess.run([CLI, "solve", path] + options, capture_output=True, text=True)
+            self.assertEqual(cli.returncode, 2, options)
+            self.assertIn(words, cli.stderr, options)
+            with self.assertRaises(asmplan.UsageError, msg=str(options)) as caught:
+                call()
+            self.assertIn(words, str(caught.exception), options)
+            self.assertIsInstance(caught.exception, ValueError)
+            self.assertIsInstance(caught.exception, asmplan.Error)
+
+    def test_every_error_is_an_asmplan_error_and_the_builtin_python_expects(self):
+        self.assertTrue(issubclass(asmplan.InputError, asmplan.Error) and issubclass(asmplan.InputError, ValueError))
+        self.assertTrue(issubclass(asmplan.IoError, OSError) and issubclass(asmplan.IoError, asmplan.InputError))
+        self.assertTrue(issubclass(asmplan.NoPlan, RuntimeError) and issubclass(asmplan.NoPlan, asmplan.Error))
+        self.assertTrue(issubclass(asmplan.ArgumentTypeError, TypeError) and issubclass(asmplan.ArgumentTypeError, asmplan.Error))
+        with self.assertRaises(OSError):
+            asmplan.load_product("/nonexistent/product.json")
+        product = asmplan.load_product(product_path("motor_drive"))
+        # A wrong type names the argument, not pybind11's C++ signature.
+        for call, message in [
+            (lambda: asmplan.solve(product, "ga", time_limit="abc"), "solve: time_limit: expected float, got str 'abc'"),
+            (lambda: asmplan.solve(None), "solve: product: expected asmplan.Product, got NoneType None"),
+            (lambda: asmplan.load_product(3), "load_product: path: expected str | os.PathLike[str], got int 3"),
+            (lambda: product.write(b"x.json"), "Product.write: path: expected str | os.PathLike[str], got bytes b'x.json'"),
+            (lambda: asmplan.compare(product, "ga"), "compare: algorithms: expected List[str], got str 'ga'"),
+            (lambda: asmplan.solve(product, "ga", tme_limit=1), "solve: no argument 'tme_limit'"),
+        ]:
+            with self.assertRaises(asmplan.ArgumentTypeError) as caught:
+                call()
+            self.assertTrue(str(caught.exception).startswith(message), str(caught.exception))
+            self.assertNotIn("incompatible function arguments", str(caught.exception))
+        # A TypeError of the user's own callback is the user's, not turned into asmplan's.
+        def progress(*_):
+            raise TypeError("my callback")
+        with self.assertRaisesRegex(TypeError, "^my callback$") as caught:
+            asmplan.solve(product, "ga", max_evaluations=200, progress=progress)
+        self.assertNotIsInstance(caught.exception, asmplan.Error)
+
+    def test_arrays_are_read_as_strictly_as_a_file(self):
+        tools = ["a", "b"]
+        with self.assertRaisesRegex(asmplan.UsageError, r"^base: part id 7 is not in \[1, 2\]$"):
+            asmplan.product_from_arrays("x", [[0, 0], [0, 0]], tools, base=7)
+        with self.assertRaisesRegex(asmplan.UsageError, "^base: expected a part id, got str$"):
+            asmplan.product_from_arrays("x", [[0, 0], [0, 0]], tools, base="1")
+        for bad in (float("nan"), float("inf")):
+            with self.assertRaisesRegex(asmplan.ValidationError, "^precedence: holds NaN or infinity"):
+                asmplan.product_from_arrays("x", [[0, bad], [0, 0]], tools)
+            with self.assertRaisesRegex(asmplan.ValidationError, "^transition_cost: holds NaN or infinity"):
+                asmplan.product_from_arrays("x", [[0, 0], [0, 0]], tools, transition_cost=[[0, bad], [0, 0]])
+        with self.assertRaisesRegex(asmplan.ValidationError, "^precedence: object is not JSON data$"):
+            asmplan.product_from_arrays("x", [[0, object()], [0, 0]], tools)
+        with self.assertRaisesRegex(asmplan.UsageError, "^name: contains a NUL character$"):
+            asmplan.product_from_arrays("x\0y", [[0, 0], [0, 0]], tools)
+        with self.assertRaisesRegex(asmplan.ValidationError, r"parts\[0\]\.name: contains a NUL character"):
+            asmplan.product_from_arrays("x", [[0, 0], [0, 0]], tools, names=["a\0b", "c"])
+
+    def test_a_product_and_its_plan_never_write_over_the_products_file(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "motor.json")
+            shutil.copy(product_path("motor_drive"), path)
+            with open(path, encoding="utf-8") as f:
+                before = f.read()
+            product = asmplan.load_product(path)
+            plan = asmplan.plan(product)
+            for call in (lambda: product.write(path), lambda: plan.write_report(path),
+                         lambda: product.write(os.path.join(tmp, ".", "motor.json"))):
+                with self.assertRaisesRegex(asmplan.IoError, "is the file product 'motor_drive' was read from"):
+                    call()
+            with open(path, encoding="utf-8") as f:
+                self.assertEqual(f.read(), before)
+            # Any other path is written as before.
+            product.write(os.path.join(tmp, "copy.json"))
+            plan.write_report(os.path.join(tmp, "report.html"))
+            self.assertEqual(asmplan.load_product(os.path.join(tmp, "copy.json")).size, 12)
+
+
 class ThreeFaces(unittest.TestCase):
     """The command line, Python and the server are faces of one planning layer: the same
     product gives the same JSON for check, solve and plan through each (docs/design.md)."""
