@@ -612,11 +612,21 @@ json product_to_json(const Product& product) {
     return doc;
 }
 
-void write_product_file(const std::string& path, const Product& product) {
+std::string product_file_text(const Product& product, std::uintmax_t limit) {
     // Indented for a product a person reads; one line beyond, where indenting a dense matrix
     // would put each of its millions of cells on a line of its own.
     const int indent = product.size() <= dense_matrix_parts ? 2 : -1;
-    write_text_file_atomic(path, product_to_json(product).dump(indent) + "\n");
+    std::string text = product_to_json(product).dump(indent) + "\n";
+    if (text.size() > limit)
+        throw ValidationError(
+            fmt::format("product '{}' would be a file of {:.0f} MiB; asmplan reads files of at most {:.0f} MiB, so it is "
+                        "not written (fewer parts, or sparser matrices)",
+                        product.name, static_cast<double>(text.size()) / (1 << 20), static_cast<double>(limit) / (1 << 20)));
+    return text;
+}
+
+void write_product_file(const std::string& path, const Product& product) {
+    write_text_file_atomic(path, product_file_text(product));
 }
 
 }  // namespace asmplan

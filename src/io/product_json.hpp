@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/product.hpp"
+#include "util/file.hpp"
 
 namespace asmplan {
 
@@ -31,6 +32,9 @@ std::string confined_path(const std::string& base_dir, const std::string& name, 
 inline constexpr int dense_matrix_parts = 64;
 nlohmann::json product_to_json(const Product& product);
 nlohmann::json attributes_to_json(const PartAttributes& attributes);
+/// The file's text; a ValidationError when it would exceed `limit`, the most any reader takes
+/// (util/file.hpp): asmplan never writes a product it cannot read back.
+std::string product_file_text(const Product& product, std::uintmax_t limit = max_input_bytes);
 void write_product_file(const std::string& path, const Product& product);
 
 // The "shell" section of an enclosed-shell product (docs/shell-products.md); the database

@@ -90,8 +90,21 @@ Product parse_sop(const std::string& text, const std::string& source) {
         }
     }
     // The section of a TSPLIB SOP file opens with the dimension again.
-    if (header_form && !numbers.empty() && dimension > 0 && numbers.size() == static_cast<std::size_t>(dimension * dimension + 1))
+    // That number must be the dimension: a section that opens with another is a different
+    // matrix from the one the header declares.
+    if (header_form && !numbers.empty() && dimension > 0 &&
+        numbers.size() == static_cast<std::size_t>(dimension * dimension + 1)) {
+        if (numbers.front().text != std::to_string(dimension))
+            fail(numbers.front().line, fmt::format("EDGE_WEIGHT_SECTION opens with {}, but DIMENSION is {}",
+                                                   excerpt(numbers.front().text, 20), dimension));
         numbers.erase(numbers.begin());
+    } else if (header_form && numbers.size() > 1) {
+        const auto k = static_cast<long long>(std::llround(std::sqrt(static_cast<double>(numbers.size() - 1))));
+        if (k * k + 1 == static_cast<long long>(numbers.size()) && numbers.front().text == std::to_string(k))
+            fail(numbers.front().line,
+                 fmt::format("DIMENSION is {}, but EDGE_WEIGHT_SECTION opens with {} and holds a {} x {} matrix", dimension, k, k,
+                             k));
+    }
     const auto n = static_cast<long long>(std::llround(std::sqrt(static_cast<double>(numbers.size()))));
     if (numbers.empty()) fail(0, "no matrix: expected n lines of n integers (or a TSPLIB SOP file)");
     if (n * n != static_cast<long long>(numbers.size())) {

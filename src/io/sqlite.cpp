@@ -2,6 +2,10 @@
 #include "io/sqlite.hpp"
 
 #include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <sys/stat.h>
 
 namespace asmplan {
@@ -24,6 +28,13 @@ void require_regular_or_absent(const std::string& path, const std::string& datab
 }  // namespace
 
 Database::Database(const std::string& path, Mode mode) : path_(path) {
+    // SQLite reads "file:...?options" as a URI (nolock=1 and immutable=1 would switch off its
+    // locking) and ":memory:" as a database that vanishes at the end of the command.
+    if (path.rfind("file:", 0) == 0 || path == ":memory:" || path.empty())
+        throw DatabaseError(
+            fmt::format("'{}': a database is a file path; SQLite's URIs and in-memory databases are not taken (for a "
+                        "file of that name, put ./ in front of it)",
+                        path));
     for (const char* side : {"", "-journal", "-wal", "-shm"}) require_regular_or_absent(path + side, path);
     int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY
                 : mode == Mode::ReadWrite ? SQLITE_OPEN_READWRITE
@@ -49,6 +60,18 @@ void Database::fail(const std::string& what) const {
     if ((code & 0xff) == SQLITE_NOTADB) message = "the file is not a database (not an SQLite file, or encrypted)";
     if ((code & 0xff) == SQLITE_CORRUPT) message = "the database file is damaged (truncated or corrupt): " + message;
     if ((code & 0xff) == SQLITE_FULL) message = "the disk is full; the change was rolled back, the database is as it was";
+    // An I/O error creating or writing a side file (the journal) says only "disk I/O error":
+    // the system's reason is the one to give.
+    if ((code & 0xff) == SQLITE_IOERR || (code & 0xff) == SQLITE_CANTOPEN) {
+        const int system = sqlite3_system_errno(db_);
+        if (system == ENOSPC || system == EDQUOT)
+            message =
+                "the disk is full (its journal could not be written); the change was rolled back, the database is as it was";
+        else if (system == EROFS || system == EACCES || system == EPERM)
+            message =
+                fmt::format("{} (its folder is read-only or not writable: SQLite writes a journal beside the database)", message);
+        else if (system != 0) message = fmt::format("{} ({})", message, std::strerror(system));
+    }
     if ((code & 0xff) == SQLITE_READONLY) message = "the database is read-only (file permissions or a read-only folder)";
     if (code == SQLITE_CONSTRAINT_CHECK || code == SQLITE_CONSTRAINT_NOTNULL)
         message = "a value breaks a rule of the database schema (" + message + "); asmplan check should have refused it";

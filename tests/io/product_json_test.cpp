@@ -97,3 +97,25 @@ TEST(ProductJson, WrongFormatVersionIsRefused) {
 
 }  // namespace
 }  // namespace asmplan
+
+namespace asmplan {
+namespace {
+
+// `generate -n 4096 --interference` wrote a 310 MB file that every reader refuses (256 MiB):
+// a product is never written larger than a reader takes. The bound is the readers' own,
+// here lowered to a size the bundled motor drive passes.
+TEST(ProductFile, NoProductIsWrittenLargerThanAReaderTakes) {
+    const Product motor = read_product_file(testing::product_path("motor_drive"));
+    const std::string text = product_file_text(motor);
+    EXPECT_EQ(parse_product(text, "again.json").precedence, motor.precedence);
+    EXPECT_NO_THROW(product_file_text(motor, text.size()));
+    try {
+        product_file_text(motor, text.size() - 1);
+        FAIL() << "a product larger than the limit was accepted";
+    } catch (const ValidationError& e) {
+        EXPECT_NE(std::string(e.what()).find("asmplan reads files of at most"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace asmplan

@@ -14,6 +14,7 @@
 #include "cli/cli.hpp"
 #include "io/product_json.hpp"
 #include "io/resource_json.hpp"
+#include "util/errors.hpp"
 #include "../support/paths.hpp"
 #include "../support/binary_dir.hpp"
 
@@ -65,6 +66,22 @@ TEST_F(StoreTest, RoundTripOfEveryBundledProductIsByteForByte) {
     std::string out;
     ASSERT_EQ(cli({"db", "export", db_, "punching_machine"}, nullptr, &out), exit_ok);
     EXPECT_EQ(out, product_to_json(read_product_file(testing::product_path("punching_machine"))).dump(2) + "\n");
+}
+
+// SQLite would take "file:...?nolock=1" as a URI with options (no locking) and ":memory:" as a
+// database that is gone when the command ends (issue 31): both are refused, and no file appears.
+TEST_F(StoreTest, SqliteUrisAndInMemoryDatabasesAreRefused) {
+    const std::string uri = "file:" + db_ + "?nolock=1";
+    for (const std::string& name : {uri, std::string(":memory:")}) {
+        std::string err;
+        EXPECT_EQ(cli({"db", "init", name}, &err), 2) << name;
+        EXPECT_NE(err.find("a database is a file path"), std::string::npos) << err;
+        EXPECT_THROW(ProductStore::init(name), InputError);
+    }
+    EXPECT_FALSE(fs::exists(db_));
+    // The same name with ./ in front is a file.
+    EXPECT_EQ(cli({"db", "init", (dir_ / "." / ":memory:").string()}), 0);
+    EXPECT_TRUE(fs::exists(dir_ / ":memory:"));
 }
 
 TEST_F(StoreTest, RoundTripKeepsAttributesInterferenceTransitionAndSubassemblies) {

@@ -92,6 +92,11 @@ TEST(Sop, BadFilesNameTheLineAndTheProblem) {
     EXPECT_EQ(error("0 1 2\n-1 0\n-1 -1 0\n"), "x.sop:2: 2 numbers on this line, 3 on most others: 8 numbers are not a square matrix");
     EXPECT_EQ(error("0 1 2\n-1 0 3\n"), "x.sop:2: 6 numbers are not a square matrix");
     EXPECT_EQ(error("DIMENSION: 3\nEDGE_WEIGHT_SECTION\n0 1\n-1 0\nEOF\n"), "x.sop: DIMENSION is 3 but the matrix is 2 x 2");
+    // The section opens with the dimension again (TSPLIB): another number there is refused.
+    EXPECT_EQ(error("DIMENSION: 2\nEDGE_WEIGHT_SECTION\n7\n0 1\n-1 0\nEOF\n"),
+              "x.sop:3: EDGE_WEIGHT_SECTION opens with 7, but DIMENSION is 2");
+    EXPECT_EQ(error("DIMENSION: 3\nEDGE_WEIGHT_SECTION\n2\n0 1\n-1 0\nEOF\n"),
+              "x.sop:3: DIMENSION is 3, but EDGE_WEIGHT_SECTION opens with 2 and holds a 2 x 2 matrix");
     EXPECT_EQ(error("0 1 2\n-1 -1 3\n-1 -1 0\n"), "x.sop:2: entry (2, 2): node 2 cannot come before itself");
     EXPECT_EQ(error("0 1 2\n-1 0 x\n-1 -1 0\n"), "x.sop:2: entry (2, 3): 'x' is not an integer");
     EXPECT_EQ(error("0 -7\n-1 0\n"), "x.sop:1: entry (1, 2): -7 is neither -1 nor a cost in [0, 10^9]");
