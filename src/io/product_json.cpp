@@ -146,7 +146,7 @@ public:
             if (!ok) {
                 std::string list;
                 for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-                fail(path.empty() ? key : path + "." + key,
+                fail(path.empty() ? key : fmt::format("{}.{}", path, key),
                      fmt::format("unknown field (expected one of: {})", list));
             }
         }
@@ -310,7 +310,7 @@ public:
                 std::string list;
                 for (const auto& f : attribute_numbers) list += std::string(list.empty() ? "" : ", ") + f.key;
                 for (const auto& f : attribute_texts) list += std::string(", ") + f.key;
-                fail(path + "." + key, fmt::format("unknown field (expected one of: {})", list));
+                fail(fmt::format("{}.{}", path, key), fmt::format("unknown field (expected one of: {})", list));
             }
         }
         PartAttributes a;
@@ -369,6 +369,7 @@ public:
                 fail(mpath, fmt::format("{} holds {} rows; the product has {} parts", file, s.relation_matrix.size(), n));
             for (const auto& row : s.relation_matrix) {
                 std::vector<int> a_row;
+                a_row.reserve(row.size());
                 for (const RelationCell& c : row) a_row.push_back(c.a);
                 s.interference_y.push_back(std::move(a_row));
             }
