@@ -220,6 +220,7 @@ add_library(asmplan::core ALIAS asmplan_core)
 if(ASMPLAN_WITH_SERVER)
   asmplan_component(asmplan_server
     src/server/server.cpp
+    src/server/request_guards.cpp
   )
   target_link_libraries(asmplan_server PUBLIC asmplan_lib PRIVATE PkgConfig::HTTPLIB)
   set_target_properties(asmplan_server PROPERTIES OUTPUT_NAME asmplan_server EXPORT_NAME server)

@@ -12,21 +12,11 @@ import inspect
 import sys
 
 
-def split_top(text, separator=","):
-    parts, depth, current = [], 0, ""
-    for c in text:
-        if c in "[(":
-            depth += 1
-        elif c in "])":
-            depth -= 1
-        if c == separator and depth == 0:
-            parts.append(current.strip())
-            current = ""
-        else:
-            current += c
-    if current.strip():
-        parts.append(current.strip())
-    return parts
+def split_top(text):
+    """A signature's parameters, split at its top-level commas: the package's own splitter,
+    which reads the same pybind11 signatures when it names a wrong argument."""
+    import asmplan
+    return asmplan._split_top(text)
 
 
 def clean(type_text):

@@ -24,6 +24,9 @@ void add_serve_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--max-jobs", a->max_jobs, "solves running at once; a further request gets 503")
         ->capture_default_str()
         ->check(CLI::Range(1, 64));
+    cmd->add_option("--token-file", a->token_file,
+                    "a file whose first line is the access token every request must carry; without it, a host that is not "
+                    "loopback gets a random token, printed at the start");
     cmd->footer("Stops on Ctrl-C (SIGINT) or SIGTERM.\nExample: asmplan serve --db build/asmplan.db --port 8080, then open http://127.0.0.1:8080/");
     table.add(cmd, [a, &context] { return serve(*a, context.out, context.err); });
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "server/server.hpp"
+#include "server/request_guards.hpp"
 
 #include <httplib.h>
 #include <pthread.h>
@@ -75,40 +76,6 @@ public:
 private:
     Job& job_;
 };
-
-// Which Host and Origin headers a request may carry: the address the server is bound to and the
-// loopback names, with its port. Anything else is another site (DNS rebinding, a foreign page).
-struct TrustedHosts {
-    std::vector<std::string> hosts;  // "127.0.0.1:8080", "localhost:8080", ...
-
-    bool host(const std::string& value) const { return std::find(hosts.begin(), hosts.end(), value) != hosts.end(); }
-    bool origin(const std::string& value) const { return value.rfind("http://", 0) == 0 && host(value.substr(7)); }
-};
-
-TrustedHosts trusted_hosts(const std::string& bound, int port) {
-    std::vector<std::string> names{"127.0.0.1", "localhost", "[::1]"};
-    names.push_back(bound.find(':') != std::string::npos && bound.front() != '[' ? "[" + bound + "]" : bound);
-    TrustedHosts trusted;
-    for (const std::string& name : names) {
-        trusted.hosts.push_back(fmt::format("{}:{}", name, port));
-        if (port == 80) trusted.hosts.push_back(name);  // a browser leaves out the default port
-    }
-    return trusted;
-}
-
-// Sent with every answer: no other site may frame the pages, load them as scripts or styles, or
-// make them fetch from anywhere but this server.
-const httplib::Headers& security_headers() {
-    static const httplib::Headers headers{
-        {"Content-Security-Policy",
-         "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src 'self' data: blob:; "
-         "connect-src 'self'; frame-src 'self'; frame-ancestors 'self'; base-uri 'none'; form-action 'self'"},
-        {"X-Frame-Options", "SAMEORIGIN"},
-        {"X-Content-Type-Options", "nosniff"},
-        {"Referrer-Policy", "no-referrer"},
-        {"Cache-Control", "no-store"}};
-    return headers;
-}
 
 // A request's path or target as a message or the log quotes it: at most `max` bytes, then "...".
 std::string excerpt(const std::string& text, std::size_t max) { return text.size() > max ? text.substr(0, max) + "..." : text; }
@@ -556,16 +523,22 @@ int serve(const ServeOptions& options, std::ostream& out, std::ostream& err) {
     service.routes(server);
     // One line per request on stderr: who, what, and the answer's status and size.
     std::mutex log_mutex;
-    server.set_logger([&err, &log_mutex](const httplib::Request& req, const httplib::Response& res) {
-        const std::string target = excerpt(req.target, 200);
+    // Before the logger, which never writes the token: a log is read by more people than the token's owner.
+    const std::string token = access_token(options.token_file, options.host);
+    server.set_logger([&err, &log_mutex, &token](const httplib::Request& req, const httplib::Response& res) {
+        std::string target = req.target;
+        for (std::size_t at = token.empty() ? std::string::npos : target.find(token); at != std::string::npos;
+             at = target.find(token, at))
+            target.replace(at, token.size(), "(token)");
+        target = excerpt(target, 200);
         std::lock_guard lock(log_mutex);
         err << fmt::format("{} \"{} {}\" {} {}\n", req.remote_addr, req.method.substr(0, 16), target, res.status, res.body.size())
             << std::flush;
     });
     if (!loopback_host(options.host))
         err << fmt::format(
-                   "asmplan: warning: listening on {}: every machine that can reach this one can run solves and read "
-                   "the database's products and plans; serve has no authentication (docs/serve.md)\n",
+                   "asmplan: warning: listening on {}: every machine that can reach this one and has the access token can "
+                   "run solves and read the database's products and plans; the connection is not encrypted (docs/serve.md)\n",
                    options.host)
             << std::flush;
     int port = options.port;
@@ -576,10 +549,23 @@ int serve(const ServeOptions& options, std::ostream& out, std::ostream& err) {
     // own page (a form or a text/plain fetch from another site is neither).
     const TrustedHosts trusted = trusted_hosts(options.host, port);
     server.set_default_headers(security_headers());
-    server.set_pre_routing_handler([&trusted](const httplib::Request& req, httplib::Response& res) {
+    server.set_pre_routing_handler([&trusted, &token](const httplib::Request& req, httplib::Response& res) {
         if (!trusted.host(req.get_header_value("Host"))) {
             send_json(res, {{"error", "this server answers only to the address it listens on and to localhost"}}, 421);
             return httplib::Server::HandlerResponse::Handled;
+        }
+        if (!token.empty()) {
+            const TokenCarried carried = carried_token(req, token);
+            if (carried == TokenCarried::None) {
+                res.set_header("WWW-Authenticate", "Bearer");
+                send_json(res,
+                          {{"error",
+                            "this server needs its access token: open the address with ?token= that it printed when it "
+                            "started, or send Authorization: Bearer TOKEN (docs/serve.md)"}},
+                          401);
+                return httplib::Server::HandlerResponse::Handled;
+            }
+            if (carried == TokenCarried::Query) res.set_header("Set-Cookie", token_cookie(token));
         }
         if (req.method != "GET" && req.method != "HEAD") {
             if (req.has_header("Origin") && !trusted.origin(req.get_header_value("Origin"))) {
@@ -594,6 +580,11 @@ int serve(const ServeOptions& options, std::ostream& out, std::ostream& err) {
         return httplib::Server::HandlerResponse::Unhandled;
     });
     out << fmt::format("serving http://{}:{}/ (database {}; Ctrl-C stops)", options.host, port, options.db) << std::endl;
+    if (!token.empty() && options.token_file.empty())
+        out << fmt::format("access token {}: open http://{}:{}/?token={} once, and the browser keeps it", token, options.host,
+                           port, token)
+            << std::endl;
+    else if (!token.empty()) out << fmt::format("access token: the one in {}", options.token_file) << std::endl;
 
     std::atomic<bool> done{false};
     std::thread waiter([&] {

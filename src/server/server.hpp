@@ -24,6 +24,9 @@ struct ServeOptions {
     int port = 8080;                // 0: any free port (the one chosen is printed)
     double max_seconds = serve_max_seconds;  // the longest solve a request may ask for
     int max_jobs = serve_max_jobs;           // solves and plans running at once; more get 503
+    // The access token every request must carry (server/request_guards.hpp): read from this
+    // file when given; made up and printed when the host is not a loopback address.
+    std::string token_file;
 };
 
 // Serves until SIGINT or SIGTERM. Prints "serving http://HOST:PORT/" on `out` once listening,

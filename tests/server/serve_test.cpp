@@ -27,6 +27,7 @@
 #include "../support/cli_run.hpp"
 #include "../support/devtools.hpp"
 #include "../support/paths.hpp"
+#include "../support/serve_process.hpp"
 #include "../support/binary_dir.hpp"
 #include "server/server.hpp"
 
@@ -42,36 +43,18 @@ protected:
         dir_ = new testing::ScratchDir("asmplan_serve");
         db_ = dir_->path("plant.db");
         fs::copy_file(testing::binary_dir() + "/asmplan.db", db_);
-        const std::string program = testing::binary_dir() + "/asmplan";
-        const std::string log = dir_->path("serve.log");
-        posix_spawn_file_actions_t files;
-        posix_spawn_file_actions_init(&files);
-        posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        posix_spawn_file_actions_adddup2(&files, 1, 2);
-        std::vector<std::string> args{program, "serve", "--db", db_, "--port", "0", "--max-jobs", "1", "--max-seconds", "10"};
-        std::vector<char*> argv;
-        for (auto& a : args) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        ASSERT_EQ(posix_spawn(&pid_, program.c_str(), &files, nullptr, argv.data(), environ), 0);
-        posix_spawn_file_actions_destroy(&files);
-        // The first line says where it listens.
-        for (int k = 0; k < 200 && url_.empty(); ++k) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-            const std::string text = testing::file_text(log);
-            const auto at = text.find("serving http://");
-            if (at != std::string::npos && text.find('\n', at) != std::string::npos)
-                url_ = text.substr(at + 8, text.find(' ', at + 8) - at - 8);
-        }
-        ASSERT_FALSE(url_.empty()) << testing::file_text(log);
-        const auto colon = url_.rfind(':');
-        host_ = url_.substr(7, colon - 7);
-        port_ = std::stoi(url_.substr(colon + 1));
+        server_ = new testing::ServeProcess;
+        ASSERT_TRUE(
+            server_->start({"--db", db_, "--port", "0", "--max-jobs", "1", "--max-seconds", "10"}, dir_->path("serve.log")))
+            << testing::file_text(dir_->path("serve.log"));
+        pid_ = server_->pid;
+        host_ = server_->host;
+        port_ = server_->port;
+        url_ = fmt::format("http://{}:{}/", host_, port_);
     }
     static void TearDownTestSuite() {
-        if (pid_ > 0) {
-            ::kill(pid_, SIGKILL);
-            ::waitpid(pid_, nullptr, 0);
-        }
+        if (pid_ < 0) server_->pid = -1;  // StopsCleanlyOnSigterm reaped it
+        delete server_;
         delete dir_;
     }
     static httplib::Client client() {
@@ -107,6 +90,7 @@ protected:
     static inline std::string db_, url_, host_;
     static inline int port_ = 0;
     static inline pid_t pid_ = -1;
+    static inline testing::ServeProcess* server_ = nullptr;
 };
 
 TEST_F(Serve, ListensOnLoopbackAndListsTheDatabase) {
@@ -512,7 +496,7 @@ TEST(ServeCli, AnAddressBeyondLoopbackIsWarnedOf) {
     const testing::CliResult r = testing::run(
         {"serve", "--db", testing::binary_dir() + "/asmplan.db", "--host", "0.0.0.0", "--port", std::to_string(port)});
     EXPECT_NE(r.err.find("warning: listening on 0.0.0.0"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("no authentication"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("has the access token"), std::string::npos) << r.err;
 }
 
 TEST(ServeCli, AMissingDatabaseOrBusyPortIsAClearError) {
