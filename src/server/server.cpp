@@ -567,6 +567,16 @@ int serve(const ServeOptions& options, std::ostream& out, std::ostream& err) {
             }
             if (carried == TokenCarried::Query) res.set_header("Set-Cookie", token_cookie(token));
         }
+        // Before any body is read (httplib calls this first): only a body with a Content-Length is
+        // held to the 64 KiB limit, so a chunked one, or one without a length, is refused unread.
+        const bool takes_body = req.method == "POST" || req.method == "PUT" || req.method == "PATCH";
+        if (req.has_header("Transfer-Encoding") || (takes_body && !req.has_header("Content-Length"))) {
+            send_json(res,
+                      {{"error", "a request body must come with a Content-Length (no Transfer-Encoding), of at most 64 KiB"}},
+                      411);
+            res.set_header("Connection", "close");
+            return httplib::Server::HandlerResponse::Handled;
+        }
         if (req.method != "GET" && req.method != "HEAD") {
             if (req.has_header("Origin") && !trusted.origin(req.get_header_value("Origin"))) {
                 send_json(res, {{"error", "a write from another site's page is refused"}}, 403);

@@ -10,6 +10,10 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <filesystem>
@@ -206,6 +210,34 @@ TEST_F(Serve, OtherSitesCannotUseTheServer) {
     expect_error(c.Post("/api/solve", httplib::Headers{{"Origin", "http://" + host_ + ":" + port}}, R"({"product": "nope"})",
                         "application/json"),
                  404, "no product named 'nope'");
+}
+
+// A chunked body, or one without a length, escaped httplib's 64 KiB limit (200 MB were read
+// whole). Each is refused with 411 before a byte of its body is read: the answer comes while
+// the body is still unsent.
+TEST_F(Serve, AChunkedOrUnmeasuredBodyIsRefusedUnread) {
+    for (const std::string& framing : {std::string("Transfer-Encoding: chunked\r\n"), std::string()}) {
+        const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+        ASSERT_GE(fd, 0);
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        address.sin_port = htons(static_cast<std::uint16_t>(port_));
+        address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+        const std::string head = fmt::format(
+            "POST /api/solve HTTP/1.1\r\nHost: 127.0.0.1:{}\r\nContent-Type: application/json\r\n{}\r\n", port_, framing);
+        ASSERT_EQ(::send(fd, head.data(), head.size(), MSG_NOSIGNAL), static_cast<ssize_t>(head.size()));
+        pollfd p{fd, POLLIN, 0};
+        ASSERT_EQ(::poll(&p, 1, 10000), 1) << "no answer while the body was still to come: " << framing;
+        // The whole answer: the server closes the connection after it.
+        std::string answer;
+        char buffer[4096];
+        for (ssize_t n; ::poll(&p, 1, 10000) == 1 && (n = ::recv(fd, buffer, sizeof buffer, 0)) > 0;)
+            answer.append(buffer, static_cast<std::size_t>(n));
+        ::close(fd);
+        EXPECT_EQ(answer.rfind("HTTP/1.1 411", 0), 0u) << answer;
+        EXPECT_NE(answer.find("must come with a Content-Length"), std::string::npos) << answer;
+    }
 }
 
 TEST_F(Serve, ASolveIsAJobSavedAsAPlanWithItsReport) {
