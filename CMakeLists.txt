@@ -8,7 +8,7 @@ option(ASMPLAN_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(ASMPLAN_BUILD_FUZZERS "Build the libFuzzer targets (clang; the asan preset)" OFF)
 # The optional components, each with its dependency (docs/design.md, "Components").
 option(ASMPLAN_WITH_CAD "STEP import: OpenCASCADE, FCL and Eigen (import-cad, STEP products)" ON)
-option(ASMPLAN_WITH_SERVER "asmplan serve: cpp-httplib" ON)
+option(ASMPLAN_WITH_SERVER "asmplan serve (its tests use cpp-httplib's client)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,9 +44,9 @@ if(ASMPLAN_WITH_CAD)
   find_package(fcl REQUIRED)
   set(ASMPLAN_OCCT_LIBRARIES TKXDESTEP TKXCAF TKLCAF TKCAF TKSTEP TKXSBase TKMesh TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
 endif()
-# server: cpp-httplib (Debian libcpp-httplib-dev, a compiled library). Its pkg-config file
-# carries the feature macros (OpenSSL, zlib, brotli) the library was built with; the header
-# must see the same ones.
+# server: its own HTTP/1.1 layer (src/server/http_*), which needs nothing; its tests talk to it
+# with cpp-httplib's client (Debian libcpp-httplib-dev, a compiled library), whose pkg-config
+# file carries the feature macros (OpenSSL, zlib, brotli) the library was built with.
 if(ASMPLAN_WITH_SERVER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
@@ -221,8 +221,10 @@ if(ASMPLAN_WITH_SERVER)
   asmplan_component(asmplan_server
     src/server/server.cpp
     src/server/request_guards.cpp
+    src/server/http_message.cpp
+    src/server/http_server.cpp
   )
-  target_link_libraries(asmplan_server PUBLIC asmplan_lib PRIVATE PkgConfig::HTTPLIB)
+  target_link_libraries(asmplan_server PUBLIC asmplan_lib)
   set_target_properties(asmplan_server PROPERTIES OUTPUT_NAME asmplan_server EXPORT_NAME server)
 endif()
 

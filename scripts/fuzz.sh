@@ -23,6 +23,14 @@ seed_into catalogue data/resources/*.json
 seed_into sop ../shared/sop/*.sop
 # STEP: the project's own bracket assembly as the build writes it, and AS1 from ../shared/cad.
 seed_into step_part21 "$build/examples/bracket_assembly.stp" build/examples/bracket_assembly.stp ../shared/cad/as1-oc-214.stp
+# serve: requests as the page and a script send them; the first byte chooses the pieces the
+# reader is fed (fuzz/http_request_fuzzer.cpp).
+mkdir -p "$work/seeds/http_request"
+body='{"product": "motor_drive", "algorithm": "ga", "seconds": 1}'
+printf '\007GET /api/products HTTP/1.1\r\nHost: 127.0.0.1:8080\r\nAccept: */*\r\n\r\n' > "$work/seeds/http_request/get"
+printf '\020GET /report?product=motor%%20drive&plan=3&token=x HTTP/1.1\r\nHost: localhost:8080\r\nCookie: a=b; asmplan_token=fuzz-token-0123456789\r\n\r\n' > "$work/seeds/http_request/report"
+printf '\040POST /api/solve HTTP/1.1\r\nHost: 127.0.0.1:8080\r\nOrigin: http://127.0.0.1:8080\r\nContent-Type: application/json\r\nContent-Length: %d\r\n\r\n%sGET / HTTP/1.0\n\n' "${#body}" "$body" > "$work/seeds/http_request/pipelined"
+printf '\001DELETE /api/plans/7?product=motor_drive HTTP/1.1\r\nHost: [::1]:8080\r\nAuthorization: Bearer fuzz-token-0123456789\r\nContent-Type: application/json\r\nContent-Length: 0\r\nConnection: close\r\n\r\n' > "$work/seeds/http_request/delete"
 asmplan="$build/asmplan"
 out="$work/outputs"
 rm -rf "$out" && mkdir -p "$out"

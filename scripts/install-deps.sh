@@ -4,7 +4,7 @@
 # python3-numpy build and test the Python module; clang and its runtimes build the ASan and
 # libFuzzer run of `make test`; graphviz draws
 # `asmplan graph --format svg` when present; chromium runs the report and `serve` tests headless;
-# libcpp-httplib-dev is the HTTP server of `asmplan serve`; OpenCASCADE (libocct-*, which links
+# libcpp-httplib-dev is the HTTP client of the `serve` tests (the server speaks HTTP itself); OpenCASCADE (libocct-*, which links
 # libtbb), FCL and Eigen import STEP assemblies; libjs-three draws the report's 3D view;
 # liborocos-kdl-dev computes the robots' kinematics; zsh and fish run the tests of their
 # completions; ccache lets the build without the optional

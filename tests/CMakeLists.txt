@@ -60,7 +60,8 @@ if(ASMPLAN_WITH_CAD)
   target_include_directories(asmplan_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 endif()
 if(ASMPLAN_WITH_SERVER)
-  target_sources(asmplan_tests PRIVATE server/serve_test.cpp server/serve_token_test.cpp)
+  target_sources(asmplan_tests PRIVATE server/serve_test.cpp server/serve_token_test.cpp server/http_message_test.cpp
+    server/http_server_test.cpp)
   target_link_libraries(asmplan_tests PRIVATE PkgConfig::HTTPLIB)
 endif()
 # The public benchmark files (TSPLIB SOP instances) are not part of the project: tests read them

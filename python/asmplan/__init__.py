@@ -37,7 +37,8 @@ del _name, _value
 # is asmplan's ArgumentTypeError (an asmplan.Error and a TypeError) naming the argument, as the
 # command line names an option: "solve: time_limit: expected float, got str 'abc'"; an integer
 # of the right type that its C++ parameter cannot hold (a negative seed) is a UsageError.
-def _split_top(text):
+def _split_top(text, separator=","):
+    """`text` split at each `separator` outside brackets and quotes."""
     parts, depth, quote, current = [], 0, None, ""
     for c in text:
         if quote:
@@ -48,7 +49,7 @@ def _split_top(text):
             depth += 1
         elif c in "])}":
             depth -= 1
-        if c == "," and depth == 0 and not quote:
+        if c == separator and depth == 0 and not quote:
             parts.append(current.strip())
             current = ""
         else:
@@ -61,7 +62,9 @@ def _split_top(text):
 def _matches(value, type_text):
     """True, False, or "range" for an integer pybind11 refused by its size or sign."""
     type_text = type_text.strip()
-    alternatives = [t.strip() for t in type_text.split("|")] if "[" not in type_text.split("|")[0] else [type_text]
+    alternatives = _split_top(type_text, "|")
+    if type_text.startswith("Union[") and type_text.endswith("]"):
+        alternatives = _split_top(type_text[6:-1])
     if len(alternatives) > 1:
         results = [_matches(value, t) for t in alternatives]
         return True if True in results else ("range" if "range" in results else False)

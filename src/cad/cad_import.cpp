@@ -84,6 +84,10 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
                            fmt::format("must be in (0, 1e-4] kg/mm^3 (steel is 7.85e-6), not {:g}", options.default_density));
     if (options.directions.empty()) throw RequestError("directions", "needs at least one direction");
     CadImport out;
+    // A stop request (Python's Ctrl-C) ends the read at once and the later steps between them.
+    const auto stop_requested = [&] {
+        if (options.mesh.limits.stop && options.mesh.limits.stop->load()) throw IoError(fmt::format("{}: interrupted", path));
+    };
     auto t0 = std::chrono::steady_clock::now();
     StepReadOptions mesh = options.mesh;
     // The meshes' chord error must stay well below the tolerance (step_reader.hpp).
@@ -99,6 +103,7 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
         guesses.push_back(guess_shape(p));
     }
     out.read_seconds = seconds_since(t0);
+    stop_requested();
 
     std::vector<TriangleMesh> meshes;
     for (const CadPart& p : assembly.parts) meshes.push_back(p.mesh);
@@ -107,11 +112,14 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
     sweep.tolerance = options.tolerance;
     sweep.threads = options.threads;
     sweep.directions = options.directions;
+    sweep.stop = options.mesh.limits.stop;
     out.removal = removal_interference(meshes, sweep);
     out.sweep_seconds = seconds_since(t0);
+    stop_requested();
     t0 = std::chrono::steady_clock::now();
-    IntMatrix contact = contact_matrix(meshes, options.tolerance, options.threads);
+    IntMatrix contact = contact_matrix(meshes, options.tolerance, options.threads, options.mesh.limits.stop);
     out.contact_seconds = seconds_since(t0);
+    stop_requested();
     out.threaded = find_threaded_joints(assembly, guesses, options.tolerance);
 
     // The base: the named part, else the largest. Chosen before the precedences, which start

@@ -13,11 +13,12 @@
 
 namespace asmplan {
 
-IntMatrix contact_matrix(const std::vector<TriangleMesh>& meshes, double tolerance, int threads) {
+IntMatrix contact_matrix(const std::vector<TriangleMesh>& meshes, double tolerance, int threads, const std::atomic<bool>* stop) {
     const int n = static_cast<int>(meshes.size());
     std::vector<std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>>> models;
     std::vector<Box3> boxes;
     for (const TriangleMesh& mesh : meshes) {
+        if (stop && stop->load()) return IntMatrix(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0));
         auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
         std::vector<fcl::Vector3d> points;
         points.reserve(mesh.vertices.size());
@@ -43,6 +44,7 @@ IntMatrix contact_matrix(const std::vector<TriangleMesh>& meshes, double toleran
     }
     std::vector<char> touching(pairs.size(), 0);
     parallel_for(pairs.size(), threads, [&](std::size_t k) {
+        if (stop && stop->load(std::memory_order_relaxed)) return;
         fcl::CollisionObjectd a(models[static_cast<std::size_t>(pairs[k].first)]);
         fcl::CollisionObjectd b(models[static_cast<std::size_t>(pairs[k].second)]);
         fcl::DistanceRequestd request;

@@ -248,6 +248,7 @@ std::map<Direction, IntMatrix> removal_interference(const std::vector<TriangleMe
     std::map<Direction, IntMatrix> out;
     for (Direction d : options.directions) out[d] = IntMatrix(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0));
     for (int axis = 0; axis < 3; ++axis) {
+        if (options.stop && options.stop->load()) break;
         const Direction plus = all_directions[static_cast<std::size_t>(2 * axis)];
         const Direction minus = all_directions[static_cast<std::size_t>(2 * axis + 1)];
         const bool want_plus = out.count(plus) > 0, want_minus = out.count(minus) > 0;
@@ -259,6 +260,7 @@ std::map<Direction, IntMatrix> removal_interference(const std::vector<TriangleMe
             for (int j = i + 1; j < n; ++j) pairs.push_back({i, j});
         std::vector<int> bits(pairs.size(), 0);
         parallel_for(pairs.size(), options.threads, [&](std::size_t k) {
+            if (options.stop && options.stop->load(std::memory_order_relaxed)) return;
             bits[k] = compare_parts(projections[static_cast<std::size_t>(pairs[k].first)],
                                     projections[static_cast<std::size_t>(pairs[k].second)], min_area, min_gap);
         });

@@ -3,6 +3,8 @@
 // translated out of the assembled product along an axis direction.
 #pragma once
 
+#include <atomic>
+
 #include <map>
 #include <vector>
 
@@ -19,6 +21,9 @@ struct SweepOptions {
     double tolerance = 0.1;
     int threads = 0;  // 0: the machine's cores
     std::vector<Direction> directions{all_directions.begin(), all_directions.end()};
+    // Once true, the pairs still to compare are skipped: the result is incomplete, and the
+    // caller that set it throws it away (Python's Ctrl-C during an import).
+    const std::atomic<bool>* stop = nullptr;
 };
 
 // removal[r][i][j] = 1 when part i, translated along r from its assembled place to beyond the

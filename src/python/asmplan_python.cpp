@@ -81,8 +81,9 @@ std::string path_text(const std::optional<PathArg>& path, const std::string& key
 // with its best so far, and `finish` turns that into the value KeyboardInterrupt carries as
 // `.result`. Progress callbacks take the lock from the search's thread.
 template <class Result>
-Result interruptible(std::atomic<bool>& stop, const std::function<Result()>& work,
-                     const std::function<py::object(const Result&)>& finish) {
+Result interruptible(
+    std::atomic<bool>& stop, const std::function<Result()>& work, const std::function<py::object(const Result&)>& finish,
+    const char* message = "interrupted: the search stopped at the request; .result holds the best found so far") {
     std::optional<Result> result;
     std::exception_ptr error;
     bool interrupted = false;
@@ -111,11 +112,14 @@ Result interruptible(std::atomic<bool>& stop, const std::function<Result()>& wor
         py::gil_scoped_release release;
         worker.join();
     }
+    // Interrupted before a result: the work gave up at the request (an import's child killed).
+    if (interrupted && !result) {
+        PyErr_SetString(PyExc_KeyboardInterrupt, "interrupted");
+        throw py::error_already_set();
+    }
     if (error) std::rethrow_exception(error);
     if (interrupted) {
-        py::object exception =
-            py::module_::import("builtins")
-                .attr("KeyboardInterrupt")("interrupted: the search stopped at the request; .result holds the best found so far");
+        py::object exception = py::module_::import("builtins").attr("KeyboardInterrupt")(message);
         exception.attr("result") = finish(*result);
         PyErr_SetObject(PyExc_KeyboardInterrupt, exception.ptr());
         throw py::error_already_set();
@@ -167,7 +171,13 @@ PyProduct import_cad_file(const PathArg& path, double tolerance, const std::stri
     request.options.default_density = density;
     request.options.threads = threads;
     request.subassemblies = subassemblies;
-    return PyProduct(import_cad_product(request).product);
+    // Ctrl-C kills the child that reads the file (cad/step_reader.hpp), and is KeyboardInterrupt.
+    std::atomic<bool> stop{false};
+    request.options.mesh.limits.stop = &stop;
+    return interruptible<PyProduct>(
+        stop, [&] { return PyProduct(import_cad_product(request).product); },
+        [](const PyProduct& product) { return py::cast(product); },
+        "interrupted after the import had ended; .result holds the product");
 }
 
 PyProduct load_product_from_db(const PathArg& db, const std::string& name) {

@@ -73,8 +73,8 @@ TrustedHosts trusted_hosts(const std::string& bound, int port) {
     return trusted;
 }
 
-const httplib::Headers& security_headers() {
-    static const httplib::Headers headers{
+const HttpHeaders& security_headers() {
+    static const HttpHeaders headers{
         {"Content-Security-Policy",
          "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src 'self' data: blob:; "
          "connect-src 'self'; frame-src 'self'; frame-ancestors 'self'; base-uri 'none'; form-action 'self'"},
@@ -104,10 +104,10 @@ std::string access_token(const std::string& token_file, const std::string& host)
     return token;
 }
 
-TokenCarried carried_token(const httplib::Request& req, const std::string& token) {
-    const std::string authorization = req.get_header_value("Authorization");
+TokenCarried carried_token(const HttpRequest& req, const std::string& token) {
+    const std::string authorization = req.header("Authorization");
     if (authorization.rfind("Bearer ", 0) == 0 && same_secret(authorization.substr(7), token)) return TokenCarried::Header;
-    const std::string cookies = req.get_header_value("Cookie");
+    const std::string cookies = req.header("Cookie");
     for (std::size_t at = 0; at < cookies.size();) {
         const std::size_t end = std::min(cookies.find(';', at), cookies.size());
         std::string pair = cookies.substr(at, end - at);
@@ -115,12 +115,46 @@ TokenCarried carried_token(const httplib::Request& req, const std::string& token
         if (pair.rfind("asmplan_token=", 0) == 0 && same_secret(pair.substr(14), token)) return TokenCarried::Cookie;
         at = end + 1;
     }
-    if (req.has_param("token") && same_secret(req.get_param_value("token"), token)) return TokenCarried::Query;
+    if (req.has_param("token") && same_secret(req.param("token"), token)) return TokenCarried::Query;
     return TokenCarried::None;
 }
 
 std::string token_cookie(const std::string& token) {
     return fmt::format("asmplan_token={}; Path=/; HttpOnly; SameSite=Strict", token);
+}
+
+Screening screen_request(const HttpRequest& req, const TrustedHosts& trusted, const std::string& token) {
+    Screening out;
+    if (!trusted.host(req.header("Host"))) {
+        out.status = 421;
+        out.message = "this server answers only to the address it listens on and to localhost";
+        return out;
+    }
+    if (!token.empty()) {
+        const TokenCarried carried = carried_token(req, token);
+        if (carried == TokenCarried::None) {
+            out.status = 401;
+            out.message =
+                "this server needs its access token: open the address with ?token= that it printed when it started, or send "
+                "Authorization: Bearer TOKEN (docs/serve.md)";
+            out.headers.emplace_back("WWW-Authenticate", "Bearer");
+            return out;
+        }
+        if (carried == TokenCarried::Query) out.headers.emplace_back("Set-Cookie", token_cookie(token));
+    }
+    if (req.method != "GET" && req.method != "HEAD") {
+        if (req.has_header("Origin") && !trusted.origin(req.header("Origin"))) {
+            out.status = 403;
+            out.message = "a write from another site's page is refused";
+            return out;
+        }
+        if (req.header("Content-Type").rfind("application/json", 0) != 0) {
+            out.status = 415;
+            out.message = "a write must be sent as application/json";
+            return out;
+        }
+    }
+    return out;
 }
 
 }  // namespace asmplan

@@ -5,7 +5,7 @@
 // the network requires (docs/serve.md, "Who may use it").
 #pragma once
 
-#include <httplib.h>
+#include "server/http_message.hpp"
 
 #include <string>
 #include <vector>
@@ -24,7 +24,7 @@ TrustedHosts trusted_hosts(const std::string& bound, int port);
 
 // Sent with every answer: no other site may frame the pages, load them as scripts or styles, or
 // make them fetch from anywhere but this server.
-const httplib::Headers& security_headers();
+const HttpHeaders& security_headers();
 
 // The token a request must carry: the first line of `token_file` when one is given (at least
 // 16 characters of A-Z a-z 0-9 - _ . ~), else a new random one when `host` is not a loopback
@@ -34,8 +34,19 @@ std::string access_token(const std::string& token_file, const std::string& host)
 // How a request carried the token: an "Authorization: Bearer" header, the cookie a first visit
 // with ?token= sets, or that query parameter; None when it did not (or carried another).
 enum class TokenCarried { None, Header, Cookie, Query };
-TokenCarried carried_token(const httplib::Request& req, const std::string& token);
+TokenCarried carried_token(const HttpRequest& req, const std::string& token);
 // The cookie that keeps the token for the page's own requests: HttpOnly, SameSite=Strict.
 std::string token_cookie(const std::string& token);
+
+// What a whole request is refused with before any route sees it (status 0: it may go on), in
+// this order: a foreign Host (421), no access token when one is needed (401), a write from
+// another site's page (403) or not sent as JSON (415). `headers` go with the answer either
+// way: the token's cookie on a first visit with ?token=, WWW-Authenticate with a 401.
+struct Screening {
+    int status = 0;
+    std::string message;
+    HttpHeaders headers;
+};
+Screening screen_request(const HttpRequest& req, const TrustedHosts& trusted, const std::string& token);
 
 }  // namespace asmplan

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "server/server.hpp"
+#include "server/http_server.hpp"
 #include "server/request_guards.hpp"
 
-#include <httplib.h>
 #include <pthread.h>
 #include <signal.h>
 
@@ -17,7 +17,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <regex>
+#include <functional>
 #include <system_error>
 #include <thread>
 
@@ -80,9 +80,10 @@ private:
 // A request's path or target as a message or the log quotes it: at most `max` bytes, then "...".
 std::string excerpt(const std::string& text, std::size_t max) { return text.size() > max ? text.substr(0, max) + "..." : text; }
 
-void send_json(httplib::Response& res, const json& body, int status = 200) {
+void send_json(HttpResponse& res, const json& body, int status = 200) {
     res.status = status;
-    res.set_content(body.dump(), "application/json");
+    // Invalid UTF-8 from a request (a name, a path) is replaced rather than failing the answer.
+    res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
 }
 
 // The value of a JSON request field, checked.
@@ -104,11 +105,57 @@ double number_field(const json& body, const std::string& key, double fallback, d
     return body[key].get<double>();
 }
 
+// A path a route takes: exact, or ending in "{id}", 1 to 18 digits, which is the capture.
+struct Route {
+    std::string method;
+    std::string path;
+    std::function<void(const HttpRequest&, HttpResponse&)> handle;
+
+    bool matches(const std::string& candidate, std::vector<std::string>& captures) const {
+        const std::size_t hole = path.find("{id}");
+        if (hole == std::string::npos) return candidate == path;
+        if (candidate.compare(0, hole, path, 0, hole) != 0) return false;
+        const std::string digits = candidate.substr(std::min(hole, candidate.size()));
+        if (digits.empty() || digits.size() > 18 ||
+            !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+            return false;
+        captures = {digits};
+        return true;
+    }
+};
+
 class Service {
 public:
     explicit Service(ServeOptions options) : options_(std::move(options)) {
         list_products(options_.db);  // refuses a missing or foreign file now, not per request
         page_ = read_text_file(default_data_dir() + "/web/serve.html");
+        const auto page = [this](void (Service::*method)(const HttpRequest&, HttpResponse&)) {
+            return [this, method](const HttpRequest& req, HttpResponse& res) { (this->*method)(req, res); };
+        };
+        routes_ = {
+            {"GET", "/", [this](const HttpRequest&, HttpResponse& res) { res.set_content(page_, "text/html; charset=utf-8"); }},
+            {"GET", "/api/products", [this](const HttpRequest&, HttpResponse& res) { products(res); }},
+            {"GET", "/api/algorithms",
+             [](const HttpRequest&, HttpResponse& res) {
+                 json list = json::array({{{"id", "auto"}, {"name", describe_auto_algorithm()}, {"reference", ""}}});
+                 for (const auto& s : algorithms()) list.push_back({{"id", s.id}, {"name", s.name}, {"reference", s.reference}});
+                 send_json(res, list);
+             }},
+            {"GET", "/api/objectives",
+             [](const HttpRequest&, HttpResponse& res) {
+                 json list = json::array({{{"id", "auto"}, {"description", describe_auto_objective()}}});
+                 for (const auto& p : objective_presets()) list.push_back({{"id", p.id}, {"description", p.description}});
+                 send_json(res, list);
+             }},
+            {"GET", "/api/plans", page(&Service::plans)},
+            {"GET", "/api/check", page(&Service::check)},
+            {"POST", "/api/solve", [this](const HttpRequest& req, HttpResponse& res) { start(req, res, false); }},
+            {"POST", "/api/plan", [this](const HttpRequest& req, HttpResponse& res) { start(req, res, true); }},
+            {"GET", "/api/jobs/{id}", page(&Service::job)},
+            {"DELETE", "/api/plans/{id}", page(&Service::remove_plan)},
+            {"GET", "/report", page(&Service::report)},
+            {"GET", "/compare", page(&Service::compare)},
+        };
     }
 
     ~Service() { stop_all(); }
@@ -126,76 +173,44 @@ public:
             if (job->thread.joinable()) job->thread.join();
     }
 
-    void routes(httplib::Server& server) {
-        server.Get("/", [this](const httplib::Request&, httplib::Response& res) { res.set_content(page_, "text/html; charset=utf-8"); });
-        server.Get("/api/products", [this](const httplib::Request&, httplib::Response& res) { guarded(res, [&] { products(res); }); });
-        server.Get("/api/algorithms", [](const httplib::Request&, httplib::Response& res) {
-            json list = json::array({{{"id", "auto"}, {"name", describe_auto_algorithm()}, {"reference", ""}}});
-            for (const auto& s : algorithms()) list.push_back({{"id", s.id}, {"name", s.name}, {"reference", s.reference}});
-            send_json(res, list);
-        });
-        server.Get("/api/objectives", [](const httplib::Request&, httplib::Response& res) {
-            json list = json::array({{{"id", "auto"}, {"description", describe_auto_objective()}}});
-            for (const auto& p : objective_presets()) list.push_back({{"id", p.id}, {"description", p.description}});
-            send_json(res, list);
-        });
-        server.Get("/api/plans", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { plans(req, res); }); });
-        server.Get("/api/check", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { check(req, res); }); });
-        server.Post("/api/solve", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res, false); }); });
-        server.Post("/api/plan", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res, true); }); });
-        server.Get(R"(/api/jobs/(\d{1,18}))", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { job(req, res); }); });
-        server.Delete(R"(/api/plans/(\d{1,18}))", [this](const httplib::Request& req, httplib::Response& res) {
-            guarded(res, [&] { remove_plan(req, res); });
-        });
-        server.Get("/report", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { report(req, res); }); });
-        server.Get("/compare", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { compare(req, res); }); });
-        server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
-            if (!res.body.empty()) return;
+    // Every request after the connection layer has read it whole: screened, then routed.
+    void handle(HttpRequest& req, HttpResponse& res, const TrustedHosts& trusted, const std::string& token) {
+        const Screening screening = screen_request(req, trusted, token);
+        for (const auto& [name, value] : screening.headers) res.set_header(name, value);
+        if (screening.status != 0) {
+            send_json(res, {{"error", screening.message}}, screening.status);
+            return;
+        }
+        const std::string method = req.method == "HEAD" ? "GET" : req.method;
+        std::string allowed;
+        for (const Route& route : routes_) {
+            std::vector<std::string> captures;
+            if (!route.matches(req.path, captures)) continue;
+            if (route.method != method) {
+                allowed += (allowed.empty() ? "" : ", ") + route.method + (route.method == "GET" ? ", HEAD" : "");
+                continue;
+            }
+            req.matches = std::move(captures);
+            guarded(res, [&] { route.handle(req, res); });
+            return;
+        }
+        if (!allowed.empty()) {
             // A known path asked with another method is 405 with the methods it takes.
-            if (res.status == 404)
-                if (const std::string allowed = allowed_methods(req.path); !allowed.empty()) {
-                    res.set_header("Allow", allowed);
-                    send_json(res,
-                              {{"error",
-                                fmt::format("{} takes {}, not {}", excerpt(req.path, 100), allowed, excerpt(req.method, 100))}},
-                              405);
-                    return;
-                }
-            send_json(res, {{"error", status_message(res.status, req)}}, res.status);
-        });
+            res.set_header("Allow", allowed);
+            send_json(res,
+                      {{"error", fmt::format("{} takes {}, not {}", excerpt(req.path, 100), allowed, excerpt(req.method, 100))}},
+                      405);
+            return;
+        }
+        send_json(res, {{"error", fmt::format("no such page: {} {}", excerpt(req.method, 100), excerpt(req.path, 100))}}, 404);
     }
 
 private:
     // How the server spells a field of a request (util/errors.hpp's FieldMessage): the JSON field.
     static std::string json_spelling(const std::string& field) { return "'" + field + "'"; }
 
-    // The methods each path of routes() takes.
-    static std::string allowed_methods(const std::string& path) {
-        static const std::vector<std::pair<std::regex, std::string>> table{
-            {std::regex(
-                 "/|/api/products|/api/algorithms|/api/objectives|/api/plans|/api/check|/api/jobs/[0-9]{1,18}|/report|/compare"),
-             "GET, HEAD"},
-            {std::regex("/api/solve|/api/plan"), "POST"},
-            {std::regex("/api/plans/[0-9]{1,18}"), "DELETE"}};
-        for (const auto& [pattern, methods] : table)
-            if (std::regex_match(path, pattern)) return methods;
-        return "";
-    }
-
-    // What an error status httplib set itself means, for the page and a script.
-    static std::string status_message(int status, const httplib::Request& req) {
-        switch (status) {
-            case 400: return "malformed request";
-            case 404: return fmt::format("no such page: {} {}", excerpt(req.method, 100), excerpt(req.path, 100));
-            case 413: return "the request body is larger than 64 KiB";
-            case 414: return "the request line is longer than this server reads";
-            case 431: return "the request's headers are larger than this server reads";
-            default: return fmt::format("HTTP {}", status);
-        }
-    }
-
     template <class F>
-    void guarded(httplib::Response& res, F&& body) {
+    void guarded(HttpResponse& res, F&& body) {
         try {
             body();
         } catch (const HttpError& e) {
@@ -217,23 +232,23 @@ private:
         return load_stored_product(options_.db, name);
     }
 
-    void products(httplib::Response& res) { send_json(res, to_json(list_products(options_.db))); }
+    void products(HttpResponse& res) { send_json(res, to_json(list_products(options_.db))); }
 
     std::vector<SavedPlan> saved(const std::string& product) {
         load(product);  // 404 for an unknown product
         return list_plans(options_.db, product);
     }
 
-    void plans(const httplib::Request& req, httplib::Response& res) {
+    void plans(const HttpRequest& req, HttpResponse& res) {
         if (!req.has_param("product")) throw HttpError(400, "'product' is required");
-        send_json(res, to_json(saved(req.get_param_value("product"))));
+        send_json(res, to_json(saved(req.param("product"))));
     }
 
-    void remove_plan(const httplib::Request& req, httplib::Response& res) {
+    void remove_plan(const HttpRequest& req, HttpResponse& res) {
         if (!req.has_param("product")) throw HttpError(400, "'product' is required");
-        const std::string product = req.get_param_value("product");
+        const std::string product = req.param("product");
         load(product);  // 404 for an unknown product
-        const std::int64_t id = std::stoll(req.matches[1]);
+        const std::int64_t id = std::stoll(req.matches[0]);
         bool deleted = false;
         {
             std::lock_guard write(write_mutex_);
@@ -243,12 +258,12 @@ private:
         send_json(res, {{"deleted", id}});
     }
 
-    void check(const httplib::Request& req, httplib::Response& res) {
+    void check(const HttpRequest& req, HttpResponse& res) {
         if (!req.has_param("product")) throw HttpError(400, "'product' is required");
-        send_json(res, to_json(check_report(load(req.get_param_value("product")))));
+        send_json(res, to_json(check_report(load(req.param("product")))));
     }
 
-    void start(const httplib::Request& req, httplib::Response& res, bool plan) {
+    void start(const HttpRequest& req, HttpResponse& res, bool plan) {
         const json body = json::parse(req.body, nullptr, false);
         if (body.is_discarded() || !body.is_object()) throw HttpError(400, "the request body must be a JSON object");
         for (const auto& [key, v] : body.items())
@@ -394,18 +409,18 @@ private:
         }
     }
 
-    void job(const httplib::Request& req, httplib::Response& res) {
+    void job(const HttpRequest& req, HttpResponse& res) {
         std::shared_ptr<Job> job;
         {
             std::lock_guard lock(mutex_);
-            const std::uint64_t id = std::stoull(req.matches[1]);
+            const std::uint64_t id = std::stoull(req.matches[0]);
             const auto it = jobs_.find(id);
             if (it == jobs_.end())
                 throw HttpError(404, id > 0 && id <= last_id_
                                          ? fmt::format("job {} has ended and is forgotten (the server keeps the last {} finished "
                                                        "jobs); its plan, if it found one, is saved",
                                                        id, serve_finished_jobs_kept)
-                                         : fmt::format("no job {}", req.matches[1].str()));
+                                         : fmt::format("no job {}", req.matches[0]));
             job = it->second;
         }
         std::lock_guard lock(job->mutex);
@@ -445,14 +460,14 @@ private:
     }
 
     // The request a page answers, as its footer names it.
-    static std::string served_request(const httplib::Request& req) {
+    static std::string served_request(const HttpRequest& req) {
         return "asmplan serve: " + req.method + " " + excerpt(req.target, 200);
     }
 
-    void report(const httplib::Request& req, httplib::Response& res) {
+    void report(const HttpRequest& req, HttpResponse& res) {
         if (!req.has_param("product") || !req.has_param("plan")) throw HttpError(400, "'product' and 'plan' are required");
-        const std::string name = req.get_param_value("product");
-        const SavedPlan plan = find_plan(name, req.get_param_value("plan"));
+        const std::string name = req.param("product");
+        const SavedPlan plan = find_plan(name, req.param("plan"));
         const CheckedProduct checked = check_product(load(name));
         ReportRequest request;
         request.sequence = sequence_from_ids(checked.problem, plan.sequence);
@@ -463,11 +478,11 @@ private:
         res.set_content(report_html(checked.problem, request), "text/html; charset=utf-8");
     }
 
-    void compare(const httplib::Request& req, httplib::Response& res) {
+    void compare(const HttpRequest& req, HttpResponse& res) {
         if (!req.has_param("product") || !req.has_param("plans")) throw HttpError(400, "'product' and 'plans' (ids, comma-separated) are required");
-        const std::string name = req.get_param_value("product");
+        const std::string name = req.param("product");
         std::vector<SavedPlan> chosen;
-        std::string ids = req.get_param_value("plans");
+        std::string ids = req.param("plans");
         for (std::size_t at = 0; at <= ids.size();) {
             const std::size_t comma = std::min(ids.find(',', at), ids.size());
             chosen.push_back(find_plan(name, ids.substr(at, comma - at)));
@@ -483,6 +498,7 @@ private:
 
     ServeOptions options_;
     std::string page_;
+    std::vector<Route> routes_;
     std::mutex mutex_;  // guards jobs_ and last_id_
     std::map<std::uint64_t, std::shared_ptr<Job>> jobs_;
     std::uint64_t last_id_ = 0;
@@ -497,8 +513,8 @@ bool loopback_host(const std::string& host) {
 }
 
 int serve(const ServeOptions& options, std::ostream& out, std::ostream& err) {
-    // SIGINT and SIGTERM are taken by one thread that stops the server: the request threads
-    // (started below, inheriting the mask) never see them.
+    // SIGINT and SIGTERM are taken by the connection loop (server/http_server.hpp), which stops
+    // the server: the threads started below inherit the mask and never see them.
     sigset_t signals;
     sigemptyset(&signals);
     sigaddset(&signals, SIGINT);
@@ -511,108 +527,45 @@ int serve(const ServeOptions& options, std::ostream& out, std::ostream& err) {
     } restore{previous};
 
     Service service(options);
-    httplib::Server server;
-    server.set_payload_max_length(64 * 1024);
-    // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, under which a second server on a
-    // port in use would share it silently instead of failing.
-    server.set_socket_options([](socket_t sock) {
-        int yes = 1;
-        setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-    });
-    server.new_task_queue = [] { return new httplib::ThreadPool(4); };
-    service.routes(server);
-    // One line per request on stderr: who, what, and the answer's status and size.
-    std::mutex log_mutex;
     // Before the logger, which never writes the token: a log is read by more people than the token's owner.
     const std::string token = access_token(options.token_file, options.host);
-    server.set_logger([&err, &log_mutex, &token](const httplib::Request& req, const httplib::Response& res) {
-        std::string target = req.target;
-        for (std::size_t at = token.empty() ? std::string::npos : target.find(token); at != std::string::npos;
-             at = target.find(token, at))
-            target.replace(at, token.size(), "(token)");
-        target = excerpt(target, 200);
-        std::lock_guard lock(log_mutex);
-        err << fmt::format("{} \"{} {}\" {} {}\n", req.remote_addr, req.method.substr(0, 16), target, res.status, res.body.size())
-            << std::flush;
-    });
     if (!loopback_host(options.host))
         err << fmt::format(
                    "asmplan: warning: listening on {}: every machine that can reach this one and has the access token can "
                    "run solves and read the database's products and plans; the connection is not encrypted (docs/serve.md)\n",
                    options.host)
             << std::flush;
-    int port = options.port;
-    if (port == 0) port = server.bind_to_any_port(options.host);
-    else if (!server.bind_to_port(options.host, port)) port = -1;
-    if (port <= 0) throw InputError(fmt::format("serve: cannot listen on {}:{} (in use, or not an address of this machine)", options.host, options.port));
-    // Before any route: a foreign Host is refused, and a write must be JSON from this server's
-    // own page (a form or a text/plain fetch from another site is neither).
+    HttpServerOptions http;
+    http.host = options.host;
+    http.port = options.port;
+    http.default_headers = security_headers();
+    HttpServer server(http);
+    const int port = server.port();
     const TrustedHosts trusted = trusted_hosts(options.host, port);
-    server.set_default_headers(security_headers());
-    server.set_pre_routing_handler([&trusted, &token](const httplib::Request& req, httplib::Response& res) {
-        if (!trusted.host(req.get_header_value("Host"))) {
-            send_json(res, {{"error", "this server answers only to the address it listens on and to localhost"}}, 421);
-            return httplib::Server::HandlerResponse::Handled;
-        }
-        if (!token.empty()) {
-            const TokenCarried carried = carried_token(req, token);
-            if (carried == TokenCarried::None) {
-                res.set_header("WWW-Authenticate", "Bearer");
-                send_json(res,
-                          {{"error",
-                            "this server needs its access token: open the address with ?token= that it printed when it "
-                            "started, or send Authorization: Bearer TOKEN (docs/serve.md)"}},
-                          401);
-                return httplib::Server::HandlerResponse::Handled;
-            }
-            if (carried == TokenCarried::Query) res.set_header("Set-Cookie", token_cookie(token));
-        }
-        // Before any body is read (httplib calls this first): only a body with a Content-Length is
-        // held to the 64 KiB limit, so a chunked one, or one without a length, is refused unread.
-        const bool takes_body = req.method == "POST" || req.method == "PUT" || req.method == "PATCH";
-        if (req.has_header("Transfer-Encoding") || (takes_body && !req.has_header("Content-Length"))) {
-            send_json(res,
-                      {{"error", "a request body must come with a Content-Length (no Transfer-Encoding), of at most 64 KiB"}},
-                      411);
-            res.set_header("Connection", "close");
-            return httplib::Server::HandlerResponse::Handled;
-        }
-        if (req.method != "GET" && req.method != "HEAD") {
-            if (req.has_header("Origin") && !trusted.origin(req.get_header_value("Origin"))) {
-                send_json(res, {{"error", "a write from another site's page is refused"}}, 403);
-                return httplib::Server::HandlerResponse::Handled;
-            }
-            if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
-                send_json(res, {{"error", "a write must be sent as application/json"}}, 415);
-                return httplib::Server::HandlerResponse::Handled;
-            }
-        }
-        return httplib::Server::HandlerResponse::Unhandled;
-    });
+    // One line per request on stderr: who, what, and the answer's status and size.
+    std::mutex log_mutex;
+    const auto logger = [&err, &log_mutex, &token](const HttpRequest& req, const HttpResponse& res) {
+        std::string target = req.target;
+        for (std::size_t at = token.empty() ? std::string::npos : target.find(token); at != std::string::npos;
+             at = target.find(token, at))
+            target.replace(at, token.size(), "(token)");
+        target = excerpt(target, 200);
+        std::lock_guard lock(log_mutex);
+        err << fmt::format("{} \"{} {}\" {} {}\n", req.remote_addr, req.method, target, res.status, res.body.size())
+            << std::flush;
+    };
+    const auto refusal = [](int status, const std::string& message) {
+        HttpResponse res;
+        send_json(res, {{"error", message}}, status);
+        return res;
+    };
     out << fmt::format("serving http://{}:{}/ (database {}; Ctrl-C stops)", options.host, port, options.db) << std::endl;
     if (!token.empty() && options.token_file.empty())
         out << fmt::format("access token {}: open http://{}:{}/?token={} once, and the browser keeps it", token, options.host,
                            port, token)
             << std::endl;
     else if (!token.empty()) out << fmt::format("access token: the one in {}", options.token_file) << std::endl;
-
-    std::atomic<bool> done{false};
-    std::thread waiter([&] {
-        int signal = 0;
-        // A self-sent SIGTERM ends the wait when the server stops for another reason.
-        while (sigwait(&signals, &signal) == 0) {
-            if (done) break;
-            server.stop();
-            break;
-        }
-    });
-    server.listen_after_bind();
-    done = true;
-    if (waiter.joinable()) {
-        // SIGTERM is blocked here and taken by the waiter's sigwait: it ends the wait, it kills nothing.
-        pthread_kill(waiter.native_handle(), SIGTERM);  // NOLINT(bugprone-bad-signal-to-kill-thread)
-        waiter.join();
-    }
+    server.run([&](HttpRequest& req, HttpResponse& res) { service.handle(req, res, trusted, token); }, refusal, logger, signals);
     service.stop_all();
     out << "stopped" << std::endl;
     return 0;

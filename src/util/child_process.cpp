@@ -115,8 +115,13 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, const ChildL
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.seconds);
     std::string received;
     bool timed_out = false;
+    bool stopped = false;
     char buffer[1 << 16];
     while (true) {
+        if (limits.stop && limits.stop->load()) {
+            stopped = true;
+            break;
+        }
         const auto left =
             std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
         if (left <= 0) {
@@ -124,7 +129,7 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, const ChildL
             break;
         }
         pollfd p{fds[0], POLLIN, 0};
-        const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
+        const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left, limits.stop ? 50 : 1000)));
         if (ready < 0 && errno != EINTR) break;
         if (ready <= 0) continue;
         const ssize_t n = read(fds[0], buffer, sizeof buffer);
@@ -133,9 +138,10 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, const ChildL
         received.append(buffer, static_cast<std::size_t>(n));
     }
     close(fds[0]);
-    if (timed_out) kill(pid, SIGKILL);
+    if (timed_out || stopped) kill(pid, SIGKILL);
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+    if (stopped) throw IoError(fmt::format("{}: interrupted", what));
     ChildOutcome out;
     if (timed_out) {
         out.failure = fmt::format("ran past its {:g} s", limits.seconds);

@@ -6,6 +6,7 @@
 // corrupt file can make OpenCASCADE dereference a null handle.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -17,6 +18,10 @@ struct ChildLimits {
     // The child's address space (RLIMIT_AS), the caller's mappings included. Not applied in a
     // build with AddressSanitizer or ThreadSanitizer, whose shadow memory is terabytes of it.
     std::uint64_t memory_bytes = std::uint64_t{4} << 30;
+    // Looked at every 50 ms while the child runs: once true, the child is killed and the call
+    // throws IoError saying it was interrupted (Python's Ctrl-C, which reaches only the caller
+    // when the signal is sent to it alone).
+    const std::atomic<bool>* stop = nullptr;
 };
 
 struct ChildOutcome {

@@ -357,6 +357,26 @@ class AsPythonExpects(unittest.TestCase):
         self.assertTrue(asmplan.evaluate(product, best["sequence"])["metrics"]["feasible"])
 
 
+    def test_ctrl_c_stops_a_cad_import(self):
+        # Issue 31, item 6: the file is read in a child process, which Ctrl-C sent to this
+        # process alone never reached; the import now kills it and stops between its steps.
+        import signal
+        import threading
+        if not asmplan.cad_available:
+            self.skipTest("this build reads no STEP files")
+        step = os.path.join(SOURCE, "..", "shared", "cad", "real", "cf_extruder_unit.STEP")
+        if not os.path.exists(step):
+            self.skipTest(step + " is absent (the shared folder beside the clone)")
+        timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt) as caught:
+            asmplan.import_cad(step)
+        timer.join()
+        # Stopped, not ended: an import that ended would carry its product.
+        self.assertEqual(str(caught.exception), "interrupted")
+        self.assertFalse(hasattr(caught.exception, "result"))
+
+
 class AsStrictAsTheCommandLine(unittest.TestCase):
     """Issue 31, item 6: the command line's hostile-option table through the module, the error
     classes a Python user catches, and inputs that are never written over."""

@@ -495,16 +495,38 @@ TEST_F(Serve, TwoThousandSolvesLeaveThreadsAndMemoryBounded) {
 }
 
 // Last (gtest runs a suite's tests in order): the server stops cleanly on SIGTERM.
-TEST_F(Serve, StopsCleanlyOnSigterm) {
+// Issue 31, item 2: within a second, with 8 slow clients holding connections (cpp-httplib's
+// pool of 4 was held by 4 of them, and SIGTERM then waited on it).
+TEST_F(Serve, StopsCleanlyOnSigtermWithinASecondWhateverTheClientsDo) {
     ASSERT_GT(pid_, 0);
+    std::vector<int> slow;
+    for (int k = 0; k < 8; ++k) {
+        slow.push_back(::socket(AF_INET, SOCK_STREAM, 0));
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        address.sin_port = htons(static_cast<std::uint16_t>(port_));
+        address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        ASSERT_EQ(::connect(slow.back(), reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+        const std::string part = fmt::format("GET /api/products HTTP/1.1\r\nHost: 127.0.0.1:{}\r\n", port_);
+        ASSERT_EQ(::send(slow.back(), part.data(), part.size(), MSG_NOSIGNAL), static_cast<ssize_t>(part.size()));
+    }
+    // A normal request is still answered.
+    auto c = client();
+    auto listed = c.Get("/api/products");
+    ASSERT_TRUE(listed);
+    EXPECT_EQ(listed->status, 200);
+    const auto signalled = std::chrono::steady_clock::now();
     ASSERT_EQ(::kill(pid_, SIGTERM), 0);
     int status = 0;
     pid_t ended = 0;
-    for (int k = 0; k < 200 && ended == 0; ++k) {
+    for (int k = 0; k < 2000 && ended == 0; ++k) {
         ended = ::waitpid(pid_, &status, WNOHANG);
-        if (ended == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (ended == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+    for (int fd : slow) ::close(fd);
     ASSERT_EQ(ended, pid_) << "still running 10 s after SIGTERM";
+    EXPECT_LT(took, 1.0) << "the issue's bound for a stop";
     pid_ = -1;
     EXPECT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0);

@@ -4,6 +4,8 @@
 // caller carries on in its own state.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <csignal>
 #include <thread>
 #include <vector>
@@ -64,6 +66,33 @@ TEST(ChildProcess, ARunawayIsStoppedAtItsTimeLimit) {
         limits, "test");
     EXPECT_FALSE(out.answered);
     EXPECT_EQ(out.failure, "ran past its 0.3 s");
+}
+
+// What Python's Ctrl-C does to an import: the flag is raised from another thread, the child is
+// killed at once (not at its time limit) and the call says it was interrupted.
+TEST(ChildProcess, AStopRequestKillsTheChildAndSaysSo) {
+    std::atomic<bool> stop{false};
+    ChildLimits limits;
+    limits.seconds = 60;
+    limits.stop = &stop;
+    std::thread raiser([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        stop = true;
+    });
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        run_in_child(
+            []() -> std::string {
+                while (true) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            },
+            limits, "a.stp");
+        ADD_FAILURE() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_STREQ(e.what(), "a.stp: interrupted");
+    }
+    raiser.join();
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0)
+        << "stopped by the time limit, not the request";
 }
 
 TEST(ChildProcess, MemoryBeyondTheLimitIsRefusedToTheChild) {
