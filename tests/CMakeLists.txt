@@ -61,7 +61,7 @@ if(ASMPLAN_WITH_CAD)
 endif()
 if(ASMPLAN_WITH_SERVER)
   target_sources(asmplan_tests PRIVATE server/serve_test.cpp server/serve_token_test.cpp server/http_message_test.cpp
-    server/http_server_test.cpp)
+    server/http_server_test.cpp server/serve_browser_origin_test.cpp)
   target_link_libraries(asmplan_tests PRIVATE PkgConfig::HTTPLIB)
 endif()
 # The public benchmark files (TSPLIB SOP instances) are not part of the project: tests read them

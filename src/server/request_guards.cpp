@@ -142,12 +142,15 @@ Screening screen_request(const HttpRequest& req, const TrustedHosts& trusted, co
         }
         if (carried == TokenCarried::Query) out.headers.emplace_back("Set-Cookie", token_cookie(token));
     }
+    // A browser names the page a script's request comes from (any write, any cross-origin
+    // fetch): another site's is refused whatever it asks, so that a read is not even answered.
+    if (req.has_header("Origin") && !trusted.origin(req.header("Origin"))) {
+        out.status = 403;
+        out.message = req.method == "GET" || req.method == "HEAD" ? "a request from another site's page is refused"
+                                                                  : "a write from another site's page is refused";
+        return out;
+    }
     if (req.method != "GET" && req.method != "HEAD") {
-        if (req.has_header("Origin") && !trusted.origin(req.header("Origin"))) {
-            out.status = 403;
-            out.message = "a write from another site's page is refused";
-            return out;
-        }
         if (req.header("Content-Type").rfind("application/json", 0) != 0) {
             out.status = 415;
             out.message = "a write must be sent as application/json";

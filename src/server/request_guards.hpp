@@ -39,9 +39,9 @@ TokenCarried carried_token(const HttpRequest& req, const std::string& token);
 std::string token_cookie(const std::string& token);
 
 // What a whole request is refused with before any route sees it (status 0: it may go on), in
-// this order: a foreign Host (421), no access token when one is needed (401), a write from
-// another site's page (403) or not sent as JSON (415). `headers` go with the answer either
-// way: the token's cookie on a first visit with ?token=, WWW-Authenticate with a 401.
+// this order: a foreign Host (421), no access token when one is needed (401), a request from
+// another site's page (an Origin header not this server's: 403), a write not sent as JSON (415). `headers` go with the answer
+// either way: the token's cookie on a first visit with ?token=, WWW-Authenticate with a 401.
 struct Screening {
     int status = 0;
     std::string message;

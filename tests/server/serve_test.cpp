@@ -510,11 +510,15 @@ TEST_F(Serve, StopsCleanlyOnSigtermWithinASecondWhateverTheClientsDo) {
         const std::string part = fmt::format("GET /api/products HTTP/1.1\r\nHost: 127.0.0.1:{}\r\n", port_);
         ASSERT_EQ(::send(slow.back(), part.data(), part.size(), MSG_NOSIGNAL), static_cast<ssize_t>(part.size()));
     }
-    // A normal request is still answered.
+    // Normal requests are still answered, each within the second.
     auto c = client();
-    auto listed = c.Get("/api/products");
-    ASSERT_TRUE(listed);
-    EXPECT_EQ(listed->status, 200);
+    for (int k = 0; k < 10; ++k) {
+        const auto asked = std::chrono::steady_clock::now();
+        auto listed = c.Get("/api/products");
+        ASSERT_TRUE(listed);
+        EXPECT_EQ(listed->status, 200);
+        EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count(), 1.0);
+    }
     const auto signalled = std::chrono::steady_clock::now();
     ASSERT_EQ(::kill(pid_, SIGTERM), 0);
     int status = 0;

@@ -26,8 +26,9 @@ namespace asmplan::testing {
 
 class DevToolsBrowser {
 public:
-    // `profile` is a folder of the test's own; the browser's log goes to `log`.
-    DevToolsBrowser(const std::string& profile, const std::string& log) {
+    // `profile` is a folder of the test's own; the browser's log goes to `log`; `flags` are
+    // Chromium's own (--host-resolver-rules=...).
+    DevToolsBrowser(const std::string& profile, const std::string& log, const std::vector<std::string>& flags = {}) {
         int to_browser[2], from_browser[2];
         if (::pipe2(to_browser, O_CLOEXEC) != 0 || ::pipe2(from_browser, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
         posix_spawn_file_actions_t files;
@@ -43,8 +44,9 @@ public:
                                       "--disable-dev-shm-usage",
                                       "--hide-scrollbars",
                                       "--remote-debugging-pipe",
-                                      "--user-data-dir=" + profile,
-                                      "about:blank"};
+                                      "--user-data-dir=" + profile};
+        args.insert(args.end(), flags.begin(), flags.end());
+        args.emplace_back("about:blank");
         std::vector<char*> argv;
         argv.reserve(args.size() + 1);
         for (auto& a : args) argv.push_back(a.data());
