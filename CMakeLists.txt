@@ -141,6 +141,7 @@ if(ASMPLAN_WITH_CAD)
   asmplan_component(asmplan_cad
     src/cad/cad_model.cpp
     src/cad/step_reader.cpp
+    src/cad/part_solids.cpp
     src/cad/cad_model_bytes.cpp
     src/cad/step_part21.cpp
     src/cad/shape_analysis.cpp

@@ -54,7 +54,8 @@ target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtes
 # (tests/support/step_builder.hpp), the server's talk HTTP to it. A build without them runs
 # the rest, and the tests that meet a STEP file or `serve` check the refusal instead.
 if(ASMPLAN_WITH_CAD)
-  target_sources(asmplan_tests PRIVATE cad/cad_import_test.cpp cad/bracket_example_test.cpp cad/step_mutants_test.cpp)
+  target_sources(asmplan_tests PRIVATE cad/cad_import_test.cpp cad/bracket_example_test.cpp cad/step_mutants_test.cpp
+    cad/reference_geometry_test.cpp)
   add_dependencies(asmplan_tests example_cad)
   target_link_libraries(asmplan_tests PRIVATE TKPrim TKBO ${ASMPLAN_OCCT_LIBRARIES})
   target_include_directories(asmplan_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

@@ -68,12 +68,36 @@ struct AssemblyNode {
     int depth = 0;
 };
 
+// What the reader left out of the parts' shapes, and the solids it made (cad/part_solids.hpp),
+// counted once per part definition.
+struct SkippedGeometry {
+    int empty_solids = 0;      // solids of no volume
+    int open_faces = 0;        // faces that close no volume: construction and cosmetic surfaces
+    int free_curves = 0;       // edges outside every face: datum axes, sketches, wireframes
+    int free_points = 0;       // vertices outside every edge: datum points
+    int reference_leaves = 0;  // leaves of the product tree with no face at all, skipped whole
+    int surface_leaves = 0;    // leaves of faces that close no volume beside a solid body, skipped whole
+    int sewn_solids = 0;       // solids made from closed shells or sewn faces (kept, not skipped)
+
+    SkippedGeometry& operator+=(const SkippedGeometry& o) {
+        empty_solids += o.empty_solids;
+        open_faces += o.open_faces;
+        free_curves += o.free_curves;
+        free_points += o.free_points;
+        reference_leaves += o.reference_leaves;
+        surface_leaves += o.surface_leaves;
+        sewn_solids += o.sewn_solids;
+        return *this;
+    }
+};
+
 struct CadAssembly {
     std::string source;        // the file read
     std::string root_name;
     std::vector<AssemblyNode> nodes;  // nodes[0] is the root
     std::vector<CadPart> parts;       // leaves, in the file's tree order
     double linear_deflection = 0;     // of the meshes, mm
+    SkippedGeometry skipped;
 };
 
 /// The assembly as bytes and back (cad/cad_model_bytes.cpp): how the STEP reader's child

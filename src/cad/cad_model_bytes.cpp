@@ -80,6 +80,7 @@ std::string cad_assembly_to_bytes(const CadAssembly& a) {
     w.text(a.source);
     w.text(a.root_name);
     w.value(a.linear_deflection);
+    w.value(a.skipped);
     w.value(a.nodes.size());
     for (const AssemblyNode& n : a.nodes) {
         w.text(n.name);
@@ -115,6 +116,7 @@ CadAssembly cad_assembly_from_bytes(const std::string& bytes) {
     a.source = r.text();
     a.root_name = r.text();
     a.linear_deflection = r.value<double>();
+    a.skipped = r.value<SkippedGeometry>();
     const auto nodes = r.value<std::size_t>();
     for (std::size_t k = 0; k < nodes && !r.done(); ++k) {
         AssemblyNode n;

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <sstream>
@@ -48,6 +49,7 @@
 #include <XCAFDoc_MaterialTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
+#include "cad/part_solids.hpp"
 #include "cad/quiet_messenger.hpp"
 #include "cad/step_part21.hpp"
 #include "util/child_process.hpp"
@@ -93,15 +95,36 @@ struct Reader {
     const StepReadOptions& options;
     Handle(XCAFDoc_ShapeTool) shapes;
     CadAssembly out;
-    std::map<int, Prototype> prototypes;  // by the label's tag
+    std::map<int, std::optional<Prototype>> prototypes;  // by the label's tag; none: no volume
+    std::map<int, int> open_faces_of;                    // by the label's tag, for those of no volume
+    // Leaves of faces that close no volume: the node they are in, their path, their faces.
+    struct SurfaceLeaf {
+        int parent;
+        std::string path;
+        int faces;
+    };
+    std::vector<SurfaceLeaf> surface_leaves;
     std::map<int, std::pair<std::optional<double>, std::string>> materials;
 
-    const Prototype& prototype(const TDF_Label& definition, const std::string& part_name) {
+    // The part's solids meshed, or none when the leaf has no volume: reference geometry (no face
+    // outside a solid of no volume: a datum, a sketch, a wireframe), skipped as not a part, or
+    // faces that close no volume, which walk() and surface_leaves_checked() decide about.
+    const std::optional<Prototype>& prototype(const TDF_Label& definition, const std::string& part_name) {
         const int key = definition.Tag();
         if (auto it = prototypes.find(key); it != prototypes.end()) return it->second;
-        TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(definition);
-        if (shape.IsNull() || !TopExp_Explorer(shape, TopAbs_SOLID).More())
-            throw ValidationError(fmt::format("{}: part '{}' has no solid (a surface or wire model, or geometry the STEP reader could not translate: a corrupt file)", path, part_name));
+        const TopoDS_Shape whole = XCAFDoc_ShapeTool::GetShape(definition);
+        // Sewn within 0.01 mm: far below any feature a fixture or gripper meets, far above the
+        // gaps a CAD system leaves between the faces of one body.
+        const PartSolids kept = part_solids(whole, 0.01);
+        out.skipped += kept.skipped;
+        if (kept.count == 0) {
+            if (kept.skipped.open_faces == 0) ++out.skipped.reference_leaves;
+            open_faces_of[key] = kept.skipped.open_faces;
+            return prototypes.emplace(key, std::nullopt).first->second;
+        }
+        // The solids keep the whole shape's own location (the explorer composes it), so the mesh
+        // is in the located frame walk() expects.
+        const TopoDS_Shape shape = kept.solids;
         if (!BRepCheck_Analyzer(shape).IsValid())
             throw ValidationError(fmt::format("{}: part '{}' has a broken shape (BRepCheck finds invalid topology or geometry)",
                                               path, part_name));
@@ -151,6 +174,23 @@ struct Reader {
         return prototypes.emplace(key, std::move(p)).first->second;
     }
 
+    // A body of surfaces beside a solid body in the same component is that component's
+    // construction geometry (Fusion 360 writes a screw's cosmetic thread so): skipped. One with
+    // no solid beside it, or directly under the root, is a part that cannot be planned: refused.
+    void surface_leaves_checked() {
+        for (const SurfaceLeaf& leaf : surface_leaves) {
+            const bool beside_a_solid = leaf.parent > 0 && std::any_of(out.parts.begin(), out.parts.end(), [&](const CadPart& p) {
+                                            return !p.ancestors.empty() && p.ancestors.back() == leaf.parent;
+                                        });
+            if (!beside_a_solid)
+                throw ValidationError(fmt::format(
+                    "{}: part '{}' has no volume: {} face{} that close{} no solid (a surface model that cannot be sewn, or "
+                    "a corrupt file)",
+                    path, leaf.path, leaf.faces, leaf.faces == 1 ? "" : "s", leaf.faces == 1 ? "s" : ""));
+            ++out.skipped.surface_leaves;
+        }
+    }
+
     std::pair<std::optional<double>, std::string> material(const TDF_Label& definition) {
         const int key = definition.Tag();
         if (auto it = materials.find(key); it != materials.end()) return it->second;
@@ -197,7 +237,13 @@ struct Reader {
         const TopoDS_Shape own = XCAFDoc_ShapeTool::GetShape(definition);
         const gp_Trsf placement = here * own.Location().Transformation();
         part.placement = to_placement(placement);
-        const Prototype& p = prototype(definition, part.instance_path);
+        const std::optional<Prototype>& kept = prototype(definition, part.instance_path);
+        if (!kept) {
+            if (const int faces = open_faces_of[definition.Tag()]; faces > 0)
+                surface_leaves.push_back({parent_node, part.instance_path, faces});
+            return;  // not a part
+        }
+        const Prototype& p = *kept;
         // The prototype's mesh is in the shape's located frame; GetShape included its own location.
         const gp_Trsf& t = here;
         part.mesh.triangles = p.mesh.triangles;
@@ -243,7 +289,7 @@ CadAssembly read_in_this_process(const std::string& text, const std::string& pat
         if (reader.ChangeReader().ReadStream(path.c_str(), stream) != IFSelect_RetDone)
             throw ParseError(fmt::format("{}: the STEP reader refused the file (syntax or schema error)", path));
         if (!reader.Transfer(document)) throw ParseError(fmt::format("{}: no shape could be transferred from the file", path));
-        Reader r{path, options, XCAFDoc_DocumentTool::ShapeTool(document->Main()), {}, {}, {}};
+        Reader r{path, options, XCAFDoc_DocumentTool::ShapeTool(document->Main()), {}, {}, {}, {}, {}};
         r.out.source = path;
         r.out.linear_deflection = options.linear_deflection;
         TDF_LabelSequence roots;
@@ -259,6 +305,7 @@ CadAssembly read_in_this_process(const std::string& text, const std::string& pat
             for (int k = 1; k <= roots.Length(); ++k) r.walk(roots.Value(k), gp_Trsf(), 0);
         }
         r.out.root_name = r.out.nodes.front().name;
+        r.surface_leaves_checked();
         if (r.out.parts.empty()) throw ValidationError(fmt::format("{}: the assembly has no part with a solid", path));
         // A name that repeats (nut_3 in each of six nut-bolt assemblies) is lengthened by its
         // parents' instance names until it is unique.

@@ -31,6 +31,13 @@ int import_cad_command(const ImportArgs& a, std::ostream& out) {
         out << fmt::format("{}: {} parts, {} subassemblies from the product tree, {} fastening precedences (nut after its shaft)\n",
                            imported.file, imported.product.size(), imported.product.subassemblies.size(),
                            imported.fastening_precedences);
+        const SkippedGeometry& s = imported.skipped;
+        if (s.empty_solids + s.open_faces + s.free_curves + s.free_points + s.reference_leaves + s.surface_leaves > 0)
+            out << fmt::format(
+                "skipped as reference geometry: {} open faces, {} free curves, {} free points, {} solids of no volume, {} "
+                "leaves with no face, {} bodies of surfaces beside a solid\n",
+                s.open_faces, s.free_curves, s.free_points, s.empty_solids, s.reference_leaves, s.surface_leaves);
+        if (s.sewn_solids > 0) out << fmt::format("made solid from closed shells or sewn faces: {}\n", s.sewn_solids);
         out << fmt::format("read and meshed in {:.2f} s, interference in {:.2f} s, contact in {:.2f} s\n", imported.read_seconds,
                            imported.sweep_seconds, imported.contact_seconds);
         out << fmt::format("wrote {}\n", a.out_file);

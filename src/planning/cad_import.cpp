@@ -38,6 +38,7 @@ CadImportOutcome import_cad_product(const CadImportRequest& request) {
     CadImportOutcome out;
     out.file = request.path;
     out.fastening_precedences = imported.threaded.size();
+    out.skipped = imported.assembly.skipped;
     out.read_seconds = imported.read_seconds;
     out.sweep_seconds = imported.sweep_seconds;
     out.contact_seconds = imported.contact_seconds;
@@ -50,6 +51,14 @@ nlohmann::json to_json(const CadImportOutcome& o) {
             {"parts", o.product.size()},
             {"subassemblies", o.product.subassemblies.size()},
             {"fastening_precedences", o.fastening_precedences},
+            {"skipped",
+             {{"empty_solids", o.skipped.empty_solids},
+              {"open_faces", o.skipped.open_faces},
+              {"free_curves", o.skipped.free_curves},
+              {"free_points", o.skipped.free_points},
+              {"reference_leaves", o.skipped.reference_leaves},
+              {"surface_leaves", o.skipped.surface_leaves}}},
+            {"sewn_solids", o.skipped.sewn_solids},
             {"seconds", {{"read_and_mesh", o.read_seconds}, {"interference", o.sweep_seconds}, {"contact", o.contact_seconds}}}};
 }
 

@@ -25,6 +25,7 @@ struct CadImportOutcome {
     std::string file;
     Product product;  ///< valid (require_valid)
     std::size_t fastening_precedences = 0;
+    SkippedGeometry skipped;  ///< reference geometry left out, solids sewn (cad/part_solids.hpp)
     double read_seconds = 0, sweep_seconds = 0, contact_seconds = 0;
 };
 
