@@ -10,6 +10,8 @@
 
 #include "../tests/support/step_builder.hpp"
 #include "cad/cad_import.hpp"
+#include "cad/step_part21.hpp"
+#include "util/file.hpp"
 
 namespace {
 
@@ -59,6 +61,25 @@ void BM_Import100Parts(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_Import100Parts)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The bounds scan every STEP file meets before OpenCASCADE (cad/step_part21.hpp), alone: AS1,
+// the 100-part assembly, and the largest real file of ../shared/cad/real when present.
+void BM_ScanStepPart21(benchmark::State& state, std::string (*file)()) {
+    const std::string path = file();  // when the benchmark runs, not when the program starts
+    if (!std::filesystem::is_regular_file(path)) {
+        state.SkipWithError((path + " is absent").c_str());
+        return;
+    }
+    const std::string text = read_text_file(path);
+    for (auto _ : state) benchmark::DoNotOptimize(scan_step_part21(text, path));
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+}
+std::string as1_file() { return std::string(ASMPLAN_DATA_DIR) + "/../../shared/cad/as1-oc-214.stp"; }
+std::string hundred_parts_file() { return hundred_part_file(); }
+std::string fusion_arm_file() { return std::string(ASMPLAN_DATA_DIR) + "/../../shared/cad/real/lcr_arm.step"; }
+BENCHMARK_CAPTURE(BM_ScanStepPart21, as1, &as1_file)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ScanStepPart21, hundred_parts, &hundred_parts_file)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ScanStepPart21, fusion_arm, &fusion_arm_file)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
