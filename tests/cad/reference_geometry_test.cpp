@@ -15,8 +15,11 @@
 #include <gp_Pln.hxx>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "cad/cad_import.hpp"
 #include "cad/part_solids.hpp"
@@ -153,18 +156,21 @@ TEST(ReferenceGeometry, APartWithFacesThatCloseNoVolumeIsRefusedByName) {
 // The two AS1 files refused before ("has no solid"): Creo's AP203, whose leaves carry datum axes
 // beside each solid and five leaves of datums alone, and I-DEAS's AP214, with wireframe siblings.
 // Each is the 18-part AS1 (as the OpenCASCADE file, CadImportAs1.*), its datums are counted as
-// skipped, and a feasible sequence exists.
+// skipped, and a feasible sequence exists. Under the sanitizers (ten times slower) the I-DEAS
+// file alone, the quicker: the Creo one takes a minute there.
 TEST(ReferenceGeometry, TheCreoAndIdeasAs1FilesImportWithTheirDatumsSkipped) {
-    for (const char* name : {"as1_pe_203.stp", "occt_trj7_as1-id-214.stp"}) {
+    std::vector<std::string> files{"occt_trj7_as1-id-214.stp"};
+    if (std::getenv("ASMPLAN_SANITIZER_SUBSET") == nullptr) files.emplace_back("as1_pe_203.stp");
+    for (const std::string& name : files) {
         const std::string path = std::string(ASMPLAN_SHARED_DIR) + "/cad/real/" + name;
         if (!std::filesystem::is_regular_file(path)) GTEST_SKIP() << path << " is absent (the shared folder beside the clone)";
         ScratchDir dir;
-        const CadImport c = import_cad(path);
-        EXPECT_EQ(c.assembly.parts.size(), 18u) << name;
-        EXPECT_GT(c.assembly.skipped.free_curves, 0) << name;
-        EXPECT_GT(c.assembly.skipped.reference_leaves, 0) << name;
-        const testing::CliResult imported = testing::run({"import-cad", path, "--out", dir.path("as1.json")});
+        const testing::CliResult imported = testing::run({"import-cad", path, "--out", dir.path("as1.json"), "--json"});
         ASSERT_EQ(imported.code, 0) << imported.err;
+        const nlohmann::json summary = nlohmann::json::parse(imported.out);
+        EXPECT_EQ(summary["parts"], 18) << name;
+        EXPECT_GT(summary["skipped"]["free_curves"].get<int>(), 0) << name;
+        EXPECT_GT(summary["skipped"]["reference_leaves"].get<int>(), 0) << name;
         const testing::CliResult checked = testing::run({"check", dir.path("as1.json")});
         EXPECT_EQ(checked.code, 0) << checked.out << checked.err;
         EXPECT_NE(checked.out.find("a feasible sequence exists"), std::string::npos) << checked.out;
