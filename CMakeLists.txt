@@ -147,6 +147,7 @@ if(ASMPLAN_WITH_CAD)
     src/cad/shape_analysis.cpp
     src/cad/sweep_interference.cpp
     src/cad/contact.cpp
+    src/cad/overlaps.cpp
     src/cad/cad_import.cpp
     src/cad/step_writer.cpp
     src/cad/bracket_example.cpp

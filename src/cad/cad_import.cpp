@@ -74,10 +74,67 @@ std::optional<std::string> metric_size(double diameter) {
 
 double round_to(double x, double step) { return std::round(x / step) * step; }
 
+nlohmann::json overlaps_provenance(const std::vector<Overlap>& overlaps, const CadAssembly& assembly) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Overlap& o : overlaps) {
+        nlohmann::json entry = {
+            {"parts",
+             {assembly.parts[static_cast<std::size_t>(o.first)].name, assembly.parts[static_cast<std::size_t>(o.second)].name}},
+            {"class", to_string(o.kind)},
+            {"volume_mm3", round_to(o.volume, 0.001)},
+            {"depth_mm", round_to(o.depth, 0.001)},
+            {"decided", describe_decision(o)}};
+        if (o.kind == OverlapKind::Thread || o.kind == OverlapKind::PressFit) {
+            entry["axis"] = {round_to(o.axis[0], 1e-6), round_to(o.axis[1], 1e-6), round_to(o.axis[2], 1e-6)};
+            entry["shaft_diameter_mm"] = round_to(2 * o.shaft_radius, 0.001);
+            entry["hole_diameter_mm"] = round_to(2 * o.hole_radius, 0.001);
+        }
+        out.push_back(entry);
+    }
+    return out;
+}
+
+// The unit the values were read in, as the provenance says it.
+std::string unit_provenance(const CadAssembly& assembly) {
+    std::vector<std::string> declared;
+    for (double u : assembly.file_length_units_mm) declared.push_back(describe_length_unit(u));
+    const std::string file =
+        declared.empty() ? "no length unit (read as millimetres)" : fmt::format("{}", fmt::join(declared, ", "));
+    if (assembly.length_unit_overridden)
+        return fmt::format("values read as {} (the unit option), where the file declares {}",
+                           describe_length_unit(assembly.length_unit_mm), file);
+    return fmt::format("the file's unit: {}", file);
+}
+
+// Sizes no assembly cell handles are most often a unit the file declares wrongly (Creo's AS1
+// declares inches around millimetre values: 4.57 m long, a 68 t plate). Said, not refused: a
+// large product is possible.
+std::vector<std::string> implausible_sizes(const CadAssembly& assembly, const Product& product) {
+    constexpr double widest_plausible_mm = 2000, heaviest_plausible_kg = 1000;
+    Box3 whole;
+    for (const CadPart& p : assembly.parts)
+        for (const Vec3& v : p.mesh.vertices) whole.add(v);
+    const double widest = std::max({whole.extent(0), whole.extent(1), whole.extent(2)});
+    std::size_t heaviest = 0;
+    for (std::size_t k = 1; k < product.parts.size(); ++k)
+        if (product.parts[k].attributes.mass.value_or(0) > product.parts[heaviest].attributes.mass.value_or(0)) heaviest = k;
+    const double mass = product.parts.empty() ? 0 : product.parts[heaviest].attributes.mass.value_or(0);
+    std::vector<std::string> out;
+    if (widest > widest_plausible_mm || mass > heaviest_plausible_kg)
+        out.push_back(fmt::format(
+            "the assembly is {:.2f} m across and its heaviest part, '{}', weighs {:.0f} kg, read in {}; if that is not its size, "
+            "give the unit its values are in (the unit option: mm, cm, m, in, ft, um)",
+            widest / 1000, product.parts.empty() ? "" : product.parts[heaviest].name, mass,
+            describe_length_unit(assembly.length_unit_mm)));
+    return out;
+}
+
 }  // namespace
 
 CadImport import_cad(const std::string& path, const CadImportOptions& options) {
     if (!(options.tolerance > 0) || options.tolerance > 100) throw RequestError("tolerance", "must be in (0, 100] mm");
+    if (!(options.overlap_tolerance >= 0) || options.overlap_tolerance > 100)
+        throw RequestError("overlap_tolerance", "must be in [0, 100] mm");
     // Osmium, the densest element, is 2.26e-5 kg/mm^3: beyond 1e-4 (100 g/cm^3) is a slip of the unit.
     if (!(options.default_density > 0) || !(options.default_density <= 1e-4))
         throw RequestError("density",
@@ -117,10 +174,27 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
     out.sweep_seconds = seconds_since(t0);
     stop_requested();
     t0 = std::chrono::steady_clock::now();
+    OverlapOptions overlap;
+    overlap.tolerance = options.tolerance;
+    overlap.contact_depth = options.overlap_tolerance;
+    overlap.threads = options.threads;
+    overlap.stop = options.mesh.limits.stop;
+    out.overlaps = find_overlaps(assembly, meshes, out.removal, guesses, overlap);
+    stop_requested();
+    resolve_overlaps(out.overlaps, meshes, overlap, out.removal);
+    out.overlap_seconds = seconds_since(t0);
+    stop_requested();
+    t0 = std::chrono::steady_clock::now();
     IntMatrix contact = contact_matrix(meshes, options.tolerance, options.threads, options.mesh.limits.stop);
     out.contact_seconds = seconds_since(t0);
     stop_requested();
     out.threaded = find_threaded_joints(assembly, guesses, options.tolerance);
+    // A nut bored at the thread's minor diameter overlaps its shaft: a thread overlap.
+    for (const Overlap& o : out.overlaps) {
+        if (o.kind != OverlapKind::Thread || guesses[static_cast<std::size_t>(o.second)].fastener != "nut") continue;
+        if (std::none_of(out.threaded.begin(), out.threaded.end(), [&](const ThreadedJoint& j) { return j.nut == o.second; }))
+            out.threaded.push_back({o.second, o.first, 2 * o.shaft_radius});
+    }
 
     // The base: the named part, else the largest. Chosen before the precedences, which start
     // from it.
@@ -153,6 +227,17 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
     // The base is the foundation the others are put on: it goes first.
     for (int k = 0; k < n; ++k)
         if (k != base) product.precedence[static_cast<std::size_t>(k)][static_cast<std::size_t>(base)] = 1;
+    out.fastening_precedences = out.threaded.size();
+    // A screw in a tapped hole goes in after the part it is screwed into (unless that would
+    // reverse an order already set); a nut's thread is one of the joints above.
+    for (const Overlap& o : out.overlaps) {
+        if (o.kind != OverlapKind::Thread || guesses[static_cast<std::size_t>(o.second)].fastener == "nut") continue;
+        const auto screw = static_cast<std::size_t>(o.first), holder = static_cast<std::size_t>(o.second);
+        if (product.precedence[holder][screw] == 0 && static_cast<int>(screw) != base && product.precedence[screw][holder] == 0) {
+            product.precedence[screw][holder] = 1;
+            ++out.fastening_precedences;
+        }
+    }
     // asmplan's I_d is the assembly direction: part i moving in along d sweeps what its removal
     // along -d sweeps.
     for (Direction d : options.directions) {
@@ -264,27 +349,38 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
     product.provenance = {
         {"source", fmt::format("STEP assembly {} (root product '{}'), read with OpenCASCADE XCAF; units mm",
                                std::filesystem::path(path).filename().string(), assembly.root_name)},
+        {"length_unit", unit_provenance(assembly)},
+        {"up", fmt::format("the file's {} axis, turned onto +z", to_string(options.mesh.up))},
         {"derived_by", "asmplan import-cad"},
         {"tolerance_mm", options.tolerance},
         {"mesh_deflection_mm", mesh.linear_deflection},
         {"directions", direction_names},
-        {"derived", {
-            "interference: assembly by disassembly; I_d[i][j] = 1 when part i, moved out of the assembled product along the "
-            "opposite of d, sweeps through part j (both meshes shrunk by half the tolerance, so touching faces do not collide)",
-            "contact: part meshes at most the tolerance apart (FCL distance)",
-            "precedence: the base first, and a nut after the bolt or rod it is threaded on (coaxial cylinders of one "
-            "diameter); geometry alone lets a nut slide along an unthreaded shaft",
-            "directions: those along which a part goes in past the base and its predecessors",
-            "attributes: mass from volume and density, shape class, sizes and fastener data guessed from the faces and names",
-            fmt::format("base: {}", options.base_part.empty() ? "the part of largest volume" : "named by the import's base option"),
-            fmt::format("subassemblies: the product tree, level '{}'", to_string(options.subassemblies)),
-            "mounting: each part's bounding-box centre from the base's, in the file's axes"}},
-        {"gaps", {"stability: not derived from the geometry (all zero)",
-                  "mounting: positions only; the part's orientation is not carried to the robot targets"}},
+        {"derived",
+         {"interference: assembly by disassembly; I_d[i][j] = 1 when part i, moved out of the assembled product along the "
+          "opposite of d, sweeps through part j (both meshes shrunk by half the tolerance, so touching faces do not collide)",
+          "contact: part meshes at most the tolerance apart (FCL distance)",
+          "precedence: the base first, and a nut after the bolt or rod it is threaded on (coaxial cylinders of one "
+          "diameter); geometry alone lets a nut slide along an unthreaded shaft",
+          fmt::format("overlaps in the assembled state: a thread or press fit (a shaft coaxial with a narrower hole) is swept "
+                      "with the shaft narrowed to the hole; an overlap at most {:g} mm thick is contact; any other is a "
+                      "defect, swept with both parts shrunk by its depth, or blocking neither way when one holds the other",
+                      options.overlap_tolerance),
+          "precedence from a thread: a nut after its shaft, a screw after the part it is screwed into",
+          "directions: those along which a part goes in past the base and its predecessors",
+          "attributes: mass from volume and density, shape class, sizes and fastener data guessed from the faces and names",
+          fmt::format("base: {}", options.base_part.empty() ? "the part of largest volume" : "named by the import's base option"),
+          fmt::format("subassemblies: the product tree, level '{}'", to_string(options.subassemblies)),
+          "mounting: each part's bounding-box centre from the base's, in the file's axes"}},
+        {"gaps",
+         {"stability: not derived from the geometry (all zero)",
+          "mounting: positions only; the part's orientation is not carried to the robot targets"}},
         {"product_tree", tree},
         {"threaded_joints", threaded},
+        {"overlaps", overlaps_provenance(out.overlaps, assembly)},
         {"parts", parts_provenance},
     };
+    out.warnings = implausible_sizes(assembly, product);
+    if (!out.warnings.empty()) product.provenance["warnings"] = out.warnings;
     return out;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cad/cad_model.hpp"
+#include "cad/overlaps.hpp"
 #include "cad/step_reader.hpp"
 #include "model/direction.hpp"
 #include "model/product.hpp"
@@ -26,6 +27,9 @@ struct CadImportOptions {
     int threads = 0;                   // 0: the machine's cores
     SubassemblyLevel subassemblies = SubassemblyLevel::Top;
     StepReadOptions mesh;
+    // mm: parts that overlap in the assembled state by no more than this are taken as touching
+    // (cad/overlaps.hpp); thicker overlaps that are no thread or press fit are defects.
+    double overlap_tolerance = 0.3;
 };
 
 // A nut (or any part with a threaded hole) on a bolt, screw or rod: coaxial cylinders of one
@@ -42,7 +46,13 @@ struct CadImport {
     // removal[r][i][j] = 1: part i, moved out along r, sweeps through part j (0-based).
     std::map<Direction, IntMatrix> removal;
     std::vector<ThreadedJoint> threaded;
-    double read_seconds = 0, sweep_seconds = 0, contact_seconds = 0;
+    // Parts that overlap in the assembled state, each classified and swept without its overlap.
+    std::vector<Overlap> overlaps;
+    // Precedences from threads: each nut after its shaft, each screw after the part it is in.
+    std::size_t fastening_precedences = 0;
+    double read_seconds = 0, sweep_seconds = 0, overlap_seconds = 0, contact_seconds = 0;
+    // What a user should look at before planning: a size implausible in the file's unit.
+    std::vector<std::string> warnings;
 };
 
 // Whether this build reads STEP files (cmake -DASMPLAN_WITH_CAD=ON, the default). Without

@@ -8,6 +8,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace asmplan {
@@ -98,7 +99,19 @@ struct CadAssembly {
     std::vector<CadPart> parts;       // leaves, in the file's tree order
     double linear_deflection = 0;     // of the meshes, mm
     SkippedGeometry skipped;
+    // Millimetres per length unit the file assigns to its geometry (cad/step_part21.hpp's scan):
+    // 25.4 for a file in inches; empty when it assigns none (read as millimetres).
+    std::vector<double> file_length_units_mm;
+    // Millimetres per unit of the file's values as they were read: the file's unit, or the one
+    // the reader was told to take instead (StepReadOptions::length_unit_mm).
+    double length_unit_mm = 1;
+    bool length_unit_overridden = false;
 };
+
+/// The file's length unit as a reader says it: "millimetre", "inch (25.4 mm)", "0.5 mm".
+std::string describe_length_unit(double millimetres);
+/// A length unit by its name (mm, cm, m, in or inch, ft, um) in millimetres; none for another word.
+std::optional<double> parse_length_unit(std::string_view text);
 
 /// The assembly as bytes and back (cad/cad_model_bytes.cpp): how the STEP reader's child
 /// process hands its result to the caller. Decoding throws ParseError on bytes cut short.

@@ -4,11 +4,10 @@
 
 #include <memory>
 
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "cad/fcl_mesh.hpp"
 #include "util/parallel.hpp"
 
 namespace asmplan {
@@ -19,18 +18,7 @@ IntMatrix contact_matrix(const std::vector<TriangleMesh>& meshes, double toleran
     std::vector<Box3> boxes;
     for (const TriangleMesh& mesh : meshes) {
         if (stop && stop->load()) return IntMatrix(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0));
-        auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-        std::vector<fcl::Vector3d> points;
-        points.reserve(mesh.vertices.size());
-        for (const Vec3& v : mesh.vertices) points.emplace_back(v[0], v[1], v[2]);
-        std::vector<fcl::Triangle> triangles;
-        triangles.reserve(mesh.triangles.size());
-        for (const auto& t : mesh.triangles)
-            triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
-        model->beginModel();
-        model->addSubModel(points, triangles);
-        model->endModel();
-        models.push_back(model);
+        models.push_back(fcl_mesh(mesh));
         boxes.push_back(mesh.bounds());
     }
     std::vector<std::pair<int, int>> pairs;

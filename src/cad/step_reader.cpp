@@ -11,6 +11,7 @@
 #include "cad/step_reader.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -24,6 +25,7 @@
 #include <sstream>
 
 #include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
@@ -90,9 +92,27 @@ struct Prototype {
     Vec3 local_size{0, 0, 0};
 };
 
+// The turn that takes the file's up axis onto +z (right-handed, the least turn).
+gp_Trsf turn_up(Direction up) {
+    gp_Trsf t;
+    const double quarter = M_PI / 2;
+    switch (up) {
+        case Direction::PlusZ: break;
+        case Direction::MinusZ: t.SetRotation(gp::OX(), M_PI); break;
+        case Direction::PlusY: t.SetRotation(gp::OX(), quarter); break;
+        case Direction::MinusY: t.SetRotation(gp::OX(), -quarter); break;
+        case Direction::PlusX: t.SetRotation(gp::OY(), -quarter); break;
+        case Direction::MinusX: t.SetRotation(gp::OY(), quarter); break;
+    }
+    return t;
+}
+
 struct Reader {
     const std::string& path;
     const StepReadOptions& options;
+    // Values read in another unit than the file declares: shapes are scaled by this, and an
+    // instance's placement keeps its turn with its shift scaled (the scale conjugated through it).
+    double rescale;
     Handle(XCAFDoc_ShapeTool) shapes;
     CadAssembly out;
     std::map<int, std::optional<Prototype>> prototypes;  // by the label's tag; none: no volume
@@ -112,7 +132,12 @@ struct Reader {
     const std::optional<Prototype>& prototype(const TDF_Label& definition, const std::string& part_name) {
         const int key = definition.Tag();
         if (auto it = prototypes.find(key); it != prototypes.end()) return it->second;
-        const TopoDS_Shape whole = XCAFDoc_ShapeTool::GetShape(definition);
+        TopoDS_Shape whole = XCAFDoc_ShapeTool::GetShape(definition);
+        if (rescale != 1) {
+            gp_Trsf scale;
+            scale.SetScale(gp::Origin(), rescale);
+            whole = BRepBuilderAPI_Transform(whole, scale, true).Shape();
+        }
         // Sewn within 0.01 mm: far below any feature a fixture or gripper meets, far above the
         // gaps a CAD system leaves between the faces of one body.
         const PartSolids kept = part_solids(whole, 0.01);
@@ -204,13 +229,18 @@ struct Reader {
         return materials.emplace(key, m).first->second;
     }
 
+    gp_Trsf rescaled(gp_Trsf t) const {
+        if (rescale != 1) t.SetTranslationPart(t.TranslationPart() * rescale);
+        return t;
+    }
+
     void walk(const TDF_Label& label, const gp_Trsf& above, int parent_node) {
         TDF_Label definition = label;
         gp_Trsf here = above;
         std::string name = clean_name(label_name(label));
         if (XCAFDoc_ShapeTool::IsReference(label)) {
             XCAFDoc_ShapeTool::GetReferredShape(label, definition);
-            here = above * XCAFDoc_ShapeTool::GetLocation(label).Transformation();
+            here = above * rescaled(XCAFDoc_ShapeTool::GetLocation(label).Transformation());
         }
         const std::string product = clean_name(label_name(definition));
         if (name.empty()) name = product.empty() ? "unnamed" : product;
@@ -235,7 +265,7 @@ struct Reader {
         for (int n = parent_node; n >= 0; n = out.nodes[static_cast<std::size_t>(n)].parent) part.ancestors.insert(part.ancestors.begin(), n);
         // A leaf shape may carry its own location besides the instance's.
         const TopoDS_Shape own = XCAFDoc_ShapeTool::GetShape(definition);
-        const gp_Trsf placement = here * own.Location().Transformation();
+        const gp_Trsf placement = here * rescaled(own.Location().Transformation());
         part.placement = to_placement(placement);
         const std::optional<Prototype>& kept = prototype(definition, part.instance_path);
         if (!kept) {
@@ -267,7 +297,8 @@ struct Reader {
 
 // In the child process: OpenCASCADE reads the text already read and scanned (not the file
 // again, which may have changed since).
-CadAssembly read_in_this_process(const std::string& text, const std::string& path, const StepReadOptions& options) {
+CadAssembly read_in_this_process(const std::string& text, const std::string& path, const StepReadOptions& options,
+                                 double rescale) {
     QuietMessenger quiet;
     try {
         Interface_Static::SetCVal("xstep.cascade.unit", "MM");
@@ -289,20 +320,20 @@ CadAssembly read_in_this_process(const std::string& text, const std::string& pat
         if (reader.ChangeReader().ReadStream(path.c_str(), stream) != IFSelect_RetDone)
             throw ParseError(fmt::format("{}: the STEP reader refused the file (syntax or schema error)", path));
         if (!reader.Transfer(document)) throw ParseError(fmt::format("{}: no shape could be transferred from the file", path));
-        Reader r{path, options, XCAFDoc_DocumentTool::ShapeTool(document->Main()), {}, {}, {}, {}, {}};
+        Reader r{path, options, rescale, XCAFDoc_DocumentTool::ShapeTool(document->Main()), {}, {}, {}, {}, {}};
         r.out.source = path;
         r.out.linear_deflection = options.linear_deflection;
         TDF_LabelSequence roots;
         r.shapes->GetFreeShapes(roots);
         if (roots.IsEmpty()) throw ValidationError(fmt::format("{}: the file holds no shape", path));
         if (roots.Length() == 1 && XCAFDoc_ShapeTool::IsAssembly(roots.Value(1))) {
-            r.walk(roots.Value(1), gp_Trsf(), -1);
+            r.walk(roots.Value(1), turn_up(options.up), -1);
         } else {
             // Several free shapes, or one part: a root of their own, named after the file.
             AssemblyNode root;
             root.name = root.path = std::filesystem::path(path).stem().string();
             r.out.nodes.push_back(root);
-            for (int k = 1; k <= roots.Length(); ++k) r.walk(roots.Value(k), gp_Trsf(), 0);
+            for (int k = 1; k <= roots.Length(); ++k) r.walk(roots.Value(k), turn_up(options.up), 0);
         }
         r.out.root_name = r.out.nodes.front().name;
         r.surface_leaves_checked();
@@ -346,12 +377,34 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
         throw UsageError("the mesh deflections must be positive");
     if (!(options.max_part_size > 0) || !(options.limits.seconds > 0) || options.limits.memory_bytes == 0)
         throw UsageError("the STEP reader's part size, time and memory limits must be positive");
-    scan_step_part21(text, path);
-    const ChildOutcome outcome =
-        run_in_child([&] { return cad_assembly_to_bytes(read_in_this_process(text, path, options)); }, options.limits, path);
+    const StepScan scan = scan_step_part21(text, path);
+    std::vector<double> units = scan.length_units_mm;
+    std::sort(units.begin(), units.end());
+    units.erase(std::unique(units.begin(), units.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * b; }),
+                units.end());
+    // OpenCASCADE converts each declared unit to millimetres; a file that declares none is read
+    // as millimetres.
+    const double file_unit = units.empty() ? 1.0 : units.front();
+    double rescale = 1;
+    if (options.length_unit_mm) {
+        if (!(*options.length_unit_mm > 0) || !std::isfinite(*options.length_unit_mm))
+            throw UsageError("the length unit to read a STEP file in must be a positive number of millimetres");
+        if (units.size() > 1)
+            throw UsageError(
+                fmt::format("{}: the file gives its geometry in {} length units ({}); a unit given in place of "
+                            "the file's applies to a file of one",
+                            path, units.size(), fmt::join(units, " mm, ")));
+        rescale = *options.length_unit_mm / file_unit;
+    }
+    const ChildOutcome outcome = run_in_child(
+        [&] { return cad_assembly_to_bytes(read_in_this_process(text, path, options, rescale)); }, options.limits, path);
     if (!outcome.answered)
         throw ParseError(fmt::format("{}: the file is corrupt or not readable: OpenCASCADE's reader {}", path, outcome.failure));
-    return cad_assembly_from_bytes(outcome.answer);
+    CadAssembly assembly = cad_assembly_from_bytes(outcome.answer);
+    assembly.file_length_units_mm = units;
+    assembly.length_unit_mm = options.length_unit_mm.value_or(file_unit);
+    assembly.length_unit_overridden = options.length_unit_mm.has_value();
+    return assembly;
 }
 
 }  // namespace asmplan

@@ -3,9 +3,11 @@
 // CadAssembly: the product tree, one part per leaf instance, each meshed in the assembly frame.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "cad/cad_model.hpp"
+#include "model/direction.hpp"
 #include "util/child_process.hpp"
 
 namespace asmplan {
@@ -21,6 +23,12 @@ struct StepReadOptions {
     double max_part_size = 1e5;  // mm
     // The child process that reads the file: its time and its memory.
     ChildLimits limits;
+    // Millimetres per unit to read the file's values in, instead of the unit it declares (a file
+    // that declares inches around millimetre values); none: the file's own.
+    std::optional<double> length_unit_mm;
+    // The file's axis that points up, turned onto +z: the product's directions, its mounting
+    // positions and gravity are in the turned frame.
+    Direction up = Direction::PlusZ;
 };
 
 // Throws IoError when the file cannot be read, ParseError when it is not STEP, outside the

@@ -38,8 +38,16 @@ int import_cad_command(const ImportArgs& a, std::ostream& out) {
                 "leaves with no face, {} bodies of surfaces beside a solid\n",
                 s.open_faces, s.free_curves, s.free_points, s.empty_solids, s.reference_leaves, s.surface_leaves);
         if (s.sewn_solids > 0) out << fmt::format("made solid from closed shells or sewn faces: {}\n", s.sewn_solids);
-        out << fmt::format("read and meshed in {:.2f} s, interference in {:.2f} s, contact in {:.2f} s\n", imported.read_seconds,
-                           imported.sweep_seconds, imported.contact_seconds);
+        out << fmt::format("length unit: {}\n", imported.length_unit);
+        if (!imported.overlaps.empty())
+            out << fmt::format("parts that overlap in the assembled state: {}\n", imported.overlaps.size());
+        for (const nlohmann::json& o : imported.overlaps)
+            out << fmt::format("  '{}' and '{}': {}, {:.3f} mm^3; {}\n", o["parts"][0].get<std::string>(),
+                               o["parts"][1].get<std::string>(), o["class"].get<std::string>(), o["volume_mm3"].get<double>(),
+                               o["decided"].get<std::string>());
+        for (const std::string& w : imported.warnings) out << fmt::format("warning: {}\n", w);
+        out << fmt::format("read and meshed in {:.2f} s, interference in {:.2f} s, overlaps in {:.2f} s, contact in {:.2f} s\n",
+                           imported.read_seconds, imported.sweep_seconds, imported.overlap_seconds, imported.contact_seconds);
         out << fmt::format("wrote {}\n", a.out_file);
     }
     return exit_ok;
@@ -57,6 +65,12 @@ void add_import_cad_command(CLI::App& app, CommandTable& table, Context& context
     cmd->add_option("--tolerance", r.options.tolerance, "mm: surfaces closer than this touch, overlaps smaller than this slide")
         ->capture_default_str();
     cmd->add_option("--density", r.options.default_density, "kg/mm^3 for parts without a material in the file (7.85e-6: steel)")
+        ->capture_default_str();
+    cmd->add_option("--unit", r.unit,
+                    "read the file's values in this unit instead of the one it declares: mm, cm, m, in, ft, um");
+    cmd->add_option("--up", r.up, "the file's axis that points up (+x -x +y -y +z -z), turned onto +z")->capture_default_str();
+    cmd->add_option("--overlap-tolerance", r.options.overlap_tolerance,
+                    "mm: parts overlapping in the assembled state by no more are taken as touching")
         ->capture_default_str();
     cmd->add_option("--directions", r.directions, "assembly directions to derive (default: all six)")->delimiter(',');
     cmd->add_option("--subassemblies", r.subassemblies, "from the product tree: top (its first level), lowest, or none")

@@ -25,6 +25,14 @@ CadImportOutcome import_cad_product(const CadImportRequest& request) {
     const auto level = parse_subassembly_level(request.subassemblies);
     if (!level) throw RequestError("subassemblies", fmt::format("'{}' is not top, lowest or none", request.subassemblies));
     options.subassemblies = *level;
+    if (!request.unit.empty()) {
+        options.mesh.length_unit_mm = parse_length_unit(request.unit);
+        if (!options.mesh.length_unit_mm)
+            throw RequestError("unit", fmt::format("'{}' is not one of mm, cm, m, in, inch, ft, um", request.unit));
+    }
+    const auto up = parse_direction(request.up);
+    if (!up) throw RequestError("up", fmt::format("'{}' is not one of +x -x +y -y +z -z", request.up));
+    options.mesh.up = *up;
     CadImport imported = import_cad(request.path, options);
     require_valid(imported.product);
     // What `check` would do with the file import-cad writes: a product it would refuse is the
@@ -37,11 +45,15 @@ CadImportOutcome import_cad_product(const CadImportRequest& request) {
     }
     CadImportOutcome out;
     out.file = request.path;
-    out.fastening_precedences = imported.threaded.size();
+    out.fastening_precedences = imported.fastening_precedences;
+    out.overlaps = imported.product.provenance.value("overlaps", nlohmann::json::array());
     out.skipped = imported.assembly.skipped;
     out.read_seconds = imported.read_seconds;
     out.sweep_seconds = imported.sweep_seconds;
+    out.overlap_seconds = imported.overlap_seconds;
     out.contact_seconds = imported.contact_seconds;
+    out.length_unit = imported.product.provenance.value("length_unit", "");
+    out.warnings = imported.warnings;
     out.product = std::move(imported.product);
     return out;
 }
@@ -59,7 +71,14 @@ nlohmann::json to_json(const CadImportOutcome& o) {
               {"reference_leaves", o.skipped.reference_leaves},
               {"surface_leaves", o.skipped.surface_leaves}}},
             {"sewn_solids", o.skipped.sewn_solids},
-            {"seconds", {{"read_and_mesh", o.read_seconds}, {"interference", o.sweep_seconds}, {"contact", o.contact_seconds}}}};
+            {"length_unit", o.length_unit},
+            {"warnings", o.warnings},
+            {"overlaps", o.overlaps},
+            {"seconds",
+             {{"read_and_mesh", o.read_seconds},
+              {"interference", o.sweep_seconds},
+              {"overlaps", o.overlap_seconds},
+              {"contact", o.contact_seconds}}}};
 }
 
 }  // namespace asmplan

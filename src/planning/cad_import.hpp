@@ -19,6 +19,8 @@ struct CadImportRequest {
     CadImportOptions options;
     std::vector<std::string> directions;  ///< "+x" ...; empty: the options' (all six)
     std::string subassemblies = "top";    // top, lowest or none: which level of the product tree
+    std::string unit;                     ///< mm, cm, m, in, ft, um in place of the file's; empty: the file's
+    std::string up = "+z";                ///< the file's axis that points up
 };
 
 struct CadImportOutcome {
@@ -26,10 +28,14 @@ struct CadImportOutcome {
     Product product;  ///< valid (require_valid)
     std::size_t fastening_precedences = 0;
     SkippedGeometry skipped;  ///< reference geometry left out, solids sewn (cad/part_solids.hpp)
-    double read_seconds = 0, sweep_seconds = 0, contact_seconds = 0;
+    double read_seconds = 0, sweep_seconds = 0, overlap_seconds = 0, contact_seconds = 0;
+    /// Each overlap of the assembled state: its parts, class, volume, depth and what was decided.
+    nlohmann::json overlaps = nlohmann::json::array();
+    std::string length_unit;            ///< as the provenance says it
+    std::vector<std::string> warnings;  ///< sizes implausible in the unit read
 };
 
-/// Throws RequestError naming `directions`, `subassemblies`, `tolerance`, `density` or `base`
+/// Throws RequestError naming `directions`, `subassemblies`, `unit`, `up`, `tolerance`, `density` or `base`
 /// for a bad option, and the STEP reader's errors for a bad file.
 CadImportOutcome import_cad_product(const CadImportRequest& request);
 nlohmann::json to_json(const CadImportOutcome& outcome);

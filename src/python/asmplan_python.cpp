@@ -163,8 +163,12 @@ PyProduct load_product(const PathArg& path) { return PyProduct(read_product(Prod
 
 // A STEP assembly with the import's options (docs/cad-import.md).
 PyProduct import_cad_file(const PathArg& path, double tolerance, const std::string& base, double density, int threads,
-                          const std::string& subassemblies) {
+                          const std::string& subassemblies, const std::string& unit, const std::string& up,
+                          double overlap_tolerance) {
     CadImportRequest request;
+    request.options.overlap_tolerance = overlap_tolerance;
+    request.unit = unit;
+    request.up = up;
     request.path = path_text(path, "path");
     request.options.tolerance = tolerance;
     request.options.base_part = base;
@@ -174,10 +178,19 @@ PyProduct import_cad_file(const PathArg& path, double tolerance, const std::stri
     // Ctrl-C kills the child that reads the file (cad/step_reader.hpp), and is KeyboardInterrupt.
     std::atomic<bool> stop{false};
     request.options.mesh.limits.stop = &stop;
-    return interruptible<PyProduct>(
-        stop, [&] { return PyProduct(import_cad_product(request).product); },
-        [](const PyProduct& product) { return py::cast(product); },
+    std::vector<std::string> warnings;
+    PyProduct product = interruptible<PyProduct>(
+        stop,
+        [&] {
+            CadImportOutcome outcome = import_cad_product(request);
+            warnings = outcome.warnings;
+            return PyProduct(std::move(outcome.product));
+        },
+        [](const PyProduct& imported) { return py::cast(imported); },
         "interrupted after the import had ended; .result holds the product");
+    for (const std::string& w : warnings)
+        if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+    return product;
 }
 
 PyProduct load_product_from_db(const PathArg& db, const std::string& name) {
@@ -547,7 +560,8 @@ PYBIND11_MODULE(_asmplan, m) {
     m.def("import_cad", &import_cad_file, py::arg("path"), py::arg("tolerance") = cad_defaults.options.tolerance,
           py::arg("base") = "", py::arg("density") = cad_defaults.options.default_density,
           py::arg("threads") = cad_defaults.options.threads, py::arg("subassemblies") = cad_defaults.subassemblies,
-          cad_doc.c_str());
+          py::arg("unit") = cad_defaults.unit, py::arg("up") = cad_defaults.up,
+          py::arg("overlap_tolerance") = cad_defaults.options.overlap_tolerance, cad_doc.c_str());
     m.def("load_product_from_db", &load_product_from_db, py::arg("db"), py::arg("name"), "a product from an asmplan database");
     m.def("product_from_dict", &product_from_dict, py::arg("document"), py::arg("source") = "<dict>",
           py::arg("base_dir") = PathArg{"."}, "a product from a dict in the product file format");

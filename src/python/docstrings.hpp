@@ -32,8 +32,14 @@ Parameters:
     density: kg/mm^3 for parts whose file gives no material.
     threads: worker threads of the interference search (0: all cores).
     subassemblies: "top", "lowest" or "none" (from the product tree).
+    unit: "mm", "cm", "m", "in", "ft" or "um" to read the file's values in, in place of the
+        unit the file declares (default: the file's).
+    up: the file's axis that points up, turned onto +z ("+x" ... "-z").
+    overlap_tolerance: mm; parts that overlap in the assembled state by no more are taken as
+        touching; thicker overlaps that are no thread or press fit are reported as defects.
 
-Returns a Product with interference, contact, fastening precedences and attributes.)";
+Returns a Product with interference, contact, fastening precedences and attributes. A size
+implausible in the unit read (wider than 2 m, a part over 1,000 kg) is a UserWarning.)";
 }
 
 inline std::string product_from_arrays() {
