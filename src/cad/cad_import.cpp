@@ -379,7 +379,8 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
         {"overlaps", overlaps_provenance(out.overlaps, assembly)},
         {"parts", parts_provenance},
     };
-    out.warnings = implausible_sizes(assembly, product);
+    out.warnings = assembly.warnings;
+    for (std::string& w : implausible_sizes(assembly, product)) out.warnings.push_back(std::move(w));
     if (!out.warnings.empty()) product.provenance["warnings"] = out.warnings;
     return out;
 }

@@ -88,6 +88,14 @@ std::string describe_length_unit(double millimetres) {
     return fmt::format("{:g} mm", millimetres);
 }
 
+const std::vector<std::string_view>& step_codepages() {
+    static const std::vector<std::string_view> names{"utf8",      "cp1250",    "cp1251",    "cp1252",    "cp1253",    "cp1254",
+                                                     "cp1255",    "cp1256",    "cp1257",    "cp1258",    "iso8859-1", "iso8859-2",
+                                                     "iso8859-3", "iso8859-4", "iso8859-5", "iso8859-6", "iso8859-7", "iso8859-8",
+                                                     "iso8859-9", "cp850",     "sjis",      "euc",       "gb"};
+    return names;
+}
+
 std::optional<double> parse_length_unit(std::string_view text) {
     static const std::vector<std::pair<std::string_view, double>> named{{"mm", 1},      {"cm", 10},    {"m", 1000}, {"in", 25.4},
                                                                         {"inch", 25.4}, {"ft", 304.8}, {"um", 1e-3}};

@@ -106,10 +106,14 @@ struct CadAssembly {
     // the reader was told to take instead (StepReadOptions::length_unit_mm).
     double length_unit_mm = 1;
     bool length_unit_overridden = false;
+    // What the reader noticed that a user should know (names in an 8-bit code page read as UTF-8).
+    std::vector<std::string> warnings;
 };
 
 /// The file's length unit as a reader says it: "millimetre", "inch (25.4 mm)", "0.5 mm".
 std::string describe_length_unit(double millimetres);
+/// The code pages the STEP reader decodes a file's 8-bit names in ("utf8", "cp1251", ...).
+const std::vector<std::string_view>& step_codepages();
 /// A length unit by its name (mm, cm, m, in or inch, ft, um) in millimetres; none for another word.
 std::optional<double> parse_length_unit(std::string_view text);
 

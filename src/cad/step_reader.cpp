@@ -37,6 +37,7 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Poly_Triangulation.hxx>
+#include <Resource_FormatType.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <Standard_Failure.hxx>
 #include <TCollection_AsciiString.hxx>
@@ -62,19 +63,50 @@ namespace asmplan {
 
 namespace {
 
+// A label's name as UTF-8. XCAF keeps names as UTF-16, decoded from the file's strings (ISO
+// 10303-21's \X2\ escapes, or raw bytes in the code page the reader was given).
 std::string label_name(const TDF_Label& label) {
     Handle(TDataStd_Name) name;
     if (!label.FindAttribute(TDataStd_Name::GetID(), name)) return {};
-    TCollection_AsciiString text(name->Get());
-    return text.ToCString();
+    const TCollection_ExtendedString& text = name->Get();
+    std::string out(static_cast<std::size_t>(text.LengthOfCString()) + 1, '\0');
+    char* buffer = out.data();
+    out.resize(static_cast<std::size_t>(std::max(0, text.ToUTF8CString(buffer))));
+    return out;
 }
 
-// Names go into product files, robot program comments and HTML: keep printable ASCII only.
+// Names go into product files, robot programs, HTML and terminals, each of which escapes or
+// checks what it writes; here control characters (C0, DEL, C1) become '_' and the ends are
+// trimmed, and any other character of the file's text is kept.
 std::string clean_name(const std::string& s) {
     std::string out;
-    for (char c : s) out += (static_cast<unsigned char>(c) >= 32 && static_cast<unsigned char>(c) < 127) ? c : '_';
-    while (!out.empty() && out.back() == ' ') out.pop_back();
-    return out;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        const auto c = static_cast<unsigned char>(s[k]);
+        if (c == 0xC2 && k + 1 < s.size() && static_cast<unsigned char>(s[k + 1]) >= 0x80 &&
+            static_cast<unsigned char>(s[k + 1]) <= 0x9F) {
+            out += '_';
+            ++k;
+            continue;
+        }
+        out += c < 32 || c == 127 ? '_' : static_cast<char>(c);
+    }
+    const auto first = out.find_first_not_of(' ');
+    if (first == std::string::npos) return {};
+    return out.substr(first, out.find_last_not_of(' ') - first + 1);
+}
+
+// A name no person gave: empty, OpenCASCADE's label of an unnamed instance ("=>[0:1:1:3]"), a
+// shape type it names an unnamed shape by ("SOLID"), SolidWorks' instance ids ("NAUO19", after
+// the NEXT_ASSEMBLY_USAGE_OCCURRENCE entity), or text that did not decode (U+FFFD).
+bool generated_name(const std::string& s) {
+    if (s.empty() || s.rfind("=>[", 0) == 0 || s.find("\xEF\xBF\xBD") != std::string::npos) return true;
+    static const std::set<std::string> shape_types{"SOLID", "SHELL", "COMPOUND", "COMPSOLID", "FACE",
+                                                   "WIRE",  "EDGE",  "VERTEX",   "SHAPE"};
+    if (shape_types.count(s)) return true;
+    if (s.size() > 4 && s.rfind("NAUO", 0) == 0 &&
+        std::all_of(s.begin() + 4, s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }))
+        return true;
+    return std::all_of(s.begin(), s.end(), [](char c) { return c == '_' || c == ' ' || c == '?'; });
 }
 
 Placement to_placement(const gp_Trsf& t) {
@@ -125,6 +157,7 @@ struct Reader {
     };
     std::vector<SurfaceLeaf> surface_leaves;
     std::map<int, std::pair<std::optional<double>, std::string>> materials;
+    std::vector<std::string> node_definitions;  // per node of out.nodes, its definition's name
 
     // The part's solids meshed, or none when the leaf has no volume: reference geometry (no face
     // outside a solid of no volume: a datum, a sketch, a wireframe), skipped as not a part, or
@@ -252,6 +285,7 @@ struct Reader {
             node.parent = parent_node;
             node.depth = parent_node < 0 ? 0 : out.nodes[static_cast<std::size_t>(parent_node)].depth + 1;
             out.nodes.push_back(node);
+            node_definitions.push_back(product);
             const int index = static_cast<int>(out.nodes.size()) - 1;
             TDF_LabelSequence components;
             XCAFDoc_ShapeTool::GetComponents(definition, components);
@@ -260,7 +294,7 @@ struct Reader {
         }
         CadPart part;
         part.name = name;
-        part.product_name = product.empty() ? name : product;
+        part.product_name = product;
         part.instance_path = parent_path + name;
         for (int n = parent_node; n >= 0; n = out.nodes[static_cast<std::size_t>(n)].parent) part.ancestors.insert(part.ancestors.begin(), n);
         // A leaf shape may carry its own location besides the instance's.
@@ -295,6 +329,112 @@ struct Reader {
     }
 };
 
+// Names as users know them (issue 29, item 6). A part is called by its definition's name (the
+// product it is an instance of: "bolt_M8"), else by its instance's, else by the nearest
+// component above it that has a name (Creo writes a part with datums as a component holding an
+// unnamed solid), else "part"; a node by its instance's name, else its definition's. A name
+// that repeats is numbered in the file's order ("bolt_M8 #3"). Paths are made again from the
+// nodes' names; each part keeps its instance's own name at the end of its path.
+void name_as_users_know_them(CadAssembly& out, const std::vector<std::string>& node_definitions) {
+    // Numbered within each group of one key: siblings for nodes (their paths stay unique), the
+    // whole product for parts.
+    const auto numbered = [](std::vector<std::string>& names, const std::vector<int>& group) {
+        std::map<std::pair<int, std::string>, int> uses, seen;
+        for (std::size_t k = 0; k < names.size(); ++k) ++uses[{group[k], names[k]}];
+        for (std::size_t k = 0; k < names.size(); ++k)
+            if (uses[{group[k], names[k]}] > 1) names[k] = fmt::format("{} #{}", names[k], ++seen[{group[k], names[k]}]);
+    };
+    std::vector<std::string> node_names;
+    std::vector<int> parents;
+    for (std::size_t k = 0; k < out.nodes.size(); ++k) {
+        const std::string& instance = out.nodes[k].name;
+        const std::string& definition = node_definitions[k];
+        node_names.push_back(!generated_name(instance) || generated_name(definition) ? instance : definition);
+        parents.push_back(out.nodes[k].parent);
+    }
+    const std::vector<std::string> node_base = node_names;
+    numbered(node_names, parents);
+    for (std::size_t k = 0; k < out.nodes.size(); ++k) {
+        AssemblyNode& node = out.nodes[k];
+        node.name = node_names[k];
+        node.path = node.parent < 0 ? node.name : out.nodes[static_cast<std::size_t>(node.parent)].path + "/" + node.name;
+    }
+    std::vector<std::string> part_names;
+    for (CadPart& p : out.parts) {
+        // Until now the part's name is its instance's, as the walk read it.
+        p.instance_path =
+            p.ancestors.empty() ? p.name : out.nodes[static_cast<std::size_t>(p.ancestors.back())].path + "/" + p.name;
+        std::string base = !generated_name(p.product_name) ? p.product_name : !generated_name(p.name) ? p.name : "";
+        for (auto it = p.ancestors.rbegin(); base.empty() && it != p.ancestors.rend(); ++it)
+            if (*it != 0 && !generated_name(node_base[static_cast<std::size_t>(*it)]))
+                base = node_base[static_cast<std::size_t>(*it)];
+        if (base.empty()) base = "part";
+        p.product_name = base;
+        part_names.push_back(base);
+    }
+    numbered(part_names, std::vector<int>(part_names.size(), 0));
+    // A definition named like another's numbered instance ("nut #2" beside two "nut"): the path
+    // tells them apart.
+    std::map<std::string, int> uses;
+    for (const std::string& name : part_names) ++uses[name];
+    for (std::size_t k = 0; k < out.parts.size(); ++k)
+        out.parts[k].name =
+            uses[part_names[k]] > 1 ? fmt::format("{} ({})", part_names[k], out.parts[k].instance_path) : part_names[k];
+}
+
+Resource_FormatType format_type(const std::string& codepage) {
+    static const std::map<std::string, Resource_FormatType> types{{"utf8", Resource_FormatType_UTF8},
+                                                                  {"cp1250", Resource_FormatType_CP1250},
+                                                                  {"cp1251", Resource_FormatType_CP1251},
+                                                                  {"cp1252", Resource_FormatType_CP1252},
+                                                                  {"cp1253", Resource_FormatType_CP1253},
+                                                                  {"cp1254", Resource_FormatType_CP1254},
+                                                                  {"cp1255", Resource_FormatType_CP1255},
+                                                                  {"cp1256", Resource_FormatType_CP1256},
+                                                                  {"cp1257", Resource_FormatType_CP1257},
+                                                                  {"cp1258", Resource_FormatType_CP1258},
+                                                                  {"iso8859-1", Resource_FormatType_iso8859_1},
+                                                                  {"iso8859-2", Resource_FormatType_iso8859_2},
+                                                                  {"iso8859-3", Resource_FormatType_iso8859_3},
+                                                                  {"iso8859-4", Resource_FormatType_iso8859_4},
+                                                                  {"iso8859-5", Resource_FormatType_iso8859_5},
+                                                                  {"iso8859-6", Resource_FormatType_iso8859_6},
+                                                                  {"iso8859-7", Resource_FormatType_iso8859_7},
+                                                                  {"iso8859-8", Resource_FormatType_iso8859_8},
+                                                                  {"iso8859-9", Resource_FormatType_iso8859_9},
+                                                                  {"cp850", Resource_FormatType_CP850},
+                                                                  {"sjis", Resource_FormatType_SJIS},
+                                                                  {"euc", Resource_FormatType_EUC},
+                                                                  {"gb", Resource_FormatType_GB}};
+    const auto it = types.find(codepage);
+    if (it == types.end())
+        throw UsageError(
+            fmt::format("'{}' is not a code page the STEP reader knows ({})", codepage, fmt::join(step_codepages(), ", ")));
+    return it->second;
+}
+
+// Whether the text is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most
+// U+10FFFF).
+bool well_formed_utf8(const std::string& text) {
+    for (std::size_t k = 0; k < text.size();) {
+        const auto c = static_cast<unsigned char>(text[k]);
+        if (c < 0x80) {
+            ++k;
+            continue;
+        }
+        const int length = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+        if (length == 0 || k + static_cast<std::size_t>(length) > text.size()) return false;
+        for (int b = 1; b < length; ++b)
+            if ((static_cast<unsigned char>(text[k + static_cast<std::size_t>(b)]) & 0xC0) != 0x80) return false;
+        const auto second = static_cast<unsigned char>(text[k + 1]);
+        if ((c == 0xE0 && second < 0xA0) || (c == 0xED && second > 0x9F) || (c == 0xF0 && second < 0x90) ||
+            (c == 0xF4 && second > 0x8F))
+            return false;
+        k += static_cast<std::size_t>(length);
+    }
+    return true;
+}
+
 // In the child process: OpenCASCADE reads the text already read and scanned (not the file
 // again, which may have changed since).
 CadAssembly read_in_this_process(const std::string& text, const std::string& path, const StepReadOptions& options,
@@ -312,6 +452,10 @@ CadAssembly read_in_this_process(const std::string& text, const std::string& pat
             }
         } closer{document};
         STEPCAFControl_Reader reader;
+        // The names are decoded in this code page (an enumeration in the order of
+        // Resource_FormatType), a setting the reader's constructor has just defined.
+        if (!Interface_Static::SetIVal("read.step.codepage", static_cast<int>(format_type(options.codepage))))
+            throw ParseError(fmt::format("{}: OpenCASCADE's STEP reader takes no code page", path));
         reader.SetNameMode(true);
         reader.SetMatMode(true);
         reader.SetColorMode(false);
@@ -319,8 +463,9 @@ CadAssembly read_in_this_process(const std::string& text, const std::string& pat
         std::istringstream stream(text);
         if (reader.ChangeReader().ReadStream(path.c_str(), stream) != IFSelect_RetDone)
             throw ParseError(fmt::format("{}: the STEP reader refused the file (syntax or schema error)", path));
+
         if (!reader.Transfer(document)) throw ParseError(fmt::format("{}: no shape could be transferred from the file", path));
-        Reader r{path, options, rescale, XCAFDoc_DocumentTool::ShapeTool(document->Main()), {}, {}, {}, {}, {}};
+        Reader r{path, options, rescale, XCAFDoc_DocumentTool::ShapeTool(document->Main()), {}, {}, {}, {}, {}, {}};
         r.out.source = path;
         r.out.linear_deflection = options.linear_deflection;
         TDF_LabelSequence roots;
@@ -338,26 +483,8 @@ CadAssembly read_in_this_process(const std::string& text, const std::string& pat
         r.out.root_name = r.out.nodes.front().name;
         r.surface_leaves_checked();
         if (r.out.parts.empty()) throw ValidationError(fmt::format("{}: the assembly has no part with a solid", path));
-        // A name that repeats (nut_3 in each of six nut-bolt assemblies) is lengthened by its
-        // parents' instance names until it is unique.
-        for (int level = 1;; ++level) {
-            std::map<std::string, int> seen;
-            for (const CadPart& p : r.out.parts) ++seen[p.name];
-            bool repeated = false;
-            for (CadPart& p : r.out.parts) {
-                if (seen[p.name] < 2) continue;
-                repeated = true;
-                const int depth = static_cast<int>(p.ancestors.size()) - level;
-                std::string name = p.instance_path;
-                if (depth > 0) {
-                    std::size_t cut = 0;
-                    for (int k = 0; k < depth; ++k) cut = name.find('/', cut) + 1;
-                    name = name.substr(cut);
-                }
-                p.name = name;
-            }
-            if (!repeated || level > 64) break;
-        }
+        if (r.node_definitions.size() < r.out.nodes.size()) r.node_definitions.resize(r.out.nodes.size());
+        name_as_users_know_them(r.out, r.node_definitions);
         return std::move(r.out);
     } catch (const Standard_Failure& failure) {
         throw ParseError(fmt::format("{}: the file is corrupt or not readable: OpenCASCADE failed with {} ({})", path,
@@ -378,6 +505,7 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
     if (!(options.max_part_size > 0) || !(options.limits.seconds > 0) || options.limits.memory_bytes == 0)
         throw UsageError("the STEP reader's part size, time and memory limits must be positive");
     const StepScan scan = scan_step_part21(text, path);
+    format_type(options.codepage);
     std::vector<double> units = scan.length_units_mm;
     std::sort(units.begin(), units.end());
     units.erase(std::unique(units.begin(), units.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * b; }),
@@ -404,6 +532,10 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
     assembly.file_length_units_mm = units;
     assembly.length_unit_mm = options.length_unit_mm.value_or(file_unit);
     assembly.length_unit_overridden = options.length_unit_mm.has_value();
+    if (options.codepage == "utf8" && !well_formed_utf8(text))
+        assembly.warnings.push_back(
+            "the file writes its names in an 8-bit code page, not UTF-8 (ISO 10303-21 wants \\X2\\ escapes), so they read "
+            "garbled; give the code page (the codepage option: cp1251 for Cyrillic, cp1252 for Western European, ...)");
     return assembly;
 }
 

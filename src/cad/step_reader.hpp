@@ -29,6 +29,9 @@ struct StepReadOptions {
     // The file's axis that points up, turned onto +z: the product's directions, its mounting
     // positions and gravity are in the turned frame.
     Direction up = Direction::PlusZ;
+    // The code page of names written as raw 8-bit bytes (ISO 10303-21 wants \X2\ escapes; some
+    // systems write their Windows code page): one of step_codepages().
+    std::string codepage = "utf8";
 };
 
 // Throws IoError when the file cannot be read, ParseError when it is not STEP, outside the

@@ -7,6 +7,7 @@
 
 #include <Interface_Static.hxx>
 #include <STEPCAFControl_Writer.hxx>
+#include <TCollection_ExtendedString.hxx>
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
 #include <XCAFApp_Application.hxx>
@@ -26,12 +27,13 @@ void write_step_assembly(const std::string& path, const std::string& root, const
     XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
     Handle(XCAFDoc_ShapeTool) tool = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
     TDF_Label assembly = tool->NewShape();
-    TDataStd_Name::Set(assembly, root.c_str());
+    // Names are UTF-8; the STEP writer encodes what is not ASCII as ISO 10303-21 escapes.
+    TDataStd_Name::Set(assembly, TCollection_ExtendedString(root.c_str(), true));
     for (const StepPart& p : parts) {
         TDF_Label definition = tool->AddShape(p.shape, false);
-        TDataStd_Name::Set(definition, p.name.c_str());
+        TDataStd_Name::Set(definition, TCollection_ExtendedString(p.name.c_str(), true));
         TDF_Label component = tool->AddComponent(assembly, definition, TopLoc_Location());
-        TDataStd_Name::Set(component, p.name.c_str());
+        TDataStd_Name::Set(component, TCollection_ExtendedString(p.name.c_str(), true));
     }
     tool->UpdateAssemblies();
     Interface_Static::SetCVal("write.step.unit", "MM");

@@ -28,9 +28,10 @@ int import_cad_command(const ImportArgs& a, std::ostream& out) {
         j["out"] = a.out_file;
         out << j.dump(2) << "\n";
     } else {
-        out << fmt::format("{}: {} parts, {} subassemblies from the product tree, {} fastening precedences (nut after its shaft)\n",
-                           imported.file, imported.product.size(), imported.product.subassemblies.size(),
-                           imported.fastening_precedences);
+        out << fmt::format(
+            "{}: {} parts, {} subassemblies from the product tree, {} fastening precedences (a nut after its shaft, a screw "
+            "after the part it is in)\n",
+            imported.file, imported.product.size(), imported.product.subassemblies.size(), imported.fastening_precedences);
         const SkippedGeometry& s = imported.skipped;
         if (s.empty_solids + s.open_faces + s.free_curves + s.free_points + s.reference_leaves + s.surface_leaves > 0)
             out << fmt::format(
@@ -71,6 +72,8 @@ void add_import_cad_command(CLI::App& app, CommandTable& table, Context& context
     cmd->add_option("--up", r.up, "the file's axis that points up (+x -x +y -y +z -z), turned onto +z")->capture_default_str();
     cmd->add_option("--overlap-tolerance", r.options.overlap_tolerance,
                     "mm: parts overlapping in the assembled state by no more are taken as touching")
+        ->capture_default_str();
+    cmd->add_option("--codepage", r.codepage, "the code page of names the file writes as raw 8-bit bytes (cp1251, cp1252, ...)")
         ->capture_default_str();
     cmd->add_option("--directions", r.directions, "assembly directions to derive (default: all six)")->delimiter(',');
     cmd->add_option("--subassemblies", r.subassemblies, "from the product tree: top (its first level), lowest, or none")

@@ -2,6 +2,7 @@
 #include "planning/cad_import.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 
@@ -33,6 +34,10 @@ CadImportOutcome import_cad_product(const CadImportRequest& request) {
     const auto up = parse_direction(request.up);
     if (!up) throw RequestError("up", fmt::format("'{}' is not one of +x -x +y -y +z -z", request.up));
     options.mesh.up = *up;
+    const auto& codepages = step_codepages();
+    if (std::find(codepages.begin(), codepages.end(), request.codepage) == codepages.end())
+        throw RequestError("codepage", fmt::format("'{}' is not one of {}", request.codepage, fmt::join(codepages, ", ")));
+    options.mesh.codepage = request.codepage;
     CadImport imported = import_cad(request.path, options);
     require_valid(imported.product);
     // What `check` would do with the file import-cad writes: a product it would refuse is the

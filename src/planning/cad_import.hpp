@@ -21,6 +21,7 @@ struct CadImportRequest {
     std::string subassemblies = "top";    // top, lowest or none: which level of the product tree
     std::string unit;                     ///< mm, cm, m, in, ft, um in place of the file's; empty: the file's
     std::string up = "+z";                ///< the file's axis that points up
+    std::string codepage = "utf8";        ///< of names written as raw 8-bit bytes (cad::step_codepages)
 };
 
 struct CadImportOutcome {
@@ -35,7 +36,7 @@ struct CadImportOutcome {
     std::vector<std::string> warnings;  ///< sizes implausible in the unit read
 };
 
-/// Throws RequestError naming `directions`, `subassemblies`, `unit`, `up`, `tolerance`, `density` or `base`
+/// Throws RequestError naming `directions`, `subassemblies`, `unit`, `up`, `codepage`, `tolerance`, `density` or `base`
 /// for a bad option, and the STEP reader's errors for a bad file.
 CadImportOutcome import_cad_product(const CadImportRequest& request);
 nlohmann::json to_json(const CadImportOutcome& outcome);

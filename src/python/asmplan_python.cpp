@@ -164,8 +164,9 @@ PyProduct load_product(const PathArg& path) { return PyProduct(read_product(Prod
 // A STEP assembly with the import's options (docs/cad-import.md).
 PyProduct import_cad_file(const PathArg& path, double tolerance, const std::string& base, double density, int threads,
                           const std::string& subassemblies, const std::string& unit, const std::string& up,
-                          double overlap_tolerance) {
+                          double overlap_tolerance, const std::string& codepage) {
     CadImportRequest request;
+    request.codepage = codepage;
     request.options.overlap_tolerance = overlap_tolerance;
     request.unit = unit;
     request.up = up;
@@ -561,7 +562,8 @@ PYBIND11_MODULE(_asmplan, m) {
           py::arg("base") = "", py::arg("density") = cad_defaults.options.default_density,
           py::arg("threads") = cad_defaults.options.threads, py::arg("subassemblies") = cad_defaults.subassemblies,
           py::arg("unit") = cad_defaults.unit, py::arg("up") = cad_defaults.up,
-          py::arg("overlap_tolerance") = cad_defaults.options.overlap_tolerance, cad_doc.c_str());
+          py::arg("overlap_tolerance") = cad_defaults.options.overlap_tolerance, py::arg("codepage") = cad_defaults.codepage,
+          cad_doc.c_str());
     m.def("load_product_from_db", &load_product_from_db, py::arg("db"), py::arg("name"), "a product from an asmplan database");
     m.def("product_from_dict", &product_from_dict, py::arg("document"), py::arg("source") = "<dict>",
           py::arg("base_dir") = PathArg{"."}, "a product from a dict in the product file format");

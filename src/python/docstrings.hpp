@@ -37,6 +37,8 @@ Parameters:
     up: the file's axis that points up, turned onto +z ("+x" ... "-z").
     overlap_tolerance: mm; parts that overlap in the assembled state by no more are taken as
         touching; thicker overlaps that are no thread or press fit are reported as defects.
+    codepage: the code page of names the file writes as raw 8-bit bytes ("cp1251" for
+        Cyrillic, "cp1252", ...; default "utf8").
 
 Returns a Product with interference, contact, fastening precedences and attributes. A size
 implausible in the unit read (wider than 2 m, a part over 1,000 kg) is a UserWarning.)";

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include "cad/cad_import.hpp"
 #include "cad/sweep_interference.hpp"
@@ -310,9 +311,25 @@ TEST(CadImportAs1, EighteenPartsWithTheFilesNamesAndItsProductTree) {
     std::map<std::string, int> definitions;
     for (const CadPart& p : c.assembly.parts) ++definitions[p.product_name];
     EXPECT_EQ(definitions, (std::map<std::string, int>{{"bolt", 6}, {"l-bracket", 2}, {"nut", 8}, {"plate", 1}, {"rod", 1}}));
-    EXPECT_EQ(c.product.parts[static_cast<std::size_t>(part_index(c, "plate_1"))].name, "plate_1");
-    part_index(c, "rod_1");
-    part_index(c, "l-bracket-assembly_1/nut-bolt-assembly_2/bolt_1");
+    // Each part by its definition's name, numbered in the file's order where it repeats; the
+    // instance path keeps the file's instance names.
+    const int plate = part_index(c, "plate");
+    EXPECT_EQ(c.assembly.parts[static_cast<std::size_t>(plate)].instance_path, "as1/plate_1");
+    part_index(c, "rod");
+    std::set<std::string> bolts, nuts;
+    for (const CadPart& p : c.assembly.parts) {
+        if (p.product_name == "bolt") bolts.insert(p.name);
+        if (p.product_name == "nut") nuts.insert(p.name);
+    }
+    EXPECT_EQ(bolts, (std::set<std::string>{"bolt #1", "bolt #2", "bolt #3", "bolt #4", "bolt #5", "bolt #6"}));
+    EXPECT_EQ(nuts.size(), 8u);
+    EXPECT_EQ(nuts.count("nut #8"), 1u);
+    // Instance names repeat under different parents (nut-bolt-assembly_2 in each bracket
+    // assembly): their paths differ by the parent, and no sibling shares a name.
+    std::set<std::string> paths;
+    for (const CadPart& p : c.assembly.parts) paths.insert(p.instance_path);
+    EXPECT_EQ(paths.size(), 18u);
+    EXPECT_EQ(paths.count("as1/l-bracket-assembly_1/nut-bolt-assembly_2/bolt_1"), 1u);
     // The tree: two L-bracket assemblies of a bracket and three bolt-nut pairs, one rod assembly.
     ASSERT_EQ(c.product.subassemblies.size(), 3u);
     std::map<std::string, std::map<std::string, int>> contents;
@@ -385,7 +402,7 @@ TEST(CadImportAs1, TheTwoBoltsUnderTheRodAreHeldByTheRodAlone) {
     const CadImport& c = as1();
     const std::vector<int> bolts = parts_of(c, "bolt");
     ASSERT_EQ(bolts.size(), 6u);
-    const int rod = part_index(c, "rod_1");
+    const int rod = part_index(c, "rod");
     const Box3 rod_box = c.assembly.parts[static_cast<std::size_t>(rod)].mesh.bounds();
     int under = 0;
     for (int bolt : bolts) {
@@ -405,7 +422,7 @@ TEST(CadImportAs1, TheTwoBoltsUnderTheRodAreHeldByTheRodAlone) {
 TEST(CadImportAs1, ThePlateIsTheBaseAndAFeasibleSequenceExists) {
     REQUIRE_AS1();
     const CadImport& c = as1();
-    const int plate = part_index(c, "plate_1");
+    const int plate = part_index(c, "plate");
     EXPECT_TRUE(c.product.parts[static_cast<std::size_t>(plate)].base);
     for (const Part& p : c.product.parts) {
         if (!p.base) EXPECT_EQ(c.product.precedence[static_cast<std::size_t>(p.id - 1)][static_cast<std::size_t>(plate)], 1);
@@ -513,7 +530,7 @@ TEST(CadImportCli, SelectToolsWorksOnTheImportedProduct) {
         if (part.attributes.fastener_type == "nut") {
             EXPECT_EQ(chosen, "adjustable wrench 6-24") << part.name;
             ++wrenched;
-        } else if (part.attributes.fastener_type == "bolt" || part.name == "rod_1") {
+        } else if (part.attributes.fastener_type == "bolt" || part.name == "rod") {
             EXPECT_NE(chosen.find("gripper"), std::string::npos) << part.name;
             ++gripped;
         } else {

@@ -41,7 +41,7 @@ class CadImport(unittest.TestCase):
             self.skipTest("this build has no CAD import (cmake -DASMPLAN_WITH_CAD=OFF): STEP files are refused, as checked")
         product = asmplan.import_cad(step, tolerance=0.1, threads=1)
         self.assertEqual(len(product), 18)
-        self.assertIn("plate_1", product.part_names)
+        self.assertIn("plate", product.part_names)
         document = product.to_dict()
         self.assertEqual(len(document["provenance"]["threaded_joints"]), 8)
         self.assertEqual(document["provenance"]["tolerance_mm"], 0.1)
