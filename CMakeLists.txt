@@ -173,6 +173,7 @@ asmplan_component(asmplan_robot
   src/taskplan/joint_targets.cpp
   src/taskplan/tool_frames.cpp
   src/taskplan/cycle_time.cpp
+  src/taskplan/rack_layout.cpp
   src/robot/program_text.cpp
   src/robot/program_writer.cpp
   src/robot/inform_writer.cpp

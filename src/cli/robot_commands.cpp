@@ -101,6 +101,7 @@ int plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
     request.solve = a.solve;
     // The workcell is looked up before the search, so a missing one fails fast.
     request.program = {require_workcell(loaded.product, a.output.workcell, a.source), a.output.dialect, a.output.date, ""};
+    if (!request.program.workcell.notice.empty()) err << "asmplan: note: " << request.program.workcell.notice << "\n";
     const InterruptScope interrupt;
     request.solve.stop.stop_now = interrupt.flag();
     PlanResult p;

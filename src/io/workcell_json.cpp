@@ -65,8 +65,9 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
     CellReader r(source);
     if (!doc.is_object()) r.fail("(top level)", "expected an object");
     for (const auto& [key, v] : doc.items()) {
-        static const std::vector<std::string> allowed{"format", "version", "name", "robot", "speeds", "safe_point", "fixture",
-                                                      "gripper", "tool_changer", "rack", "process", "provenance"};
+        static const std::vector<std::string> allowed{"format",     "version", "name",      "robot",        "speeds",
+                                                      "safe_point", "fixture", "gripper",   "tool_changer", "rack",
+                                                      "rack_area",  "process", "provenance"};
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) r.fail(key, "unknown field");
     }
     if (doc.contains("format") && doc["format"] != "asmplan-workcell") r.fail("format", "expected 'asmplan-workcell'");
@@ -180,6 +181,22 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
         const int id = integer_key(part, source, "rack." + excerpt(part), 1, 1000000);
         c.rack[id] = r.pose(pose, "rack." + part);
     }
+    if (doc.contains("rack_area")) {
+        const json& area = r.object(doc, "rack_area", "");
+        for (const auto& [key, v] : area.items())
+            if (key != "corner" && key != "width_mm" && key != "depth_mm" && key != "gap_mm")
+                r.fail("rack_area." + excerpt(key), "unknown field");
+        if (!area.contains("corner") || !area["corner"].is_array() || area["corner"].size() != 3)
+            r.fail("rack_area.corner", "expected the table corner [x, y, z] (mm)");
+        RackArea a;
+        for (std::size_t k = 0; k < 3; ++k)
+            a.corner[k] = number_field(area["corner"][k], source, fmt::format("rack_area.corner[{}]", k), -1e5, 1e5);
+        if (!area.contains("width_mm") || !area.contains("depth_mm")) r.fail("rack_area", "needs width_mm and depth_mm");
+        a.width_mm = r.number(area, "width_mm", "rack_area.", 0, 1, 1e5);
+        a.depth_mm = r.number(area, "depth_mm", "rack_area.", 0, 1, 1e5);
+        a.gap_mm = r.number(area, "gap_mm", "rack_area.", a.gap_mm, 0, 1e4);
+        c.rack_area = a;
+    }
     const json& process = r.object(doc, "process", "");
     // Before these fields existed the two process signals were the ones after the tool lock.
     c.fasten_signal = r.integer(process, "fasten_signal", "process.", c.tool_lock_signal + 1);
@@ -246,6 +263,11 @@ json workcell_to_json(const Workcell& c) {
     for (const auto& [id, p] : c.rack) rack[std::to_string(id)] = pose_json(p);
     if (c.rack_default) rack["*"] = pose_json(*c.rack_default);
     j["rack"] = rack;
+    if (c.rack_area)
+        j["rack_area"] = {{"corner", c.rack_area->corner},
+                          {"width_mm", c.rack_area->width_mm},
+                          {"depth_mm", c.rack_area->depth_mm},
+                          {"gap_mm", c.rack_area->gap_mm}};
     j["process"] = {{"screw_s", c.screw_s},         {"rivet_s", c.rivet_s},           {"press_s", c.press_s},
                     {"fasten_signal", c.fasten_signal}, {"rivet_signal", c.rivet_signal}};
     return j;

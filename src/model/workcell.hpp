@@ -29,9 +29,20 @@ struct RobotModel {
     double forearm_mm = 340;    ///< elbow to wrist centre
 };
 
+/// A table whose slots are laid out for the product being planned, instead of one slot per part
+/// written by hand (taskplan/rack_layout.hpp): rows from the corner `corner` (x, y at the table's
+/// surface z), `width` mm along +x and `depth` mm along +y.
+struct RackArea {
+    std::array<double, 3> corner{0, 0, 0};
+    double width_mm = 0, depth_mm = 0;
+    double gap_mm = 20;  ///< between two slots, and between rows
+};
+
 struct Workcell {
     std::string name;
     std::string source;
+    /// Why this cell was taken when nobody named one (asmplan's generic cell), said to the user.
+    std::string notice;
     RobotModel robot;
     /// The arm with its real kinematics (data/robots/, docs/kinematics.md), when the cell names
     /// one: every target is then solved to joint angles, and joint moves are timed with them.
@@ -84,6 +95,7 @@ struct Workcell {
     double station_pulses_per_degree = 100;
     std::string v_unit = "mm/s";              // mm/s or cm/min (a controller parameter)
     std::optional<Pose> rack_default;         ///< rack "*": the slot of every part not listed
+    std::optional<RackArea> rack_area;        ///< slots laid out for the parts not listed
     std::optional<Pose> tool_slot_default;    ///< tool_changer.slots "*": of every tool not listed
 
     /// The slot of a part or a tool, the default one when it has none of its own; null if neither.

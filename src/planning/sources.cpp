@@ -19,6 +19,7 @@
 #include "util/data_paths.hpp"
 #include "util/suggest.hpp"
 #include "planning/listings.hpp"
+#include "taskplan/rack_layout.hpp"
 
 namespace asmplan {
 
@@ -90,19 +91,46 @@ ResourceCatalogue find_catalogue(const ProductSource& source, const std::string&
     return read_catalogue_file(default_data_dir() + "/resources/catalogue.json");
 }
 
+namespace {
+
+// A product imported from a STEP file plans in asmplan's generic cell when no cell is given
+// (data/workcells/generic.json: its rack slots laid out for the parts' sizes); any other product
+// needs its own.
+bool plans_in_the_generic_cell(const Product& product) {
+    return product.provenance.is_object() && product.provenance.value("derived_by", "") == "asmplan import-cad";
+}
+
+Workcell generic_workcell(const Product& product) {
+    Workcell cell = with_rack_laid_out(read_workcell_file(default_data_dir() + "/workcells/generic.json"), product);
+    cell.notice = fmt::format(
+        "no workcell given for '{}': planned in asmplan's generic cell ({}), its rack slots laid out for the parts' sizes; "
+        "give your own with the workcell option (docs/workcell.md)",
+        product.name, cell.source);
+    return cell;
+}
+
+}  // namespace
+
 std::optional<Workcell> find_workcell(const Product& product, const std::string& path, const ProductSource& source) {
-    if (!path.empty()) return read_workcell_file(path);
+    if (!path.empty()) return with_rack_laid_out(read_workcell_file(path), product);
     if (!source.db.empty()) {
         ProductStore store(source.db, false);
-        if (auto cell = store.load_workcell(source.name)) return *cell;
+        if (auto cell = store.load_workcell(source.name)) return with_rack_laid_out(*cell, product);
     }
     const std::string bundled = default_data_dir() + "/workcells/" + product.name + ".json";
-    if (!std::filesystem::exists(bundled)) return std::nullopt;
-    return read_workcell_file(bundled);
+    if (std::filesystem::exists(bundled)) return with_rack_laid_out(read_workcell_file(bundled), product);
+    if (!plans_in_the_generic_cell(product)) return std::nullopt;
+    // Where a cell is only wanted (a cycle time), a product too large for the generic cell has none.
+    try {
+        return generic_workcell(product);
+    } catch (const ValidationError&) {
+        return std::nullopt;
+    }
 }
 
 Workcell require_workcell(const Product& product, const std::string& path, const ProductSource& source) {
     if (auto cell = find_workcell(product, path, source)) return *cell;
+    if (plans_in_the_generic_cell(product)) return generic_workcell(product);
     throw RequestError(FieldMessage({fmt::format("no workcell for product '{}': give ", product.name), FieldName{"workcell"}, " (docs/workcell.md)"}));
 }
 

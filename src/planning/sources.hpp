@@ -38,10 +38,14 @@ Product read_product(const ProductSource& source, std::shared_ptr<const CadAssem
 ResourceCatalogue find_catalogue(const ProductSource& source, const std::string& path);
 
 /// The workcell: `path` when given, else the database's layout for the product, else the
-/// bundled data/workcells/PRODUCT.json; std::nullopt when there is none.
+/// bundled data/workcells/PRODUCT.json, else for a product imported from a STEP file asmplan's
+/// generic cell (data/workcells/generic.json, with its Workcell::notice saying so);
+/// std::nullopt when there is none. A cell with a rack area gets its slots laid out for the
+/// product (taskplan/rack_layout.hpp).
 std::optional<Workcell> find_workcell(const Product& product, const std::string& path, const ProductSource& source = {});
 
-/// As find_workcell, but a missing workcell is a UsageError that says how to give one.
+/// As find_workcell, but a missing workcell is a UsageError that says how to give one, and a
+/// product the generic cell cannot hold a ValidationError that says why.
 Workcell require_workcell(const Product& product, const std::string& path, const ProductSource& source = {});
 
 /// A product document (docs/product-format.md) parsed and validated; `source` names it in
