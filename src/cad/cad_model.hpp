@@ -79,6 +79,7 @@ struct SkippedGeometry {
     int reference_leaves = 0;  // leaves of the product tree with no face at all, skipped whole
     int surface_leaves = 0;    // leaves of faces that close no volume beside a solid body, skipped whole
     int sewn_solids = 0;       // solids made from closed shells or sewn faces (kept, not skipped)
+    int coarse_faces = 0;      // faces the mesher triangulated only in a coarser pass (kept)
 
     SkippedGeometry& operator+=(const SkippedGeometry& o) {
         empty_solids += o.empty_solids;
@@ -88,6 +89,7 @@ struct SkippedGeometry {
         reference_leaves += o.reference_leaves;
         surface_leaves += o.surface_leaves;
         sewn_solids += o.sewn_solids;
+        coarse_faces += o.coarse_faces;
         return *this;
     }
 };

@@ -21,6 +21,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <string_view>
 
 #include <sstream>
 
@@ -211,8 +212,18 @@ struct Reader {
             const TopoDS_Face& face = TopoDS::Face(e.Current());
             TopLoc_Location location;
             Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
+            // BRepMesh leaves some faces bare at a fine deflection (a cone of the Fusion 360 arm
+            // of ../shared/cad/real): that face alone is meshed again, 10 and then 100 times
+            // coarser, with a wider angle, and counted.
+            for (double coarser : {10.0, 100.0}) {
+                if (!triangulation.IsNull()) break;
+                BRepMesh_IncrementalMesh again(face, options.linear_deflection * coarser, false, 0.8, false);
+                triangulation = BRep_Tool::Triangulation(face, location);
+                if (!triangulation.IsNull()) ++out.skipped.coarse_faces;
+            }
             if (triangulation.IsNull())
-                throw ValidationError(fmt::format("{}: part '{}': face {} could not be meshed", path, part_name, face_index + 1));
+                throw ValidationError(fmt::format("{}: part '{}': face {} could not be meshed, even 100 times coarser", path,
+                                                  part_name, face_index + 1));
             const gp_Trsf& t = location.Transformation();
             const int base = static_cast<int>(p.mesh.vertices.size());
             for (int k = 1; k <= triangulation->NbNodes(); ++k) {
@@ -435,6 +446,23 @@ bool well_formed_utf8(const std::string& text) {
     return true;
 }
 
+// Whether an entity the names come from (PRODUCT, NEXT_ASSEMBLY_USAGE_OCCURRENCE) holds text
+// that is not UTF-8. Other entities' text is not looked at: a Chinese SolidWorks writes its
+// PRODUCT_DEFINITION ids in GBK, which no name shows.
+bool names_not_utf8(const std::string& text) {
+    for (const std::string_view entity : {std::string_view("PRODUCT"), std::string_view("NEXT_ASSEMBLY_USAGE_OCCURRENCE")}) {
+        for (std::size_t at = text.find(entity); at != std::string::npos; at = text.find(entity, at + 1)) {
+            if (at > 0 && (std::isalnum(static_cast<unsigned char>(text[at - 1])) != 0 || text[at - 1] == '_')) continue;
+            std::size_t k = at + entity.size();
+            while (k < text.size() && (text[k] == ' ' || text[k] == '\n' || text[k] == '\r')) ++k;
+            if (k >= text.size() || text[k] != '(') continue;
+            const std::size_t end = text.find(';', k);
+            if (!well_formed_utf8(text.substr(k, end == std::string::npos ? std::string::npos : end - k))) return true;
+        }
+    }
+    return false;
+}
+
 // In the child process: OpenCASCADE reads the text already read and scanned (not the file
 // again, which may have changed since).
 CadAssembly read_in_this_process(const std::string& text, const std::string& path, const StepReadOptions& options,
@@ -532,7 +560,7 @@ CadAssembly read_step_file(const std::string& path, const StepReadOptions& optio
     assembly.file_length_units_mm = units;
     assembly.length_unit_mm = options.length_unit_mm.value_or(file_unit);
     assembly.length_unit_overridden = options.length_unit_mm.has_value();
-    if (options.codepage == "utf8" && !well_formed_utf8(text))
+    if (options.codepage == "utf8" && names_not_utf8(text))
         assembly.warnings.push_back(
             "the file writes its names in an 8-bit code page, not UTF-8 (ISO 10303-21 wants \\X2\\ escapes), so they read "
             "garbled; give the code page (the codepage option: cp1251 for Cyrillic, cp1252 for Western European, ...)");

@@ -39,6 +39,8 @@ int import_cad_command(const ImportArgs& a, std::ostream& out) {
                 "leaves with no face, {} bodies of surfaces beside a solid\n",
                 s.open_faces, s.free_curves, s.free_points, s.empty_solids, s.reference_leaves, s.surface_leaves);
         if (s.sewn_solids > 0) out << fmt::format("made solid from closed shells or sewn faces: {}\n", s.sewn_solids);
+        if (s.coarse_faces > 0)
+            out << fmt::format("faces meshed only in a coarser pass (10 or 100 times the deflection): {}\n", s.coarse_faces);
         out << fmt::format("length unit: {}\n", imported.length_unit);
         if (!imported.overlaps.empty())
             out << fmt::format("parts that overlap in the assembled state: {}\n", imported.overlaps.size());

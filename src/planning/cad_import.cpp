@@ -76,6 +76,7 @@ nlohmann::json to_json(const CadImportOutcome& o) {
               {"reference_leaves", o.skipped.reference_leaves},
               {"surface_leaves", o.skipped.surface_leaves}}},
             {"sewn_solids", o.skipped.sewn_solids},
+            {"coarsely_meshed_faces", o.skipped.coarse_faces},
             {"length_unit", o.length_unit},
             {"warnings", o.warnings},
             {"overlaps", o.overlaps},

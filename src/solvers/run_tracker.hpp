@@ -28,8 +28,13 @@ public:
         ++evaluations_;
         const double c = obj_.cost(m);
         if (m.feasible) ranked_.offer(seq, c);
-        /// Ties keep the earlier sequence, so the history is strictly improving.
-        if (best_.empty() || c < best_cost_ - 1e-12 * (1 + std::abs(best_cost_))) {
+        /// A feasible sequence beats every infeasible one whatever their costs (an objective
+        /// without a violation term would otherwise keep a cheaper infeasible one); ties keep
+        /// the earlier sequence, so the history is strictly improving.
+        const bool better = best_.empty() || (m.feasible && !best_feasible_) ||
+                            (m.feasible == best_feasible_ && c < best_cost_ - 1e-12 * (1 + std::abs(best_cost_)));
+        if (better) {
+            best_feasible_ = m.feasible;
             best_cost_ = c;
             best_ = seq;
             evaluations_to_best_ = evaluations_;
@@ -99,6 +104,7 @@ private:
     Observer* observer_;
     std::vector<int> best_;
     double best_cost_ = std::numeric_limits<double>::infinity();
+    bool best_feasible_ = false;
     std::uint64_t evaluations_ = 0, iterations_ = 0, evaluations_to_best_ = 0;
     double seconds_to_best_ = 0;
     double reported_fraction_ = -1;

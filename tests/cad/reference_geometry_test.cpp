@@ -177,5 +177,19 @@ TEST(ReferenceGeometry, TheCreoAndIdeasAs1FilesImportWithTheirDatumsSkipped) {
     }
 }
 
+// The Fusion 360 arm (115 parts, as the issue counts them): each screw's cosmetic thread is a
+// body of surfaces beside its solid, skipped; one conical face BRepMesh leaves bare at the
+// import's deflection is meshed in a coarser pass, and counted. Before: refused for the first.
+TEST(ReferenceGeometry, TheFusionArmImportsWithItsThreadSurfacesSkippedAndItsBareConeMeshedCoarser) {
+    if (std::getenv("ASMPLAN_SANITIZER_SUBSET") != nullptr) GTEST_SKIP() << "a 115-part file: a minute under the sanitizers";
+    const std::string path = std::string(ASMPLAN_SHARED_DIR) + "/cad/real/lcr_arm.step";
+    if (!std::filesystem::is_regular_file(path)) GTEST_SKIP() << path << " is absent (the shared folder beside the clone)";
+    const CadImport c = import_cad(path);
+    EXPECT_EQ(c.assembly.parts.size(), 115u);
+    EXPECT_GT(c.assembly.skipped.surface_leaves, 0);
+    EXPECT_GE(c.assembly.skipped.coarse_faces, 1);
+    for (const CadPart& p : c.assembly.parts) EXPECT_FALSE(p.mesh.triangles.empty()) << p.name;
+}
+
 }  // namespace
 }  // namespace asmplan
