@@ -148,6 +148,7 @@ if(ASMPLAN_WITH_CAD)
     src/cad/sweep_interference.cpp
     src/cad/contact.cpp
     src/cad/overlaps.cpp
+    src/cad/support_stability.cpp
     src/cad/cad_import.cpp
     src/cad/step_writer.cpp
     src/cad/bracket_example.cpp

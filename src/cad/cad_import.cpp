@@ -12,6 +12,7 @@
 #include <set>
 
 #include "cad/contact.hpp"
+#include "cad/support_stability.hpp"
 #include "cad/shape_analysis.hpp"
 #include "cad/sweep_interference.hpp"
 #include "util/errors.hpp"
@@ -221,7 +222,6 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
     product.description = fmt::format("imported from the STEP assembly {} ({} parts)", assembly.root_name, n);
     const auto zero = [&] { return IntMatrix(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), 0)); };
     product.precedence = zero();
-    product.stability = zero();
     product.contact = contact;
     for (const ThreadedJoint& j : out.threaded) product.precedence[static_cast<std::size_t>(j.nut)][static_cast<std::size_t>(j.shaft)] = 1;
     // The base is the foundation the others are put on: it goes first.
@@ -238,6 +238,13 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
             ++out.fastening_precedences;
         }
     }
+    // Stability from contacts, gravity and fastening (cad/support_stability.hpp).
+    std::vector<std::pair<int, int>> fastened;
+    for (const ThreadedJoint& j : out.threaded) fastened.emplace_back(j.shaft, j.nut);
+    for (const Overlap& o : out.overlaps)
+        if (o.kind == OverlapKind::Thread && guesses[static_cast<std::size_t>(o.second)].fastener != "nut")
+            fastened.emplace_back(o.second, o.first);
+    product.stability = support_stability(out.removal, contact, fastened);
     // asmplan's I_d is the assembly direction: part i moving in along d sweeps what its removal
     // along -d sweeps.
     for (Direction d : options.directions) {
@@ -372,7 +379,7 @@ CadImport import_cad(const std::string& path, const CadImportOptions& options) {
           fmt::format("subassemblies: the product tree, level '{}'", to_string(options.subassemblies)),
           "mounting: each part's bounding-box centre from the base's, in the file's axes"}},
         {"gaps",
-         {"stability: not derived from the geometry (all zero)",
+         {"stability: scored for consecutive pairs (the product model's), not as a static check of each partial assembly",
           "mounting: positions only; the part's orientation is not carried to the robot targets"}},
         {"product_tree", tree},
         {"threaded_joints", threaded},
