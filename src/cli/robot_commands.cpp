@@ -13,6 +13,7 @@
 
 #include "util/file.hpp"
 #include "util/errors.hpp"
+#include "planning/listings.hpp"
 #include "planning/program_check.hpp"
 #include "planning/shell_views.hpp"
 
@@ -204,6 +205,9 @@ void add_plan_command(CLI::App& app, CommandTable& table, Context& context) {
                     "rank the K best sequences and plan the first one the cell can carry out")
         ->capture_default_str()
         ->check(CLI::Range(1, max_best_count));
+    cmd->add_option("--threads", a->solve.options.threads, describe_solver_threads())
+        ->capture_default_str()
+        ->check(CLI::Range(1, max_threads));
     add_tool_options(cmd, a->tools, false);
     add_output_options(cmd, a->output, "directory for the program files and taskplan.json");
     cmd->add_flag("--save", a->save, "save the plan (with its program) in the database given by --db");

@@ -305,6 +305,9 @@ void add_solve_command(CLI::App& app, CommandTable& table, Context& context) {
                     "sequences they met")
         ->capture_default_str()
         ->check(CLI::Range(1, max_best_count));
+    cmd->add_option("--threads", r.options.threads, describe_solver_threads())
+        ->capture_default_str()
+        ->check(CLI::Range(1, max_threads));
     cmd->add_option("--time-limit", r.stop.max_seconds, "stop after this many seconds (0: none)")->check(seconds_validator());
     cmd->add_option("--max-evaluations", r.stop.max_evaluations, "stop after this many evaluations (0: none)")->check(count_validator());
     cmd->add_option("--max-iterations", r.stop.max_iterations, "stop after this many iterations (0: none)")->check(count_validator());

@@ -56,7 +56,6 @@ inline CompareConfig default_compare_config() {
 /// the command line's option checks use the same values, so every face refuses the same.
 inline constexpr double max_time_limit_seconds = 1e9;
 inline constexpr int max_runs = 1000000;
-inline constexpr int max_threads = 256;
 inline constexpr double max_mu = 1e6;
 
 // --- the objective ---------------------------------------------------------------------------

@@ -284,12 +284,13 @@ private:
 };
 
 SolverOptions solver_options(std::uint64_t seed, const std::map<std::string, py::object>& params, const std::string& preset,
-                             int list, int best) {
+                             int list, int best, int threads) {
     SolverOptions o;
     o.seed = seed;
     o.preset = preset;
     o.max_solutions = list;
     o.best_count = best;
+    o.threads = threads;
     // A value is given as Python writes it (str(0.5) is "0.5"); the registry checks it.
     for (const auto& [key, value] : params) o.params[key] = py::str(value).cast<std::string>();
     return o;
@@ -297,14 +298,14 @@ SolverOptions solver_options(std::uint64_t seed, const std::map<std::string, py:
 
 py::dict py_solve(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed,
                   const std::map<std::string, py::object>& params, const std::string& preset, double time_limit,
-                  std::uint64_t max_evaluations, std::uint64_t max_iterations, int list, int best, bool history,
+                  std::uint64_t max_evaluations, std::uint64_t max_iterations, int list, int best, int threads, bool history,
                   const py::object& progress) {
     std::atomic<bool> stop_now{false};
     PythonProgress observer(progress, stop_now);
     SolveRequest request;
     request.algorithm = algorithm;
     request.objective = objective;
-    request.options = solver_options(seed, params, preset, list, best);
+    request.options = solver_options(seed, params, preset, list, best, threads);
     request.stop.max_seconds = time_limit;
     request.stop.max_evaluations = max_evaluations;
     request.stop.max_iterations = max_iterations;
@@ -399,7 +400,7 @@ struct PyPlan {
 
 PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed, bool select,
                const std::optional<PathArg>& catalogue, double mu, bool allow_unassigned, const std::optional<PathArg>& workcell,
-               const std::string& dialect, const std::string& date, int best) {
+               const std::string& dialect, const std::string& date, int best, int threads) {
     PlanRequest request;
     if (select) {
         request.catalogue = catalogue_from(catalogue);
@@ -409,6 +410,7 @@ PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::stri
     request.solve.objective = objective;
     request.solve.options.seed = seed;
     request.solve.options.best_count = best;
+    request.solve.options.threads = threads;
     request.program = {require_workcell(p.product, path_text(workcell, "workcell")), dialect, date, ""};
     std::atomic<bool> stop_now{false};
     request.solve.stop.stop_now = &stop_now;
@@ -581,8 +583,8 @@ PYBIND11_MODULE(_asmplan, m) {
           py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,
           py::arg("params") = std::map<std::string, py::object>{}, py::arg("preset") = "", py::arg("time_limit") = 0.0,
           py::arg("max_evaluations") = 0, py::arg("max_iterations") = 0, py::arg("list") = 0,
-          py::arg("best") = solve_defaults.options.best_count, py::arg("history") = true, py::arg("progress") = py::none(),
-          solve_doc.c_str());
+          py::arg("best") = solve_defaults.options.best_count, py::arg("threads") = solve_defaults.options.threads,
+          py::arg("history") = true, py::arg("progress") = py::none(), solve_doc.c_str());
     m.def("compare", &py_compare, py::arg("product"), py::arg("algorithms") = compare_default_algorithms,
           py::arg("objective") = solve_defaults.objective, py::arg("runs") = compare_defaults.runs,
           py::arg("seed") = compare_defaults.base_seed, py::arg("threads") = compare_defaults.threads,
@@ -594,7 +596,8 @@ PYBIND11_MODULE(_asmplan, m) {
           py::arg("objective") = solve_defaults.objective, py::arg("seed") = solve_defaults.options.seed,
           py::arg("select_tools") = false, py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(),
           py::arg("allow_unassigned") = false, py::arg("workcell") = py::none(), py::arg("dialect") = "", py::arg("date") = "",
-          py::arg("best") = solve_defaults.options.best_count, plan_doc.c_str());
+          py::arg("best") = solve_defaults.options.best_count, py::arg("threads") = solve_defaults.options.threads,
+          plan_doc.c_str());
     m.def("report", &py_report, py::arg("product"), py::arg("sequence") = py::none(), py::arg("objective") = "",
           py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), py::arg("pareto") = "", report_doc.c_str());
     m.def("pareto", &py_pareto, py::arg("product"), py::arg("criteria"), py::arg("algorithm") = "auto", py::arg("seed") = 1,

@@ -8,6 +8,7 @@
 
 #include "planning/pareto.hpp"
 #include "planning/defaults.hpp"
+#include "planning/listings.hpp"
 
 namespace asmplan::python_docs {
 
@@ -92,6 +93,8 @@ Parameters:
     time_limit, max_evaluations, max_iterations: when to stop (0: no limit).
     list: exact only, list up to this many optimal sequences.
     best: return the K best sequences in "ranked".
+    threads: )" +
+           describe_solver_threads() + R"(.
     history: include the convergence history.
     progress: progress(evaluations, seconds, best_cost), called on every improvement; an
         exception raised in it stops the run and comes out of solve.
@@ -137,7 +140,7 @@ inline std::string plan() {
 
 Parameters:
     product: a Product.
-    algorithm, objective, seed, best: as for solve.
+    algorithm, objective, seed, best, threads: as for solve.
     select_tools: choose the tools with the rules first; catalogue, mu, allow_unassigned as
         for select_tools.
     workcell: a workcell file (default: the bundled layout of the product).

@@ -2,6 +2,7 @@
 #include "solvers/completion_bound.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -129,6 +130,102 @@ void CompletionBound::prepare_arcs() {
         if (pb_.successors[j].empty()) cost[j][n] = 0;
     }
     assignment_travel_ = least_assignment(cost, forbidden / 2);
+}
+
+void CompletionBound::travel_after_each(const PartSet& remaining, const std::vector<int>& children,
+                                        std::vector<double>& travel) const {
+    travel.assign(children.size(), 0.0);
+    if (!travel_ || remaining.count() <= 1) return;
+    // Per part j of `remaining`: its cheapest in-arc from `remaining` (entered), its two cheapest
+    // out-arcs into it (leaves, to leave_to, then second); per part c, what the parts whose
+    // cheapest out-arc goes to c lose when c is placed (detour, detour_missing, detour_largest).
+    struct Arcs {
+        double entered, leaves, second, detour, detour_largest;
+        int leave_to, detour_missing;
+    };
+    thread_local std::vector<Arcs> arcs;
+    if (arcs.size() < static_cast<std::size_t>(pb_.n)) arcs.resize(static_cast<std::size_t>(pb_.n));
+    double entered_sum = 0, leaves_sum = 0;
+    int entered_missing = 0, leaves_missing = 0;
+    // The three largest finite cheapest out-arcs, largest first: a child's largest one is
+    // almost always among them.
+    std::array<int, 3> top{-1, -1, -1};
+    remaining.for_each([&](int j) {
+        Arcs& a = arcs[static_cast<std::size_t>(j)];
+        a = Arcs{cheapest(in_arcs_[static_cast<std::size_t>(j)], remaining, -1, j), infinity, infinity, 0, 0, -1, 0};
+        for (const auto& [c, other] : out_arcs_[static_cast<std::size_t>(j)]) {
+            if (other == j || !remaining.contains(other)) continue;
+            if (a.leave_to < 0) {
+                a.leaves = c;
+                a.leave_to = other;
+            } else {
+                a.second = c;
+                break;
+            }
+        }
+        if (std::isfinite(a.entered)) entered_sum += a.entered;
+        else ++entered_missing;
+        if (!std::isfinite(a.leaves)) {
+            ++leaves_missing;
+            return;
+        }
+        leaves_sum += a.leaves;
+        int moving = j;
+        for (int& t : top) {
+            if (t >= 0 && arcs[static_cast<std::size_t>(t)].leaves >= arcs[static_cast<std::size_t>(moving)].leaves) continue;
+            std::swap(t, moving);
+            if (moving < 0) break;
+        }
+    });
+    // A child c takes away the arcs into c: the parts whose cheapest out-arc went to c fall back
+    // to their second one.
+    remaining.for_each([&](int j) {
+        const Arcs& a = arcs[static_cast<std::size_t>(j)];
+        if (a.leave_to < 0) return;
+        Arcs& to = arcs[static_cast<std::size_t>(a.leave_to)];
+        if (std::isfinite(a.second)) {
+            to.detour += a.second - a.leaves;
+            to.detour_largest = std::max(to.detour_largest, a.second);
+        } else {
+            to.detour -= a.leaves;
+            ++to.detour_missing;
+        }
+    });
+    // The largest cheapest out-arc of a part other than c whose arc does not go to c.
+    const auto largest_kept = [&](int c) {
+        for (int t : top)
+            if (t >= 0 && t != c && arcs[static_cast<std::size_t>(t)].leave_to != c)
+                return arcs[static_cast<std::size_t>(t)].leaves;
+        double largest = 0;
+        bool all_in_top = true;
+        for (int t : top) all_in_top = all_in_top && t >= 0;
+        if (!all_in_top) return largest;
+        remaining.for_each([&](int j) {
+            const Arcs& a = arcs[static_cast<std::size_t>(j)];
+            if (j != c && a.leave_to >= 0 && a.leave_to != c) largest = std::max(largest, a.leaves);
+        });
+        return largest;
+    };
+    for (std::size_t k = 0; k < children.size(); ++k) {
+        const int c = children[k];
+        const Arcs& child = arcs[static_cast<std::size_t>(c)];
+        // Every part left after c is entered by one arc: c is the last part, so none is free.
+        const int in_missing = entered_missing - (std::isfinite(child.entered) ? 0 : 1);
+        if (in_missing > 0 || !std::isfinite(child.leaves)) {
+            travel[k] = infinity;
+            continue;
+        }
+        const double in_total = entered_sum - (std::isfinite(child.entered) ? child.entered : 0);
+        // Every part left after c but the final one leaves by one arc, and c leaves by its own.
+        const int out_missing = leaves_missing + child.detour_missing;
+        double out_total = infinity;
+        if (out_missing <= 1) {
+            const double sum = leaves_sum - child.leaves + child.detour;
+            const double largest = std::max(child.detour_largest, largest_kept(c));
+            out_total = (out_missing == 1 ? sum : sum - largest) + child.leaves;
+        }
+        travel[k] = w_.transition * std::max(in_total, out_total);
+    }
 }
 
 // Lower bound on the cost still to come after a prefix with run state `run`; `remaining`

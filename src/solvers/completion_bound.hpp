@@ -41,6 +41,12 @@ public:
     /// A lower bound on the cost still to come after a prefix with run state `run`, where
     /// `remaining` holds the parts not yet placed; infinity when no completion can exist.
     double after(const PartSet& remaining, const RunState& run, bool with_travel = true) const;
+    /// The travel term of after() for every child of one prefix at once (0 without a travel
+    /// term): `remaining` holds the prefix's unplaced parts, `children` those that may come
+    /// next; child k's travel bound goes to travel[k]. A child's remaining parts and the parts
+    /// that may precede them are both `remaining` less one part, so one pass over `remaining`
+    /// serves every child: O(|remaining|) scans of the arc lists instead of one per child.
+    void travel_after_each(const PartSet& remaining, const std::vector<int>& children, std::vector<double>& travel) const;
     /// A bound on the whole problem from the assignment relaxation of the travel plus the other
     /// terms' bounds over all parts; -infinity when there is no travel term or too many parts.
     double assignment_bound() const;

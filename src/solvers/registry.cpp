@@ -72,6 +72,16 @@ const SolverInfo& find_solver(const std::string& id) {
     throw UsageError(fmt::format("unknown algorithm '{}'{} (algorithms: {})", id, did_you_mean(id, names), ids));
 }
 
+std::string describe_solver_threads() {
+    std::string ids;
+    for (const auto& info : solver_registry())
+        if (info.traits.parallel) ids += (ids.empty() ? "" : ", ") + info.id;
+    return fmt::format(
+        "threads for the algorithms that use them ({}; the others run on one); the result does not "
+        "depend on the number",
+        ids);
+}
+
 namespace {
 
 const ParamSpec* find_param(const SolverInfo& info, const std::string& key) {
@@ -152,6 +162,9 @@ SolveResult run_solver(const std::string& id, const Problem& problem, const Obje
         throw UsageError(
             fmt::format("best: at most {} sequences can be ranked, at least 1; got {}", max_best_count, options.best_count));
     settings.best_count = options.best_count;
+    if (options.threads < 1 || options.threads > max_threads)
+        throw UsageError(fmt::format("threads: at least 1 and at most {}; got {}", max_threads, options.threads));
+    settings.threads = options.threads;
     settings.params = resolve_params(info, options);
     stop.start();
     const auto solver = info.factory();

@@ -17,6 +17,9 @@ const std::vector<SolverInfo>& solver_registry();
 /// Throws UsageError listing the valid ids.
 const SolverInfo& find_solver(const std::string& id);
 
+/// What a run's thread count does: which solvers use more than one (SolverTraits::parallel).
+std::string describe_solver_threads();
+
 /// Every preset value names a declared parameter and lies in its range (the --param checks).
 void validate_presets(const SolverInfo& info);
 

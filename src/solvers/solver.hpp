@@ -129,6 +129,9 @@ struct SolveResult {
     bool ranking_proven = false;
 };
 
+/// The most threads any request may ask for (a solver's, compare's, the geometry's).
+inline constexpr int max_threads = 256;
+
 /// What a user asks of a run: parameters as text, checked and resolved by the registry.
 struct SolverOptions {
     std::uint64_t seed = 1;
@@ -136,6 +139,7 @@ struct SolverOptions {
     std::map<std::string, std::string> params;  ///< --param key=value, validated by the registry
     int max_solutions = 0;                      ///< exact: how many optimal sequences to list
     int best_count = 1;                         ///< how many best sequences to return (SolveResult::ranked)
+    int threads = 1;  ///< threads a solver may use (SolverTraits::parallel); the result does not depend on it
 };
 
 /// Where a run stands, for a progress display; it never changes the run.
@@ -180,6 +184,7 @@ struct SolverSettings {
     std::uint64_t seed = 1;
     int max_solutions = 0;
     int best_count = 1;
+    int threads = 1;  ///< at most this many threads; a solver's result does not depend on it
     ParamValues params;
 
     /// The resolved value of a declared parameter; std::logic_error names one the solver did not declare.
@@ -200,6 +205,7 @@ struct SolverTraits {
     bool exact = false;              ///< searches the whole space when its budget allows
     bool proves_optimality = false;  ///< may return Status::Optimal
     bool stochastic = false;         ///< its result depends on the seed (it takes --seed)
+    bool parallel = false;           ///< uses SolverSettings::threads
 };
 
 struct SolverPreset {

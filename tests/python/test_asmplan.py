@@ -169,16 +169,22 @@ def brute_force_change_values(precedence, tools):
     return sorted(values), count
 
 
+def random_precedence_and_tools(seed, n, density, tool_names):
+    """A random acyclic precedence matrix (part i after part j < i with probability `density`)
+    and a random tool per part."""
+    rng = np.random.default_rng(seed)
+    precedence = np.zeros((n, n), dtype=np.int64)
+    for i in range(n):
+        for j in range(i):
+            if rng.random() < density:
+                precedence[i, j] = 1
+    return precedence, [str(t) for t in rng.choice(tool_names, size=n)]
+
+
 class FromNumpyArrays(unittest.TestCase):
     def test_a_product_built_from_arrays_has_the_brute_force_optimum(self):
-        rng = np.random.default_rng(5)
         n = 7
-        precedence = np.zeros((n, n), dtype=np.int64)
-        for i in range(n):
-            for j in range(i):
-                if rng.random() < 0.25:
-                    precedence[i, j] = 1
-        tools = [str(t) for t in rng.choice(["A", "B", "C"], size=n)]
+        precedence, tools = random_precedence_and_tools(seed=5, n=n, density=0.25, tool_names=["A", "B", "C"])
         product = asmplan.product_from_arrays("random7", precedence, tools=tools, directions=[["-z"]] * n,
                                               names=[f"part {k + 1}" for k in range(n)])
         self.assertEqual(len(product), n)
@@ -191,14 +197,8 @@ class FromNumpyArrays(unittest.TestCase):
         self.assertTrue(check["feasible"])
 
     def test_the_k_best_values_are_the_brute_forces(self):
-        rng = np.random.default_rng(11)
         n = 8
-        precedence = np.zeros((n, n), dtype=np.int64)
-        for i in range(n):
-            for j in range(i):
-                if rng.random() < 0.2:
-                    precedence[i, j] = 1
-        tools = [str(t) for t in rng.choice(["A", "B", "C", "D"], size=n)]
+        precedence, tools = random_precedence_and_tools(seed=11, n=n, density=0.2, tool_names=["A", "B", "C", "D"])
         product = asmplan.product_from_arrays("random8", precedence, tools=tools, directions=[["-z"]] * n)
         values, _ = brute_force_change_values(precedence, tools)
         for algorithm in ("exact", "bnb"):
@@ -213,6 +213,19 @@ class FromNumpyArrays(unittest.TestCase):
         self.assertEqual(list(sequences[0]), heuristic["sequence"])
         with self.assertRaisesRegex(ValueError, "best: at most 1000"):
             asmplan.solve(product, "ga", best=0)
+
+    def test_threads_give_the_branch_and_bounds_sequence_of_one_thread(self):
+        precedence, tools = random_precedence_and_tools(seed=5, n=12, density=0.1, tool_names=["A", "B", "C"])
+        product = asmplan.product_from_arrays("random12", precedence, tools=tools, directions=[["-z"]] * 12)
+        exact = asmplan.solve(product, "exact", "weighted:direction=0,tool=1")
+        one = asmplan.solve(product, "bnb", "weighted:direction=0,tool=1", params={"warm_start": 0})
+        two = asmplan.solve(product, "bnb", "weighted:direction=0,tool=1", params={"warm_start": 0}, threads=2)
+        self.assertEqual(one["status"], "optimal")
+        self.assertEqual(two["status"], "optimal")
+        self.assertEqual(one["value"], exact["value"])
+        self.assertEqual(two["sequence"], one["sequence"])
+        with self.assertRaisesRegex(ValueError, "threads: at least 1"):
+            asmplan.solve(product, "bnb", threads=0)
 
     def test_a_wrong_shape_names_the_field(self):
         with self.assertRaisesRegex(asmplan.ValidationError, "tools"):

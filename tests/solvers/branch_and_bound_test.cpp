@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // The branch and bound against brute force and the exact DP, its bounds against the proven
-// optimum, and the products whose feasible space is one sequence.
+// optimum, the products whose feasible space is one sequence, and its threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "constraints/frontier.hpp"
+#include "solvers/completion_bound.hpp"
 #include "solvers/registry.hpp"
 #include "../support/random_product.hpp"
 
@@ -97,6 +99,99 @@ TEST(BranchAndBound, AStoppedSearchNeverBoundsAboveTheOptimum) {
         }
     }
     EXPECT_GT(stopped, 10) << "the budgets should stop some searches";
+}
+
+// The bound of every child computed at once equals the bound computed for each child alone,
+// on random prefixes of random products (travel with precedences; each child is a part whose
+// predecessors are placed).
+TEST(BranchAndBound, TheChildrensTravelBoundsAtOnceEqualEachChildsOwn) {
+    int compared = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        testing::RandomProductOptions opt;
+        opt.parts = 6 + static_cast<int>(seed % 30);
+        opt.transition = true;
+        opt.precedence_density = seed % 3 == 0 ? 0.02 : 0.15;
+        const Problem pb = compile_problem(testing::random_product(seed, opt));
+        const Objective o = make_objective("weighted:direction=0,tool=0,transition=1", pb);
+        const CompletionBound bound(pb, o.weights);
+        std::mt19937_64 rng(seed);
+        for (int trial = 0; trial < 20; ++trial) {
+            // A random feasible prefix: parts whose predecessors are placed, in random order.
+            PartSet placed = pb.empty_set();
+            std::vector<int> prefix;
+            const int length = static_cast<int>(rng() % static_cast<std::uint64_t>(pb.n - 1));
+            for (int step = 0; step < length; ++step) {
+                std::vector<int> ready;
+                for (int p = 0; p < pb.n; ++p)
+                    if (!placed.contains(p) && (pb.predecessors[static_cast<std::size_t>(p)] - placed).none()) ready.push_back(p);
+                const int p = ready[rng() % ready.size()];
+                placed.insert(p);
+                prefix.push_back(p);
+            }
+            const PartSet remaining = pb.all - placed;
+            std::vector<int> children;
+            remaining.for_each([&](int p) {
+                if ((pb.predecessors[static_cast<std::size_t>(p)] - placed).none()) children.push_back(p);
+            });
+            std::vector<double> travel;
+            bound.travel_after_each(remaining, children, travel);
+            ASSERT_EQ(travel.size(), children.size());
+            for (std::size_t k = 0; k < children.size(); ++k) {
+                PartSet after = remaining;
+                after.erase(children[k]);
+                RunState run;
+                run.last = children[k];
+                const double alone = bound.after(after, run);
+                const double without_travel = bound.after(after, run, false);
+                SCOPED_TRACE("seed " + std::to_string(seed) + " prefix of " + std::to_string(prefix.size()));
+                if (std::isinf(alone)) EXPECT_TRUE(std::isinf(travel[k]));
+                else EXPECT_NEAR(travel[k] + without_travel, alone, 1e-9 * (1 + std::fabs(alone)));
+                ++compared;
+            }
+        }
+    }
+    EXPECT_GT(compared, 500);
+}
+
+// The same seed gives the same proven sequence with one, two and three threads, on products with
+// and without interference and on the bundled SOP instances the search proves quickly, and the
+// optimum is the exact DP's.
+TEST(BranchAndBound, ThreadsChangeNeitherTheOptimumNorTheSequence) {
+    int compared = 0;
+    for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+        testing::RandomProductOptions opt;
+        opt.parts = 11 + static_cast<int>(seed % 5);
+        opt.transition = true;
+        opt.interference = seed % 2 == 0;
+        opt.interference_density = 0.05;
+        opt.precedence_density = 0.08;
+        const Problem pb = compile_problem(testing::random_product(seed, opt));
+        for (const std::string spec : {"weighted:direction=0,tool=0,transition=1", "lakshman",
+                                       "weighted:direction=1,tool=1,operation=1,stability=0.2,transition=0.1"}) {
+            const Objective o = make_objective(spec, pb);
+            SCOPED_TRACE("seed " + std::to_string(seed) + " objective " + spec);
+            SolverOptions options;
+            options.seed = seed;
+            // ils is given nothing: the search, not the first incumbent, finds the optimum.
+            options.params["warm_start"] = "0";
+            const SolveResult one = run_solver("bnb", pb, o, StopCondition{}, options);
+            const SolveResult dp = run_solver("exact", pb, o, StopCondition{}, SolverOptions{});
+            if (dp.status == Status::Infeasible) {
+                EXPECT_EQ(one.status, Status::Infeasible);
+                continue;
+            }
+            ASSERT_EQ(one.status, Status::Optimal);
+            EXPECT_NEAR(one.cost, dp.cost, 1e-9 * (1 + std::fabs(dp.cost)));
+            for (int threads : {2, 3}) {
+                options.threads = threads;
+                const SolveResult many = run_solver("bnb", pb, o, StopCondition{}, options);
+                ASSERT_EQ(many.status, Status::Optimal) << threads << " threads";
+                EXPECT_EQ(many.best, one.best) << threads << " threads";
+                ++compared;
+            }
+        }
+    }
+    EXPECT_GT(compared, 40);
 }
 
 }  // namespace
