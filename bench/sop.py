@@ -5,6 +5,7 @@ folder, several seeds, and prints a Markdown table of the median TSPLIB path cos
 the best known value, the status and the time.
 
     python3 bench/sop.py --asmplan build/asmplan --dir SOP_DIR --algo ils --seconds 10 --runs 3
+    python3 bench/sop.py --dir SOP_DIR --algo bnb --threads 2 --only p43.4,rbg109a --seconds 600 --runs 1
 
 SOP_DIR holds NAME.sop files; the best known values are read from a README.md table in it
 (| instance | nodes | best known | status |) when there is one.
@@ -37,20 +38,25 @@ def main():
     ap.add_argument("--seconds", type=float, default=10)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--only", default="", help="comma-separated instance names")
+    ap.add_argument("--threads", type=int, default=1, help="threads per run (bnb uses them)")
+    ap.add_argument("--param", action="append", default=[], help="key=value for the algorithm (repeatable)")
     args = ap.parse_args()
     folder = pathlib.Path(args.dir)
     known = best_known(folder)
     names = [p.stem for p in sorted(folder.glob("*.sop"))]
     if args.only:
         names = [n for n in names if n in args.only.split(",")]
-    print(f"| instance | best known | {args.algo} {args.seconds:g} s: median (runs) | gap | status | seconds (median) | lower bound |")
+    threads = f", {args.threads} threads" if args.threads > 1 else ""
+    print(f"| instance | best known | {args.algo} {args.seconds:g} s{threads}: median (runs) | gap | status | seconds (median) | lower bound |")
     print("|---|---|---|---|---|---|---|")
     for name in names:
         costs, statuses, seconds, bounds = [], [], [], []
         error = ""
         for seed in range(1, args.runs + 1):
             cmd = [args.asmplan, "solve", str(folder / f"{name}.sop"), "--algo", args.algo,
-                   "--time-limit", str(args.seconds), "--seed", str(seed), "--json"]
+                   "--time-limit", str(args.seconds), "--seed", str(seed), "--threads", str(args.threads), "--json"]
+            for kv in args.param:
+                cmd += ["--param", kv]
             started = time.monotonic()
             done = subprocess.run(cmd, capture_output=True, text=True)
             wall = time.monotonic() - started

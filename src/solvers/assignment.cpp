@@ -7,6 +7,10 @@
 namespace asmplan {
 
 double least_assignment(const std::vector<std::vector<double>>& cost, double forbidden) {
+    return least_assignment_with_duals(cost, forbidden).value;
+}
+
+Assignment least_assignment_with_duals(const std::vector<std::vector<double>>& cost, double forbidden) {
     const std::size_t m = cost.size();
     std::vector<double> u(m + 1, 0), v(m + 1, 0), way_cost(m + 1);
     std::vector<std::size_t> match(m + 1, 0), way(m + 1, 0);
@@ -49,9 +53,12 @@ double least_assignment(const std::vector<std::vector<double>>& cost, double for
             column = previous;
         } while (column);
     }
-    double total = 0;
-    for (std::size_t j = 1; j <= m; ++j) total += cost[match[j] - 1][j - 1];
-    return total >= forbidden ? std::numeric_limits<double>::infinity() : total;
+    Assignment out;
+    for (std::size_t j = 1; j <= m; ++j) out.value += cost[match[j] - 1][j - 1];
+    if (out.value >= forbidden) out.value = std::numeric_limits<double>::infinity();
+    out.row.assign(u.begin() + 1, u.end());
+    out.column.assign(v.begin() + 1, v.end());
+    return out;
 }
 
 }  // namespace asmplan

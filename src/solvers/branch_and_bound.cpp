@@ -14,7 +14,9 @@
 //
 // Reference: the branch and bound for the sequential ordering problem of Gonggiatgul, Shobaki and
 // Muyan-Ozcelik 2023 (history-based dominance, in/out-arc and assignment bounds, threads), here
-// for asmplan's whole objective. Departures: the assignment (Hungarian) bound only at the root;
+// for asmplan's whole objective. Departures: the assignment (Hungarian) problem is solved only at
+// the root, and its potentials price the arcs of every node's in/out-arc bounds
+// (solvers/completion_bound.hpp), where the paper re-solves the assignment at each node;
 // threads share the work by subtrees taken in order, not by their work stealing; the children
 // of a node are bounded in one pass (CompletionBound::travel_after_each); the change-count
 // bounds are asmplan's own. A stopped search reports the least bound of the nodes it left open

@@ -129,13 +129,113 @@ void CompletionBound::prepare_arcs() {
         if (pb_.predecessor_count[j] == 0) cost[n][j] = 0;
         if (pb_.successors[j].empty()) cost[j][n] = 0;
     }
-    assignment_travel_ = least_assignment(cost, forbidden / 2);
+    const Assignment assignment = least_assignment_with_duals(cost, forbidden / 2);
+    assignment_travel_ = assignment.value;
+    if (!std::isfinite(assignment.value)) return;
+    // Priced arcs: c[i][j] - u[i] - v[j] >= 0 on every arc the assignment could use.
+    priced_ = true;
+    row_potential_.assign(assignment.row.begin(), assignment.row.begin() + static_cast<std::ptrdiff_t>(n));
+    column_potential_.assign(assignment.column.begin(), assignment.column.begin() + static_cast<std::ptrdiff_t>(n));
+    dummy_potential_ = assignment.column[n];
+    priced_in_.assign(n, {});
+    priced_out_.assign(n, {});
+    for (std::size_t i = 0; i < n; ++i) {
+        for (const auto& [c, j] : out_arcs_[i]) {
+            const double priced = c - row_potential_[i] - column_potential_[static_cast<std::size_t>(j)];
+            priced_out_[i].emplace_back(priced, j);
+            priced_in_[static_cast<std::size_t>(j)].emplace_back(priced, static_cast<int>(i));
+        }
+        if (pb_.successors[i].empty()) priced_out_[i].emplace_back(-row_potential_[i] - dummy_potential_, pb_.n);
+    }
+    for (auto& arcs : priced_in_) std::sort(arcs.begin(), arcs.end());
+    for (auto& arcs : priced_out_) std::sort(arcs.begin(), arcs.end());
+}
+
+// priced_travel after each child, in one pass as travel_after_each does: a child c leaves
+// {c} and R less c, the node's remaining parts; they are entered from the same set.
+void CompletionBound::priced_travel_each(const PartSet& remaining, const std::vector<int>& children,
+                                         std::vector<double>& priced) const {
+    priced.assign(children.size(), -infinity);
+    if (!priced_) return;
+    struct Arcs {
+        double entered, leaves, second, detour;
+        int leave_to, detour_missing;
+    };
+    thread_local std::vector<Arcs> arcs;
+    if (arcs.size() < static_cast<std::size_t>(pb_.n)) arcs.resize(static_cast<std::size_t>(pb_.n));
+    double potentials = dummy_potential_, entered_sum = 0, leaves_sum = 0;
+    int entered_missing = 0, leaves_missing = 0;
+    remaining.for_each([&](int j) {
+        const auto uj = static_cast<std::size_t>(j);
+        potentials += row_potential_[uj] + column_potential_[uj];
+        Arcs& a = arcs[uj];
+        a = Arcs{cheapest(priced_in_[uj], remaining, -1, j), infinity, infinity, 0, -1, 0};
+        for (const auto& [c, other] : priced_out_[uj]) {
+            if (other != pb_.n && (other == j || !remaining.contains(other))) continue;
+            if (a.leave_to < 0) {
+                a.leaves = c;
+                a.leave_to = other;
+                if (other == pb_.n) break;  // the dummy is never placed: no second arc is needed
+            } else {
+                a.second = c;
+                break;
+            }
+        }
+        if (std::isfinite(a.entered)) entered_sum += a.entered;
+        else ++entered_missing;
+        if (std::isfinite(a.leaves)) leaves_sum += a.leaves;
+        else ++leaves_missing;
+    });
+    if (leaves_missing > 0) {
+        priced.assign(children.size(), infinity);
+        return;
+    }
+    remaining.for_each([&](int j) {
+        const Arcs& a = arcs[static_cast<std::size_t>(j)];
+        if (a.leave_to == pb_.n) return;
+        Arcs& to = arcs[static_cast<std::size_t>(a.leave_to)];
+        if (std::isfinite(a.second)) to.detour += a.second - a.leaves;
+        else ++to.detour_missing;
+    });
+    for (std::size_t k = 0; k < children.size(); ++k) {
+        const Arcs& child = arcs[static_cast<std::size_t>(children[k])];
+        const int in_missing = entered_missing - (std::isfinite(child.entered) ? 0 : 1);
+        if (in_missing > 0 || child.detour_missing > 0) {
+            priced[k] = infinity;
+            continue;
+        }
+        const double entered = entered_sum - (std::isfinite(child.entered) ? child.entered : 0);
+        const double left = leaves_sum + child.detour;
+        priced[k] = potentials - column_potential_[static_cast<std::size_t>(children[k])] + std::max(entered, left);
+    }
+}
+
+// The priced relaxations after a prefix ending with `last` (>= 0): infinity when a part of
+// {last} and R has no arc left to leave by, or one of R none to be entered by.
+double CompletionBound::priced_travel(const PartSet& remaining, int last) const {
+    double potentials = dummy_potential_ + row_potential_[static_cast<std::size_t>(last)];
+    double entered = 0, left = 0;
+    const auto leave = [&](int i) {
+        for (const auto& [c, other] : priced_out_[static_cast<std::size_t>(i)])
+            if (other == pb_.n || (other != i && remaining.contains(other))) return c;
+        return infinity;
+    };
+    left += leave(last);
+    remaining.for_each([&](int j) {
+        const auto uj = static_cast<std::size_t>(j);
+        potentials += row_potential_[uj] + column_potential_[uj];
+        entered += cheapest(priced_in_[uj], remaining, last, j);
+        left += leave(j);
+    });
+    return potentials + std::max(entered, left);
 }
 
 void CompletionBound::travel_after_each(const PartSet& remaining, const std::vector<int>& children,
                                         std::vector<double>& travel) const {
     travel.assign(children.size(), 0.0);
     if (!travel_ || remaining.count() <= 1) return;
+    thread_local std::vector<double> priced;
+    priced_travel_each(remaining, children, priced);
     // Per part j of `remaining`: its cheapest in-arc from `remaining` (entered), its two cheapest
     // out-arcs into it (leaves, to leave_to, then second); per part c, what the parts whose
     // cheapest out-arc goes to c lose when c is placed (detour, detour_missing, detour_largest).
@@ -224,7 +324,7 @@ void CompletionBound::travel_after_each(const PartSet& remaining, const std::vec
             const double largest = std::max(child.detour_largest, largest_kept(c));
             out_total = (out_missing == 1 ? sum : sum - largest) + child.leaves;
         }
-        travel[k] = w_.transition * std::max(in_total, out_total);
+        travel[k] = w_.transition * std::max({in_total, out_total, priced[k]});
     }
 }
 
@@ -245,7 +345,8 @@ double CompletionBound::after(const PartSet& remaining, const RunState& run, boo
             out.sum += leave;
         }
         // Without a last part, one part of R is entered by no arc; one part of R is the final.
-        const double travel = std::max(in.total(run.last < 0 ? 1 : 0), out.total(1));
+        double travel = std::max(in.total(run.last < 0 ? 1 : 0), out.total(1));
+        if (priced_ && run.last >= 0) travel = std::max(travel, priced_travel(remaining, run.last));
         if (!std::isfinite(travel)) return infinity;
         b += w_.transition * travel;
     }

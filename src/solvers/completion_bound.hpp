@@ -6,7 +6,13 @@
 //               that may still precede it ({last} and R, minus the parts that must come after it
 //               or that an intermediate part must separate from it), and every part of {last}
 //               and R but the final one leaves by one such arc (the in/out-arc bounds of the
-//               SOP literature, as in Gonggiatgul, Shobaki and Muyan-Ozcelik 2023);
+//               SOP literature, as in Gonggiatgul, Shobaki and Muyan-Ozcelik 2023); and, when
+//               there is a last part, the same two relaxations over the arcs priced by the root
+//               assignment's potentials (u, v) plus the potentials of what is left: a completion
+//               from `last` through R, closed to the dummy the assignment closes the path with,
+//               costs the sum of its priced arcs (each >= 0) plus u over {last} and R, v over R
+//               and the dummy's v. Our departure from the paper's Hungarian bound at every
+//               node: the root's potentials, priced once, kept for every node;
 //   directions  the fewest directions that cover the candidate directions of every part of R
 //               (six directions: all 63 subsets are tried), less one when such a cover can
 //               continue the current run;
@@ -61,6 +67,14 @@ private:
     static constexpr std::size_t assignment_limit = 600;  // O(m^3) once, at the root
     double assignment_travel_;
     std::vector<std::vector<std::pair<double, int>>> in_arcs_, out_arcs_;
+    // The arcs priced by the root assignment's potentials (see priced_travel), each list sorted;
+    // an out-arc to pb_.n goes to the dummy that closes the path (the part is the final one).
+    bool priced_ = false;
+    std::vector<double> row_potential_, column_potential_;
+    double dummy_potential_ = 0;
+    std::vector<std::vector<std::pair<double, int>>> priced_in_, priced_out_;
+    double priced_travel(const PartSet& remaining, int last) const;
+    void priced_travel_each(const PartSet& remaining, const std::vector<int>& children, std::vector<double>& priced) const;
     std::vector<int> stability_in_;
 };
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "constraints/frontier.hpp"
@@ -151,6 +152,47 @@ TEST(BranchAndBound, TheChildrensTravelBoundsAtOnceEqualEachChildsOwn) {
         }
     }
     EXPECT_GT(compared, 500);
+}
+
+// The bound after a prefix, with the arcs priced by the root assignment, never exceeds the
+// cheapest completion of that prefix, counted by brute force over every order of the parts left.
+TEST(BranchAndBound, TheBoundAfterAPrefixNeverExceedsItsCheapestCompletion) {
+    int compared = 0;
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+        testing::RandomProductOptions opt;
+        opt.parts = 5 + static_cast<int>(seed % 4);
+        opt.transition = true;
+        opt.precedence_density = seed % 2 == 0 ? 0.1 : 0.3;
+        const Problem pb = compile_problem(testing::random_product(seed, opt));
+        const Objective o = make_objective("weighted:direction=0,tool=0,transition=1", pb);
+        const CompletionBound bound(pb, o.weights);
+        std::vector<int> order(static_cast<std::size_t>(pb.n));
+        for (int i = 0; i < pb.n; ++i) order[static_cast<std::size_t>(i)] = i;
+        // Every feasible sequence gives each of its prefixes (of at least one part) a completion.
+        std::map<std::pair<std::vector<int>, int>, double> cheapest;  // (placed parts, last) -> travel left
+        do {
+            if (!is_feasible(pb, order)) continue;
+            for (std::size_t length = 1; length < order.size(); ++length) {
+                double left = 0;
+                for (std::size_t k = length; k < order.size(); ++k)
+                    left += pb.transition[static_cast<std::size_t>(order[k - 1])][static_cast<std::size_t>(order[k])];
+                std::vector<int> placed(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(length));
+                std::sort(placed.begin(), placed.end());
+                const auto key = std::make_pair(placed, order[length - 1]);
+                const auto it = cheapest.find(key);
+                if (it == cheapest.end() || left < it->second) cheapest[key] = left;
+            }
+        } while (std::next_permutation(order.begin(), order.end()));
+        for (const auto& [key, left] : cheapest) {
+            PartSet remaining = pb.all;
+            for (int p : key.first) remaining.erase(p);
+            RunState run;
+            run.last = key.second;
+            EXPECT_LE(bound.after(remaining, run), left + 1e-9) << "seed " << seed;
+            ++compared;
+        }
+    }
+    EXPECT_GT(compared, 300);
 }
 
 // The same seed gives the same proven sequence with one, two and three threads, on products with
