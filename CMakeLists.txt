@@ -108,6 +108,7 @@ asmplan_component(asmplan_core
   src/solvers/assignment.cpp
   src/solvers/completion_bound.cpp
   src/solvers/branch_and_bound.cpp
+  src/solvers/branch_and_bound_search.cpp
   src/solvers/registry.cpp
   src/solvers/operators.cpp
   src/solvers/random_search.cpp
