@@ -77,6 +77,7 @@ asmplan_component(asmplan_core
   src/util/json_fields.cpp
   src/util/version.cpp
   src/util/child_process.cpp
+  src/util/program.cpp
   src/model/direction.cpp
   src/model/product.cpp
   src/model/validation.cpp
@@ -128,6 +129,7 @@ asmplan_component(asmplan_core
   src/solvers/pareto_exact.cpp
   src/solvers/nsga2.cpp
   src/experiments/compare.cpp
+  src/experiments/significance.cpp
   src/experiments/product_generator.cpp
 )
 target_link_libraries(asmplan_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads SQLite::SQLite3)
@@ -212,6 +214,9 @@ asmplan_component(asmplan_lib
   src/planning/product_views.cpp
   src/planning/listings.cpp
   src/planning/report.cpp
+  src/planning/campaign.cpp
+  src/planning/campaign_files.cpp
+  src/planning/campaign_executors.cpp
 )
 target_link_libraries(asmplan_lib PUBLIC asmplan_core asmplan_cad asmplan_rules asmplan_robot PRIVATE ZLIB::ZLIB)
 add_library(asmplan::asmplan ALIAS asmplan_lib)
@@ -237,6 +242,7 @@ endif()
 add_library(asmplan_cli STATIC
   src/cli/common.cpp
   src/cli/product_commands.cpp
+  src/cli/campaign_commands.cpp
   src/cli/cad_commands.cpp
   src/cli/solve_commands.cpp
   src/cli/db_commands.cpp

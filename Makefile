@@ -5,13 +5,14 @@
 # build without the optional components (no OpenCASCADE, FCL or cpp-httplib to be found) and
 # its suite; the Debian packages, lintian-clean and installed into a fresh Debian 12 root
 # where they plan (scripts/test-deb.sh); the Python wheel, installed into a fresh virtual
-# environment where docs/python.md passes as a doctest (scripts/test-wheel.sh); the suite again under ASan + UBSan (clang); and every
+# environment where docs/python.md passes as a doctest (scripts/test-wheel.sh); campaigns killed and resumed, through GNU
+# parallel and on a Slurm cluster started for the purpose (scripts/test-campaigns.sh); the suite again under ASan + UBSan (clang); and every
 # fuzz target for FUZZ_SECONDS each. `make check` is the quick everyday run (the suite alone).
 BUILD ?= build
 JOBS ?= 2
 FUZZ_SECONDS ?= 20
 
-.PHONY: deps build demo check api lint minimal deb wheel test asan fuzz bench clean
+.PHONY: deps build demo check api lint minimal deb wheel campaigns test asan fuzz bench clean
 
 # ccache, when installed (scripts/install-deps.sh installs it): the build without the optional
 # components compiles the same files with the same flags, and reuses the full build's objects.
@@ -65,7 +66,12 @@ asan: deps
 fuzz: asan
 	bash scripts/fuzz.sh build-asan $(FUZZ_SECONDS)
 
-test: check api lint minimal deb wheel fuzz
+# Campaigns against real programs: kill -9 and resumption, GNU parallel, and a single-node
+# Slurm cluster started and stopped by the script (scripts/test-campaigns.sh).
+campaigns: build
+	bash scripts/test-campaigns.sh $(BUILD)
+
+test: check api lint minimal deb wheel campaigns fuzz
 
 bench: build
 	$(BUILD)/bench/asmplan_bench

@@ -35,6 +35,8 @@ add_executable(asmplan_tests
   cli/command_line_test.cpp
   cli/completion_test.cpp
   planning/planner_test.cpp
+  planning/campaign_test.cpp
+  experiments/significance_test.cpp
   report/report_test.cpp
   report/still_image_test.cpp
   report/printed_report_test.cpp

@@ -47,6 +47,7 @@ void build_cli(CLI::App& app, CommandTable& table, Context& context) {
     add_eval_command(app, table, context);
     add_solve_command(app, table, context);
     add_compare_command(app, table, context);
+    add_campaign_command(app, table, context);
     add_select_tools_command(app, table, context);
     add_taskplan_command(app, table, context);
     add_program_command(app, table, context);

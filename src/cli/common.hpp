@@ -103,6 +103,7 @@ void add_check_command(CLI::App& app, CommandTable& table, Context& context);   
 void add_eval_command(CLI::App& app, CommandTable& table, Context& context);         // product_commands.cpp
 void add_solve_command(CLI::App& app, CommandTable& table, Context& context);        // solve_commands.cpp
 void add_compare_command(CLI::App& app, CommandTable& table, Context& context);      // solve_commands.cpp
+void add_campaign_command(CLI::App& app, CommandTable& table, Context& context);     // campaign_commands.cpp
 void add_select_tools_command(CLI::App& app, CommandTable& table, Context& context); // db_commands.cpp
 void add_taskplan_command(CLI::App& app, CommandTable& table, Context& context);     // robot_commands.cpp
 void add_program_command(CLI::App& app, CommandTable& table, Context& context);      // robot_commands.cpp

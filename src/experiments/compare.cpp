@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "experiments/significance.hpp"
 #include "solvers/result_json.hpp"
 #include "util/errors.hpp"
 #include "util/text_table.hpp"
@@ -20,8 +21,9 @@ namespace {
 
 bool same_value(double a, double b) { return std::fabs(a - b) <= 1e-9 * (1 + std::fabs(a) + std::fabs(b)); }
 
-// The options of one algorithm: the shared preset (if it has one) and the parameters meant for it.
-SolverOptions options_for(const SolverInfo& info, const CompareConfig& config) {
+}  // namespace
+
+SolverOptions compare_options(const SolverInfo& info, const CompareConfig& config) {
     SolverOptions o;
     if (!config.preset.empty())
         for (const auto& p : info.presets)
@@ -44,6 +46,8 @@ SolverOptions options_for(const SolverInfo& info, const CompareConfig& config) {
     resolve_params(info, o);  // reports a bad value before any run starts
     return o;
 }
+
+namespace {
 
 std::vector<RunRecord> run_all(const Problem& pb, const Objective& objective, const CompareConfig& config,
                                const std::vector<std::pair<std::string, SolverOptions>>& jobs, int runs,
@@ -125,12 +129,14 @@ AlgorithmSummary summarise(const std::string& algo, const std::vector<RunRecord>
     return s;
 }
 
-std::optional<double> exact_optimum(const Problem& pb, const Objective& objective, double seconds) {
-    StopCondition stop;
-    stop.max_seconds = seconds;
-    const SolveResult r = run_solver("exact", pb, objective, stop, SolverOptions{});
-    if (r.status != Status::Optimal) return std::nullopt;
-    return r.value;
+std::vector<PairwiseTest> pairwise_significance(const std::vector<RunRecord>& runs, const std::vector<std::string>& algorithms,
+                                                const Objective& objective) {
+    std::vector<std::vector<double>> values(algorithms.size());
+    for (const auto& r : runs) {
+        const auto at = std::find(algorithms.begin(), algorithms.end(), r.algorithm);
+        if (at != algorithms.end()) values[static_cast<std::size_t>(at - algorithms.begin())].push_back(r.result.value);
+    }
+    return pairwise_tests(algorithms, values, objective.sense == Sense::Maximize);
 }
 
 double best_over(const std::vector<RunRecord>& runs, const Objective& objective) {
@@ -143,9 +149,26 @@ double best_over(const std::vector<RunRecord>& runs, const Objective& objective)
 
 }  // namespace
 
+SolveResult reference_run(const Problem& pb, const Objective& objective, double seconds) {
+    StopCondition stop;
+    stop.max_seconds = seconds;
+    return run_solver("exact", pb, objective, stop, SolverOptions{});
+}
+
+std::optional<double> proven_optimum(const SolveResult& reference) {
+    if (reference.status != Status::Optimal) return std::nullopt;
+    return reference.value;
+}
+
 namespace {
 
-void check_shared_params(const CompareConfig& config) {
+std::optional<double> exact_optimum(const Problem& pb, const Objective& objective, double seconds) {
+    return proven_optimum(reference_run(pb, objective, seconds));
+}
+
+}  // namespace
+
+void check_compare_params(const CompareConfig& config) {
     for (const auto& kv : config.params) {
         const std::string key = kv.substr(0, kv.find('='));
         if (key.find('.') != std::string::npos) continue;
@@ -156,22 +179,28 @@ void check_shared_params(const CompareConfig& config) {
     }
 }
 
-}  // namespace
-
 CompareReport run_comparison(const Problem& pb, const Objective& objective, const CompareConfig& config,
                              const CompareProgress& progress) {
-    check_shared_params(config);
+    check_compare_params(config);
     std::vector<std::pair<std::string, SolverOptions>> jobs;
-    for (const auto& algo : config.algorithms) jobs.emplace_back(algo, options_for(find_solver(algo), config));
+    for (const auto& algo : config.algorithms) jobs.emplace_back(algo, compare_options(find_solver(algo), config));
+    const std::optional<double> optimum = exact_optimum(pb, objective, config.exact_seconds);
+    return assemble_comparison(pb.product->name, objective, optimum, run_all(pb, objective, config, jobs, config.runs, progress),
+                               config.algorithms);
+}
+
+CompareReport assemble_comparison(const std::string& product, const Objective& objective, std::optional<double> optimum,
+                                  std::vector<RunRecord> runs, const std::vector<std::string>& algorithms) {
     CompareReport report;
-    report.product = pb.product->name;
+    report.product = product;
     report.objective = objective;
-    report.optimum_value = exact_optimum(pb, objective, config.exact_seconds);
-    report.runs = run_all(pb, objective, config, jobs, config.runs, progress);
+    report.optimum_value = optimum;
+    report.runs = std::move(runs);
     report.reference_value = report.optimum_value ? *report.optimum_value : best_over(report.runs, objective);
     report.optimum_source = report.optimum_value ? "exact" : "best found (not proven)";
-    for (const auto& algo : config.algorithms)
+    for (const auto& algo : algorithms)
         report.summaries.push_back(summarise(algo, report.runs, objective, report.reference_value));
+    report.significance = pairwise_significance(report.runs, algorithms, objective);
     return report;
 }
 
@@ -202,10 +231,10 @@ std::string format_comparison(const CompareReport& report) {
     return fmt::format("product '{}', objective {} ({}), global best {:.6f} ({})\n\n", report.product, report.objective.spec,
                        report.objective.sense == Sense::Maximize ? "maximise" : "minimise", report.reference_value,
                        report.optimum_source) +
-           t.render();
+           t.render() + (report.significance.empty() ? "" : "\n" + format_pairwise_tests(report.significance));
 }
 
-nlohmann::json comparison_to_json(const Problem& pb, const CompareReport& report, bool with_history) {
+nlohmann::json comparison_to_json(const CompareReport& report, const nlohmann::json& runs) {
     nlohmann::json j;
     j["product"] = report.product;
     j["objective"] = {{"spec", report.objective.spec}, {"formula", report.objective.formula},
@@ -226,19 +255,26 @@ nlohmann::json comparison_to_json(const Problem& pb, const CompareReport& report
                              {"median_seconds_to_optimum", s.median_seconds_to_optimum < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.median_seconds_to_optimum)},
                              {"evaluations_per_second", s.evaluations_per_second}});
     j["summaries"] = summaries;
-    nlohmann::json runs = nlohmann::json::array();
-    for (const auto& r : report.runs) {
-        nlohmann::json run = result_to_json(pb, report.objective, r.algorithm, r.result, with_history);
-        run.erase("metrics");
-        run.erase("product");
-        run.erase("objective");
-        run["run"] = r.run;
-        run["feasible"] = r.result.metrics.feasible;
-        run["population_mean_value"] = r.result.population_mean_value;
-        runs.push_back(run);
-    }
+    j["significance"] = pairwise_tests_to_json(report.significance);
     j["runs"] = runs;
     return j;
+}
+
+nlohmann::json comparison_to_json(const Problem& pb, const CompareReport& report, bool with_history) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& r : report.runs) runs.push_back(run_record_to_json(pb, report.objective, r, with_history));
+    return comparison_to_json(report, runs);
+}
+
+nlohmann::json run_record_to_json(const Problem& pb, const Objective& objective, const RunRecord& record, bool with_history) {
+    nlohmann::json run = result_to_json(pb, objective, record.algorithm, record.result, with_history);
+    run.erase("metrics");
+    run.erase("product");
+    run.erase("objective");
+    run["run"] = record.run;
+    run["feasible"] = record.result.metrics.feasible;
+    run["population_mean_value"] = record.result.population_mean_value;
+    return run;
 }
 
 std::vector<SweepRow> run_sweep(const Problem& pb, const Objective& objective, const CompareConfig& config,
@@ -259,7 +295,7 @@ std::vector<SweepRow> run_sweep(const Problem& pb, const Objective& objective, c
         const bool has = std::any_of(info.params.begin(), info.params.end(), [&](const ParamSpec& p) { return p.name == key; });
         if (!has) throw RequestError("sweep", fmt::format("algorithm '{}' has no parameter '{}'", algo, key));
         for (const auto& value : values) {
-            SolverOptions o = options_for(info, config);
+            SolverOptions o = compare_options(info, config);
             o.params[key] = value;
             resolve_params(info, o);
             jobs.emplace_back(algo, o);

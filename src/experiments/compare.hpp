@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/significance.hpp"
 #include "solvers/registry.hpp"
 
 namespace asmplan {
@@ -58,6 +59,7 @@ struct CompareReport {
     std::string optimum_source;           // "exact" or "best found (not proven)"
     double reference_value = 0;           // the optimum, or the best found over all runs
     std::vector<AlgorithmSummary> summaries;
+    std::vector<PairwiseTest> significance;  // every pair of algorithms, in their order
     std::vector<RunRecord> runs;
 };
 
@@ -69,6 +71,24 @@ CompareReport run_comparison(const Problem& pb, const Objective& objective, cons
 
 std::string format_comparison(const CompareReport& report);
 nlohmann::json comparison_to_json(const Problem& pb, const CompareReport& report, bool with_history);
+
+// The pieces a comparison is made of, for a campaign (experiments/campaign.hpp) that runs them
+// apart and builds the same report from their results.
+/// The options one algorithm runs with: the shared preset (if it has one) and the parameters
+/// meant for it; a bad value is a RequestError.
+SolverOptions compare_options(const SolverInfo& info, const CompareConfig& config);
+/// A RequestError for an unprefixed parameter that none of the algorithms has.
+void check_compare_params(const CompareConfig& config);
+/// The exact solver's run that supplies the optimum, and the optimum it proves (if it does).
+SolveResult reference_run(const Problem& pb, const Objective& objective, double seconds);
+std::optional<double> proven_optimum(const SolveResult& reference);
+/// The report of runs already made: summaries per algorithm (in the order given) against the
+/// optimum, or the best found when there is none, and the pairwise tests.
+CompareReport assemble_comparison(const std::string& product, const Objective& objective, std::optional<double> optimum,
+                                  std::vector<RunRecord> runs, const std::vector<std::string>& algorithms);
+/// One run as the "runs" of the comparison JSON list it; and that JSON from a report and its runs.
+nlohmann::json run_record_to_json(const Problem& pb, const Objective& objective, const RunRecord& record, bool with_history);
+nlohmann::json comparison_to_json(const CompareReport& report, const nlohmann::json& runs);
 
 // Mishra and Deb 2017 Table 1: for each value of one parameter, `runs` runs of each algorithm.
 struct SweepRow {

@@ -229,6 +229,40 @@ void write_text_file_atomic(const std::string& path, const std::string& content)
     }
 }
 
+bool create_file_atomic(const std::string& path, const std::string& content) {
+    check_output_path(path);
+    const fs::path target(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    static const bool proc_mounted = ::access("/proc/self/fd", X_OK) == 0;
+    const int fd = proc_mounted ? ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644) : -1;
+    if (fd >= 0) {
+        if (!write_all(fd, content) || ::fsync(fd) != 0) {
+            const int error = errno ? errno : EIO;
+            ::close(fd);
+            throw IoError(fmt::format("{}: write failed: {}", path, std::strerror(error)));
+        }
+        // The unnamed file gets its one name or none: kill -9 at any moment leaves nothing else.
+        const std::string self = fmt::format("/proc/self/fd/{}", fd);
+        const int linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, path.c_str(), AT_SYMLINK_FOLLOW);
+        const int error = errno;
+        ::close(fd);
+        if (linked == 0) return true;
+        if (error == EEXIST) return false;
+        throw IoError(fmt::format("{}: cannot create the file: {}", path, std::strerror(error)));
+    }
+    // Without O_TMPFILE (NFS, a file system or kernel without it): a named temporary file, then a
+    // hard link, which fails on an existing target as rename would not.
+    const std::string temp = temp_beside(path);
+    TempGuard guard(temp);
+    stage_file(path, content, temp);
+    const int linked = ::link(temp.c_str(), path.c_str());
+    const int error = errno;
+    ::unlink(temp.c_str());
+    if (linked == 0) return true;
+    if (error == EEXIST) return false;
+    throw IoError(fmt::format("{}: cannot create the file: {}", path, std::strerror(error)));
+}
+
 std::vector<std::string> write_file_set_atomic(const std::string& dir, const std::vector<NamedText>& files) {
     const fs::path target = fs::path(dir).lexically_normal();
     const fs::path clean = target.filename().empty() ? target.parent_path() : target;

@@ -20,6 +20,10 @@ inline constexpr std::uintmax_t max_input_bytes = std::uintmax_t{256} << 20;
 
 std::string read_text_file(const std::string& path);
 void write_text_file_atomic(const std::string& path, const std::string& content);
+/// Creates `path` with `content` unless it exists (then false, and the file is left as it is):
+/// the first writer wins, whole, and no one replaces it. With O_TMPFILE nothing but the file is
+/// ever left, even by kill -9; without it (NFS), a named temporary file may be.
+bool create_file_atomic(const std::string& path, const std::string& content);
 
 /// Writes a set of files as one: into a temporary folder beside `dir`, renamed to `dir` when
 /// every file is written (the previous `dir`, if any, is replaced whole). Returns the paths.
