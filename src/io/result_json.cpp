@@ -88,6 +88,22 @@ nlohmann::json parse_comparison(const std::string& text, const std::string& sour
                                 "mean_evaluations_to_best", "median_seconds_to_optimum"})
             optional_number(summaries[k], key, path);
     }
+    if (doc.contains("significance")) {
+        const auto& tests = doc["significance"];
+        if (!tests.is_array() || tests.size() > 500000)
+            field_error(source, "significance", "expected an array of pairwise tests");
+        for (std::size_t k = 0; k < tests.size(); ++k) {
+            const std::string path = fmt::format("significance[{}].", k);
+            if (!tests[k].is_object()) field_error(source, path.substr(0, path.size() - 1), "expected an object");
+            for (const char* key : {"first", "second"}) {
+                if (!tests[k].contains(key)) field_error(source, path + key, "required");
+                string_field(tests[k][key], source, path + key, 100);
+            }
+            if (tests[k].contains("better") && !tests[k]["better"].is_null())
+                string_field(tests[k]["better"], source, path + "better", 100);
+            for (const char* key : {"u", "p_value", "holm_p"}) optional_number(tests[k], key, path);
+        }
+    }
     const auto& runs = doc["runs"];
     if (!runs.is_array() || runs.size() > 1000000) field_error(source, "runs", "expected an array of at most 1000000 runs");
     std::size_t points = 0;

@@ -276,8 +276,23 @@ std::string html_report(const ReportInput& in) {
             }
             rows.push_back(r);
         }
+        std::string significance;
+        if (cmp.contains("significance") && !cmp["significance"].empty()) {
+            std::vector<std::vector<std::string>> tests;
+            for (const auto& t : cmp["significance"])
+                tests.push_back(
+                    {t["first"].get<std::string>() + " vs " + t["second"].get<std::string>(),
+                     fmt::format("{:g}", t.value("u", 0.0)),
+                     fmt::format("{:.3g}{}", t.value("p_value", 1.0), t.value("exact", false) ? " (exact)" : ""),
+                     fmt::format("{:.3g}", t.value("holm_p", 1.0)),
+                     t.contains("better") && t["better"].is_string() ? t["better"].get<std::string>() : "no difference at 5%"});
+            significance = kept(
+                "<h3>Which ends better</h3>\n<p>Mann-Whitney U test of the runs' best values (Mann and Whitney 1947), "
+                "two-sided, p-values adjusted over the pairs by Holm's method (Holm 1979).</p>\n",
+                table("significance", {"pair", "U", "p", "Holm p", "ends better"}, tests, "comparison"));
+        }
         body +=
-            kept(heading, table("comparison", header, rows, "comparison")) +
+            kept(heading, table("comparison", header, rows, "comparison")) + significance +
             kept("<h3>Convergence</h3>\n", chart(convergence_svg(cmp), "convergence",
                                                  "Solid: the mean over runs of the best value so far; dashed: the best run."));
         // Every run's history, for plotting elsewhere.

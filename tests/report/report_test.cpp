@@ -320,6 +320,11 @@ TEST_F(Report, AComparisonOfAllAlgorithmsDrawsOneCurveEach) {
     EXPECT_EQ(histories.rfind("algorithm,run,seed,evaluations,best_cost\r\n", 0), 0u);
     EXPECT_EQ(count(histories, "\r\n"), points + 1);
     EXPECT_FALSE(csv_of(html, "comparison.csv").empty());
+    // The pairwise tests as `compare` printed them: a row per pair, 9 algorithms give 36.
+    const std::string tests_csv = csv_of(html, "significance.csv");
+    EXPECT_EQ(count(tests_csv, "\r\n"), cmp["significance"].size() + 1);
+    EXPECT_EQ(cmp["significance"].size(), algos.size() * (algos.size() - 1) / 2);
+    EXPECT_NE(tests_csv.find("ga vs sa,"), std::string::npos) << tests_csv;
     // With the product's cell, each algorithm's best sequence has its cycle time: for the GA, what
     // `program` reports for the sequence of its lowest-cost run.
     const std::string comparison_csv = csv_of(html, "comparison.csv");
