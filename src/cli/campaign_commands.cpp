@@ -24,7 +24,8 @@ using nlohmann::json;
 namespace {
 
 struct CampaignArgs {
-    std::string target, dir, executor = "local", list, out_file, out_dir, run_id;
+    std::string target, dir, executor = "local", list, out_file, out_dir;
+    std::vector<std::string> run_ids;
     int threads = 1, jobs = 2, index = 0, runs_per_task = 1;
     bool json = false, history = false, partial = false, slurm = false;
     SlurmSubmission submission;
@@ -143,8 +144,10 @@ int run_one(const CampaignArgs& a, std::ostream& out) {
         dir = from_env;
     }
     const Campaign campaign = load_campaign(dir);
-    const bool ran = execute_run(campaign, find_run(campaign, a.run_id));
-    out << fmt::format("{} {}\n", a.run_id, ran ? "done" : "skipped (done or running elsewhere)");
+    for (const auto& id : a.run_ids) {
+        const bool ran = execute_run(campaign, find_run(campaign, id));
+        out << fmt::format("{} {}\n", id, ran ? "done" : "skipped (done or running elsewhere)");
+    }
     return exit_ok;
 }
 
@@ -219,8 +222,8 @@ void add_campaign_command(CLI::App& app, CommandTable& table, Context& context) 
         "Example: asmplan campaign submit study.json --slurm --runs-per-task 10 --partition short");
     table.add(submit_cmd, [a, &context] { return submit(*a, context.out); });
 
-    auto* one = cmd->add_subcommand("run-one", "Make one run (what GNU parallel's jobs run)");
-    one->add_option("RUN", a->run_id, "the run's id")->required();
+    auto* one = cmd->add_subcommand("run-one", "Make the runs named (what GNU parallel's jobs run)");
+    one->add_option("RUN", a->run_ids, "run ids")->required();
     one->add_option("--dir", a->dir, "the campaign folder (default: $ASMPLAN_CAMPAIGN_DIR)");
     one->footer("Example: asmplan campaign run-one 3f2a9c0d1e4b5a6f --dir study.campaign");
     table.add(one, [a, &context] { return run_one(*a, context.out); });

@@ -76,9 +76,14 @@ int run_campaign_with_gnu_parallel(const Campaign& campaign, int jobs, const std
     if (todo.empty()) return 0;
     const std::string list = (fs::path(campaign.dir) / "parallel-runs.txt").string();
     write_text_file_atomic(list, run_list_text(todo));
+    // Several runs per job, so that a job's start (a process that reads the campaign and checks
+    // its product) is shared by them, and still eight jobs per slot to keep the slots even.
+    const std::size_t slots = static_cast<std::size_t>(std::max(1, jobs));
+    const std::size_t per_job = std::clamp<std::size_t>(todo.size() / (8 * slots), 1, 50);
     ProgramRun run;
-    run.argv = {*parallel,       "--will-cite", "--halt",  "never", "-j",   std::to_string(std::max(1, jobs)),
-                asmplan_program, "campaign",    "run-one", "{}",    "::::", list};
+    // The ids are appended to each job's command line (no {}), up to per_job of them.
+    run.argv = {*parallel,       "--will-cite", "--halt",  "never", "-N", std::to_string(per_job), "-j", std::to_string(slots),
+                asmplan_program, "campaign",    "run-one", "::::",  list};
     run.environment["ASMPLAN_CAMPAIGN_DIR"] = campaign.dir;
     run.seconds = 1e9;
     const ProgramOutcome outcome = run_program(run);

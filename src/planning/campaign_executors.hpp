@@ -14,7 +14,8 @@
 
 namespace asmplan {
 
-/// GNU parallel (Debian package `parallel`) running `jobs` runs at once. GNU parallel starts
+/// GNU parallel (Debian package `parallel`) running `jobs` jobs at once, each making up to 50
+/// runs. GNU parallel starts
 /// each job through a shell, by its design: the command it is given is therefore only the path
 /// of asmplan (checked to be plain: letters, digits, / . _ + -), fixed words and run ids (hex);
 /// the campaign's folder reaches the jobs in the environment (ASMPLAN_CAMPAIGN_DIR), never in a
