@@ -27,7 +27,7 @@ PRODUCTS = [os.path.join(SOURCE, "data/products/motor_drive.json"),
             os.path.join(SOURCE, "data/products/fourteen_component.json")]
 ALGORITHMS = ["ga", "sa", "cs"]
 EVALUATIONS = 40000  # a run of about 20-50 ms
-KILLED_EVALUATIONS = 30000  # with no generation or iteration limit: about 0.1 s a run, so ten kills fall inside
+KILLED_EVALUATIONS = 60000  # with no generation or iteration limit: about 0.2 s a run, so ten kills fall inside
 UNLIMITED = ["generations=1000000000", "cs.iterations=1000000000"]
 
 
