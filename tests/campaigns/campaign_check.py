@@ -162,23 +162,26 @@ def wait_for_queue_to_empty(job, seconds=600):
 
 def slurm(work):
     runs = 34  # 2 products x (1 exact + 3 algorithms x 34) = 206 runs
-    manifest = write_manifest(work, "slurm", runs)
+    # Runs of about 0.1 s (no generation limit), so an array task lasts about a second.
+    manifest = write_manifest(work, "slurm", runs, EVALUATIONS, UNLIMITED)
     campaign = os.path.join(work, "slurm.campaign")
     submitted = asmplan("campaign", "submit", manifest, "--slurm", "--runs-per-task", "10").stdout
     job = submitted.strip().split()[-1]
+    tasks = int(submitted.split(" array tasks")[0].split()[-1])
     total = status(campaign)["total"]
     assert total >= 200, total
-    print(f"submitted {total} runs as Slurm job array {job}")
-    victim = None
-    deadline = time.time() + 300
-    while victim is None:
-        running = [task for task, state in squeue(job) if state == "RUNNING" and not task.endswith("_0")]
-        if running:
-            victim = running[0]
-        elif time.time() > deadline:
-            raise SystemExit("no array task was seen running")
-        else:
-            time.sleep(0.05)
+    print(f"submitted {total} runs as Slurm job array {job} of {tasks} tasks")
+    # The last task, watched from before it starts, is cancelled the moment it is seen running:
+    # within a poll of its start, long before its runs are made.
+    victim = f"{job}_{tasks - 1}"
+    deadline = time.time() + 600
+    while True:
+        state = dict(squeue(job)).get(victim)
+        if state == "RUNNING":
+            break
+        if state is None or time.time() > deadline:
+            raise SystemExit(f"array task {victim} was not seen running (last seen: {state})")
+        time.sleep(0.02)
     subprocess.run(["scancel", victim], check=True)
     print(f"scancel {victim}")
     wait_for_queue_to_empty(job)
@@ -195,7 +198,7 @@ def slurm(work):
     expect_complete(campaign)
     nothing = asmplan("campaign", "submit", campaign, "--slurm").stdout
     assert nothing.startswith("nothing to submit"), nothing
-    expect_merge_equals_compare(campaign, runs)
+    expect_merge_equals_compare(campaign, runs, EVALUATIONS, UNLIMITED)
     print(f"Slurm: {total} runs, the resubmission made only the {s['missing']} missing; merge = local compare")
 
 
