@@ -4,7 +4,6 @@
 #include "cli/interrupt.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <climits>
 #include <cstdlib>
@@ -15,6 +14,7 @@
 #include "planning/campaign.hpp"
 #include "planning/campaign_executors.hpp"
 #include "util/errors.hpp"
+#include "util/data_paths.hpp"
 #include "util/file.hpp"
 
 namespace asmplan::cli {
@@ -33,10 +33,9 @@ struct CampaignArgs {
 
 // This program, for the jobs GNU parallel and Slurm start.
 std::string this_program() {
-    char path[PATH_MAX + 1] = {};
-    const ssize_t n = ::readlink("/proc/self/exe", path, PATH_MAX);
-    if (n <= 0) throw IoError("cannot find the path of this asmplan program (/proc/self/exe)");
-    return std::string(path, static_cast<std::size_t>(n));
+    std::string path = running_module_path();
+    if (path.empty()) throw IoError("cannot find the path of this asmplan program (/proc/self/exe)");
+    return path;
 }
 
 int run(const CampaignArgs& a, Context& context) {

@@ -208,15 +208,17 @@ Campaign create_campaign(const CampaignManifest& manifest, const std::string& di
         CampaignProduct p{entry, path, "", ""};
         ProductSource source;
         source.path = path;
-        const CheckedProduct checked = check_product(read_product(source));
+        CheckedProduct checked = check_product(read_product(source));
         p.name = checked.product.name;
         p.digest = product_digest(checked.product);
         if (const auto same = digests.find(p.digest); same != digests.end())
             field_error(manifest.source, "products", fmt::format("'{}' and '{}' are the same product", same->second, entry));
         digests[p.digest] = entry;
+        // Kept for the runs this process makes, which would otherwise read and check it again.
+        remember_campaign_product(p, std::move(checked));
         for (const auto& spec : manifest.objectives) {
             try {
-                make_objective(resolve_objective_spec(spec, checked.problem), checked.problem);
+                campaign_objective(p, spec);
             } catch (const InputError& e) {
                 field_error(manifest.source, "objectives", fmt::format("'{}' for {}: {}", spec, entry, e.what()));
             }
@@ -324,6 +326,22 @@ Campaign open_campaign(const std::string& manifest_or_dir, const std::string& di
 
 // --- status -------------------------------------------------------------------------------------
 
+namespace {
+
+enum class RunState { Done, Running, Queued, Missing };
+
+// Where a run stands: done (a result), running (a live claim), queued (in a Slurm task still
+// pending or running), else missing; with its claim, live or stale, when it has one.
+std::pair<RunState, std::optional<Claim>> standing(const Campaign& campaign, const CampaignRun& run,
+                                                   const std::set<std::string>& queued) {
+    if (regular_file(result_path(campaign, run.id))) return {RunState::Done, std::nullopt};
+    auto claim = read_claim(claim_path(campaign, run.id));
+    if (claim && claim_alive(*claim)) return {RunState::Running, claim};
+    return {queued.count(run.id) ? RunState::Queued : RunState::Missing, claim};
+}
+
+}  // namespace
+
 CampaignStatus campaign_status(const Campaign& campaign) {
     CampaignStatus s;
     const std::set<std::string> queued = slurm_queued_runs(campaign.dir);
@@ -331,20 +349,19 @@ CampaignStatus campaign_status(const Campaign& campaign) {
     for (const auto& run : campaign.runs) {
         ids.insert(run.id);
         ++s.total;
-        if (regular_file(result_path(campaign, run.id))) {
-            ++s.done;
-            continue;
-        }
-        const auto claim = read_claim(claim_path(campaign, run.id));
-        if (claim && claim_alive(*claim)) {
-            ++s.running;
-            s.running_on.push_back(fmt::format("{} pid {}{}", claim->host, claim->pid,
-                                               claim->slurm_job.empty() ? "" : ", Slurm job " + claim->slurm_job));
-        } else if (queued.count(run.id)) {
-            ++s.queued;
-        } else {
-            ++s.missing;
-            if (claim) ++s.stale_claims;
+        const auto [state, claim] = standing(campaign, run, queued);
+        switch (state) {
+            case RunState::Done: ++s.done; break;
+            case RunState::Running:
+                ++s.running;
+                s.running_on.push_back(fmt::format("{} pid {}{}", claim->host, claim->pid,
+                                                   claim->slurm_job.empty() ? "" : ", Slurm job " + claim->slurm_job));
+                break;
+            case RunState::Queued: ++s.queued; break;
+            case RunState::Missing:
+                ++s.missing;
+                if (claim) ++s.stale_claims;
+                break;
         }
     }
     std::error_code ec;
@@ -386,11 +403,8 @@ json to_json(const CampaignStatus& s) {
 std::vector<const CampaignRun*> missing_runs(const Campaign& campaign) {
     const std::set<std::string> queued = slurm_queued_runs(campaign.dir);
     std::vector<const CampaignRun*> out;
-    for (const auto& run : campaign.runs) {
-        if (regular_file(result_path(campaign, run.id)) || queued.count(run.id)) continue;
-        const auto claim = read_claim(claim_path(campaign, run.id));
-        if (!(claim && claim_alive(*claim))) out.push_back(&run);
-    }
+    for (const auto& run : campaign.runs)
+        if (standing(campaign, run, queued).first == RunState::Missing) out.push_back(&run);
     return out;
 }
 

@@ -72,9 +72,11 @@ struct LoadedProduct {
 std::mutex products_mutex;
 std::map<std::string, std::unique_ptr<LoadedProduct>> products_read;
 
+std::string product_key(const CampaignProduct& p) { return p.path + "\n" + p.digest; }
+
 // Holding products_mutex.
 LoadedProduct& loaded(const CampaignProduct& p) {
-    auto& slot = products_read[p.path + "\n" + p.digest];
+    auto& slot = products_read[product_key(p)];
     if (!slot) {
         ProductSource source;
         source.path = p.path;
@@ -128,6 +130,12 @@ std::string product_digest(const Product& product) { return hex_digest(fnv1a_64(
 const CheckedProduct& campaign_product(const CampaignProduct& product) {
     const std::lock_guard<std::mutex> lock(products_mutex);
     return loaded(product).checked;
+}
+
+void remember_campaign_product(const CampaignProduct& product, CheckedProduct checked) {
+    const std::lock_guard<std::mutex> lock(products_mutex);
+    auto& slot = products_read[product_key(product)];
+    if (!slot) slot = std::make_unique<LoadedProduct>(LoadedProduct{std::move(checked), {}});
 }
 
 const Objective& campaign_objective(const CampaignProduct& product, const std::string& spec) {

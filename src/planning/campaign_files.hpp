@@ -30,6 +30,8 @@ std::string product_digest(const Product& product);
 /// The product read and checked once per process (a ValidationError when its file has changed
 /// since the campaign was created), and its objectives by the manifest's specs.
 const CheckedProduct& campaign_product(const CampaignProduct& product);
+/// A product this process has just read and checked (create_campaign), kept for its runs.
+void remember_campaign_product(const CampaignProduct& product, CheckedProduct checked);
 const Objective& campaign_objective(const CampaignProduct& product, const std::string& spec);
 
 struct Claim {

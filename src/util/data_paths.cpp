@@ -9,6 +9,8 @@
 #include <string>
 #include <system_error>
 
+#include "util/program.hpp"
+
 namespace asmplan {
 
 namespace {
@@ -63,14 +65,8 @@ std::string running_module_path() {
     // Without /proc (a chroot, a minimal container) a program started by its bare name is the
     // first of that name on PATH, as the shell found it.
     if (info.dli_fname && *info.dli_fname && std::string(info.dli_fname).find('/') == std::string::npos) {
-        const char* path_list = std::getenv("PATH");
-        std::string dirs = path_list ? path_list : "";
-        for (std::size_t start = 0; start <= dirs.size();) {
-            const std::size_t colon = std::min(dirs.find(':', start), dirs.size());
-            const fs::path candidate = fs::path(dirs.substr(start, colon - start)) / info.dli_fname;
-            if (candidate.is_absolute() && fs::is_regular_file(candidate, ec)) return candidate.string();
-            start = colon + 1;
-        }
+        const auto found = find_program(info.dli_fname);
+        if (found && fs::path(*found).is_absolute()) return *found;
     }
     return {};
 }

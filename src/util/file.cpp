@@ -182,29 +182,48 @@ namespace {
 
 // Writes `content` under a temporary name beside `path` (unnamed until complete where the file
 // system allows) and returns that name; the caller renames it over `path`.
-std::string stage_file(const std::string& path, const std::string& content, const std::string& temp) {
+// `content` written and synced into an unnamed file in the folder of `path` (O_TMPFILE), whose
+// descriptor is returned; -1 where there is no such file: no /proc to name it through (a chroot,
+// a minimal container) or a file system without O_TMPFILE (NFS).
+int unnamed_file(const std::string& path, const std::string& content) {
     const fs::path target(path);
     const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    // The unnamed file is named through /proc/self/fd; without /proc (a chroot, a minimal
-    // container) the temporary file has its name from the start.
     static const bool proc_mounted = ::access("/proc/self/fd", X_OK) == 0;
-    int fd = proc_mounted ? ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644) : -1;
-    const bool unnamed = fd >= 0;
-    if (!unnamed) fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    const int fd = proc_mounted ? ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644) : -1;
+    if (fd < 0) return -1;
+    if (!write_all(fd, content) || ::fsync(fd) != 0) {
+        const int error = errno ? errno : EIO;
+        ::close(fd);
+        throw IoError(fmt::format("{}: write failed: {}", path, std::strerror(error)));
+    }
+    return fd;
+}
+
+// Gives the unnamed file `fd` the name `name` (failing on an existing file) and closes it;
+// returns 0 or the errno.
+int name_unnamed_file(int fd, const std::string& name) {
+    const std::string self = fmt::format("/proc/self/fd/{}", fd);
+    const int linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW);
+    const int error = errno;
+    ::close(fd);
+    return linked == 0 ? 0 : error;
+}
+
+std::string stage_file(const std::string& path, const std::string& content, const std::string& temp) {
+    const int unnamed = unnamed_file(path, content);
+    if (unnamed >= 0) {
+        if (const int error = name_unnamed_file(unnamed, temp); error != 0)
+            throw IoError(fmt::format("{}: cannot create the file: {}", path, std::strerror(error)));
+        return temp;
+    }
+    // Without an unnamed file the temporary file has its name from the start.
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) throw IoError(fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno)));
     if (!write_all(fd, content) || ::fsync(fd) != 0) {
         const int error = errno ? errno : EIO;
         ::close(fd);
-        if (!unnamed) ::unlink(temp.c_str());
+        ::unlink(temp.c_str());
         throw IoError(fmt::format("{}: write failed: {}", path, std::strerror(error)));
-    }
-    if (unnamed) {
-        const std::string self = fmt::format("/proc/self/fd/{}", fd);
-        if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) != 0) {
-            const int error = errno;
-            ::close(fd);
-            throw IoError(fmt::format("{}: cannot create the file: {}", path, std::strerror(error)));
-        }
     }
     ::close(fd);
     return temp;
@@ -231,22 +250,10 @@ void write_text_file_atomic(const std::string& path, const std::string& content)
 
 bool create_file_atomic(const std::string& path, const std::string& content) {
     check_output_path(path);
-    const fs::path target(path);
-    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    static const bool proc_mounted = ::access("/proc/self/fd", X_OK) == 0;
-    const int fd = proc_mounted ? ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644) : -1;
-    if (fd >= 0) {
-        if (!write_all(fd, content) || ::fsync(fd) != 0) {
-            const int error = errno ? errno : EIO;
-            ::close(fd);
-            throw IoError(fmt::format("{}: write failed: {}", path, std::strerror(error)));
-        }
+    if (const int fd = unnamed_file(path, content); fd >= 0) {
         // The unnamed file gets its one name or none: kill -9 at any moment leaves nothing else.
-        const std::string self = fmt::format("/proc/self/fd/{}", fd);
-        const int linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, path.c_str(), AT_SYMLINK_FOLLOW);
-        const int error = errno;
-        ::close(fd);
-        if (linked == 0) return true;
+        const int error = name_unnamed_file(fd, path);
+        if (error == 0) return true;
         if (error == EEXIST) return false;
         throw IoError(fmt::format("{}: cannot create the file: {}", path, std::strerror(error)));
     }
