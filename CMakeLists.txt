@@ -9,6 +9,7 @@ option(ASMPLAN_BUILD_FUZZERS "Build the libFuzzer targets (clang; the asan prese
 # The optional components, each with its dependency (docs/design.md, "Components").
 option(ASMPLAN_WITH_CAD "STEP import: OpenCASCADE, FCL and Eigen (import-cad, STEP products)" ON)
 option(ASMPLAN_WITH_SERVER "asmplan serve (its tests use cpp-httplib's client)" ON)
+option(ASMPLAN_WITH_POSTGRESQL "The product store on a PostgreSQL server, --db postgresql://... (libpq)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,6 +26,10 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
+# postgresql: the store on a team's server (Debian libpq-dev); SQLite stays the default.
+if(ASMPLAN_WITH_POSTGRESQL)
+  find_package(PostgreSQL REQUIRED)
+endif()
 include(GNUInstallDirs)
 # rules: the CLIPS engine of tool selection and task planning (Debian libclips-dev).
 find_library(CLIPS_LIBRARY NAMES clips REQUIRED)
@@ -97,7 +102,11 @@ asmplan_component(asmplan_core
   src/io/workcell_json.cpp
   src/io/references_json.cpp
   src/io/sop.cpp
+  src/io/database.cpp
   src/io/sqlite.cpp
+  src/io/store_schema_sqlite.cpp
+  src/io/store_schema_postgresql.cpp
+  src/io/store_copy.cpp
   src/io/product_store.cpp
   src/io/plan_store.cpp
   src/io/robot_json.cpp
@@ -133,6 +142,12 @@ asmplan_component(asmplan_core
   src/experiments/product_generator.cpp
 )
 target_link_libraries(asmplan_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads SQLite::SQLite3)
+if(ASMPLAN_WITH_POSTGRESQL)
+  target_sources(asmplan_core PRIVATE src/io/postgresql.cpp)
+  target_link_libraries(asmplan_core PRIVATE PostgreSQL::PostgreSQL)
+else()
+  target_sources(asmplan_core PRIVATE src/io/postgresql_unavailable.cpp)
+endif()
 # The knowledge (rules/*.clp) and the bundled data are found at run time: the environment,
 # share/asmplan beside the installed program, or this source tree (src/util/data_paths.hpp).
 target_compile_definitions(asmplan_core PRIVATE ASMPLAN_SOURCE_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules"

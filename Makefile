@@ -6,13 +6,14 @@
 # its suite; the Debian packages, lintian-clean and installed into a fresh Debian 12 root
 # where they plan (scripts/test-deb.sh); the Python wheel, installed into a fresh virtual
 # environment where docs/python.md passes as a doctest (scripts/test-wheel.sh); campaigns killed and resumed, through GNU
-# parallel and on a Slurm cluster started for the purpose (scripts/test-campaigns.sh); the suite again under ASan + UBSan (clang); and every
+# parallel and on a Slurm cluster started for the purpose (scripts/test-campaigns.sh); the product
+# store's suite on a PostgreSQL server started for the purpose (scripts/test-postgres.sh); the suite again under ASan + UBSan (clang); and every
 # fuzz target for FUZZ_SECONDS each. `make check` is the quick everyday run (the suite alone).
 BUILD ?= build
 JOBS ?= 2
 FUZZ_SECONDS ?= 20
 
-.PHONY: deps build demo check api lint minimal deb wheel campaigns test asan fuzz bench clean
+.PHONY: deps build demo check api lint minimal deb wheel campaigns postgres test asan fuzz bench clean
 
 # ccache, when installed (scripts/install-deps.sh installs it): the build without the optional
 # components compiles the same files with the same flags, and reuses the full build's objects.
@@ -42,13 +43,13 @@ api: deps
 lint: build
 	bash scripts/lint.sh $(BUILD)
 
-# core, rules and robot only: the CAD kernel and FCL are hidden from find_package and pkg-config
-# finds nothing (no cpp-httplib), so the configure shows the build needs none of them. (Eigen
+# core, rules and robot only: the CAD kernel, FCL and libpq are hidden from find_package and
+# pkg-config finds nothing (no cpp-httplib), so the configure shows the build needs none of them. (Eigen
 # stays: Orocos KDL's headers include it.)
 minimal: build
 	PKG_CONFIG_LIBDIR=/nonexistent cmake -S . -B build-minimal -DCMAKE_BUILD_TYPE=Release -DASMPLAN_WITH_CAD=OFF \
 	  -DASMPLAN_WITH_SERVER=OFF -DASMPLAN_BUILD_BENCH=OFF -DCMAKE_DISABLE_FIND_PACKAGE_OpenCASCADE=ON \
-	  -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON $(LAUNCHER)
+	  -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON -DASMPLAN_WITH_POSTGRESQL=OFF -DCMAKE_DISABLE_FIND_PACKAGE_PostgreSQL=ON $(LAUNCHER)
 	cmake --build build-minimal -j $(JOBS)
 	cd build-minimal && ctest --output-on-failure -j $(JOBS)
 
@@ -71,7 +72,11 @@ fuzz: asan
 campaigns: build
 	bash scripts/test-campaigns.sh $(BUILD)
 
-test: check api lint minimal deb wheel campaigns fuzz
+# The store's suite against a PostgreSQL server started and stopped by the script.
+postgres: build
+	bash scripts/test-postgres.sh $(BUILD)
+
+test: check api lint minimal deb wheel campaigns postgres fuzz
 
 bench: build
 	$(BUILD)/bench/asmplan_bench

@@ -65,6 +65,9 @@ if(ASMPLAN_WITH_CAD)
          " libfcl-dev, libeigen3-dev")
 endif()
 string(APPEND ASMPLAN_DEV_DEPENDS ", liborocos-kdl-dev")
+if(ASMPLAN_WITH_POSTGRESQL)
+  string(APPEND ASMPLAN_DEV_DEPENDS ", libpq-dev")
+endif()
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "${ASMPLAN_DEV_DEPENDS}")
 set(CPACK_COMPONENT_DEV_DESCRIPTION
     "robotic assembly planning: the C++ library and its headers

@@ -11,7 +11,8 @@
 # components reuse the full build's objects; doxygen writes the API reference; debootstrap
 # and lintian test the Debian packages; python3-build, -setuptools, -wheel, -venv and -pip
 # build the Python wheel and install it into a virtual environment; GNU parallel, Slurm and munge
-# run the campaign tests (a single-node cluster, scripts/slurm-cluster.sh).
+# run the campaign tests (a single-node cluster, scripts/slurm-cluster.sh); libpq-dev builds the
+# PostgreSQL store, and the postgresql server runs its tests (scripts/postgres-server.sh).
 set -euo pipefail
 packages=(g++ cmake make libfmt-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev libclips-dev libgtest-dev libgmock-dev libbenchmark-dev
           python3 python3-dev pybind11-dev python3-numpy clang libclang-rt-14-dev
@@ -19,7 +20,7 @@ packages=(g++ cmake make libfmt-dev nlohmann-json3-dev libcli11-dev libsqlite3-d
           libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
           libocct-ocaf-dev libocct-visualization-dev libtbb-dev libfcl-dev libeigen3-dev libjs-three liborocos-kdl-dev ccache doxygen
           debootstrap lintian python3-build python3-setuptools python3-wheel python3-venv python3-pip poppler-utils zlib1g-dev
-          parallel slurm-wlm munge)
+          parallel slurm-wlm munge libpq-dev postgresql)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

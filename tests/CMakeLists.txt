@@ -10,6 +10,7 @@ add_executable(asmplan_tests
   constraints/disassembly_test.cpp
   io/product_json_test.cpp
   io/product_store_test.cpp
+  io/store_engines_test.cpp
   io/sop_test.cpp
   cad/step_part21_test.cpp
   util/child_process_test.cpp
@@ -73,6 +74,9 @@ endif()
 # from the shared folder beside the clone and skip, saying so, where it is absent.
 set(ASMPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared benchmark folder (sop/)")
 target_compile_definitions(asmplan_tests PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" ASMPLAN_SHARED_DIR="${ASMPLAN_SHARED_DIR}")
+if(NOT ASMPLAN_WITH_POSTGRESQL)
+  target_sources(asmplan_tests PRIVATE io/postgresql_unavailable_test.cpp)
+endif()
 # The build directory reaches the tests through one written file, so the test objects do not
 # depend on where the tree is built (tests/support/binary_dir.hpp).
 configure_file(support/binary_dir.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/binary_dir.cpp @ONLY)
@@ -128,6 +132,7 @@ if(TARGET asmplan_python)
   add_test(NAME Install.PackageAndCopiedPrefix
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test
                    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DPYTHON=${ASMPLAN_PYTHON_EXECUTABLE}
+                   -DWITH_POSTGRESQL=${ASMPLAN_WITH_POSTGRESQL}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
   set_tests_properties(Install.PackageAndCopiedPrefix PROPERTIES TIMEOUT 600)
 endif()

@@ -46,7 +46,7 @@ void add_product_options(CLI::App* cmd, ProductSource& source) {
     cmd->add_option("PRODUCT", source.path,
                     "product file (JSON, STEP or TSPLIB .sop), or the name of a bundled case study such as punching_machine; "
                     "or use --db and --product");
-    cmd->add_option("--db", source.db, "product database (SQLite) instead of a JSON file");
+    cmd->add_option("--db", source.db, "product database (an SQLite file, or a postgresql:// URI) instead of a JSON file");
     cmd->add_option("--product", source.name, "product name in the database given by --db");
 }
 

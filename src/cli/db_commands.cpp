@@ -76,6 +76,12 @@ int db(const DbArgs& a, const std::string& which, std::ostream& out) {
         out << fmt::format("{}: created (schema version {})\n", a.file, store_schema_version);
         return exit_ok;
     }
+    if (which == "copy") {
+        const StoreCopyCounts n = copy_database(a.file, a.input);
+        out << fmt::format("copied {} products, {} resources, {} workcells and {} saved plans\n", n.products, n.resources,
+                           n.workcells, n.plans);
+        return exit_ok;
+    }
     // Reading subcommands open the database read-only, so a read-only file can be listed.
     if (which == "import") {
         // A STEP assembly is imported first (planning/sources.hpp); its provenance says how.
@@ -187,10 +193,11 @@ std::vector<std::string> database_option_as_file(std::vector<std::string> args) 
 
 void add_db_command(CLI::App& app, CommandTable& table, Context& context) {
     auto a = std::make_shared<DbArgs>();
-    auto* cmd = app.add_subcommand("db", "The product and resource database (SQLite)");
+    auto* cmd = app.add_subcommand("db", "The product and resource database (an SQLite file, or PostgreSQL)");
     cmd->require_subcommand(1);
     cmd->footer(
-        "Every subcommand takes the database first, or as --db FILE like the other commands.\n"
+        "Every subcommand takes the database first, or as --db FILE like the other commands; a database is an SQLite\n"
+        "file, or a PostgreSQL server's as postgresql://[user@][host][:port]/dbname[?options] (docs/database.md).\n"
         "Example: asmplan db init plant.db && asmplan db import plant.db data/products/motor_drive.json --add-tools");
     auto add = [&](const std::string& name, const std::string& help, const std::string& example) {
         auto* sub = cmd->add_subcommand(name, help);
@@ -199,7 +206,11 @@ void add_db_command(CLI::App& app, CommandTable& table, Context& context) {
         return sub;
     };
     auto* init = add("init", "Create a new database", "asmplan db init plant.db");
-    init->add_option("FILE", a->file, "database file")->required();
+    init->add_option("FILE", a->file, "database file, or postgresql:// URI of an empty database")->required();
+    auto* copy = add("copy", "Copy every product, resource, workcell and saved plan into a new database",
+                     "asmplan db copy plant.db postgresql://planner@db.plant.example/asmplan");
+    copy->add_option("FROM", a->file, "the database to copy")->required();
+    copy->add_option("TO", a->input, "the new database (made with db init), empty")->required();
     auto* import = add("import", "Import a product JSON file (one transaction)",
                        "asmplan db import plant.db data/products/motor_drive.json --add-tools");
     import->add_option("FILE", a->file, "database file")->required();

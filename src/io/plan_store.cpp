@@ -26,8 +26,9 @@ std::string now_utc() {
 }  // namespace
 
 std::int64_t ProductStore::save_plan(const SavedPlan& plan) {
-    const std::int64_t pid = product_id(plan.product);
     Transaction t(db_);
+    // Under the writer's lock: a product replaced meanwhile has another id.
+    const std::int64_t pid = product_id(plan.product);
     const std::string sequence = nlohmann::json(plan.sequence).dump();
     const std::string options = plan.options.dump();
     Statement same = db_.prepare(
@@ -43,7 +44,7 @@ std::int64_t ProductStore::save_plan(const SavedPlan& plan) {
     if (same.step()) return same.integer(0);
     Statement s = db_.prepare(
         "INSERT INTO plans (product_id, created, algorithm, objective, seed, options, sequence, value, status, metrics, "
-        "seconds, program) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "seconds, program) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id");
     s.bind(1, pid)
         .bind(2, plan.created.empty() ? now_utc() : plan.created)
         .bind(3, plan.algorithm)
@@ -56,18 +57,42 @@ std::int64_t ProductStore::save_plan(const SavedPlan& plan) {
         .bind(10, plan.metrics.dump())
         .bind(11, plan.seconds)
         .bind(12, plan.program);
-    s.run();
-    const std::int64_t id = db_.last_insert_id();
+    const std::int64_t id = s.insert_returning_id();
     t.commit();
     return id;
 }
 
-bool ProductStore::delete_plan(const std::string& product, std::int64_t id) {
-    const std::int64_t pid = product_id(product);
+void ProductStore::insert_plan_as_saved(const SavedPlan& plan) {
     Transaction t(db_);
-    Statement s = db_.prepare("DELETE FROM plans WHERE id = ? AND product_id = ?");
-    s.bind(1, id).bind(2, pid).run();
-    const bool deleted = sqlite3_changes(db_.handle()) > 0;
+    const std::int64_t pid = product_id(plan.product);
+    db_.prepare(
+           "INSERT INTO plans (id, product_id, created, algorithm, objective, seed, options, sequence, value, status, "
+           "metrics, seconds, program) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+        .bind(1, plan.id)
+        .bind(2, pid)
+        .bind(3, plan.created)
+        .bind(4, plan.algorithm)
+        .bind(5, plan.objective)
+        .bind(6, static_cast<std::int64_t>(plan.seed))
+        .bind(7, plan.options.dump())
+        .bind(8, nlohmann::json(plan.sequence).dump())
+        .bind(9, plan.value)
+        .bind(10, plan.status)
+        .bind(11, plan.metrics.dump())
+        .bind(12, plan.seconds)
+        .bind(13, plan.program)
+        .run();
+    t.commit();
+}
+
+void ProductStore::ids_kept() { schema_.after_explicit_ids(db_, "plans"); }
+
+bool ProductStore::delete_plan(const std::string& product, std::int64_t id) {
+    Transaction t(db_);
+    const std::int64_t pid = product_id(product);
+    Statement s = db_.prepare("DELETE FROM plans WHERE id = ? AND product_id = ? RETURNING id");
+    const bool deleted = s.bind(1, id).bind(2, pid).step();
+    s.run();
     t.commit();
     return deleted;
 }

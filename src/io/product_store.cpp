@@ -3,10 +3,8 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <map>
 
-#include "util/file.hpp"
 #include "io/product_json.hpp"
 #include "io/workcell_json.hpp"
 #include "util/errors.hpp"
@@ -17,257 +15,75 @@ namespace asmplan {
 
 namespace {
 
-// Forward migrations: migrations[k] takes schema version k to k + 1. Never edit a released
-// step; add a new one.
-const std::vector<const char*> migrations{
-    // 0 -> 1: products, parts, relations, resources.
-    R"sql(
-CREATE TABLE products (
-  id INTEGER PRIMARY KEY,
-  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
-  description TEXT NOT NULL DEFAULT '',
-  provenance TEXT NOT NULL DEFAULT '{}' CHECK (json_valid(provenance))
-);
-CREATE TABLE parts (
-  product_id INTEGER NOT NULL REFERENCES products(id) ON DELETE CASCADE,
-  part_no INTEGER NOT NULL CHECK (part_no >= 1),
-  name TEXT NOT NULL,
-  type TEXT NOT NULL CHECK (type IN ('functional', 'fastener')),
-  count INTEGER NOT NULL CHECK (count >= 1),
-  base INTEGER NOT NULL CHECK (base IN (0, 1)),
-  operation TEXT NOT NULL,
-  mass REAL CHECK (mass IS NULL OR mass >= 0),
-  shape TEXT,
-  length REAL CHECK (length IS NULL OR length >= 0),
-  breadth REAL CHECK (breadth IS NULL OR breadth >= 0),
-  height REAL CHECK (height IS NULL OR height >= 0),
-  diameter REAL CHECK (diameter IS NULL OR diameter >= 0),
-  fastener_type TEXT,
-  specification TEXT,
-  head_type TEXT,
-  head_size_1 REAL CHECK (head_size_1 IS NULL OR head_size_1 >= 0),
-  head_size_2 REAL CHECK (head_size_2 IS NULL OR head_size_2 >= 0),
-  PRIMARY KEY (product_id, part_no)
-);
-CREATE TABLE part_directions (
-  product_id INTEGER NOT NULL,
-  part_no INTEGER NOT NULL,
-  rank INTEGER NOT NULL,
-  direction TEXT NOT NULL CHECK (direction IN ('+x', '-x', '+y', '-y', '+z', '-z')),
-  PRIMARY KEY (product_id, part_no, direction),
-  FOREIGN KEY (product_id, part_no) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
-);
-CREATE TABLE resources (
-  id INTEGER PRIMARY KEY,
-  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
-  kind TEXT NOT NULL CHECK (kind IN ('gripper', 'tool')),
-  type TEXT NOT NULL DEFAULT '',
-  max_opening REAL CHECK (max_opening IS NULL OR max_opening >= 0),
-  gripping_force REAL CHECK (gripping_force IS NULL OR gripping_force >= 0),
-  fingers INTEGER CHECK (fingers IS NULL OR fingers >= 1),
-  tip_type TEXT,
-  shape TEXT,
-  size_1 REAL,
-  size_2 REAL,
-  actuation TEXT,
-  assembly_type TEXT,
-  preference INTEGER
-);
-CREATE TABLE part_tools (
-  product_id INTEGER NOT NULL,
-  part_no INTEGER NOT NULL,
-  rank INTEGER NOT NULL,
-  resource_id INTEGER NOT NULL REFERENCES resources(id) ON DELETE RESTRICT,
-  PRIMARY KEY (product_id, part_no, resource_id),
-  FOREIGN KEY (product_id, part_no) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
-);
-CREATE TABLE matrices (
-  product_id INTEGER NOT NULL REFERENCES products(id) ON DELETE CASCADE,
-  kind TEXT NOT NULL CHECK (kind IN ('precedence', 'stability', 'contact', 'interference', 'transition')),
-  direction TEXT NOT NULL DEFAULT '' CHECK (direction IN ('', '+x', '-x', '+y', '-y', '+z', '-z')),
-  PRIMARY KEY (product_id, kind, direction)
-);
-CREATE TABLE relations (
-  product_id INTEGER NOT NULL,
-  kind TEXT NOT NULL,
-  direction TEXT NOT NULL DEFAULT '',
-  i INTEGER NOT NULL CHECK (i >= 1),
-  j INTEGER NOT NULL CHECK (j >= 1),
-  value REAL NOT NULL,
-  PRIMARY KEY (product_id, kind, direction, i, j),
-  FOREIGN KEY (product_id, kind, direction) REFERENCES matrices(product_id, kind, direction) ON DELETE CASCADE,
-  FOREIGN KEY (product_id, i) REFERENCES parts(product_id, part_no) ON DELETE CASCADE,
-  FOREIGN KEY (product_id, j) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
-);
-CREATE TABLE subassemblies (
-  product_id INTEGER NOT NULL REFERENCES products(id) ON DELETE CASCADE,
-  sub_no INTEGER NOT NULL,
-  name TEXT NOT NULL,
-  PRIMARY KEY (product_id, sub_no)
-);
-CREATE TABLE subassembly_parts (
-  product_id INTEGER NOT NULL,
-  sub_no INTEGER NOT NULL,
-  rank INTEGER NOT NULL,
-  part_no INTEGER NOT NULL,
-  PRIMARY KEY (product_id, sub_no, part_no),
-  FOREIGN KEY (product_id, sub_no) REFERENCES subassemblies(product_id, sub_no) ON DELETE CASCADE,
-  FOREIGN KEY (product_id, part_no) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
-);
-CREATE INDEX part_tools_by_resource ON part_tools(resource_id);
-)sql",
-    // 1 -> 2: saved plans.
-    R"sql(
-CREATE TABLE plans (
-  id INTEGER PRIMARY KEY,
-  product_id INTEGER NOT NULL REFERENCES products(id) ON DELETE CASCADE,
-  created TEXT NOT NULL,
-  algorithm TEXT NOT NULL,
-  objective TEXT NOT NULL,
-  seed INTEGER NOT NULL,
-  options TEXT NOT NULL CHECK (json_valid(options)),
-  sequence TEXT NOT NULL CHECK (json_valid(sequence)),
-  value REAL NOT NULL,
-  status TEXT NOT NULL,
-  metrics TEXT NOT NULL CHECK (json_valid(metrics)),
-  seconds REAL NOT NULL,
-  program TEXT NOT NULL DEFAULT ''
-);
-CREATE INDEX plans_by_product ON plans(product_id);
-)sql",
-    // 2 -> 3: workcell layouts.
-    R"sql(
-CREATE TABLE workcells (
-  product_id INTEGER PRIMARY KEY REFERENCES products(id) ON DELETE CASCADE,
-  name TEXT NOT NULL,
-  layout TEXT NOT NULL CHECK (json_valid(layout))
-);
-)sql",
-    // 3 -> 4: enclosed-shell products (Song et al. 2014): the shell model and the subassembly kinds.
-    R"sql(
-CREATE TABLE shells (
-  product_id INTEGER PRIMARY KEY REFERENCES products(id) ON DELETE CASCADE,
-  model TEXT NOT NULL CHECK (json_valid(model))
-);
-ALTER TABLE subassemblies ADD COLUMN kind TEXT NOT NULL DEFAULT '' CHECK (kind IN ('', 'axial', 'radial'));
-)sql",
-    // 4 -> 5: vacuum grippers: no fingers, a cup diameter. SQLite changes a CHECK only by
-    // rebuilding the table (migrate() turns foreign keys off around it, as SQLite advises).
-    R"sql(
-CREATE TABLE resources_v5 (
-  id INTEGER PRIMARY KEY,
-  name TEXT NOT NULL UNIQUE CHECK (length(name) > 0),
-  kind TEXT NOT NULL CHECK (kind IN ('gripper', 'tool')),
-  type TEXT NOT NULL DEFAULT '',
-  max_opening REAL CHECK (max_opening IS NULL OR max_opening >= 0),
-  gripping_force REAL CHECK (gripping_force IS NULL OR gripping_force >= 0),
-  fingers INTEGER CHECK (fingers IS NULL OR fingers >= 0),
-  tip_type TEXT,
-  shape TEXT,
-  size_1 REAL,
-  size_2 REAL,
-  actuation TEXT,
-  assembly_type TEXT,
-  preference INTEGER,
-  cup_diameter REAL CHECK (cup_diameter IS NULL OR cup_diameter > 0)
-);
-INSERT INTO resources_v5 (id, name, kind, type, max_opening, gripping_force, fingers, tip_type, shape, size_1, size_2,
-                          actuation, assembly_type, preference)
-  SELECT id, name, kind, type, max_opening, gripping_force, fingers, tip_type, shape, size_1, size_2, actuation,
-         assembly_type, preference FROM resources;
-DROP TABLE resources;
-ALTER TABLE resources_v5 RENAME TO resources;
-)sql",
-    // 5 -> 6: where each item of a part is mounted (the assembly frame, mm).
-    R"sql(
-CREATE TABLE IF NOT EXISTS part_mounting (
-  product_id INTEGER NOT NULL,
-  part_no INTEGER NOT NULL,
-  item INTEGER NOT NULL CHECK (item >= 1),
-  x REAL NOT NULL,
-  y REAL NOT NULL,
-  z REAL NOT NULL,
-  PRIMARY KEY (product_id, part_no, item),
-  FOREIGN KEY (product_id, part_no) REFERENCES parts(product_id, part_no) ON DELETE CASCADE
-);
-)sql",
-};
-
-int pragma_int(Database& db, const std::string& pragma) {
-    Statement s = db.prepare("PRAGMA " + pragma);
-    return s.step() ? static_cast<int>(s.integer(0)) : 0;
-}
-
 const char* matrix_kind_of_interference = "interference";
 
 }  // namespace
 
-void ProductStore::init(const std::string& path, int version) {
-    std::error_code ec;
-    if (std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0)
-        throw DatabaseError(fmt::format("{}: already exists; `db init` creates a new database and never overwrites a file", path));
-    Database db(path, Database::Mode::Create);
-    // WAL: a planner reading the database never blocks an import, nor the other way round.
-    db.exec("PRAGMA journal_mode = WAL");
-    db.exec(fmt::format("PRAGMA application_id = {}", store_application_id));
+void ProductStore::init(const std::string& location, int version) {
+    const Dialect dialect = is_postgresql_location(location) ? Dialect::PostgreSQL : Dialect::SQLite;
+    const StoreSchema& schema = store_schema(dialect);
+    schema.before_create(location);
+    Database db(location, Database::Mode::Create);
+    schema.prepare_new(db);
     Transaction t(db);
-    for (int v = 0; v < version && v < static_cast<int>(migrations.size()); ++v) db.exec(migrations[static_cast<std::size_t>(v)]);
-    db.exec(fmt::format("PRAGMA user_version = {}", version));
+    schema.start_new(db);
+    const auto& steps = schema.migrations();
+    for (int v = 0; v < version && v < static_cast<int>(steps.size()); ++v) db.exec(steps[static_cast<std::size_t>(v)]);
+    schema.set_version(db, version);
     t.commit();
 }
 
-ProductStore::ProductStore(const std::string& path, bool writable)
-    : db_([&]() -> const std::string& {
-          std::error_code ec;
-          if (!std::filesystem::exists(path, ec))
-              throw DatabaseError(fmt::format("{}: no such database (create it with `asmplan db init {}`)", path, path));
-          return path;
-      }(),
-          writable ? Database::Mode::ReadWrite : Database::Mode::ReadOnly) {
-    note_input(path);
-    // Identify the file before changing anything in it.
-    const int app = pragma_int(db_, "application_id");
-    if (app != store_application_id)
-        throw DatabaseError(fmt::format("{}: is an SQLite database but not an asmplan database (application id {:#x})", path, app));
-    const int version = pragma_int(db_, "user_version");
+ProductStore::ProductStore(const std::string& location, bool writable)
+    : db_(
+          [&]() -> const std::string& {
+              store_schema(is_postgresql_location(location) ? Dialect::PostgreSQL : Dialect::SQLite).before_open(location);
+              return location;
+          }(),
+          writable ? Database::Mode::ReadWrite : Database::Mode::ReadOnly),
+      schema_(store_schema(db_.dialect())) {
+    // The database is identified before anything in it is changed.
+    const int version = schema_.version(db_);
+    const std::string& name = db_.path();
     if (version < 0)
-        throw DatabaseError(fmt::format("{}: schema version {} is not one asmplan writes; refusing to migrate it", path, version));
+        throw DatabaseError(
+            fmt::format("{}: schema version {} is not one asmplan writes; refusing to migrate it", name, version));
     if (version > store_schema_version)
-        throw DatabaseError(fmt::format("{}: schema version {} was written by a newer asmplan; this build reads up to "
-                                        "version {}",
-                                        path, version, store_schema_version));
-    {
-        // Finalised before a migration: an open statement would lock the tables it rebuilds.
-        Statement check = db_.prepare("PRAGMA quick_check");
-        if (!check.step() || check.text(0) != "ok")
-            throw DatabaseError(fmt::format("{}: the database file is damaged: {}", path, check.text(0)));
-    }
-    db_.exec("PRAGMA foreign_keys = ON");
+        throw DatabaseError(
+            fmt::format("{}: schema version {} was written by a newer asmplan; this build reads up to "
+                        "version {}",
+                        name, version, store_schema_version));
+    schema_.after_open(db_);
     if (version < store_schema_version) {
         if (!writable)
-            throw DatabaseError(fmt::format("{}: schema version {} is older than {}; a writing command (e.g. `asmplan db "
-                                            "import-resources {} data/resources/catalogue.json`) migrates it",
-                                            path, version, store_schema_version, path));
+            throw DatabaseError(
+                fmt::format("{}: schema version {} is older than {}; a writing command (e.g. `asmplan db "
+                            "import-resources {} data/resources/catalogue.json`) migrates it",
+                            name, version, store_schema_version, name));
         migrate();
     }
 }
 
 void ProductStore::migrate() {
-    // A table rebuild drops a table others refer to; the references are checked once after.
-    db_.exec("PRAGMA foreign_keys = OFF");
+    schema_.begin_migration(db_);
     {
         Transaction t(db_);
-        const int version = pragma_int(db_, "user_version");
-        for (std::size_t v = static_cast<std::size_t>(version); v < migrations.size(); ++v) db_.exec(migrations[v]);
-        Statement broken = db_.prepare("PRAGMA foreign_key_check");
-        if (broken.step()) throw DatabaseError(fmt::format("{}: migration left a broken reference in table {}", db_.path(), broken.text(0)));
-        db_.exec(fmt::format("PRAGMA user_version = {}", migrations.size()));
+        // Read again under the writer's lock: another process may have migrated meanwhile.
+        const auto& steps = schema_.migrations();
+        for (std::size_t v = static_cast<std::size_t>(schema_.version(db_)); v < steps.size(); ++v) db_.exec(steps[v]);
+        schema_.check_references(db_);
+        schema_.set_version(db_, static_cast<int>(steps.size()));
         t.commit();
     }
-    db_.exec("PRAGMA foreign_keys = ON");
+    schema_.end_migration(db_);
 }
 
-int ProductStore::schema_version() { return pragma_int(db_, "user_version"); }
+int ProductStore::schema_version() { return schema_.version(db_); }
+
+bool ProductStore::is_empty() {
+    Statement s =
+        db_.prepare("SELECT (SELECT count(*) FROM products) + (SELECT count(*) FROM resources) + (SELECT count(*) FROM plans)");
+    return s.step() && s.integer(0) == 0;
+}
 
 bool ProductStore::has_product(const std::string& name) {
     Statement s = db_.prepare("SELECT 1 FROM products WHERE name = ?");
@@ -326,10 +142,10 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
         Statement aside = db_.prepare("UPDATE products SET name = ? WHERE id = ?");
         aside.bind(1, fmt::format("{} (being replaced {})", product.name, replaced)).bind(2, replaced).run();
     }
-    Statement ins = db_.prepare("INSERT INTO products (name, description, provenance) VALUES (?, ?, ?)");
-    ins.bind(1, product.name).bind(2, product.description).bind(3, product.provenance.dump()).run();
+    Statement ins = db_.prepare("INSERT INTO products (name, description, provenance) VALUES (?, ?, ?) RETURNING id");
+    const std::int64_t pid =
+        ins.bind(1, product.name).bind(2, product.description).bind(3, product.provenance.dump()).insert_returning_id();
     wrote();
-    const std::int64_t pid = db_.last_insert_id();
     Statement part = db_.prepare(
         "INSERT INTO parts (product_id, part_no, name, type, count, base, operation, mass, shape, length, breadth, "
         "height, diameter, fastener_type, specification, head_type, head_size_1, head_size_2) VALUES "
@@ -337,7 +153,7 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
     Statement dir = db_.prepare("INSERT INTO part_directions (product_id, part_no, rank, direction) VALUES (?, ?, ?, ?)");
     Statement mount = db_.prepare("INSERT INTO part_mounting (product_id, part_no, item, x, y, z) VALUES (?, ?, ?, ?, ?, ?)");
     Statement find_tool = db_.prepare("SELECT id FROM resources WHERE name = ?");
-    Statement add_tool = db_.prepare("INSERT INTO resources (name, kind) VALUES (?, 'tool')");
+    Statement add_tool = db_.prepare("INSERT INTO resources (name, kind) VALUES (?, 'tool') RETURNING id");
     Statement tool = db_.prepare("INSERT INTO part_tools (product_id, part_no, rank, resource_id) VALUES (?, ?, ?, ?)");
     for (std::size_t k = 0; k < product.parts.size(); ++k) {
         const Part& p = product.parts[k];
@@ -370,8 +186,7 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
                                                     "resource in the database (import a catalogue with `asmplan db "
                                                     "import-resources`, or pass --add-tools)",
                                                     db_.path(), k, r, p.tools[r]));
-                add_tool.bind(1, p.tools[r]).run();
-                rid = db_.last_insert_id();
+                rid = add_tool.bind(1, p.tools[r]).insert_returning_id();
             }
             tool.bind(1, pid).bind(2, p.id).bind(3, static_cast<int>(r)).bind(4, rid).run();
             wrote();
@@ -426,6 +241,8 @@ void ProductStore::import_product(const Product& product, const ImportOptions& o
 }
 
 Product ProductStore::load_product(const std::string& name) {
+    // One snapshot: a product replaced meanwhile is read whole, before or after.
+    Transaction snapshot(db_, Transaction::Kind::Read);
     const std::int64_t pid = product_id(name);
     Product p;
     p.source = fmt::format("{} (product '{}')", db_.path(), name);
@@ -628,7 +445,9 @@ void ProductStore::set_part_tools(const std::string& product, const std::vector<
 void ProductStore::save_workcell(const std::string& product, const Workcell& cell) {
     const std::int64_t pid = product_id(product);
     Transaction t(db_);
-    Statement s = db_.prepare("INSERT OR REPLACE INTO workcells (product_id, name, layout) VALUES (?, ?, ?)");
+    Statement s = db_.prepare(
+        "INSERT INTO workcells (product_id, name, layout) VALUES (?, ?, ?) ON CONFLICT (product_id) DO UPDATE SET name = "
+        "excluded.name, layout = excluded.layout");
     s.bind(1, pid).bind(2, cell.name).bind(3, workcell_to_json(cell).dump()).run();
     t.commit();
 }

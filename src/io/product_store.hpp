@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// The SQLite product and resource database, the planner's system of record (docs/database.md).
-//
-// One file, no server. Every multi-row change is one transaction, so a failed import leaves the
-// database as it was; WAL mode lets a planner read while another process imports.
+// The product and resource database, the planner's system of record (docs/database.md): an
+// SQLite file by default (one file, no server; WAL mode lets a planner read while another
+// process imports), or a PostgreSQL server a team shares (io/database.hpp). Every multi-row
+// change is one transaction, so a failed import leaves the database as it was, and writers
+// take turns, so concurrent ones lose nothing.
 #pragma once
 
 #include <functional>
@@ -12,7 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/sqlite.hpp"
+#include "io/database.hpp"
+#include "io/store_schema.hpp"
 #include "model/product.hpp"
 #include "model/resource.hpp"
 #include "model/workcell.hpp"
@@ -56,8 +58,9 @@ struct ImportOptions {
 
 class ProductStore {
 public:
-    // Creates the file with the current schema (or an older one, for migration tests); refuses
-    // a file that exists and is not empty.
+    // Creates the store with the current schema (or an older one, for migration tests) in a
+    // new SQLite file or an empty PostgreSQL database (or schema); refuses one that holds
+    // anything.
     static void init(const std::string& path, int version = store_schema_version);
     // Opens an existing asmplan database (migrating an older schema forward when writable).
     ProductStore(const std::string& path, bool writable);
@@ -80,7 +83,13 @@ public:
     std::vector<SavedPlan> list_plans(const std::string& product);
     // False when the product has no plan of that id.
     bool delete_plan(const std::string& product, std::int64_t id);
+    // A plan as it was saved elsewhere, with its id and time (io/store_copy.cpp); ids_kept()
+    // after the last one makes the next saved plan's id follow them.
+    void insert_plan_as_saved(const SavedPlan& plan);
+    void ids_kept();
 
+    // True when the store holds no product, resource or plan.
+    bool is_empty();
     int schema_version();
     Database& database() { return db_; }
 
@@ -88,6 +97,7 @@ private:
     std::int64_t product_id(const std::string& name);
     void migrate();
     Database db_;
+    const StoreSchema& schema_;
 };
 
 }  // namespace asmplan

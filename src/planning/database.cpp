@@ -7,7 +7,13 @@
 
 namespace asmplan {
 
-void create_database(const std::string& path) { ProductStore::init(path); }
+void create_database(const std::string& location) { ProductStore::init(location); }
+
+StoreCopyCounts copy_database(const std::string& from, const std::string& to) {
+    ProductStore source(from, false);
+    ProductStore target(to, true);
+    return copy_store(source, target);
+}
 
 Product import_product_file(const std::string& db, const std::string& path, const ImportOptions& options) {
     // Checked before the database is opened for writing: an infeasible product is never stored.

@@ -12,12 +12,18 @@
 #include <nlohmann/json.hpp>
 
 #include "io/product_store.hpp"
+#include "io/store_copy.hpp"
 #include "planning/planner.hpp"
 
 namespace asmplan {
 
-/// A new empty database; refuses a path that exists.
-void create_database(const std::string& path);
+/// A new empty database: an SQLite file (refuses a path that exists) or, for a
+/// `postgresql://` URI, the store's tables in an empty PostgreSQL database or schema.
+void create_database(const std::string& location);
+
+/// Every product, resource, workcell and saved plan of one database copied into another, new
+/// one, in one transaction (io/store_copy.hpp): SQLite to PostgreSQL and back.
+StoreCopyCounts copy_database(const std::string& from, const std::string& to);
 
 /// The product file (JSON, .sop or STEP, planning/sources.hpp) checked feasible and stored.
 Product import_product_file(const std::string& db, const std::string& path, const ImportOptions& options);

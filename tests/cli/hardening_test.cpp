@@ -21,7 +21,7 @@
 
 #include "cli/cli.hpp"
 #include "util/file.hpp"
-#include "io/sqlite.hpp"
+#include "io/database.hpp"
 #include "util/errors.hpp"
 #include "robot/program_writer.hpp"
 #include "../support/paths.hpp"

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The SQLite product store: round trips, atomic imports, concurrent processes, bad files.
+// The product store on both engines (SQLite, and PostgreSQL when a test server is given,
+// support/store_location.hpp): round trips, atomic imports, concurrent processes, migrations;
+// and SQLite's own bad files.
 #include "io/workcell_json.hpp"
 #include "io/product_store.hpp"
 
@@ -17,6 +19,7 @@
 #include "util/errors.hpp"
 #include "../support/paths.hpp"
 #include "../support/binary_dir.hpp"
+#include "../support/store_location.hpp"
 
 namespace asmplan {
 namespace {
@@ -26,16 +29,25 @@ namespace fs = std::filesystem;
 const std::vector<std::string> bundled{"motor_drive", "punching_machine", "fourteen_component", "eccentric_milling",
                                        "wall_rack", "rocker_arm"};
 
-class StoreTest : public ::testing::Test {
+class StoreFixture : public ::testing::Test {
 protected:
+    virtual Dialect dialect() const = 0;
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("asmplan_store_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        if (dialect() == Dialect::PostgreSQL && testing::postgresql_server().empty())
+            GTEST_SKIP() << testing::no_postgresql_server;
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        for (char& c : name)
+            if (c == '/') c = '_';
+        dir_ = fs::temp_directory_path() / ("asmplan_store_" + std::to_string(::getpid()) + "_" + name);
         fs::remove_all(dir_);
         fs::create_directories(dir_);
-        db_ = (dir_ / "plant.db").string();
+        store_ = std::make_unique<testing::StoreLocation>(dialect(), dir_.string(), "plant");
+        db_ = store_->location();
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override {
+        store_.reset();
+        fs::remove_all(dir_);
+    }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     int cli(const std::vector<std::string>& args, std::string* err = nullptr, std::string* out = nullptr) {
         std::ostringstream o, e;
@@ -45,10 +57,25 @@ protected:
         return code;
     }
     fs::path dir_;
+    std::unique_ptr<testing::StoreLocation> store_;
     std::string db_;
 };
 
-TEST_F(StoreTest, RoundTripOfEveryBundledProductIsByteForByte) {
+class StoreTest : public StoreFixture, public ::testing::WithParamInterface<Dialect> {
+protected:
+    Dialect dialect() const override { return GetParam(); }
+};
+
+INSTANTIATE_TEST_SUITE_P(Engines, StoreTest, ::testing::Values(Dialect::SQLite, Dialect::PostgreSQL),
+                         [](const ::testing::TestParamInfo<Dialect>& info) { return testing::dialect_name(info.param); });
+
+// What only an SQLite file can be: a URI SQLite would misread, a damaged or foreign file.
+class SqliteStoreTest : public StoreFixture {
+protected:
+    Dialect dialect() const override { return Dialect::SQLite; }
+};
+
+TEST_P(StoreTest, RoundTripOfEveryBundledProductIsByteForByte) {
     ProductStore::init(db_);
     ProductStore store(db_, true);
     for (const auto& name : bundled) {
@@ -70,7 +97,7 @@ TEST_F(StoreTest, RoundTripOfEveryBundledProductIsByteForByte) {
 
 // SQLite would take "file:...?nolock=1" as a URI with options (no locking) and ":memory:" as a
 // database that is gone when the command ends (issue 31): both are refused, and no file appears.
-TEST_F(StoreTest, SqliteUrisAndInMemoryDatabasesAreRefused) {
+TEST_F(SqliteStoreTest, SqliteUrisAndInMemoryDatabasesAreRefused) {
     const std::string uri = "file:" + db_ + "?nolock=1";
     for (const std::string& name : {uri, std::string(":memory:")}) {
         std::string err;
@@ -84,7 +111,7 @@ TEST_F(StoreTest, SqliteUrisAndInMemoryDatabasesAreRefused) {
     EXPECT_TRUE(fs::exists(dir_ / ":memory:"));
 }
 
-TEST_F(StoreTest, RoundTripKeepsAttributesInterferenceTransitionAndSubassemblies) {
+TEST_P(StoreTest, RoundTripKeepsAttributesInterferenceTransitionAndSubassemblies) {
     Product p = read_product_file(std::string(ASMPLAN_DATA_DIR) + "/../tests/data/wall_rack_as_printed.json");
     // That file has no feasible sequence but is structurally valid, so it can be stored.
     p.name = "rack";
@@ -102,7 +129,7 @@ TEST_F(StoreTest, RoundTripKeepsAttributesInterferenceTransitionAndSubassemblies
     EXPECT_EQ(product_to_json(store.load_product("rack")), product_to_json(p));
 }
 
-TEST_F(StoreTest, AFailedImportLeavesNoPartialProduct) {
+TEST_P(StoreTest, AFailedImportLeavesNoPartialProduct) {
     ProductStore::init(db_);
     ProductStore store(db_, true);
     ImportOptions o;
@@ -119,7 +146,7 @@ TEST_F(StoreTest, AFailedImportLeavesNoPartialProduct) {
     EXPECT_EQ(parts.integer(0), 12);  // only the motor drive's
 }
 
-TEST_F(StoreTest, AnImportKilledHalfwayLeavesNoPartialProduct) {
+TEST_P(StoreTest, AnImportKilledHalfwayLeavesNoPartialProduct) {
     ProductStore::init(db_);
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
@@ -150,7 +177,7 @@ TEST_F(StoreTest, AnImportKilledHalfwayLeavesNoPartialProduct) {
     EXPECT_TRUE(store.has_product("punching_machine"));
 }
 
-TEST_F(StoreTest, OneProcessPlansWhileAnotherImports) {
+TEST_P(StoreTest, OneProcessPlansWhileAnotherImports) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     ASSERT_EQ(cli({"db", "import", db_, testing::product_path("motor_drive"), "--add-tools"}), exit_ok);
     // The importer: many imports (each its own transaction) of renamed copies.
@@ -194,7 +221,7 @@ TEST_F(StoreTest, OneProcessPlansWhileAnotherImports) {
     EXPECT_EQ(store.list_plans("motor_drive").size(), 30u);
 }
 
-TEST_F(StoreTest, SavedPlansAreListed) {
+TEST_P(StoreTest, SavedPlansAreListed) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     ASSERT_EQ(cli({"db", "import", db_, testing::product_path("punching_machine"), "--add-tools"}), exit_ok);
     ASSERT_EQ(cli({"solve", "--db", db_, "--product", "punching_machine", "--save"}), exit_ok);
@@ -213,7 +240,7 @@ TEST_F(StoreTest, SavedPlansAreListed) {
     EXPECT_NE(err.find("--save needs --db"), std::string::npos);
 }
 
-TEST_F(StoreTest, BadDatabaseFiles) {
+TEST_F(SqliteStoreTest, BadDatabaseFiles) {
     std::string err;
     // A file that is not a database.
     std::ofstream(path("text.db")) << "this is not a database, just text that is long enough to look like a header....";
@@ -247,7 +274,7 @@ TEST_F(StoreTest, BadDatabaseFiles) {
     EXPECT_NE(err.find("already exists"), std::string::npos);
 }
 
-TEST_F(StoreTest, TruncatedDatabase) {
+TEST_F(SqliteStoreTest, TruncatedDatabase) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     for (const auto& name : bundled) ASSERT_EQ(cli({"db", "import", db_, testing::product_path(name), "--add-tools"}), exit_ok);
     const auto size = fs::file_size(db_);
@@ -261,7 +288,7 @@ TEST_F(StoreTest, TruncatedDatabase) {
     EXPECT_NE(err.find("damaged"), std::string::npos) << err;
 }
 
-TEST_F(StoreTest, DuplicateNamesAndUnknownToolsAreRefused) {
+TEST_P(StoreTest, DuplicateNamesAndUnknownToolsAreRefused) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     std::string err;
     EXPECT_EQ(cli({"db", "import", db_, testing::product_path("motor_drive")}, &err), exit_bad_input);
@@ -278,7 +305,7 @@ TEST_F(StoreTest, DuplicateNamesAndUnknownToolsAreRefused) {
     EXPECT_NE(err.find("no feasible sequence"), std::string::npos) << err;
 }
 
-TEST_F(StoreTest, OlderSchemasAreMigratedForward) {
+TEST_P(StoreTest, OlderSchemasAreMigratedForward) {
     ProductStore::init(db_, 1);
     {
         ProductStore store(db_, true);
@@ -288,7 +315,7 @@ TEST_F(StoreTest, OlderSchemasAreMigratedForward) {
     ASSERT_EQ(cli({"solve", "--db", db_, "--product", "motor_drive", "--save"}), exit_ok);
 }
 
-TEST_F(StoreTest, AVersion3DatabaseTakesShellProductsAfterMigration) {
+TEST_P(StoreTest, AVersion3DatabaseTakesShellProductsAfterMigration) {
     // Version 3 had neither the shells table nor subassembly kinds.
     ProductStore::init(db_, 3);
     ASSERT_EQ(cli({"db", "import", db_, testing::product_path("motor_drive"), "--add-tools"}), exit_ok);
@@ -308,7 +335,7 @@ TEST_F(StoreTest, AVersion3DatabaseTakesShellProductsAfterMigration) {
     EXPECT_NE(out.find("±Y (foundation)"), std::string::npos) << out;
 }
 
-TEST_F(StoreTest, AVersion4DatabaseTakesVacuumGrippersAfterMigration) {
+TEST_P(StoreTest, AVersion4DatabaseTakesVacuumGrippersAfterMigration) {
     // Version 4 required fingers >= 1 and had no cup diameter; its resources and the parts
     // that use them survive the table rebuild.
     ProductStore::init(db_, 4);
@@ -324,7 +351,7 @@ TEST_F(StoreTest, AVersion4DatabaseTakesVacuumGrippersAfterMigration) {
     EXPECT_EQ(store.load_product("motor_drive").parts[0].tools, read_product_file(testing::product_path("motor_drive")).parts[0].tools);
 }
 
-TEST_F(StoreTest, AShellsRadialDirectionIsStored) {
+TEST_P(StoreTest, AShellsRadialDirectionIsStored) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     Product product = read_product_file(testing::product_path("rocker_arm"));
     product.shell->radial_direction = Direction::MinusX;
@@ -333,7 +360,7 @@ TEST_F(StoreTest, AShellsRadialDirectionIsStored) {
     EXPECT_EQ(store.load_product("rocker_arm").shell->radial_direction, Direction::MinusX);
 }
 
-TEST_F(StoreTest, ResourcesImportAndReferences) {
+TEST_P(StoreTest, ResourcesImportAndReferences) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     ResourceCatalogue c;
     Resource r;
@@ -350,7 +377,7 @@ TEST_F(StoreTest, ResourcesImportAndReferences) {
     EXPECT_EQ(resource_to_json(back.resources[0]), resource_to_json(r));
 }
 
-TEST_F(StoreTest, WorkcellsAreStoredAndUsedForPlanning) {
+TEST_P(StoreTest, WorkcellsAreStoredAndUsedForPlanning) {
     ASSERT_EQ(cli({"db", "init", db_}), exit_ok);
     ASSERT_EQ(cli({"db", "import", db_, testing::product_path("motor_drive"), "--add-tools"}), exit_ok);
     const std::string bundled = std::string(ASMPLAN_DATA_DIR) + "/workcells/motor_drive.json";
@@ -376,7 +403,7 @@ TEST_F(StoreTest, WorkcellsAreStoredAndUsedForPlanning) {
     EXPECT_NEAR(cycle({"plan", "--db", db_, "--product", "motor_drive", "--json"}), from_file, 1e-6);
 }
 
-TEST_F(StoreTest, TheBundledDatabaseWasBuiltFromDataProducts) {
+TEST_F(SqliteStoreTest, TheBundledDatabaseWasBuiltFromDataProducts) {
     const std::string built = testing::binary_dir() + "/asmplan.db";
     ASSERT_TRUE(fs::exists(built)) << built;
     fs::copy_file(built, db_);
