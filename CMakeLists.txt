@@ -187,6 +187,7 @@ target_include_directories(asmplan_rules SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})
 
 asmplan_component(asmplan_robot
   src/kinematics/kinematics.cpp
+  src/kinematics/link_capsules.cpp
   src/taskplan/task_plan.cpp
   src/taskplan/motion.cpp
   src/taskplan/joint_targets.cpp

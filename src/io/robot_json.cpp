@@ -35,12 +35,59 @@ void only(const json& obj, const std::vector<std::string>& allowed, const std::s
     }
 }
 
+// The links' capsules: at most a few per link, each with a positive radius; the pairs a
+// self-collision check leaves out, each two links apart or more and listed once.
+void parse_collision(const json& c, const std::string& source, RobotArm& r) {
+    if (!c.is_object()) field_error(source, "collision", "expected {capsules, unchecked_pairs, provenance}");
+    only(c, {"capsules", "unchecked_pairs", "provenance"}, source, "collision.");
+    if (!c.contains("provenance") || !c["provenance"].is_string() || c["provenance"].get<std::string>().empty())
+        field_error(source, "collision.provenance", "missing: say what the shapes were fitted to");
+    if (!c.contains("capsules") || !c["capsules"].is_array() || c["capsules"].empty())
+        field_error(source, "collision.capsules", "expected an array of {link, from, to, radius}");
+    std::array<bool, robot_axes + 1> has{};
+    for (std::size_t k = 0; k < c["capsules"].size(); ++k) {
+        const json& e = c["capsules"][k];
+        const std::string path = fmt::format("collision.capsules[{}].", k);
+        if (!e.is_object()) field_error(source, fmt::format("collision.capsules[{}]", k), "expected an object");
+        only(e, {"link", "from", "to", "radius"}, source, path);
+        if (!e.contains("link")) field_error(source, path + "link", "missing");
+        LinkCapsule capsule;
+        capsule.link = static_cast<int>(integer_field(e["link"], source, path + "link", 0, robot_axes));
+        capsule.from = triple(e, "from", source, path, -1e4, 1e4);
+        capsule.to = triple(e, "to", source, path, -1e4, 1e4);
+        if (!e.contains("radius")) field_error(source, path + "radius", "missing");
+        capsule.radius = number_field(e["radius"], source, path + "radius", 0.1, 5e3);
+        has[static_cast<std::size_t>(capsule.link)] = true;
+        r.collision_capsules.push_back(capsule);
+    }
+    for (int link = 0; link <= robot_axes; ++link)
+        if (!has[static_cast<std::size_t>(link)])
+            field_error(source, "collision.capsules",
+                        fmt::format("link {} has no capsule (every link 0..{} needs one)", link, robot_axes));
+    if (!c.contains("unchecked_pairs")) return;
+    if (!c["unchecked_pairs"].is_array()) field_error(source, "collision.unchecked_pairs", "expected an array of [link, link]");
+    for (std::size_t k = 0; k < c["unchecked_pairs"].size(); ++k) {
+        const json& e = c["unchecked_pairs"][k];
+        const std::string path = fmt::format("collision.unchecked_pairs[{}]", k);
+        if (!e.is_array() || e.size() != 2) field_error(source, path, "expected [link, link]");
+        int a = static_cast<int>(integer_field(e[0], source, path + "[0]", 0, robot_axes));
+        int b = static_cast<int>(integer_field(e[1], source, path + "[1]", 0, robot_axes));
+        if (a > b) std::swap(a, b);
+        if (b - a < 2) field_error(source, path, "adjacent links (or a link with itself) are never checked: leave the pair out");
+        if (std::find(r.unchecked_pairs.begin(), r.unchecked_pairs.end(), std::pair{a, b}) != r.unchecked_pairs.end())
+            field_error(source, path, "listed twice");
+        r.unchecked_pairs.emplace_back(a, b);
+    }
+}
+
 }  // namespace
 
 RobotArm parse_robot(const std::string& text, const std::string& source) {
     const json doc = parse_json_text(text, source);
     if (!doc.is_object()) field_error(source, "(top level)", "expected an object");
-    only(doc, {"format", "version", "name", "controller", "dialects", "units", "base_frame", "joints", "flange", "reference_poses", "provenance"},
+    only(doc,
+         {"format", "version", "name", "controller", "dialects", "units", "base_frame", "joints", "flange", "reference_poses",
+          "collision", "provenance"},
          source, "");
     if (doc.contains("format") && doc["format"] != "asmplan-robot") field_error(source, "format", "expected 'asmplan-robot'");
     if (doc.contains("version") && integer_field(doc["version"], source, "version", 1, 1) != 1) field_error(source, "version", "expected 1");
@@ -99,6 +146,7 @@ RobotArm parse_robot(const std::string& text, const std::string& source) {
             r.reference_poses.push_back(ref);
         }
     }
+    if (doc.contains("collision")) parse_collision(doc["collision"], source, r);
     if (doc.contains("provenance")) r.provenance = doc["provenance"];
     return r;
 }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,16 @@ struct ReferencePose {
     std::string from;
 };
 
+/// A capsule fitted around one link's collision mesh (scripts/fit-link-capsules.py): the segment
+/// from `from` to `to` in the link's frame, mm, swept by a sphere of `radius` mm. Link 0 is the
+/// base (the base frame), link k the frame of joint k after its rotation.
+struct LinkCapsule {
+    int link = 0;
+    std::array<double, 3> from{0, 0, 0};
+    std::array<double, 3> to{0, 0, 0};
+    double radius = 0;
+};
+
 struct RobotArm {
     std::string name;
     std::string controller;
@@ -39,6 +50,11 @@ struct RobotArm {
     std::array<double, 3> flange_xyz{0, 0, 0};
     std::array<double, 3> flange_rpy{0, 0, 0};
     std::vector<ReferencePose> reference_poses;
+    /// The links' collision shapes (empty: the file gives none, and nothing is checked).
+    std::vector<LinkCapsule> collision_capsules;
+    /// Pairs of links (lower first) two or more apart that self-collision checks leave out, as
+    /// the robot file lists them with its reason; adjacent links are never checked.
+    std::vector<std::pair<int, int>> unchecked_pairs;
     nlohmann::json provenance = nlohmann::json::object();
     std::string source;
 };
