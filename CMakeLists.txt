@@ -35,18 +35,18 @@ include(GNUInstallDirs)
 find_library(CLIPS_LIBRARY NAMES clips REQUIRED)
 find_path(CLIPS_INCLUDE_DIR clips/clips.h REQUIRED)
 # robot: kinematics from Orocos KDL (Debian liborocos-kdl-dev), whose headers include Eigen;
-# task plans, programs. cad fits cylinders with Eigen too.
+# collision checking of its motions with FCL (libfcl-dev); task plans, programs. cad fits
+# cylinders with Eigen too, and measures the distance between part meshes with FCL.
 find_package(orocos_kdl REQUIRED)
+find_package(fcl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 # zlib compresses the still pictures (PNG) the report embeds.
 find_package(ZLIB REQUIRED)
 # The command line.
 find_package(CLI11 REQUIRED)
-# cad: OpenCASCADE (Debian libocct-*-dev) reads STEP assemblies and meshes them; FCL
-# (libfcl-dev) measures the distance between part meshes.
+# cad: OpenCASCADE (Debian libocct-*-dev) reads STEP assemblies and meshes them.
 if(ASMPLAN_WITH_CAD)
   find_package(OpenCASCADE REQUIRED)
-  find_package(fcl REQUIRED)
   set(ASMPLAN_OCCT_LIBRARIES TKXDESTEP TKXCAF TKLCAF TKCAF TKSTEP TKXSBase TKMesh TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
 endif()
 # server: its own HTTP/1.1 layer (src/server/http_*), which needs nothing; its tests talk to it
@@ -188,6 +188,8 @@ target_include_directories(asmplan_rules SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})
 asmplan_component(asmplan_robot
   src/kinematics/kinematics.cpp
   src/kinematics/link_capsules.cpp
+  src/collision/cell_world.cpp
+  src/collision/motion_check.cpp
   src/taskplan/task_plan.cpp
   src/taskplan/motion.cpp
   src/taskplan/joint_targets.cpp
@@ -206,7 +208,7 @@ asmplan_component(asmplan_robot
   src/robot/urscript_reader.cpp
   src/robot/jbi_reader.cpp
 )
-target_link_libraries(asmplan_robot PUBLIC asmplan_rules PRIVATE ${orocos_kdl_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(asmplan_robot PUBLIC asmplan_rules PRIVATE ${orocos_kdl_LIBRARIES} fcl Eigen3::Eigen)
 target_include_directories(asmplan_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 
 # The planning library, the one door of the faces: asmplan::asmplan.

@@ -2,7 +2,7 @@
 # The two set-up commands of the README: `make demo` and `make test`.
 # `make test` is what CI runs: the suite; the API reference (Doxygen, warnings fail it); the
 # layout and clang-tidy checks of what changed since .ci/lint-base; the
-# build without the optional components (no OpenCASCADE, FCL or cpp-httplib to be found) and
+# build without the optional components (no OpenCASCADE, libpq or cpp-httplib to be found) and
 # its suite; the Debian packages, lintian-clean and installed into a fresh Debian 12 root
 # where they plan (scripts/test-deb.sh); the Python wheel, installed into a fresh virtual
 # environment where docs/python.md passes as a doctest (scripts/test-wheel.sh); campaigns killed and resumed, through GNU
@@ -43,13 +43,13 @@ api: deps
 lint: build
 	bash scripts/lint.sh $(BUILD)
 
-# core, rules and robot only: the CAD kernel, FCL and libpq are hidden from find_package and
+# core, rules and robot only: the CAD kernel and libpq are hidden from find_package and
 # pkg-config finds nothing (no cpp-httplib), so the configure shows the build needs none of them. (Eigen
 # stays: Orocos KDL's headers include it.)
 minimal: build
 	PKG_CONFIG_LIBDIR=/nonexistent cmake -S . -B build-minimal -DCMAKE_BUILD_TYPE=Release -DASMPLAN_WITH_CAD=OFF \
 	  -DASMPLAN_WITH_SERVER=OFF -DASMPLAN_BUILD_BENCH=OFF -DCMAKE_DISABLE_FIND_PACKAGE_OpenCASCADE=ON \
-	  -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON -DASMPLAN_WITH_POSTGRESQL=OFF -DCMAKE_DISABLE_FIND_PACKAGE_PostgreSQL=ON $(LAUNCHER)
+	  -DASMPLAN_WITH_POSTGRESQL=OFF -DCMAKE_DISABLE_FIND_PACKAGE_PostgreSQL=ON $(LAUNCHER)
 	cmake --build build-minimal -j $(JOBS)
 	cd build-minimal && ctest --output-on-failure -j $(JOBS)
 

@@ -103,6 +103,10 @@ CHAINS = {
     # is base_link turned pi about z, which is asmplan's base frame (the controller's).
     "ur5e": {
         "source": "ros-industrial/universal_robot, ur_description/urdf/inc/ur_macro.xacro, config/ur5e/*.yaml and meshes/ur5e/collision/*.stl",
+        # ur5e_moveit_config/config/ur5e.srdf: its disable_collisions of reason "Never" (the
+        # setup assistant found them apart in every sampled pose), links numbered from
+        # base_link_inertia 0 to wrist_3_link 6.
+        "never": [[0, 2], [0, 4], [1, 4], [1, 5], [4, 6]],
         "base": np.eye(4),
         "joints": [([0, 0, 0.1625], [0, 0, 0]), ([0, 0, 0], [1.570796327, 0, 0]), ([-0.425, 0, 0], [0, 0, 0]),
                    ([-0.3922, 0, 0.1333], [0, 0, 0]), ([0, -0.0997, 0], [1.570796327, 0, 0]),
@@ -153,10 +157,35 @@ def capsule_along(points, axis):
     return volume, centre + lower * axis, centre + upper * axis, r
 
 
-def fit(points):
+def axes_of(points):
     _, vectors = np.linalg.eigh(np.cov((points - points.mean(axis=0)).T))
-    axes = [np.array(a, dtype=float) for a in np.eye(3)] + [vectors[:, k] for k in range(3)]
-    return min((capsule_along(points, a) for a in axes), key=lambda c: c[0])
+    return [np.array(a, dtype=float) for a in np.eye(3)] + [vectors[:, k] for k in range(3)]
+
+
+def fit(points):
+    return min((capsule_along(points, a) for a in axes_of(points)), key=lambda c: c[0])
+
+
+def fit_link(points):
+    """One capsule, or two when splitting the mesh across one of its axes (at a tenth of its
+    extent, from 0.2 to 0.8) saves a quarter of the volume: a link with a motor housing at one
+    end and a slim wrist at the other is two shapes, and one capsule around both overshoots."""
+    one = fit(points)
+    best = [one]
+    best_volume = one[0]
+    for axis in axes_of(points):
+        t = points @ axis
+        low, high = t.min(), t.max()
+        for f in np.arange(0.2, 0.81, 0.1):
+            cut = low + f * (high - low)
+            a, b = points[t <= cut], points[t > cut]
+            if len(a) < 4 or len(b) < 4:
+                continue
+            pair = [fit(a), fit(b)]
+            volume = pair[0][0] + pair[1][0]
+            if volume < best_volume:
+                best, best_volume = pair, volume
+    return best if best_volume <= 0.75 * one[0] else [one]
 
 
 def segment_distance(p1, q1, p2, q2):
@@ -184,21 +213,25 @@ def segment_distance(p1, q1, p2, q2):
     return float(np.linalg.norm(p1 + d1 * s - (p2 + d2 * t)))
 
 
-def overlapping_at_zero(frames, entries):
+def overlapping_at_zero(frames, entries, never):
     """The pairs of links two or more apart whose capsules overlap at zero angles: MoveIt's
     setup assistant leaves such "default" pairs out of its self-collision checks, and so does
     asmplan (they overlap because one capsule is coarse, not because the arm collides)."""
     posed = []
-    for entry, frame in zip(entries, frames):
+    for entry in entries:
+        frame = frames[entry["link"]]
         a = (frame @ np.r_[np.array(entry["from"]) / 1000.0, 1])[:3] * 1000.0
         b = (frame @ np.r_[np.array(entry["to"]) / 1000.0, 1])[:3] * 1000.0
         posed.append((a, b, entry["radius"]))
-    pairs = []
+    pairs = [list(p) for p in never]
     for i in range(len(posed)):
-        for j in range(i + 2, len(posed)):
+        for j in range(len(posed)):
+            a, b = entries[i]["link"], entries[j]["link"]
+            if b - a < 2 or [a, b] in pairs:
+                continue
             if segment_distance(posed[i][0], posed[i][1], posed[j][0], posed[j][1]) < posed[i][2] + posed[j][2]:
-                pairs.append([i, j])
-    return pairs
+                pairs.append([a, b])
+    return sorted(pairs)
 
 
 def main():
@@ -215,12 +248,12 @@ def main():
         homogeneous = np.c_[vertices, np.ones(len(vertices))]
         to_link = np.linalg.inv(ours[link]) @ theirs[link] @ transform(xyz, rpy)
         points = (homogeneous @ to_link.T)[:, :3] * 1000.0
-        _, a, b, r = fit(points)
-        entries.append({"link": link, "from": [round(v, 1) for v in a], "to": [round(v, 1) for v in b],
-                        "radius": math.ceil((r + 0.1) * 10) / 10})
-        print(f"link {link}: {os.path.basename(mesh)}, {len(vertices)} vertices, radius {r:.1f} mm, "
-              f"length {np.linalg.norm(b - a):.1f} mm", file=sys.stderr)
-    print(json.dumps({"capsules": entries, "unchecked_pairs": overlapping_at_zero(ours, entries)}, indent=None))
+        for _, a, b, r in fit_link(points):
+            entries.append({"link": link, "from": [round(v + 0.0, 1) for v in a], "to": [round(v + 0.0, 1) for v in b],
+                            "radius": math.ceil((r + 0.1) * 10) / 10})
+            print(f"link {link}: {os.path.basename(mesh)}, {len(vertices)} vertices, radius {r:.1f} mm, "
+                  f"length {np.linalg.norm(b - a):.1f} mm", file=sys.stderr)
+    print(json.dumps({"capsules": entries, "unchecked_pairs": overlapping_at_zero(ours, entries, chain.get("never", []))}, indent=None))
     print(f"fitted to {chain['source']}", file=sys.stderr)
 
 

@@ -50,6 +50,7 @@ add_executable(asmplan_tests
   robot/controller_truth_test.cpp
   kinematics/kinematics_test.cpp
   kinematics/link_capsules_test.cpp
+  collision/motion_check_test.cpp
   taskplan/joint_targets_test.cpp
   taskplan/mounting_test.cpp
   taskplan/rack_layout_test.cpp

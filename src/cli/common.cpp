@@ -68,6 +68,9 @@ void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& ou
     cmd->add_option("--dialect", output.dialect, describe_default_dialect());
     cmd->add_option("--out,-o", output.out_dir, out_help);
     cmd->add_option("--date", output.date, "the ///DATE to write (default: now)");
+    cmd->add_flag(
+        "--check-collisions", output.check_collisions,
+        "check every motion against the cell in 3D (robot links, tool, scene); a colliding program is refused (exit 1)");
 }
 
 namespace {

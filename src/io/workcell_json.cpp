@@ -2,6 +2,7 @@
 #include "io/workcell_json.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -45,6 +46,46 @@ public:
             x[k] = number_field(v[k], source_, fmt::format("{}[{}]", path, k), k < 3 ? -1e5 : -720.0, k < 3 ? 1e5 : 720.0);
         return {x[0], x[1], x[2], x[3], x[4], x[5]};
     }
+    // A box: {name, role, centre [x, y, z], rpy [rx, ry, rz] (optional), size [dx, dy, dz]},
+    // edges of at least 0.1 mm and at most 100 m.
+    CellBox box(const json& v, const std::string& path, const std::vector<std::string>& roles) const {
+        if (!v.is_object()) fail(path, "expected {name, role, centre, size}");
+        for (const auto& [key, value] : v.items()) {
+            (void)value;
+            if (key != "name" && key != "role" && key != "centre" && key != "rpy" && key != "size")
+                fail(path + "." + excerpt(key), "unknown field");
+        }
+        CellBox b;
+        if (!v.contains("name")) fail(path + ".name", "missing");
+        b.name = string_field(v["name"], source_, path + ".name", 100);
+        if (roles.size() == 1) {
+            b.role = roles[0];
+            if (v.contains("role") && string_field(v["role"], source_, path + ".role", 20) != b.role)
+                fail(path + ".role", fmt::format("a tool's boxes are '{}'", b.role));
+        } else {
+            if (!v.contains("role")) fail(path + ".role", fmt::format("missing: one of {}", fmt::join(roles, ", ")));
+            b.role = string_field(v["role"], source_, path + ".role", 20);
+            if (std::find(roles.begin(), roles.end(), b.role) == roles.end())
+                fail(path + ".role", fmt::format("'{}' is not one of {}", excerpt(b.role), fmt::join(roles, ", ")));
+        }
+        const auto triple = [&](const char* key, double low, double high, bool required) {
+            std::array<double, 3> out{0, 0, 0};
+            if (!v.contains(key)) {
+                if (required) fail(path + "." + key, "missing");
+                return out;
+            }
+            const json& t = v[key];
+            if (!t.is_array() || t.size() != 3) fail(path + "." + key, fmt::format("expected three numbers, got {}", excerpt(t)));
+            for (std::size_t k = 0; k < 3; ++k)
+                out[k] = number_field(t[k], source_, fmt::format("{}.{}[{}]", path, key, k), low, high);
+            return out;
+        };
+        const auto centre = triple("centre", -1e5, 1e5, true);
+        const auto rpy = triple("rpy", -720, 720, false);
+        b.pose = {centre[0], centre[1], centre[2], rpy[0], rpy[1], rpy[2]};
+        b.size = triple("size", 0.1, 1e5, true);
+        return b;
+    }
     const json& object(const json& obj, const std::string& key, const std::string& path) const {
         static const json empty = json::object();
         if (!obj.contains(key)) return empty;
@@ -65,9 +106,9 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
     CellReader r(source);
     if (!doc.is_object()) r.fail("(top level)", "expected an object");
     for (const auto& [key, v] : doc.items()) {
-        static const std::vector<std::string> allowed{"format",     "version", "name",      "robot",        "speeds",
-                                                      "safe_point", "fixture", "gripper",   "tool_changer", "rack",
-                                                      "rack_area",  "process", "provenance"};
+        static const std::vector<std::string> allowed{"format",     "version", "name",    "robot",        "speeds",
+                                                      "safe_point", "fixture", "gripper", "tool_changer", "rack",
+                                                      "rack_area",  "process", "scene",   "provenance"};
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) r.fail(key, "unknown field");
     }
     if (doc.contains("format") && doc["format"] != "asmplan-workcell") r.fail("format", "expected 'asmplan-workcell'");
@@ -167,6 +208,12 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
         c.tool_tcp[tool] = r.pose(pose, "tool_changer.tcp." + excerpt(tool));
     for (const auto& [tool, kg] : r.object(changer, "payload_kg", "tool_changer.").items())
         c.tool_payload_kg[tool] = number_field(kg, source, "tool_changer.payload_kg." + excerpt(tool), 0, 1000);
+    for (const auto& [tool, boxes] : r.object(changer, "shapes", "tool_changer.").items()) {
+        const std::string field = "tool_changer.shapes." + excerpt(tool);
+        if (!boxes.is_array() || boxes.empty()) r.fail(field, "expected an array of boxes in the flange frame");
+        for (std::size_t k = 0; k < boxes.size(); ++k)
+            c.tool_shapes[tool].push_back(r.box(boxes[k], fmt::format("{}[{}]", field, k), {"tool"}));
+    }
     for (const auto& [tool, kind] : r.object(changer, "kinds", "tool_changer.").items()) {
         const std::string field = "tool_changer.kinds." + excerpt(tool);
         const std::string k = string_field(kind, source, field, 20);
@@ -196,6 +243,25 @@ Workcell parse_workcell(const std::string& text, const std::string& source) {
         a.depth_mm = r.number(area, "depth_mm", "rack_area.", 0, 1, 1e5);
         a.gap_mm = r.number(area, "gap_mm", "rack_area.", a.gap_mm, 0, 1e4);
         c.rack_area = a;
+    }
+    const json& scene = r.object(doc, "scene", "");
+    for (const auto& [key, value] : scene.items()) {
+        (void)value;
+        if (key != "boxes" && key != "provenance") r.fail("scene." + excerpt(key), "unknown field");
+    }
+    if (scene.contains("boxes")) {
+        if (!scene["boxes"].is_array()) r.fail("scene.boxes", "expected an array of boxes");
+        std::set<std::string> names;
+        for (std::size_t k = 0; k < scene["boxes"].size(); ++k) {
+            const std::string path = fmt::format("scene.boxes[{}]", k);
+            c.scene.push_back(r.box(scene["boxes"][k], path, {"table", "rack", "fixture", "changer", "obstacle"}));
+            if (!names.insert(c.scene.back().name).second)
+                r.fail(path + ".name",
+                       fmt::format("'{}' is given twice (a collision names the box)", excerpt(c.scene.back().name)));
+        }
+        if (!scene.contains("provenance"))
+            r.fail("scene.provenance", "missing: say where the shapes come from (measured, drawings, asmplan's layout)");
+        c.scene_provenance = string_field(scene["provenance"], source, "scene.provenance");
     }
     const json& process = r.object(doc, "process", "");
     // Before these fields existed the two process signals were the ones after the tool lock.
@@ -257,6 +323,20 @@ json workcell_to_json(const Workcell& c) {
     }
     if (!c.tool_payload_kg.empty()) j["tool_changer"]["payload_kg"] = c.tool_payload_kg;
     for (const auto& [tool, gripper] : c.tool_is_gripper) j["tool_changer"]["kinds"][tool] = gripper ? "gripper" : "tool";
+    const auto box_json = [](const CellBox& b, bool with_role) {
+        json out = {{"name", b.name},
+                    {"centre", {b.pose.x, b.pose.y, b.pose.z}},
+                    {"rpy", {b.pose.rx, b.pose.ry, b.pose.rz}},
+                    {"size", b.size}};
+        if (with_role) out["role"] = b.role;
+        return out;
+    };
+    for (const auto& [tool, boxes] : c.tool_shapes)
+        for (const CellBox& b : boxes) j["tool_changer"]["shapes"][tool].push_back(box_json(b, false));
+    if (!c.scene.empty()) {
+        j["scene"] = {{"boxes", json::array()}, {"provenance", c.scene_provenance}};
+        for (const CellBox& b : c.scene) j["scene"]["boxes"].push_back(box_json(b, true));
+    }
     j["fixture"]["pulses_per_degree"] = c.station_pulses_per_degree;
     j["speeds"]["v_unit"] = c.v_unit;
     json rack = json::object();

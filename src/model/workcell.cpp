@@ -24,6 +24,12 @@ const Pose* Workcell::tool_centre(const std::string& tool) const {
     return it == tool_tcp.end() ? nullptr : &it->second;
 }
 
+const std::vector<CellBox>* Workcell::tool_shape(const std::string& tool) const {
+    auto it = tool_shapes.find(tool);
+    if (it == tool_shapes.end()) it = tool_shapes.find("*");
+    return it == tool_shapes.end() ? nullptr : &it->second;
+}
+
 const double* Workcell::tool_payload(const std::string& tool) const {
     auto it = tool_payload_kg.find(tool);
     if (it == tool_payload_kg.end()) it = tool_payload_kg.find("*");

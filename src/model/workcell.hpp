@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "model/robot_arm.hpp"
 
@@ -36,6 +37,18 @@ struct RackArea {
     std::array<double, 3> corner{0, 0, 0};
     double width_mm = 0, depth_mm = 0;
     double gap_mm = 20;  ///< between two slots, and between rows
+};
+
+/// A box of the cell's 3D model (docs/workcell.md, "The cell in 3D"): its centre and orientation
+/// (the pose's x, y, z and rx, ry, rz) and its edge lengths along its own axes, mm. A box of the
+/// scene is in the robot base frame; a box of a tool is in the flange frame.
+struct CellBox {
+    std::string name;
+    /// What it is, which decides the contacts a motion may make with it: "table", "rack",
+    /// "fixture", "changer" or "obstacle" for the scene, "tool" for a tool's boxes.
+    std::string role;
+    Pose pose{0, 0, 0, 0, 0, 0};
+    std::array<double, 3> size{0, 0, 0};
 };
 
 struct Workcell {
@@ -97,6 +110,13 @@ struct Workcell {
     std::optional<Pose> rack_default;         ///< rack "*": the slot of every part not listed
     std::optional<RackArea> rack_area;        ///< slots laid out for the parts not listed
     std::optional<Pose> tool_slot_default;    ///< tool_changer.slots "*": of every tool not listed
+    /// The cell in 3D: what the robot, its tool and the part it holds must not hit (scene.boxes),
+    /// and where those shapes come from (scene.provenance). Empty: the cell has no shapes, and
+    /// its programs cannot be checked for collisions.
+    std::vector<CellBox> scene;
+    std::string scene_provenance;
+    /// Per tool (or "*"): the boxes of its body and fingers in the flange frame.
+    std::map<std::string, std::vector<CellBox>> tool_shapes;
 
     /// The slot of a part or a tool, the default one when it has none of its own; null if neither.
     const Pose* rack_slot(int part) const;
@@ -104,6 +124,8 @@ struct Workcell {
     /// The tool's centre point and payload, its own or the "*" entry; null if neither.
     const Pose* tool_centre(const std::string& tool) const;
     const double* tool_payload(const std::string& tool) const;
+    /// The tool's boxes, its own or the "*" entry; null if neither.
+    const std::vector<CellBox>* tool_shape(const std::string& tool) const;
     /// tool_is_gripper, else from the name (any case): "gripper" is one, a tool word is not.
     bool is_gripper(const std::string& tool) const;
 };

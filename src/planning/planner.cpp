@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <set>
 
 #include "io/result_json.hpp"
 #include "solvers/result_json.hpp"
@@ -225,10 +226,34 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
     e.metrics = feasible_metrics(problem, sequence);
     e.tasks = plan_tasks(problem, sequence, e.metrics, request.workcell, request.rules);
     e.motions = build_motions(e.tasks, request.workcell);
+    if (request.check_collisions) {
+        const MotionCheckOptions options;
+        MotionCheck check = check_motions(e.motions, request.workcell, options);
+        if (!check.collisions.empty()) {
+            std::set<std::size_t> moves;
+            for (const MotionCollision& c : check.collisions) moves.insert(c.motion);
+            std::string message = fmt::format(
+                "the program collides in {} of its {} moves (checked every {:g} mm of the tool's centre point and {:g} deg of "
+                "each joint):\n",
+                moves.size(), check.moves, options.max_tcp_step_mm, options.max_joint_step_deg);
+            constexpr std::size_t shown = 8;
+            for (std::size_t k = 0; k < check.collisions.size() && k < shown; ++k)
+                message += "  " + describe(check.collisions[k]) + "\n";
+            if (check.collisions.size() > shown) message += fmt::format("  and {} more\n", check.collisions.size() - shown);
+            throw ProgramCollides(message);
+        }
+        e.collisions = std::move(check);
+    }
     e.dialect = program_dialect_for(request.workcell, request.dialect);
     e.files = make_program_writer(e.dialect)->write(e.motions, request.workcell, request.date.empty() ? now_for_jobs() : request.date);
     e.cycle = estimate_cycle_time(e.motions, request.workcell);
     return e;
+}
+
+std::string collision_check_summary(const MotionCheck& check) {
+    const MotionCheckOptions options;
+    return fmt::format("collision check: {} moves, {} poses (tool centre points {:g} mm apart, joints {:g} deg), none collides\n",
+                       check.moves, check.samples, options.max_tcp_step_mm, options.max_joint_step_deg);
 }
 
 PlanResult plan(const Product& product, const PlanRequest& request) {
@@ -258,6 +283,10 @@ PlanResult plan(const Product& product, const PlanRequest& request) {
             if (!first_error) first_error = std::current_exception();
             out.rejected.push_back(RejectedSequence{static_cast<int>(k + 1), candidate.sequence, e.what()});
             continue;
+        } catch (const ProgramCollides& e) {
+            if (!first_error) first_error = std::current_exception();
+            out.rejected.push_back(RejectedSequence{static_cast<int>(k + 1), candidate.sequence, e.what()});
+            continue;
         }
         if (k > 0) {
             result.best = candidate.sequence;
@@ -279,6 +308,9 @@ nlohmann::json plan_result_to_json(const PlanResult& plan) {
     j["program_files"] = files;
     j["dialect"] = plan.execution.dialect;
     j["tools_selected"] = plan.selection.has_value();
+    if (plan.execution.collisions)
+        j["collision_check"] = {
+            {"moves", plan.execution.collisions->moves}, {"poses", plan.execution.collisions->samples}, {"collisions", 0}};
     if (!plan.rejected.empty()) {
         nlohmann::json rejected = nlohmann::json::array();
         for (const RejectedSequence& r : plan.rejected)

@@ -34,6 +34,7 @@
 #include "solvers/solver.hpp"
 #include "taskplan/cycle_time.hpp"
 #include "taskplan/motion.hpp"
+#include "collision/motion_check.hpp"
 #include "taskplan/task_plan.hpp"
 
 namespace asmplan {
@@ -190,6 +191,14 @@ struct ProgramRequest {
     std::string dialect;
     std::string date;   ///< the jobs' date; empty: now
     std::string rules;  ///< task-planning rules; empty: the bundled rules/task-planning.clp
+    /// Check every motion against the cell in 3D (collision/motion_check.hpp): a program that
+    /// collides is refused with ProgramCollides, and plan() takes the next best sequence.
+    bool check_collisions = false;
+};
+
+/// The program of a sequence hits something in the cell (ProgramRequest::check_collisions).
+struct ProgramCollides : NoPlan {
+    using NoPlan::NoPlan;
 };
 
 /// Everything after the sequence: its metrics, task plan, motions, program files, cycle time.
@@ -200,7 +209,12 @@ struct Execution {
     std::vector<ProgramFile> files;
     CycleTime cycle;
     std::string dialect;  ///< the dialect the files are written in
+    /// What the collision check found (ProgramRequest::check_collisions), else empty.
+    std::optional<MotionCheck> collisions;
 };
+
+/// "collision check: 182 moves, 16,672 poses (tool centre points 5 mm apart, joints 2 deg), none collides".
+std::string collision_check_summary(const MotionCheck& check);
 
 /// The task plan alone; throws ValidationError when the sequence is not feasible.
 TaskPlan plan_sequence_tasks(const Problem& problem, const std::vector<int>& sequence, const Workcell& workcell,

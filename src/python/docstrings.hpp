@@ -147,6 +147,8 @@ Parameters:
     dialect: "inform", "krl" or "urscript"; )" +
            describe_default_dialect() + R"(.
     date: the programs' date, YYYY/MM/DD HH:MM (default: now).
+    check_collisions: check every motion against the cell in 3D; a program that collides
+        raises NoPlan naming what hits what (default: False).
 
 Returns a Plan. Ctrl-C stops the search: the KeyboardInterrupt carries the Plan of the best
 sequence so far as .result.)";

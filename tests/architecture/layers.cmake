@@ -2,7 +2,7 @@
 # The layering rule of docs/design.md: a folder of src/ includes only itself and the folders
 # below it. Run as `cmake -DSOURCE_DIR=... -P layers.cmake`; fails naming every upward include.
 cmake_policy(VERSION 3.25)
-set(LAYERS util model cad kinematics kbs constraints io objective solvers taskplan robot report experiments planning server cli python)
+set(LAYERS util model cad kinematics kbs constraints io objective solvers taskplan collision robot report experiments planning server cli python)
 # The top folders are peers: the command line and the Python module never include each other.
 set(TOP_PEERS cli python)
 # The faces reach the library through its one door, planning/, and the floor, util/ (the

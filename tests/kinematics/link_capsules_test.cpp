@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The links' capsules (kinematics/link_capsules.hpp): carried rigidly by forward kinematics,
 // their distances against a brute-force sampling of the segments, the arms' own poses free of
-// self-collision and a folded UR5e elbow in collision, and the robot file's errors.
+// self-collision, a folded elbow of a robot whose overlap is computed by hand, and the robot
+// file's errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,19 +113,6 @@ TEST(LinkCapsules, TheArmsOwnPosesAreFreeOfSelfCollision) {
     }
 }
 
-// A UR5e with its elbow folded to 175 degrees brings wrist 1 back over the shoulder: the wrist's
-// axis ends 425 - 392.2 cos(5 deg) = 34 mm from the shoulder's along the upper arm and
-// d4 = 133.3 mm beside it, well inside the sum of two links some 80 and 100 mm in radius.
-TEST(LinkCapsules, AFoldedUr5eElbowCollidesWithItsShoulder) {
-    const RobotArm ur = bundled_robot("ur5e");
-    const auto found = self_collisions(ur, {0, -90, 175, 0, 0, 0});
-    ASSERT_FALSE(found.empty());
-    bool wrist_with_shoulder = false;
-    for (const SelfCollision& c : found) wrist_with_shoulder |= (c.link_a <= 1 && c.link_b >= 4);
-    EXPECT_TRUE(wrist_with_shoulder);
-    EXPECT_TRUE(self_collisions(ur, {0, -90, 90, 0, 0, 0}).empty());
-}
-
 std::string with_collision(const std::string& collision) {
     return R"({"format": "asmplan-robot", "version": 1, "name": "r",
       "joints": [
@@ -144,6 +132,39 @@ std::string capsules(int links, const std::string& radius = "20") {
         out += (k ? ", " : "") + std::string(R"({"link": )") + std::to_string(k) +
                R"(, "from": [0, 0, 0], "to": [0, 0, 10], "radius": )" + radius + "}";
     return "[" + out + "]";
+}
+
+// The test robot of with_collision: a column (link 1, z from 0 to 250), an upper arm standing
+// 300 mm above it (link 2, 300 long, up), a forearm out along x (link 3, 300 long), the wrist a
+// sphere of 20 mm at its end (link 4), links 5 and 6 small spheres 100 and 200 mm beside it
+// (out of everyone's way). Folding the elbow (joint 3) down by 90 degrees brings the
+// wrist onto the upper arm's foot: the two overlap by their radii, 40 mm; at 45 degrees the
+// wrist is 300 cos 45 = 212 mm from the upper arm. Computed by hand from the file below.
+std::string test_capsules(const std::string& unchecked) {
+    return R"({"capsules": [
+        {"link": 0, "from": [0, 0, -100], "to": [0, 0, -100], "radius": 20},
+        {"link": 1, "from": [0, 0, 0], "to": [0, 0, 250], "radius": 20},
+        {"link": 2, "from": [0, 0, 0], "to": [0, 0, 300], "radius": 20},
+        {"link": 3, "from": [0, 0, 0], "to": [300, 0, 0], "radius": 20},
+        {"link": 4, "from": [0, 0, 0], "to": [0, 0, 0], "radius": 20},
+        {"link": 5, "from": [0, 100, 0], "to": [0, 100, 0], "radius": 5},
+        {"link": 6, "from": [0, 200, 0], "to": [0, 200, 0], "radius": 5}],
+      "unchecked_pairs": )" +
+           unchecked + R"(, "provenance": "the test's own"})";
+}
+
+TEST(LinkCapsules, AFoldedElbowPutsTheWristOnTheUpperArm) {
+    const RobotArm robot = parse_robot(with_collision(test_capsules("[]")), "r.json");
+    EXPECT_TRUE(self_collisions(robot, {0, 0, 0, 0, 0, 0}).empty());
+    EXPECT_TRUE(self_collisions(robot, {0, 0, 45, 0, 0, 0}).empty());
+    const auto folded = self_collisions(robot, {0, 0, 90, 0, 0, 0});
+    ASSERT_EQ(folded.size(), 1u);
+    EXPECT_EQ(folded[0].link_a, 2);
+    EXPECT_EQ(folded[0].link_b, 4);
+    EXPECT_NEAR(folded[0].depth_mm, 40.0, 1e-6);
+    // The column's top is 50 mm below the wrist's centre: 10 mm apart, not in contact.
+    const RobotArm unchecked = parse_robot(with_collision(test_capsules("[[2, 4]]")), "r.json");
+    EXPECT_TRUE(self_collisions(unchecked, {0, 0, 90, 0, 0, 0}).empty());
 }
 
 void expect_error(const std::string& collision, const std::string& field, const std::string& what) {

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "collision/cell_world.hpp"
+
+#include <fmt/format.h>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "kinematics/link_capsules.hpp"
+#include "taskplan/tool_frames.hpp"
+#include "util/errors.hpp"
+
+namespace asmplan {
+
+namespace {
+
+fcl::Transform3d transform_of(const Frame3& f) {
+    fcl::Matrix3d r;
+    r << f.r[0], f.r[1], f.r[2], f.r[3], f.r[4], f.r[5], f.r[6], f.r[7], f.r[8];
+    fcl::Transform3d t = fcl::Transform3d::Identity();
+    t.linear() = r;
+    t.translation() = fcl::Vector3d(f.p[0], f.p[1], f.p[2]);
+    return t;
+}
+
+fcl::Transform3d transform_of(const Pose& p) { return transform_of(frame_from_xyzrpy({p.x, p.y, p.z, p.rx, p.ry, p.rz})); }
+
+// FCL's capsule lies along its own z axis, centred: the segment's midpoint and a rotation that
+// turns z onto the segment.
+fcl::Transform3d capsule_transform(const PosedCapsule& c) {
+    const fcl::Vector3d a(c.from[0], c.from[1], c.from[2]), b(c.to[0], c.to[1], c.to[2]);
+    fcl::Transform3d t = fcl::Transform3d::Identity();
+    t.translation() = (a + b) / 2;
+    const fcl::Vector3d d = b - a;
+    if (d.norm() > 1e-9)
+        t.linear() = Eigen::Quaterniond::FromTwoVectors(fcl::Vector3d::UnitZ(), d.normalized()).toRotationMatrix();
+    return t;
+}
+
+double capsule_length(const LinkCapsule& c) { return std::hypot(c.to[0] - c.from[0], c.to[1] - c.from[1], c.to[2] - c.from[2]); }
+
+bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(&a, &b, request, result);
+    return result.isCollision();
+}
+
+std::string link_name(const RobotArm& arm, int link) {
+    return link == 0 ? std::string("link 0 (base)")
+                     : fmt::format("link {} ({})", link, arm.joints[static_cast<std::size_t>(link - 1)].name);
+}
+
+}  // namespace
+
+struct CellWorld::Impl {
+    const Workcell* cell = nullptr;
+    const RobotArm* arm = nullptr;
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> scene;  // one per cell.scene box
+    std::vector<std::shared_ptr<fcl::Capsuled>> capsules;       // one per arm capsule
+    std::map<std::string, std::vector<std::shared_ptr<fcl::Boxd>>> tool_boxes;
+};
+
+CellWorld::CellWorld(const Workcell& cell) : impl_(std::make_unique<Impl>()) {
+    if (!cell.arm)
+        throw ValidationError(
+            fmt::format("{}: robot.arm: a cell without an arm has no joint positions to check for collisions", cell.source));
+    if (cell.arm->collision_capsules.empty())
+        throw ValidationError(fmt::format("{}: collision: the robot {} has no link shapes, so its motions cannot be checked",
+                                          cell.arm->source, cell.arm->name));
+    impl_->cell = &cell;
+    impl_->arm = &*cell.arm;
+    for (const CellBox& b : cell.scene)
+        impl_->scene.push_back(std::make_unique<fcl::CollisionObjectd>(
+            std::make_shared<fcl::Boxd>(b.size[0], b.size[1], b.size[2]), transform_of(b.pose)));
+    for (const LinkCapsule& c : cell.arm->collision_capsules)
+        impl_->capsules.push_back(std::make_shared<fcl::Capsuled>(c.radius, capsule_length(c)));
+    for (const auto& [tool, boxes] : cell.tool_shapes)
+        for (const CellBox& b : boxes)
+            impl_->tool_boxes[tool].push_back(std::make_shared<fcl::Boxd>(b.size[0], b.size[1], b.size[2]));
+}
+
+CellWorld::~CellWorld() = default;
+CellWorld::CellWorld(CellWorld&&) noexcept = default;
+CellWorld& CellWorld::operator=(CellWorld&&) noexcept = default;
+
+bool CellWorld::has_scene() const { return !impl_->scene.empty(); }
+
+std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::string& tool,
+                                         const std::vector<std::string>& allowed_tool_roles) const {
+    const Workcell& cell = *impl_->cell;
+    const RobotArm& arm = *impl_->arm;
+    std::vector<Contact> out;
+    for (const SelfCollision& s : self_collisions(arm, joints))
+        out.push_back({link_name(arm, s.link_a), link_name(arm, s.link_b), "robot", false});
+
+    const std::vector<PosedCapsule> posed = posed_link_capsules(arm, joints);
+    std::vector<fcl::CollisionObjectd> links;
+    links.reserve(posed.size());
+    for (std::size_t k = 0; k < posed.size(); ++k) links.emplace_back(impl_->capsules[k], capsule_transform(posed[k]));
+    // The base stands in the cell: what it touches (its table) is the cell's business, not a motion's.
+    for (std::size_t s = 0; s < impl_->scene.size(); ++s)
+        for (std::size_t k = 0; k < links.size(); ++k)
+            if (posed[k].link != 0 && collide(links[k], *impl_->scene[s]))
+                out.push_back({link_name(arm, posed[k].link),
+                               fmt::format("scene box '{}' ({})", cell.scene[s].name, cell.scene[s].role), cell.scene[s].role,
+                               false});
+
+    if (!tool.empty()) {
+        const std::vector<CellBox>* shape = cell.tool_shape(tool);
+        auto boxes = impl_->tool_boxes.find(cell.tool_shapes.count(tool) ? tool : std::string("*"));
+        if (shape && boxes != impl_->tool_boxes.end()) {
+            const fcl::Transform3d flange = transform_of(forward_kinematics(arm, joints));
+            for (std::size_t b = 0; b < shape->size(); ++b) {
+                const fcl::CollisionObjectd box(boxes->second[b], flange * transform_of((*shape)[b].pose));
+                const std::string body = fmt::format("tool '{}' box '{}'", tool, (*shape)[b].name);
+                for (std::size_t s = 0; s < impl_->scene.size(); ++s) {
+                    const std::string& role = cell.scene[s].role;
+                    if (std::find(allowed_tool_roles.begin(), allowed_tool_roles.end(), role) != allowed_tool_roles.end())
+                        continue;
+                    if (collide(box, *impl_->scene[s]))
+                        out.push_back({body, fmt::format("scene box '{}' ({})", cell.scene[s].name, role), role, true});
+                }
+                for (std::size_t k = 0; k < links.size(); ++k)
+                    if (posed[k].link < robot_axes - 1 && collide(box, links[k]))
+                        out.push_back({body, link_name(arm, posed[k].link), "robot", true});
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace asmplan

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: Apache-2.0
+// The cell in 3D at one joint position of its arm (docs/workcell.md, "The cell in 3D"): the
+// robot's links as the capsules of its robot file (kinematics/link_capsules.hpp), the held tool's
+// boxes on the flange, and the scene's boxes (table, rack, fixture, changer, obstacles), checked
+// against each other with FCL (Debian libfcl-dev; Pan, Chitta and Manocha, "FCL: A General
+// Purpose Library for Collision and Proximity Queries", ICRA 2012). What touches what is named
+// by the links' and the boxes' own names, so a collision can be reported to a user.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kinematics/kinematics.hpp"
+#include "model/workcell.hpp"
+
+namespace asmplan {
+
+// One pair in contact: a moving body of the robot (a link, or a box of the tool it holds) and
+// what it touches (a scene box, or another link).
+struct Contact {
+    std::string body;      // "link 4 (R)", "tool '2-finger parallel gripper' box 'body'"
+    std::string obstacle;  // "scene box 'rack' (rack)", "link 1 (S)"
+    std::string role;      // the obstacle's role ("table", "rack", ..., "robot" for a link)
+    bool tool = false;     // the body is the held tool's
+};
+
+class CellWorld {
+public:
+    // Throws ValidationError when the cell has no arm, or its arm file gives no link shapes.
+    explicit CellWorld(const Workcell& cell);
+    ~CellWorld();
+    CellWorld(CellWorld&&) noexcept;
+    CellWorld& operator=(CellWorld&&) noexcept;
+
+    // Every pair in contact with the arm at `joints` holding `tool` ("" none): the links against
+    // the scene and against each other (adjacent links, and the robot file's unchecked pairs,
+    // left out), the tool's boxes against the scene and against the links other than the wrist's
+    // two it is mounted on. Contacts with the boxes whose role is in `allowed_tool_roles` are left
+    // out for the tool's boxes only (a tool sits in its changer slot while it is picked).
+    std::vector<Contact> contacts(const JointAngles& joints, const std::string& tool,
+                                  const std::vector<std::string>& allowed_tool_roles = {}) const;
+
+    // Whether the cell has any scene box (otherwise only the robot against itself is checked).
+    bool has_scene() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace asmplan

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: Apache-2.0
+// Checking every motion of a motion program for collisions (docs/robot-programs.md, "Collision
+// checking"): the arm's path between two targets is sampled, each sample posed in the cell
+// (collision/cell_world.hpp). A joint move is the straight line in joint space between its two
+// joint targets, as the controllers interpolate it (MOVJ, PTP, movej); a straight move is the
+// straight line of the tool's centre point, each sample solved from the last as the program's
+// targets are (taskplan/joint_targets.hpp). Samples are refined by halving until two
+// neighbours are within the step bounds: their tool centre points at most max_tcp_step_mm apart
+// and no joint turning more than max_joint_step_deg between them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "collision/cell_world.hpp"
+#include "taskplan/motion.hpp"
+
+namespace asmplan {
+
+struct MotionCheckOptions {
+    double max_tcp_step_mm = 5.0;     ///< 0: not bounded
+    double max_joint_step_deg = 2.0;  ///< 0: not bounded
+};
+
+struct MotionCollision {
+    std::size_t motion = 0;  ///< index into MotionProgram::motions
+    int step = 0;
+    int task_n = 0;
+    std::string task;
+    std::string tool;
+    Contact contact;
+    double fraction = 0;  ///< where along the move, 0 its start and 1 its target
+    JointAngles joints{};
+};
+
+struct MotionCheck {
+    std::vector<MotionCollision> collisions;  ///< the first contact of each pair in each move
+    std::size_t moves = 0;                    ///< the moves checked
+    std::size_t samples = 0;                  ///< the poses checked
+};
+
+// Every move of `program` from the cell's safe point, whose joints solve_joint_targets has set.
+// Contacts a move makes on purpose are allowed: the held tool against the tool changer while
+// it is picked or put back (the straight strokes of a tool change). Throws ValidationError when
+// the cell cannot be checked (no arm, no link shapes) or a straight move cannot be followed.
+MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, const MotionCheckOptions& options = {});
+
+// "step 3, task 12 'move-above-fixture' with 'rivet gun 1': link 4 (R) hits scene box 'rack' (rack), 40% along".
+std::string describe(const MotionCollision& c);
+
+}  // namespace asmplan
