@@ -80,6 +80,7 @@ test: check api lint minimal deb wheel campaigns postgres fuzz
 
 bench: build
 	$(BUILD)/bench/asmplan_bench
+	$(BUILD)/bench/asmplan_collision_bench
 
 clean:
 	rm -rf $(BUILD) build-asan build-minimal

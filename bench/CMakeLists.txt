@@ -11,3 +11,8 @@ if(ASMPLAN_WITH_CAD)
   target_include_directories(asmplan_cad_bench SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_compile_definitions(asmplan_cad_bench PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
+
+# The collision check of motions (bench/collision_bench.cpp).
+add_executable(asmplan_collision_bench collision_bench.cpp)
+target_link_libraries(asmplan_collision_bench PRIVATE asmplan_cli benchmark::benchmark)
+target_compile_definitions(asmplan_collision_bench PRIVATE ASMPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
