@@ -34,7 +34,8 @@ void BM_CellPose(benchmark::State& state) {
         benchmark::DoNotOptimize(world.contacts(poses[k++ % poses.size()], "2-finger parallel gripper"));
     }
     const double capsules = static_cast<double>(cell.arm->collision_capsules.size());
-    const double pairs = capsules * capsules / 2 + capsules * static_cast<double>(cell.scene.size()) + 3.0 * (static_cast<double>(cell.scene.size()) + capsules);
+    const double pairs = capsules * capsules / 2 + capsules * static_cast<double>(cell.scene.size()) +
+                         3.0 * (static_cast<double>(cell.scene.size()) + capsules);
     state.counters["poses/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * pairs, benchmark::Counter::kIsRate);
 }
@@ -54,7 +55,8 @@ void BM_CheckProgram(benchmark::State& state) {
     }
     state.counters["moves"] = static_cast<double>(moves);
     state.counters["poses"] = static_cast<double>(samples);
-    state.counters["ms/move"] = benchmark::Counter(static_cast<double>(state.iterations() * moves), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ms/move"] = benchmark::Counter(static_cast<double>(state.iterations() * moves),
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 BENCHMARK(BM_CellPose);
