@@ -64,7 +64,8 @@ struct CellWorld::Impl {
     const RobotArm* arm = nullptr;
     std::vector<std::unique_ptr<fcl::CollisionObjectd>> scene;  // one per cell.scene box
     std::vector<std::shared_ptr<fcl::Capsuled>> capsules;       // one per arm capsule
-    std::map<std::string, std::vector<std::shared_ptr<fcl::Boxd>>> tool_boxes;
+    // Keyed by the boxes Workcell::tool_shape answers with, so its "*" rule is the only one.
+    std::map<const std::vector<CellBox>*, std::vector<std::shared_ptr<fcl::Boxd>>> tool_boxes;
 };
 
 CellWorld::CellWorld(const Workcell& cell) : impl_(std::make_unique<Impl>()) {
@@ -83,7 +84,7 @@ CellWorld::CellWorld(const Workcell& cell) : impl_(std::make_unique<Impl>()) {
         impl_->capsules.push_back(std::make_shared<fcl::Capsuled>(c.radius, capsule_length(c)));
     for (const auto& [tool, boxes] : cell.tool_shapes)
         for (const CellBox& b : boxes)
-            impl_->tool_boxes[tool].push_back(std::make_shared<fcl::Boxd>(b.size[0], b.size[1], b.size[2]));
+            impl_->tool_boxes[&boxes].push_back(std::make_shared<fcl::Boxd>(b.size[0], b.size[1], b.size[2]));
 }
 
 CellWorld::~CellWorld() = default;
@@ -114,7 +115,7 @@ std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::s
 
     if (!tool.empty()) {
         const std::vector<CellBox>* shape = cell.tool_shape(tool);
-        auto boxes = impl_->tool_boxes.find(cell.tool_shapes.count(tool) ? tool : std::string("*"));
+        const auto boxes = impl_->tool_boxes.find(shape);
         if (shape && boxes != impl_->tool_boxes.end()) {
             const fcl::Transform3d flange = transform_of(forward_kinematics(arm, joints));
             for (std::size_t b = 0; b < shape->size(); ++b) {

@@ -94,6 +94,7 @@ MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, co
     const CellWorld world(cell);
     const MoveSampler sampler(*cell.arm, options);
     MotionCheck out;
+    out.options = options;
     const IkSolution home = inverse_kinematics(*cell.arm, frame_from_xyzrpy(as_array(cell.safe_point)), JointAngles{});
     if (!home.joints)
         throw ValidationError(

@@ -37,6 +37,7 @@ struct MotionCheck {
     std::vector<MotionCollision> collisions;  ///< the first contact of each pair in each move
     std::size_t moves = 0;                    ///< the moves checked
     std::size_t samples = 0;                  ///< the poses checked
+    MotionCheckOptions options;               ///< the step bounds they were sampled at
 };
 
 // Every move of `program` from the cell's safe point, whose joints solve_joint_targets has set.

@@ -227,15 +227,14 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
     e.tasks = plan_tasks(problem, sequence, e.metrics, request.workcell, request.rules);
     e.motions = build_motions(e.tasks, request.workcell);
     if (request.check_collisions) {
-        const MotionCheckOptions options;
-        MotionCheck check = check_motions(e.motions, request.workcell, options);
+        MotionCheck check = check_motions(e.motions, request.workcell);
         if (!check.collisions.empty()) {
             std::set<std::size_t> moves;
             for (const MotionCollision& c : check.collisions) moves.insert(c.motion);
             std::string message = fmt::format(
                 "the program collides in {} of its {} moves (checked every {:g} mm of the tool's centre point and {:g} deg of "
                 "each joint):\n",
-                moves.size(), check.moves, options.max_tcp_step_mm, options.max_joint_step_deg);
+                moves.size(), check.moves, check.options.max_tcp_step_mm, check.options.max_joint_step_deg);
             constexpr std::size_t shown = 8;
             for (std::size_t k = 0; k < check.collisions.size() && k < shown; ++k)
                 message += "  " + describe(check.collisions[k]) + "\n";
@@ -251,9 +250,8 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
 }
 
 std::string collision_check_summary(const MotionCheck& check) {
-    const MotionCheckOptions options;
     return fmt::format("collision check: {} moves, {} poses (tool centre points {:g} mm apart, joints {:g} deg), none collides\n",
-                       check.moves, check.samples, options.max_tcp_step_mm, options.max_joint_step_deg);
+                       check.moves, check.samples, check.options.max_tcp_step_mm, check.options.max_joint_step_deg);
 }
 
 PlanResult plan(const Product& product, const PlanRequest& request) {
