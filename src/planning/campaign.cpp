@@ -453,6 +453,7 @@ bool execute_run(const Campaign& campaign, const CampaignRun& run) {
 }
 
 int run_campaign_locally(const Campaign& campaign, int threads, const CampaignProgress& progress, const std::atomic<bool>* stop) {
+    drop_stale_claims_of_finished_runs(campaign);
     const std::vector<const CampaignRun*> todo = missing_runs(campaign);
     std::atomic<int> done{0}, ran{0};
     std::mutex progress_mutex;

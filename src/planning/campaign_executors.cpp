@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "planning/campaign_executors.hpp"
 
+#include "planning/campaign_files.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -72,6 +74,7 @@ int run_campaign_with_gnu_parallel(const Campaign& campaign, int jobs, const std
             fmt::format("GNU parallel runs its jobs through a shell, and the path of asmplan ({}) has characters other than "
                         "letters, digits and / . _ + -; use --executor local, or install asmplan under a plain path",
                         asmplan_program));
+    campaign_files::drop_stale_claims_of_finished_runs(campaign);
     const std::vector<const CampaignRun*> todo = missing_runs(campaign);
     if (todo.empty()) return 0;
     const std::string list = (fs::path(campaign.dir) / "parallel-runs.txt").string();
@@ -97,6 +100,7 @@ int run_campaign_with_gnu_parallel(const Campaign& campaign, int jobs, const std
 SlurmOutcome submit_campaign_to_slurm(const Campaign& campaign, const SlurmSubmission& s, const std::string& asmplan_program) {
     if (s.runs_per_task < 1) throw UsageError("--runs-per-task: at least 1");
     SlurmOutcome out;
+    campaign_files::drop_stale_claims_of_finished_runs(campaign);
     const std::vector<const CampaignRun*> todo = missing_runs(campaign);
     out.runs = static_cast<int>(todo.size());
     if (todo.empty()) return out;

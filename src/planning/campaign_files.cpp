@@ -1,13 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "planning/campaign_files.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +17,7 @@
 #include "planning/defaults.hpp"
 #include "planning/sources.hpp"
 #include "util/errors.hpp"
+#include "util/file.hpp"
 #include "util/hash.hpp"
 #include "util/json_fields.hpp"
 #include "util/program.hpp"
@@ -184,24 +182,24 @@ bool take_claim(const std::string& path) {
                        {"start", process_start(::getpid())},
                        {"slurm_job", slurm_job()},
                        {"since", utc_now()}};
-    const std::string text = mine.dump() + "\n";
+    // Created whole or not at all: a claim cut short by kill -9 would name no owner and so
+    // count as alive for ever.
     for (int attempt = 0; attempt < 2; ++attempt) {
-        const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-        if (fd >= 0) {
-            const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-            ::close(fd);
-            if (!ok) {
-                ::unlink(path.c_str());
-                throw IoError(fmt::format("cannot write the claim {}: {}", path, std::strerror(errno)));
-            }
-            return true;
-        }
-        if (errno != EEXIST) throw IoError(fmt::format("cannot create the claim {}: {}", path, std::strerror(errno)));
+        if (create_file_atomic(path, mine.dump() + "\n")) return true;
         const auto claim = read_claim(path);
         if (claim && claim_alive(*claim)) return false;
         ::unlink(path.c_str());
     }
     return false;
+}
+
+void drop_stale_claims_of_finished_runs(const Campaign& campaign) {
+    for (const auto& run : campaign.runs) {
+        const std::string claim_file = claim_path(campaign, run.id);
+        if (!regular_file(claim_file) || !regular_file(result_path(campaign, run.id))) continue;
+        const auto claim = read_claim(claim_file);
+        if (claim && !claim_alive(*claim)) ::unlink(claim_file.c_str());
+    }
 }
 
 // --- results ------------------------------------------------------------------------------------

@@ -45,6 +45,10 @@ bool claim_alive(const Claim& claim);
 /// Creates the claim, or finds a live one (false). A stale claim is replaced; two processes that
 /// both find it stale may both make the run, and its result is created once (the first wins).
 bool take_claim(const std::string& path);
+/// Removes the claims a killed process left beside the result it had written (killed between
+/// creating the result and removing its claim), so that a finished campaign's claims folder is
+/// empty.
+void drop_stale_claims_of_finished_runs(const Campaign& campaign);
 
 /// What a merge needs of a run's result, every number bit for bit (infinities and NaN as text).
 nlohmann::json summary_of(const SolveResult& result);

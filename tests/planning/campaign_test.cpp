@@ -131,6 +131,24 @@ TEST(Campaign, AStaleClaimIsMissingAndAResultIsNeverMadeTwice) {
     EXPECT_EQ(campaign_status(c).foreign_results, 1);
 }
 
+// A process killed after it created a run's result and before it removed its claim leaves both;
+// the next run of the campaign removes the stale claim and keeps a live one.
+TEST(Campaign, AClaimLeftBesideAResultIsRemovedWhenItsProcessHasEnded) {
+    ScratchDir dir;
+    const Campaign c = create_campaign(parse_campaign_manifest(manifest_text({"ga"}, 2), dir.path("m.json")), dir.path("c"));
+    EXPECT_EQ(run_campaign_locally(c, 2), 6);
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    const std::string stale = dir.path("c/claims/" + c.runs.at(1).id + ".json");
+    const std::string live = dir.path("c/claims/" + c.runs.at(2).id + ".json");
+    std::ofstream(stale) << json({{"host", host}, {"pid", 999999999}, {"start", "1"}}).dump();
+    std::ofstream(live) << json({{"host", "nowhere-but-here"}, {"pid", 1}, {"start", "1"}}).dump();
+    EXPECT_EQ(campaign_status(c).done, 6);
+    EXPECT_EQ(run_campaign_locally(c, 2), 0);
+    EXPECT_FALSE(std::filesystem::exists(stale));
+    EXPECT_TRUE(std::filesystem::exists(live));  // its owner cannot be checked: it may still be removing it
+}
+
 TEST(Campaign, AnIncompleteCampaignMergesOnlyWhenAskedAndSaysWhatIsMissing) {
     ScratchDir dir;
     const std::string manifest = dir.write("m.json", manifest_text({"ga"}, 2));
