@@ -39,6 +39,11 @@ find_path(CLIPS_INCLUDE_DIR clips/clips.h REQUIRED)
 # cylinders with Eigen too, and measures the distance between part meshes with FCL.
 find_package(orocos_kdl REQUIRED)
 find_package(fcl REQUIRED)
+# Motion planning around obstacles with OMPL (libompl-dev). Its config defines no target and
+# lists Boost libraries of -dev packages it does not depend on; libompl.so itself names the
+# shared Boost libraries it needs, so it alone is linked.
+find_package(ompl REQUIRED)
+find_library(ASMPLAN_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 # zlib compresses the still pictures (PNG) the report embeds.
 find_package(ZLIB REQUIRED)
@@ -189,7 +194,10 @@ asmplan_component(asmplan_robot
   src/kinematics/kinematics.cpp
   src/kinematics/link_capsules.cpp
   src/collision/cell_world.cpp
+  src/collision/move_sampling.cpp
   src/collision/motion_check.cpp
+  src/collision/joint_path_planner.cpp
+  src/collision/detours.cpp
   src/taskplan/task_plan.cpp
   src/taskplan/motion.cpp
   src/taskplan/joint_targets.cpp
@@ -208,8 +216,8 @@ asmplan_component(asmplan_robot
   src/robot/urscript_reader.cpp
   src/robot/jbi_reader.cpp
 )
-target_link_libraries(asmplan_robot PUBLIC asmplan_rules PRIVATE ${orocos_kdl_LIBRARIES} fcl Eigen3::Eigen)
-target_include_directories(asmplan_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(asmplan_robot PUBLIC asmplan_rules PRIVATE ${orocos_kdl_LIBRARIES} fcl ${ASMPLAN_OMPL_LIBRARY} Eigen3::Eigen)
+target_include_directories(asmplan_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 
 # The planning library, the one door of the faces: asmplan::asmplan.
 asmplan_component(asmplan_lib

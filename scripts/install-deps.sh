@@ -6,7 +6,7 @@
 # `asmplan graph --format svg` when present; chromium runs the report and `serve` tests headless;
 # libcpp-httplib-dev is the HTTP client of the `serve` tests (the server speaks HTTP itself); OpenCASCADE (libocct-*, which links
 # libtbb), FCL and Eigen import STEP assemblies; libjs-three draws the report's 3D view;
-# liborocos-kdl-dev computes the robots' kinematics; zsh and fish run the tests of their
+# liborocos-kdl-dev computes the robots' kinematics; libompl-dev plans their motions around obstacles; zsh and fish run the tests of their
 # completions; ccache lets the build without the optional
 # components reuse the full build's objects; doxygen writes the API reference; debootstrap
 # and lintian test the Debian packages; python3-build, -setuptools, -wheel, -venv and -pip
@@ -18,7 +18,7 @@ packages=(g++ cmake make libfmt-dev nlohmann-json3-dev libcli11-dev libsqlite3-d
           python3 python3-dev pybind11-dev python3-numpy clang libclang-rt-14-dev
           graphviz chromium libcpp-httplib-dev pkg-config zsh fish
           libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
-          libocct-ocaf-dev libocct-visualization-dev libtbb-dev libfcl-dev libeigen3-dev libjs-three liborocos-kdl-dev ccache doxygen
+          libocct-ocaf-dev libocct-visualization-dev libtbb-dev libfcl-dev libompl-dev libeigen3-dev libjs-three liborocos-kdl-dev ccache doxygen
           debootstrap lintian python3-build python3-setuptools python3-wheel python3-venv python3-pip poppler-utils zlib1g-dev
           parallel slurm-wlm munge libpq-dev postgresql)
 missing=()

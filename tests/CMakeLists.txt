@@ -51,6 +51,7 @@ add_executable(asmplan_tests
   kinematics/kinematics_test.cpp
   kinematics/link_capsules_test.cpp
   collision/motion_check_test.cpp
+  collision/joint_path_planner_test.cpp
   taskplan/joint_targets_test.cpp
   taskplan/mounting_test.cpp
   taskplan/rack_layout_test.cpp

@@ -70,7 +70,11 @@ void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& ou
     cmd->add_option("--date", output.date, "the ///DATE to write (default: now)");
     cmd->add_flag(
         "--check-collisions", output.check_collisions,
-        "check every motion against the cell in 3D (robot links, tool, scene); a colliding program is refused (exit 1)");
+        "check every motion against the cell in 3D (robot links, tool, scene), re-plan a colliding joint move around what it "
+        "hits; a program that still collides is refused (exit 1)");
+    cmd->add_option("--motion-seed", output.motion_seed, "seed of the motion planner of --check-collisions")
+        ->capture_default_str()
+        ->check(seed_validator());
 }
 
 namespace {

@@ -67,6 +67,7 @@ void add_sequence_options(CLI::App* cmd, SequenceArgs& sequence);
 struct OutputArgs {
     std::string workcell, dialect, out_dir, date;
     bool check_collisions = false;
+    std::uint64_t motion_seed = default_motion_seed;
 };
 // --workcell, --dialect, --out, --date (program, plan).
 void add_output_options(CLI::App* cmd, OutputArgs& output, const std::string& out_help);

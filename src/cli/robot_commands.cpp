@@ -75,8 +75,12 @@ int program(const ProgramArgs& a, std::ostream& out) {
     const CheckedProduct loaded = load(a.source);
     const Problem& pb = loaded.problem;
     const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence));
-    ProgramRequest request{require_workcell(loaded.product, a.output.workcell, a.source), a.output.dialect, a.output.date,
-                           a.rules, a.output.check_collisions};
+    ProgramRequest request{require_workcell(loaded.product, a.output.workcell, a.source),
+                           a.output.dialect,
+                           a.output.date,
+                           a.rules,
+                           a.output.check_collisions,
+                           a.output.motion_seed};
     const Execution e = execute_sequence(pb, seq, request);
     if (a.output.out_dir.empty()) throw UsageError("--out DIR is required to write the program");
     // Under --json, stdout is one JSON document: the files written are in it.
@@ -88,7 +92,7 @@ int program(const ProgramArgs& a, std::ostream& out) {
         out << j.dump(2) << "\n";
     } else {
         out << cycle_time_report(e.cycle);
-        if (e.collisions) out << collision_check_summary(*e.collisions);
+        if (e.collisions) out << collision_check_summary(*e.collisions, e.detours);
     }
     return exit_ok;
 }
@@ -103,8 +107,12 @@ int plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
     }
     request.solve = a.solve;
     // The workcell is looked up before the search, so a missing one fails fast.
-    request.program = {require_workcell(loaded.product, a.output.workcell, a.source), a.output.dialect, a.output.date, "",
-                       a.output.check_collisions};
+    request.program = {require_workcell(loaded.product, a.output.workcell, a.source),
+                       a.output.dialect,
+                       a.output.date,
+                       "",
+                       a.output.check_collisions,
+                       a.output.motion_seed};
     if (!request.program.workcell.notice.empty()) err << "asmplan: note: " << request.program.workcell.notice << "\n";
     const InterruptScope interrupt;
     request.solve.stop.stop_now = interrupt.flag();
@@ -166,7 +174,7 @@ int plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
                        e.files.size() == 1 ? "file" : "files", e.files.front().name,
                        written.empty() ? " (not written: give --out DIR to write them)" : "");
     out << cycle_time_report(e.cycle);
-    if (e.collisions) out << collision_check_summary(*e.collisions);
+    if (e.collisions) out << collision_check_summary(*e.collisions, e.detours);
     return exit_ok;
 }
 

@@ -1,26 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 // Checking every motion of a motion program for collisions (docs/robot-programs.md, "Collision
-// checking"): the arm's path between two targets is sampled, each sample posed in the cell
-// (collision/cell_world.hpp). A joint move is the straight line in joint space between its two
-// joint targets, as the controllers interpolate it (MOVJ, PTP, movej); a straight move is the
-// straight line of the tool's centre point, each sample solved from the last as the program's
-// targets are (taskplan/joint_targets.hpp). Samples are refined by halving until two
-// neighbours are within the step bounds: their tool centre points at most max_tcp_step_mm apart
-// and no joint turning more than max_joint_step_deg between them.
+// checking"): the arm's path between two targets is sampled (collision/move_sampling.hpp), each
+// sample posed in the cell (collision/cell_world.hpp).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "collision/cell_world.hpp"
+#include "collision/move_sampling.hpp"
 #include "taskplan/motion.hpp"
 
 namespace asmplan {
-
-struct MotionCheckOptions {
-    double max_tcp_step_mm = 5.0;     ///< 0: not bounded
-    double max_joint_step_deg = 2.0;  ///< 0: not bounded
-};
 
 struct MotionCollision {
     std::size_t motion = 0;  ///< index into MotionProgram::motions

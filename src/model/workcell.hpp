@@ -73,7 +73,7 @@ struct Workcell {
     double v_mm_s = 93;         ///< MOVL speed between points (Figure 9: V=93)
     double v_insert_mm_s = 40;  ///< MOVL speed of approach, insertion and retreat
     double approach_mm = 80;    ///< height above a rack slot / distance before the fixture
-    Pose safe_point{350, 0, 450, 180, 0, 0};
+    Pose safe_point{400, 0, 250, 180, 0, 0};
     Pose fixture{450, -250, 150, 180, 0, 0};
     bool rotating_fixture = true;
     double positioner_speed_deg_s = 90;

@@ -229,6 +229,24 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
     if (request.check_collisions) {
         MotionCheck check = check_motions(e.motions, request.workcell);
         if (!check.collisions.empty()) {
+            JointPathOptions options;
+            options.seed = request.motion_seed;
+            options.steps = check.options;
+            const DetourOutcome detours = plan_detours(e.motions, request.workcell, check, options);
+            if (!detours.failures.empty()) {
+                std::string message =
+                    fmt::format("{} of the program's moves collide and cannot be re-routed:\n", detours.failures.size());
+                constexpr std::size_t shown = 8;
+                for (std::size_t k = 0; k < detours.failures.size() && k < shown; ++k)
+                    message += "  " + detours.failures[k] + "\n";
+                if (detours.failures.size() > shown) message += fmt::format("  and {} more\n", detours.failures.size() - shown);
+                throw ProgramCollides(message);
+            }
+            e.detours = detours.detours;
+            // The program with its detours, checked again from the start as it will be written.
+            check = check_motions(e.motions, request.workcell, check.options);
+        }
+        if (!check.collisions.empty()) {
             std::set<std::size_t> moves;
             for (const MotionCollision& c : check.collisions) moves.insert(c.motion);
             std::string message = fmt::format(
@@ -249,9 +267,15 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
     return e;
 }
 
-std::string collision_check_summary(const MotionCheck& check) {
-    return fmt::format("collision check: {} moves, {} poses (tool centre points {:g} mm apart, joints {:g} deg), none collides\n",
-                       check.moves, check.samples, check.options.max_tcp_step_mm, check.options.max_joint_step_deg);
+std::string collision_check_summary(const MotionCheck& check, const std::vector<Detour>& detours) {
+    std::string out =
+        fmt::format("collision check: {} moves, {} poses (tool centre points {:g} mm apart, joints {:g} deg), none collides\n",
+                    check.moves, check.samples, check.options.max_tcp_step_mm, check.options.max_joint_step_deg);
+    if (!detours.empty()) {
+        out += fmt::format("{} joint move{} re-planned around an obstacle:\n", detours.size(), detours.size() == 1 ? "" : "s");
+        for (const Detour& d : detours) out += "  " + describe(d) + "\n";
+    }
+    return out;
 }
 
 PlanResult plan(const Product& product, const PlanRequest& request) {
@@ -306,9 +330,22 @@ nlohmann::json plan_result_to_json(const PlanResult& plan) {
     j["program_files"] = files;
     j["dialect"] = plan.execution.dialect;
     j["tools_selected"] = plan.selection.has_value();
-    if (plan.execution.collisions)
-        j["collision_check"] = {
-            {"moves", plan.execution.collisions->moves}, {"poses", plan.execution.collisions->samples}, {"collisions", 0}};
+    if (plan.execution.collisions) {
+        nlohmann::json detours = nlohmann::json::array();
+        for (const Detour& d : plan.execution.detours)
+            detours.push_back({{"step", d.step},
+                               {"task", d.task_n},
+                               {"type", d.task},
+                               {"tool", d.tool},
+                               {"around", d.avoided.obstacle},
+                               {"body", d.avoided.body},
+                               {"via_points", d.via_points},
+                               {"iterations", d.iterations}});
+        j["collision_check"] = {{"moves", plan.execution.collisions->moves},
+                                {"poses", plan.execution.collisions->samples},
+                                {"collisions", 0},
+                                {"detours", detours}};
+    }
     if (!plan.rejected.empty()) {
         nlohmann::json rejected = nlohmann::json::array();
         for (const RejectedSequence& r : plan.rejected)

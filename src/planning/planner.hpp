@@ -34,6 +34,7 @@
 #include "solvers/solver.hpp"
 #include "taskplan/cycle_time.hpp"
 #include "taskplan/motion.hpp"
+#include "collision/detours.hpp"
 #include "collision/motion_check.hpp"
 #include "taskplan/task_plan.hpp"
 
@@ -184,6 +185,9 @@ SweepOutcome sweep(const Problem& problem, const CompareRequest& request, const 
 
 // --- from a sequence to a robot program -------------------------------------------------------
 
+/// The seed of the motion planner when none is given (collision/joint_path_planner.hpp).
+inline constexpr std::uint64_t default_motion_seed = 1;
+
 struct ProgramRequest {
     Workcell workcell;
     /// Empty: the one the cell's arm speaks, inform without an arm (robot/program_writer.hpp's
@@ -191,9 +195,12 @@ struct ProgramRequest {
     std::string dialect;
     std::string date;   ///< the jobs' date; empty: now
     std::string rules;  ///< task-planning rules; empty: the bundled rules/task-planning.clp
-    /// Check every motion against the cell in 3D (collision/motion_check.hpp): a program that
+    /// Check every motion against the cell in 3D (collision/motion_check.hpp); a joint move that
+    /// collides is re-planned around what it hits (collision/detours.hpp). A program that still
     /// collides is refused with ProgramCollides, and plan() takes the next best sequence.
     bool check_collisions = false;
+    /// The seed of the motion planner (collision/joint_path_planner.hpp).
+    std::uint64_t motion_seed = default_motion_seed;
 };
 
 /// The program of a sequence hits something in the cell (ProgramRequest::check_collisions).
@@ -211,10 +218,13 @@ struct Execution {
     std::string dialect;  ///< the dialect the files are written in
     /// What the collision check found (ProgramRequest::check_collisions), else empty.
     std::optional<MotionCheck> collisions;
+    /// The joint moves re-planned around an obstacle, in program order.
+    std::vector<Detour> detours;
 };
 
 /// "collision check: 182 moves, 16,672 poses (tool centre points 5 mm apart, joints 2 deg), none collides".
-std::string collision_check_summary(const MotionCheck& check);
+/// Then each detour (collision/detours.hpp), one line each.
+std::string collision_check_summary(const MotionCheck& check, const std::vector<Detour>& detours = {});
 
 /// The task plan alone; throws ValidationError when the sequence is not feasible.
 TaskPlan plan_sequence_tasks(const Problem& problem, const std::vector<int>& sequence, const Workcell& workcell,

@@ -400,7 +400,8 @@ struct PyPlan {
 
 PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::string& objective, std::uint64_t seed, bool select,
                const std::optional<PathArg>& catalogue, double mu, bool allow_unassigned, const std::optional<PathArg>& workcell,
-               const std::string& dialect, const std::string& date, int best, int threads, bool check_collisions) {
+               const std::string& dialect, const std::string& date, int best, int threads, bool check_collisions,
+               std::uint64_t motion_seed) {
     PlanRequest request;
     if (select) {
         request.catalogue = catalogue_from(catalogue);
@@ -411,7 +412,8 @@ PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::stri
     request.solve.options.seed = seed;
     request.solve.options.best_count = best;
     request.solve.options.threads = threads;
-    request.program = {require_workcell(p.product, path_text(workcell, "workcell")), dialect, date, "", check_collisions};
+    request.program = {
+        require_workcell(p.product, path_text(workcell, "workcell")), dialect, date, "", check_collisions, motion_seed};
     std::atomic<bool> stop_now{false};
     request.solve.stop.stop_now = &stop_now;
     PyPlan out;
@@ -597,7 +599,7 @@ PYBIND11_MODULE(_asmplan, m) {
           py::arg("select_tools") = false, py::arg("catalogue") = py::none(), py::arg("mu") = default_mu(),
           py::arg("allow_unassigned") = false, py::arg("workcell") = py::none(), py::arg("dialect") = "", py::arg("date") = "",
           py::arg("best") = solve_defaults.options.best_count, py::arg("threads") = solve_defaults.options.threads,
-          py::arg("check_collisions") = false, plan_doc.c_str());
+          py::arg("check_collisions") = false, py::arg("motion_seed") = default_motion_seed, plan_doc.c_str());
     m.def("report", &py_report, py::arg("product"), py::arg("sequence") = py::none(), py::arg("objective") = "",
           py::arg("workcell") = py::none(), py::arg("comparison") = py::none(), py::arg("pareto") = "", report_doc.c_str());
     m.def("pareto", &py_pareto, py::arg("product"), py::arg("criteria"), py::arg("algorithm") = "auto", py::arg("seed") = 1,

@@ -147,8 +147,10 @@ Parameters:
     dialect: "inform", "krl" or "urscript"; )" +
            describe_default_dialect() + R"(.
     date: the programs' date, YYYY/MM/DD HH:MM (default: now).
-    check_collisions: check every motion against the cell in 3D; a program that collides
-        raises NoPlan naming what hits what (default: False).
+    check_collisions: check every motion against the cell in 3D and re-plan a colliding joint
+        move around what it hits; a program that still collides raises NoPlan naming what
+        hits what (default: False).
+    motion_seed: the seed of that motion planner.
 
 Returns a Plan. Ctrl-C stops the search: the KeyboardInterrupt carries the Plan of the best
 sequence so far as .result.)";

@@ -60,6 +60,9 @@ struct Motion {
     // MoveLinear: where that point starts, when it is not the previous target: right after a
     // tool pick or release the point the line is drawn for is another one.
     std::optional<Pose> from;
+    // MoveJoint: a via point of a detour around an obstacle (collision/detours.hpp), an exact
+    // stop on the way to the next move's target; `target` is its tool centre point.
+    bool via = false;
 };
 
 // The routines a program calls (one sub-job each in INFORM).

@@ -263,8 +263,10 @@ TEST(MotionCheck, PlanChecksCollisionsWhenAsked) {
     const std::string walled = dir.write("walled.json", cell.dump());
     const auto refused = testing::run({"plan", product, "--workcell", walled, "--check-collisions"});
     EXPECT_EQ(refused.code, 1);
-    EXPECT_NE(refused.err.find("the program collides"), std::string::npos) << refused.err;
+    // The wall is where the insertion targets are: no detour can clear a target that collides.
+    EXPECT_NE(refused.err.find("cannot be re-routed"), std::string::npos) << refused.err;
     EXPECT_NE(refused.err.find("hits scene box 'wall' (obstacle)"), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("target itself collides"), std::string::npos) << refused.err;
     EXPECT_NE(refused.err.find("step "), std::string::npos) << refused.err;
 }
 
