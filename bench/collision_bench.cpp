@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // The collision check (collision/cell_world.hpp, collision/motion_check.hpp): poses of the
 // punching machine's cell checked per second (its GP7, a gripper and five scene boxes), and the
-// whole check of a punching machine program.
+// whole check of a punching machine program; a joint move planned around a box in its way
+// (collision/joint_path_planner.hpp), and the whole program of the cell with a pillar between
+// the rack and the fixture planned clear (collision/detours.hpp).
 // Run: build/bench/asmplan_collision_bench
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "collision/detours.hpp"
+#include "collision/joint_path_planner.hpp"
 #include "collision/motion_check.hpp"
 #include "io/product_json.hpp"
 #include "io/workcell_json.hpp"
@@ -59,8 +63,58 @@ void BM_CheckProgram(benchmark::State& state) {
                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The move of tests/collision/joint_path_planner_test.cpp: joint 1 turned 50° either way from the
+// safe point, an 80 mm cube where the flange is at the safe point. Each iteration another seed.
+void BM_PlanAroundABox(benchmark::State& state) {
+    Workcell cell = punching_cell();
+    const Pose& s = cell.safe_point;
+    const JointAngles home =
+        *inverse_kinematics(*cell.arm, frame_from_xyzrpy({s.x, s.y, s.z, s.rx, s.ry, s.rz}), JointAngles{}).joints;
+    const auto flange = forward_kinematics(*cell.arm, home).p;
+    cell.scene.push_back({"block", "obstacle", Pose{flange[0], flange[1], flange[2], 0, 0, 0}, {80, 80, 80}});
+    const CellWorld world(cell);
+    JointAngles from = home, to = home;
+    from[0] += 50;
+    to[0] -= 50;
+    JointPathOptions options;
+    std::size_t poses = 0, via = 0, found = 0;
+    for (auto _ : state) {
+        ++options.seed;
+        const JointPath path = plan_joint_path(world, *cell.arm, from, to, Pose{}, "", options);
+        poses += path.poses_checked;
+        via += path.via.size();
+        found += path.found ? 1 : 0;
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["found %"] = 100.0 * static_cast<double>(found) / n;
+    state.counters["poses/plan"] = static_cast<double>(poses) / n;
+    state.counters["via/plan"] = static_cast<double>(via) / n;
+}
+
+void BM_PlanThePillarCell(benchmark::State& state) {
+    const Workcell cell = read_workcell_file(std::string(ASMPLAN_DATA_DIR) + "/workcells/punching_machine_obstacle.json");
+    const Product product = read_product_file(std::string(ASMPLAN_DATA_DIR) + "/products/punching_machine.json");
+    const Problem pb = compile_problem(product);
+    Rng rng(3);
+    const std::vector<int> sequence = ops::random_feasible(pb, rng);
+    MotionProgram program = build_motions(plan_tasks(pb, sequence, evaluate(pb, sequence, true), cell), cell);
+    std::size_t detours = 0, failures = 0;
+    for (auto _ : state) {
+        MotionProgram planned = program;
+        const MotionCheck check = check_motions(planned, cell);
+        const DetourOutcome outcome = plan_detours(planned, cell, check);
+        benchmark::DoNotOptimize(check_motions(planned, cell));
+        detours = outcome.detours.size();
+        failures = outcome.failures.size();
+    }
+    state.counters["detours"] = static_cast<double>(detours);
+    state.counters["refused"] = static_cast<double>(failures);
+}
+
 BENCHMARK(BM_CellPose);
 BENCHMARK(BM_CheckProgram)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanAroundABox)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanThePillarCell)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace asmplan

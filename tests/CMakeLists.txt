@@ -52,6 +52,7 @@ add_executable(asmplan_tests
   kinematics/link_capsules_test.cpp
   collision/motion_check_test.cpp
   collision/joint_path_planner_test.cpp
+  collision/program_audit_test.cpp
   taskplan/joint_targets_test.cpp
   taskplan/mounting_test.cpp
   taskplan/rack_layout_test.cpp
@@ -63,7 +64,7 @@ target_link_libraries(asmplan_tests PRIVATE asmplan_cli GTest::gtest GTest::gtes
 if(ASMPLAN_WITH_CAD)
   target_sources(asmplan_tests PRIVATE cad/cad_import_test.cpp cad/bracket_example_test.cpp cad/step_mutants_test.cpp
     cad/reference_geometry_test.cpp cad/length_unit_test.cpp cad/overlaps_test.cpp cad/part_names_test.cpp
-    cad/generic_cell_test.cpp cad/support_stability_test.cpp)
+    cad/generic_cell_test.cpp cad/support_stability_test.cpp cad/cad_program_audit_test.cpp)
   add_dependencies(asmplan_tests example_cad)
   target_link_libraries(asmplan_tests PRIVATE TKPrim TKBO ${ASMPLAN_OCCT_LIBRARIES})
   target_include_directories(asmplan_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

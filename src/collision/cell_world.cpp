@@ -66,9 +66,18 @@ struct CellWorld::Impl {
     std::vector<std::shared_ptr<fcl::Capsuled>> capsules;       // one per arm capsule
     // Keyed by the boxes Workcell::tool_shape answers with, so its "*" rule is the only one.
     std::map<const std::vector<CellBox>*, std::vector<std::shared_ptr<fcl::Boxd>>> tool_boxes;
+    // Every tool with a changer slot of its own, as it stands there (its flange at the slot).
+    struct Parked {
+        std::string tool;
+        std::array<double, 3> flange{};
+        std::vector<std::string> names;  // of its boxes, as a Contact names them
+        std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxes;
+    };
+    std::vector<Parked> parked;
+    double clearance = 0;
 };
 
-CellWorld::CellWorld(const Workcell& cell) : impl_(std::make_unique<Impl>()) {
+CellWorld::CellWorld(const Workcell& cell, double clearance_mm) : impl_(std::make_unique<Impl>()) {
     if (!cell.arm)
         throw ValidationError(
             fmt::format("{}: robot.arm: a cell without an arm has no joint positions to check for collisions", cell.source));
@@ -77,14 +86,34 @@ CellWorld::CellWorld(const Workcell& cell) : impl_(std::make_unique<Impl>()) {
                                           cell.arm->source, cell.arm->name));
     impl_->cell = &cell;
     impl_->arm = &*cell.arm;
+    impl_->clearance = clearance_mm;
+    const double grow = clearance_mm;  // each face out by half of it
+    auto box = [grow](const CellBox& b) {
+        return std::make_shared<fcl::Boxd>(b.size[0] + grow, b.size[1] + grow, b.size[2] + grow);
+    };
     for (const CellBox& b : cell.scene)
-        impl_->scene.push_back(std::make_unique<fcl::CollisionObjectd>(
-            std::make_shared<fcl::Boxd>(b.size[0], b.size[1], b.size[2]), transform_of(b.pose)));
+        impl_->scene.push_back(std::make_unique<fcl::CollisionObjectd>(box(b), transform_of(b.pose)));
     for (const LinkCapsule& c : cell.arm->collision_capsules)
-        impl_->capsules.push_back(std::make_shared<fcl::Capsuled>(c.radius, capsule_length(c)));
+        impl_->capsules.push_back(std::make_shared<fcl::Capsuled>(c.radius + clearance_mm / 2, capsule_length(c)));
     for (const auto& [tool, boxes] : cell.tool_shapes)
-        for (const CellBox& b : boxes)
-            impl_->tool_boxes[&boxes].push_back(std::make_shared<fcl::Boxd>(b.size[0], b.size[1], b.size[2]));
+        for (const CellBox& b : boxes) impl_->tool_boxes[&boxes].push_back(box(b));
+    for (const auto& [tool, slot] : cell.tool_slots) {
+        const std::vector<CellBox>* shape = cell.tool_shape(tool);
+        if (!shape) continue;
+        Impl::Parked p{tool, {slot.x, slot.y, slot.z}, {}, {}};
+        const fcl::Transform3d flange = transform_of(slot);
+        for (const CellBox& b : *shape) {
+            p.names.push_back(fmt::format("parked tool '{}' box '{}'", tool, b.name));
+            p.boxes.push_back(std::make_unique<fcl::CollisionObjectd>(box(b), flange * transform_of(b.pose)));
+        }
+        impl_->parked.push_back(std::move(p));
+    }
+}
+
+std::string CellWorld::parked_tool_at(const std::array<double, 3>& flange, double tolerance_mm) const {
+    for (const Impl::Parked& p : impl_->parked)
+        if (std::hypot(p.flange[0] - flange[0], p.flange[1] - flange[1], p.flange[2] - flange[2]) <= tolerance_mm) return p.tool;
+    return "";
 }
 
 CellWorld::~CellWorld() = default;
@@ -94,11 +123,11 @@ CellWorld& CellWorld::operator=(CellWorld&&) noexcept = default;
 bool CellWorld::has_scene() const { return !impl_->scene.empty(); }
 
 std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::string& tool,
-                                         const std::vector<std::string>& allowed_tool_roles) const {
+                                         const std::vector<std::string>& allowed_tool_roles, const std::string& serviced) const {
     const Workcell& cell = *impl_->cell;
     const RobotArm& arm = *impl_->arm;
     std::vector<Contact> out;
-    for (const SelfCollision& s : self_collisions(arm, joints))
+    for (const SelfCollision& s : self_collisions(arm, joints, impl_->clearance))
         out.push_back({link_name(arm, s.link_a), link_name(arm, s.link_b), "robot", false});
 
     const std::vector<PosedCapsule> posed = posed_link_capsules(arm, joints);
@@ -112,6 +141,15 @@ std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::s
                 out.push_back({link_name(arm, posed[k].link),
                                fmt::format("scene box '{}' ({})", cell.scene[s].name, cell.scene[s].role), cell.scene[s].role,
                                false});
+    // The wrist's two links hold the flange that goes onto a tool being picked or leaves one put back.
+    for (const Impl::Parked& p : impl_->parked) {
+        if (p.tool == tool) continue;
+        for (std::size_t b = 0; b < p.boxes.size(); ++b)
+            for (std::size_t k = 0; k < links.size(); ++k) {
+                if (p.tool == serviced && posed[k].link >= robot_axes - 1) continue;
+                if (collide(links[k], *p.boxes[b])) out.push_back({link_name(arm, posed[k].link), p.names[b], "tool", false});
+            }
+    }
 
     if (!tool.empty()) {
         const std::vector<CellBox>* shape = cell.tool_shape(tool);
@@ -131,6 +169,11 @@ std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::s
                 for (std::size_t k = 0; k < links.size(); ++k)
                     if (posed[k].link < robot_axes - 1 && collide(box, links[k]))
                         out.push_back({body, link_name(arm, posed[k].link), "robot", true});
+                for (const Impl::Parked& p : impl_->parked) {
+                    if (p.tool == tool || p.tool == serviced) continue;
+                    for (std::size_t q = 0; q < p.boxes.size(); ++q)
+                        if (collide(box, *p.boxes[q])) out.push_back({body, p.names[q], "tool", true});
+                }
             }
         }
     }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The cell in 3D at one joint position of its arm (docs/workcell.md, "The cell in 3D"): the
 // robot's links as the capsules of its robot file (kinematics/link_capsules.hpp), the held tool's
-// boxes on the flange, and the scene's boxes (table, rack, fixture, changer, obstacles), checked
+// boxes on the flange, the tools parked in their changer slots (every tool with a slot of its own
+// but the held one), and the scene's boxes (table, rack, fixture, changer, obstacles), checked
 // against each other with FCL (Debian libfcl-dev; Pan, Chitta and Manocha, "FCL: A General
 // Purpose Library for Collision and Proximity Queries", ICRA 2012). What touches what is named
 // by the links' and the boxes' own names, so a collision can be reported to a user.
@@ -28,18 +29,26 @@ struct Contact {
 class CellWorld {
 public:
     // Throws ValidationError when the cell has no arm, or its arm file gives no link shapes.
-    explicit CellWorld(const Workcell& cell);
+    // With a clearance, two shapes closer than it count as touching: every shape is grown by
+    // half of it (a capsule's radius, each face of a box).
+    explicit CellWorld(const Workcell& cell, double clearance_mm = 0);
     ~CellWorld();
     CellWorld(CellWorld&&) noexcept;
     CellWorld& operator=(CellWorld&&) noexcept;
 
     // Every pair in contact with the arm at `joints` holding `tool` ("" none): the links against
-    // the scene and against each other (adjacent links, and the robot file's unchecked pairs,
-    // left out), the tool's boxes against the scene and against the links other than the wrist's
-    // two it is mounted on. Contacts with the boxes whose role is in `allowed_tool_roles` are left
-    // out for the tool's boxes only (a tool sits in its changer slot while it is picked).
+    // the scene, the parked tools and each other (adjacent links, and the robot file's unchecked
+    // pairs, left out), the tool's boxes against the scene, the parked tools and the links other
+    // than the wrist's two it is mounted on. Contacts with the boxes whose role is in
+    // `allowed_tool_roles` are left out for the tool's boxes only (a tool sits in its changer slot
+    // while it is picked); the parked tool `serviced` (one being picked or just put back) may
+    // touch the wrist's two links and the held tool.
     std::vector<Contact> contacts(const JointAngles& joints, const std::string& tool,
-                                  const std::vector<std::string>& allowed_tool_roles = {}) const;
+                                  const std::vector<std::string>& allowed_tool_roles = {},
+                                  const std::string& serviced = "") const;
+
+    // The tool whose changer slot puts the flange within `tolerance_mm` of `flange`, or "".
+    std::string parked_tool_at(const std::array<double, 3>& flange, double tolerance_mm) const;
 
     // Whether the cell has any scene box (otherwise only the robot against itself is checked).
     bool has_scene() const;

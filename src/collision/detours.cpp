@@ -32,7 +32,7 @@ DetourOutcome plan_detours(MotionProgram& program, const Workcell& cell, const M
                            const JointPathOptions& options) {
     DetourOutcome out;
     if (check.collisions.empty()) return out;
-    const CellWorld world(cell);
+    const CellWorld world(cell, options.steps.clearance_mm);
     const RobotArm& arm = *cell.arm;
     const IkSolution home = inverse_kinematics(arm, frame_from_xyzrpy(as_array(cell.safe_point)), JointAngles{});
     if (!home.joints)

@@ -157,13 +157,20 @@ JointPath plan_joint_path(const CellWorld& world, const RobotArm& arm, const Joi
                                   out.poses_checked);
         return out;
     }
-    og::PathGeometric path(*problem->getSolutionPath()->as<og::PathGeometric>());
+    const og::PathGeometric raw(*problem->getSolutionPath()->as<og::PathGeometric>());
+    og::PathGeometric path(raw);
     SeededSimplifier simplifier(si, seed32(options.seed, 2));
-    simplifier.reduceVertices(path);
-    simplifier.shortcutPath(path, static_cast<unsigned>(options.simplify_attempts));
-    simplifier.reduceVertices(path);
-    const std::vector<ob::State*>& states = path.getStates();
-    for (std::size_t k = 1; k + 1 < states.size(); ++k) out.via.push_back(joints_of(states[k]));
+    simplifier.reduceVertices(path, static_cast<unsigned>(options.simplify_attempts));
+    // Only vertex to vertex: a shortcut between points inside two edges would keep the rest of
+    // those edges unchecked as edges of their own, and the program's check samples every
+    // edge from its own ends.
+    const auto edges_clear = [&](const og::PathGeometric& p) {
+        for (std::size_t k = 1; k < p.getStateCount(); ++k)
+            if (!si->checkMotion(p.getState(k - 1), p.getState(k))) return false;
+        return true;
+    };
+    const og::PathGeometric& chosen = edges_clear(path) ? path : raw;
+    for (std::size_t k = 1; k + 1 < chosen.getStateCount(); ++k) out.via.push_back(joints_of(chosen.getState(k)));
     out.found = true;
     out.poses_checked = check.poses;
     return out;

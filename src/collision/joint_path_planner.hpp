@@ -5,7 +5,7 @@
 // Bidirectional RRT (RRT-Connect: Kuffner and LaValle, "RRT-Connect: An Efficient Approach to
 // Single-Query Path Planning", ICRA 2000) as OMPL implements it (Debian libompl-dev; Sucan, Moll
 // and Kavraki, "The Open Motion Planning Library", IEEE Robotics & Automation Magazine 2012),
-// then OMPL's path simplifier: vertex reduction and random shortcutting.
+// then OMPL's path simplifier: random shortcuts between the path's vertices (reduceVertices).
 //
 // Departures, each for a reason a user sees:
 // - The budget is a number of planner iterations, not seconds, and every random draw comes from
@@ -15,8 +15,10 @@
 // - An edge is valid when every sample the program's own check would take on it
 //   (collision/move_sampling.hpp: ≤ 5 mm of tool-centre-point travel and ≤ 2° of each joint) is
 //   clear, so the planner accepts exactly what the check accepts.
-// - No B-spline smoothing: each via point is an exact stop of the controller (no blending), so the
-//   arm follows the joint-space lines that were checked; smoothing would only add stops.
+// - Shortcuts join vertices only, not points inside edges (OMPL's shortcutPath), and every edge of
+//   the result is checked again from its own ends, as the program's check will sample it; no
+//   B-spline smoothing: each via point is an exact stop of the controller (no blending), so the
+//   arm follows the joint-space lines that were checked, and smoothing would only add stops.
 #pragma once
 
 #include <cstdint>

@@ -18,7 +18,7 @@ std::array<double, 6> as_array(const Pose& p) { return {p.x, p.y, p.z, p.rx, p.r
 }  // namespace
 
 MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, const MotionCheckOptions& options) {
-    const CellWorld world(cell);
+    const CellWorld world(cell, options.clearance_mm);
     const MoveSampler sampler(*cell.arm, options);
     MotionCheck out;
     out.options = options;
@@ -53,10 +53,16 @@ MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, co
         }
         // The straight strokes of a tool change put the tool into its changer slot or take it out.
         std::vector<std::string> allowed;
-        if (straight && m.category == TaskCategory::ToolChange) allowed.emplace_back("changer");
+        std::string serviced;
+        if (straight && m.category == TaskCategory::ToolChange) {
+            allowed.emplace_back("changer");
+            // The stroke that ends with the flange on a parked tool, or starts from one just put back.
+            serviced = world.parked_tool_at(forward_kinematics(*cell.arm, *m.joints).p, 1.0);
+            if (serviced.empty()) serviced = world.parked_tool_at(forward_kinematics(*cell.arm, at).p, 1.0);
+        }
         std::set<std::pair<std::string, std::string>> seen;
         for (const MoveSample& sample : samples) {
-            for (Contact& c : world.contacts(sample.joints, m.tool, allowed)) {
+            for (Contact& c : world.contacts(sample.joints, m.tool, allowed, serviced)) {
                 if (!seen.insert({c.body, c.obstacle}).second) continue;
                 out.collisions.push_back({index, m.step, m.task_n, m.task, m.tool, std::move(c), sample.s, sample.joints});
             }

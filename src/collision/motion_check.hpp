@@ -33,7 +33,8 @@ struct MotionCheck {
 
 // Every move of `program` from the cell's safe point, whose joints solve_joint_targets has set.
 // Contacts a move makes on purpose are allowed: the held tool against the tool changer while
-// it is picked or put back (the straight strokes of a tool change). Throws ValidationError when
+// it is picked or put back, and the wrist against the parked tool it goes onto or has just left
+// (the straight strokes of a tool change whose flange end is at a tool's slot). Throws ValidationError when
 // the cell cannot be checked (no arm, no link shapes) or a straight move cannot be followed.
 MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, const MotionCheckOptions& options = {});
 

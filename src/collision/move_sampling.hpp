@@ -23,6 +23,10 @@ namespace asmplan {
 struct MotionCheckOptions {
     double max_tcp_step_mm = 5.0;     ///< 0: not bounded
     double max_joint_step_deg = 2.0;  ///< 0: not bounded
+    /// How far every sample must stay from whatever it could hit: half the tool-centre-point
+    /// step, so that between two samples, where the arm's points travel about that far, nothing
+    /// touches unseen.
+    double clearance_mm = 2.5;
 };
 
 struct MoveSample {

@@ -65,7 +65,7 @@ double segment_distance(const Vec& p, const Vec& q, const Vec& r, const Vec& s) 
     return std::sqrt(dot(closest, closest));
 }
 
-std::vector<SelfCollision> self_collisions(const RobotArm& robot, const JointAngles& joints) {
+std::vector<SelfCollision> self_collisions(const RobotArm& robot, const JointAngles& joints, double clearance_mm) {
     const std::vector<PosedCapsule> capsules = posed_link_capsules(robot, joints);
     std::vector<SelfCollision> out;
     for (std::size_t i = 0; i < capsules.size(); ++i) {
@@ -76,7 +76,7 @@ std::vector<SelfCollision> self_collisions(const RobotArm& robot, const JointAng
                 robot.unchecked_pairs.end())
                 continue;
             const double gap = segment_distance(capsules[i].from, capsules[i].to, capsules[j].from, capsules[j].to) -
-                               capsules[i].radius - capsules[j].radius;
+                               capsules[i].radius - capsules[j].radius - clearance_mm;
             if (gap >= 0) continue;
             const auto same =
                 std::find_if(out.begin(), out.end(), [&](const SelfCollision& c) { return c.link_a == a && c.link_b == b; });

@@ -31,11 +31,11 @@ double segment_distance(const std::array<double, 3>& p, const std::array<double,
 
 struct SelfCollision {
     int link_a = 0, link_b = 0;  // link_a < link_b
-    double depth_mm = 0;         // how far the capsules overlap
+    double depth_mm = 0;         // how far the capsules overlap (with the clearance asked for)
 };
 
-// The checked pairs of links whose capsules overlap at `joints`, deepest first; empty when none
-// does (or the robot file gives no shapes).
-std::vector<SelfCollision> self_collisions(const RobotArm& robot, const JointAngles& joints);
+// The checked pairs of links whose capsules overlap at `joints`, or come closer than
+// `clearance_mm`, deepest first; empty when none does (or the robot file gives no shapes).
+std::vector<SelfCollision> self_collisions(const RobotArm& robot, const JointAngles& joints, double clearance_mm = 0);
 
 }  // namespace asmplan

@@ -251,8 +251,9 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
             for (const MotionCollision& c : check.collisions) moves.insert(c.motion);
             std::string message = fmt::format(
                 "the program collides in {} of its {} moves (checked every {:g} mm of the tool's centre point and {:g} deg of "
-                "each joint):\n",
-                moves.size(), check.moves, check.options.max_tcp_step_mm, check.options.max_joint_step_deg);
+                "each joint, {:g} mm clear):\n",
+                moves.size(), check.moves, check.options.max_tcp_step_mm, check.options.max_joint_step_deg,
+                check.options.clearance_mm);
             constexpr std::size_t shown = 8;
             for (std::size_t k = 0; k < check.collisions.size() && k < shown; ++k)
                 message += "  " + describe(check.collisions[k]) + "\n";
@@ -268,9 +269,10 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
 }
 
 std::string collision_check_summary(const MotionCheck& check, const std::vector<Detour>& detours) {
-    std::string out =
-        fmt::format("collision check: {} moves, {} poses (tool centre points {:g} mm apart, joints {:g} deg), none collides\n",
-                    check.moves, check.samples, check.options.max_tcp_step_mm, check.options.max_joint_step_deg);
+    std::string out = fmt::format(
+        "collision check: {} moves, {} poses (tool centre points {:g} mm apart, joints {:g} deg), none within {:g} mm "
+        "of anything\n",
+        check.moves, check.samples, check.options.max_tcp_step_mm, check.options.max_joint_step_deg, check.options.clearance_mm);
     if (!detours.empty()) {
         out += fmt::format("{} joint move{} re-planned around an obstacle:\n", detours.size(), detours.size() == 1 ? "" : "s");
         for (const Detour& d : detours) out += "  " + describe(d) + "\n";

@@ -222,7 +222,7 @@ struct Execution {
     std::vector<Detour> detours;
 };
 
-/// "collision check: 182 moves, 16,672 poses (tool centre points 5 mm apart, joints 2 deg), none collides".
+/// "collision check: 182 moves, 16672 poses (tool centre points 5 mm apart, joints 2 deg), none within 2.5 mm of anything".
 /// Then each detour (collision/detours.hpp), one line each.
 std::string collision_check_summary(const MotionCheck& check, const std::vector<Detour>& detours = {});
 

@@ -158,7 +158,7 @@ TEST(Detours, TheObstacleCellsStraightMovesHitThePillarAndThePlannedProgramClear
     EXPECT_TRUE(std::any_of(e.detours.begin(), e.detours.end(),
                             [](const Detour& d) { return d.avoided.obstacle == "scene box 'pillar' (obstacle)"; }));
     // The audit: the program as it will be written, at 1 mm of the tool and 0.5° of the joints.
-    const MotionCheck audit = check_motions(e.motions, cell, {1.0, 0.5});
+    const MotionCheck audit = check_motions(e.motions, cell, {1.0, 0.5, 0.0});
     EXPECT_TRUE(audit.collisions.empty()) << (audit.collisions.empty() ? "" : describe(audit.collisions.front()));
 
     std::size_t via = 0, planned_via = 0;

@@ -84,7 +84,7 @@ TEST(MotionCheck, ABoxHalfwayAlongAJointMoveIsFound) {
                 distance(probe, flange_at(cell, home)) < 250 || probe[2] < 100)
                 continue;
             cell.scene = {CellBox{"probe", "obstacle", {probe[0], probe[1], probe[2], 0, 0, 0}, {20, 20, 20}}};
-            const CellWorld world(cell);
+            const CellWorld world(cell, MotionCheckOptions{}.clearance_mm);
             if (!world.contacts(a, "").empty() || !world.contacts(b, "").empty() || !world.contacts(home, "").empty()) continue;
             MotionProgram program;
             program.motions = {joint_move(cell, a, 1), joint_move(cell, b, 2)};
@@ -250,7 +250,7 @@ TEST(MotionCheck, PlanChecksCollisionsWhenAsked) {
     const std::string product = testing::product_path("punching_machine");
     const auto ok = testing::run({"plan", product, "--workcell", bare, "--check-collisions"});
     EXPECT_EQ(ok.code, 0) << ok.err;
-    EXPECT_NE(ok.out.find("none collides"), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("none within 2.5 mm of anything"), std::string::npos) << ok.out;
     const auto quiet = testing::run({"plan", product, "--workcell", bare});
     EXPECT_EQ(quiet.out.find("collision check"), std::string::npos);
     const double fixture_z = cell["fixture"]["pose"][2];
