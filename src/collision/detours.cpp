@@ -7,19 +7,11 @@
 #include <map>
 
 #include "taskplan/tool_frames.hpp"
-#include "util/errors.hpp"
 #include "util/hash.hpp"
 
 namespace asmplan {
 
 namespace {
-
-std::array<double, 6> as_array(const Pose& p) { return {p.x, p.y, p.z, p.rx, p.ry, p.rz}; }
-
-Pose pose_of(const Frame3& f) {
-    const auto x = xyzrpy_from_frame(f);
-    return {x[0], x[1], x[2], x[3], x[4], x[5]};
-}
 
 std::string where(const Motion& m) {
     return fmt::format("step {}, task {} '{}'{}", m.step, m.task_n, m.task,
@@ -34,18 +26,6 @@ DetourOutcome plan_detours(MotionProgram& program, const Workcell& cell, const M
     if (check.collisions.empty()) return out;
     const CellWorld world(cell, options.steps.clearance_mm);
     const RobotArm& arm = *cell.arm;
-    const IkSolution home = inverse_kinematics(arm, frame_from_xyzrpy(as_array(cell.safe_point)), JointAngles{});
-    if (!home.joints)
-        throw ValidationError(fmt::format("{}: safe_point: out of reach of the {}: {}", cell.source, arm.name, home.failure));
-    // Where each move starts, from the program as it stands.
-    std::map<std::size_t, JointAngles> start;
-    JointAngles at = *home.joints;
-    for (std::size_t k = 0; k < program.motions.size(); ++k) {
-        const Motion& m = program.motions[k];
-        if (m.kind != Motion::Kind::MoveJoint && m.kind != Motion::Kind::MoveLinear) continue;
-        start[k] = at;
-        at = *m.joints;
-    }
     std::map<std::size_t, const MotionCollision*> first_contact;
     for (const MotionCollision& c : check.collisions) first_contact.emplace(c.motion, &c);
     // Back to front, so that inserting via points leaves the earlier indices as they were.
@@ -61,7 +41,7 @@ DetourOutcome plan_detours(MotionProgram& program, const Workcell& cell, const M
         JointPathOptions move_options = options;
         move_options.seed = fnv1a_64(fmt::format("{}:{}", options.seed, index));
         const Pose tcp = tool_centre_point(cell, m.tool);
-        const JointPath path = plan_joint_path(world, arm, start.at(index), *m.joints, tcp, m.tool, move_options);
+        const JointPath path = plan_joint_path(world, arm, it->second->from, *m.joints, tcp, m.tool, move_options);
         out.poses_checked += path.poses_checked;
         if (!path.found) {
             out.failures.push_back(fmt::format("{}: {} hits {}; {}", where(m), contact.body, contact.obstacle, path.failure));

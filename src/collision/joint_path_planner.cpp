@@ -13,7 +13,6 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -56,7 +55,7 @@ public:
 struct PoseCheck {
     const CellWorld& world;
     const std::string& tool;
-    std::atomic<std::size_t> poses{0};
+    std::size_t poses = 0;
     bool clear(const JointAngles& q) {
         ++poses;
         return world.contacts(q, tool).empty();

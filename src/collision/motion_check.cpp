@@ -6,27 +6,18 @@
 #include <cmath>
 #include <set>
 
+#include "taskplan/joint_targets.hpp"
 #include "taskplan/tool_frames.hpp"
 #include "util/errors.hpp"
 
 namespace asmplan {
-
-namespace {
-
-std::array<double, 6> as_array(const Pose& p) { return {p.x, p.y, p.z, p.rx, p.ry, p.rz}; }
-
-}  // namespace
 
 MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, const MotionCheckOptions& options) {
     const CellWorld world(cell, options.clearance_mm);
     const MoveSampler sampler(*cell.arm, options);
     MotionCheck out;
     out.options = options;
-    const IkSolution home = inverse_kinematics(*cell.arm, frame_from_xyzrpy(as_array(cell.safe_point)), JointAngles{});
-    if (!home.joints)
-        throw ValidationError(
-            fmt::format("{}: safe_point: out of reach of the {}: {}", cell.source, cell.arm->name, home.failure));
-    JointAngles at = *home.joints;
+    JointAngles at = safe_point_joints(cell);
     Pose at_pose = cell.safe_point;
     for (std::size_t index = 0; index < program.motions.size(); ++index) {
         const Motion& m = program.motions[index];
@@ -64,7 +55,7 @@ MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, co
         for (const MoveSample& sample : samples) {
             for (Contact& c : world.contacts(sample.joints, m.tool, allowed, serviced)) {
                 if (!seen.insert({c.body, c.obstacle}).second) continue;
-                out.collisions.push_back({index, m.step, m.task_n, m.task, m.tool, std::move(c), sample.s, sample.joints});
+                out.collisions.push_back({index, m.step, m.task_n, m.task, m.tool, std::move(c), sample.s, sample.joints, at});
             }
         }
         out.samples += samples.size();

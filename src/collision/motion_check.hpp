@@ -22,6 +22,7 @@ struct MotionCollision {
     Contact contact;
     double fraction = 0;  ///< where along the move, 0 its start and 1 its target
     JointAngles joints{};
+    JointAngles from{};  ///< the joints the move starts from
 };
 
 struct MotionCheck {

@@ -14,13 +14,6 @@ namespace {
 // refused rather than checked coarsely.
 constexpr std::size_t max_samples_per_move = 200000;
 
-std::array<double, 6> as_array(const Pose& p) { return {p.x, p.y, p.z, p.rx, p.ry, p.rz}; }
-
-Pose pose_of(const Frame3& f) {
-    const auto x = xyzrpy_from_frame(f);
-    return {x[0], x[1], x[2], x[3], x[4], x[5]};
-}
-
 JointAngles midpoint(const JointAngles& a, const JointAngles& b) {
     JointAngles q{};
     for (std::size_t k = 0; k < q.size(); ++k) q[k] = (a[k] + b[k]) / 2;
@@ -51,8 +44,7 @@ std::vector<MoveSample> MoveSampler::refine(const JointAngles& from, const Joint
                 const double s = (a.s + b.s) / 2;
                 JointAngles q = midpoint(a.joints, b.joints);
                 if (pose_at) {
-                    const IkSolution solved =
-                        inverse_kinematics(arm_, frame_from_xyzrpy(as_array(flange_pose((*pose_at)(s), tcp))), a.joints);
+                    const IkSolution solved = inverse_kinematics(arm_, frame_of(flange_pose((*pose_at)(s), tcp)), a.joints);
                     if (!solved.joints) throw ValidationError("the straight line leaves the arm's reach: " + solved.failure);
                     q = *solved.joints;
                 }
@@ -68,8 +60,8 @@ std::vector<MoveSample> MoveSampler::refine(const JointAngles& from, const Joint
 }
 
 MoveSample MoveSampler::make(double s, const JointAngles& joints, const Pose& tcp) const {
-    const Frame3 tool = frame_from_xyzrpy(as_array(tool_pose(pose_of(forward_kinematics(arm_, joints)), tcp)));
-    return {s, joints, tool.p};
+    const Pose tool = tool_pose(pose_of(forward_kinematics(arm_, joints)), tcp);
+    return {s, joints, {tool.x, tool.y, tool.z}};
 }
 
 bool MoveSampler::close(const MoveSample& a, const MoveSample& b) const {

@@ -206,6 +206,15 @@ SweepOutcome sweep(const Problem& problem, const CompareRequest& given, const st
 
 namespace {
 
+// The first eight of `lines`, indented, one a line, and how many more there are.
+std::string first_lines(const std::vector<std::string>& lines) {
+    constexpr std::size_t shown = 8;
+    std::string out;
+    for (std::size_t k = 0; k < lines.size() && k < shown; ++k) out += "  " + lines[k] + "\n";
+    if (lines.size() > shown) out += fmt::format("  and {} more\n", lines.size() - shown);
+    return out;
+}
+
 Metrics feasible_metrics(const Problem& problem, const std::vector<int>& sequence) {
     Metrics m = evaluate(problem, sequence, true);
     if (!m.feasible)
@@ -233,32 +242,26 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
             options.seed = request.motion_seed;
             options.steps = check.options;
             const DetourOutcome detours = plan_detours(e.motions, request.workcell, check, options);
-            if (!detours.failures.empty()) {
-                std::string message =
-                    fmt::format("{} of the program's moves collide and cannot be re-routed:\n", detours.failures.size());
-                constexpr std::size_t shown = 8;
-                for (std::size_t k = 0; k < detours.failures.size() && k < shown; ++k)
-                    message += "  " + detours.failures[k] + "\n";
-                if (detours.failures.size() > shown) message += fmt::format("  and {} more\n", detours.failures.size() - shown);
-                throw ProgramCollides(message);
-            }
+            if (!detours.failures.empty())
+                throw ProgramCollides(
+                    fmt::format("{} of the program's moves collide and cannot be re-routed:\n", detours.failures.size()) +
+                    first_lines(detours.failures));
             e.detours = detours.detours;
             // The program with its detours, checked again from the start as it will be written.
             check = check_motions(e.motions, request.workcell, check.options);
         }
         if (!check.collisions.empty()) {
             std::set<std::size_t> moves;
-            for (const MotionCollision& c : check.collisions) moves.insert(c.motion);
-            std::string message = fmt::format(
-                "the program collides in {} of its {} moves (checked every {:g} mm of the tool's centre point and {:g} deg of "
-                "each joint, {:g} mm clear):\n",
-                moves.size(), check.moves, check.options.max_tcp_step_mm, check.options.max_joint_step_deg,
-                check.options.clearance_mm);
-            constexpr std::size_t shown = 8;
-            for (std::size_t k = 0; k < check.collisions.size() && k < shown; ++k)
-                message += "  " + describe(check.collisions[k]) + "\n";
-            if (check.collisions.size() > shown) message += fmt::format("  and {} more\n", check.collisions.size() - shown);
-            throw ProgramCollides(message);
+            std::vector<std::string> collisions;
+            for (const MotionCollision& c : check.collisions) {
+                moves.insert(c.motion);
+                collisions.push_back(describe(c));
+            }
+            throw ProgramCollides(fmt::format("the program collides in {} of its {} moves (checked every {:g} mm of the tool's "
+                                              "centre point and {:g} deg of each joint, {:g} mm clear):\n",
+                                              moves.size(), check.moves, check.options.max_tcp_step_mm,
+                                              check.options.max_joint_step_deg, check.options.clearance_mm) +
+                                  first_lines(collisions));
         }
         e.collisions = std::move(check);
     }

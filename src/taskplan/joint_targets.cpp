@@ -21,8 +21,6 @@ constexpr double max_jump_deg = 20.0;
 // move there asks for unbounded joint speeds.
 constexpr double singular = 1e-5;
 
-std::array<double, 6> as_array(const Pose& p) { return {p.x, p.y, p.z, p.rx, p.ry, p.rz}; }
-
 // "step 5, part 9, task 55 'move-above' at rack:9 (the part's rack slot)".
 std::string where(const Motion& m, const TaskPlan& plan) {
     std::string part, target;
@@ -42,15 +40,19 @@ std::string point(const Pose& p) { return fmt::format("({:.1f}, {:.1f}, {:.1f}; 
 
 }  // namespace
 
+JointAngles safe_point_joints(const Workcell& cell) {
+    const IkSolution home = inverse_kinematics(*cell.arm, frame_of(cell.safe_point), JointAngles{});
+    if (!home.joints)
+        throw ValidationError(fmt::format("{}: safe_point {} is out of reach of the {}: {}", cell.source, point(cell.safe_point),
+                                          cell.arm->name, home.failure));
+    return *home.joints;
+}
+
 void solve_joint_targets(MotionProgram& program, const TaskPlan& plan, const Workcell& cell) {
     if (!cell.arm) return;
     const RobotArm& arm = *cell.arm;
-    // The safe point, solved from the arm's zero position, is where every program starts.
-    const IkSolution home = inverse_kinematics(arm, frame_from_xyzrpy(as_array(cell.safe_point)), JointAngles{});
-    if (!home.joints)
-        throw ValidationError(fmt::format("{}: safe_point {} is out of reach of the {}: {}", cell.source, point(cell.safe_point),
-                                          arm.name, home.failure));
-    JointAngles at = *home.joints;
+    // Every program starts at the safe point.
+    JointAngles at = safe_point_joints(cell);
     Pose at_pose = cell.safe_point;
     // The time the slowest axis needs for the turn from `from` to `to` at its top speed.
     auto turn_s = [&](const JointAngles& from, const JointAngles& to) {
@@ -63,7 +65,7 @@ void solve_joint_targets(MotionProgram& program, const TaskPlan& plan, const Wor
         if (m.kind != Motion::Kind::MoveJoint && m.kind != Motion::Kind::MoveLinear) continue;
         // The target is the held tool's centre point; the arm is solved for its flange.
         const Pose tcp = tool_centre_point(cell, m.tool);
-        auto flange_frame = [&](const Pose& tool_target) { return frame_from_xyzrpy(as_array(flange_pose(tool_target, tcp))); };
+        auto flange_frame = [&](const Pose& tool_target) { return frame_of(flange_pose(tool_target, tcp)); };
         if (m.kind == Motion::Kind::MoveLinear) {
             if (m.from) at_pose = *m.from;
             // Along the straight line, in small steps, each solved from the last.

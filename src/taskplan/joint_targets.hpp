@@ -11,6 +11,11 @@
 
 namespace asmplan {
 
+// The arm's joints at the cell's safe point, where every program starts: the solution nearest the
+// zero position. Throws ValidationError when the safe point is out of reach. The cell must have
+// an arm.
+JointAngles safe_point_joints(const Workcell& cell);
+
 // Sets Motion::joints of every move. Throws ValidationError naming the step, the part, the task
 // and the target when a target is out of reach, needs a joint beyond its limits, or when a
 // straight move passes a singularity or cannot be followed without a jump of the arm's

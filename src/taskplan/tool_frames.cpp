@@ -59,4 +59,11 @@ Pose tool_pose(const Pose& flange, const Pose& tcp) { return pose(multiply(frame
 
 Pose flange_pose(const Pose& target, const Pose& tcp) { return pose(multiply(frame(target), inverse(frame(tcp)))); }
 
+Frame3 frame_of(const Pose& p) { return frame_from_xyzrpy({p.x, p.y, p.z, p.rx, p.ry, p.rz}); }
+
+Pose pose_of(const Frame3& f) {
+    const auto x = xyzrpy_from_frame(f);
+    return {x[0], x[1], x[2], x[3], x[4], x[5]};
+}
+
 }  // namespace asmplan

@@ -10,6 +10,7 @@
 
 #include <string>
 
+#include "kinematics/kinematics.hpp"
 #include "model/workcell.hpp"
 
 namespace asmplan {
@@ -24,5 +25,9 @@ Pose tool_centre_point(const Workcell& cell, const std::string& tool);
 Pose tool_pose(const Pose& flange, const Pose& tcp);
 // The flange pose that puts the tool's centre point at `target` (target x tcp^-1).
 Pose flange_pose(const Pose& target, const Pose& tcp);
+
+// A pose as the kinematics' frame, and back.
+Frame3 frame_of(const Pose& pose);
+Pose pose_of(const Frame3& frame);
 
 }  // namespace asmplan

@@ -33,11 +33,6 @@ Workcell bundled_cell(const std::string& name) {
 
 std::array<double, 3> flange_at(const Workcell& cell, const JointAngles& q) { return forward_kinematics(*cell.arm, q).p; }
 
-Pose pose_of(const Frame3& f) {
-    const auto x = xyzrpy_from_frame(f);
-    return {x[0], x[1], x[2], x[3], x[4], x[5]};
-}
-
 Motion joint_move(const Workcell& cell, const JointAngles& q, int step) {
     Motion m;
     m.kind = Motion::Kind::MoveJoint;
