@@ -163,6 +163,7 @@ set_source_files_properties(src/util/version.cpp PROPERTIES COMPILE_DEFINITIONS 
 if(ASMPLAN_WITH_CAD)
   asmplan_component(asmplan_cad
     src/cad/cad_model.cpp
+    src/cad/assembly_shapes.cpp
     src/cad/step_reader.cpp
     src/cad/part_solids.cpp
     src/cad/cad_model_bytes.cpp
@@ -179,7 +180,7 @@ if(ASMPLAN_WITH_CAD)
   target_link_libraries(asmplan_cad PUBLIC asmplan_core PRIVATE ${ASMPLAN_OCCT_LIBRARIES} fcl Eigen3::Eigen)
   target_include_directories(asmplan_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 else()
-  asmplan_component(asmplan_cad src/cad/cad_model.cpp src/cad/step_part21.cpp src/cad/cad_unavailable.cpp)
+  asmplan_component(asmplan_cad src/cad/cad_model.cpp src/cad/assembly_shapes.cpp src/cad/step_part21.cpp src/cad/cad_unavailable.cpp)
   target_link_libraries(asmplan_cad PUBLIC asmplan_core)
 endif()
 
@@ -193,6 +194,7 @@ target_include_directories(asmplan_rules SYSTEM PRIVATE ${CLIPS_INCLUDE_DIR})
 asmplan_component(asmplan_robot
   src/kinematics/kinematics.cpp
   src/kinematics/link_capsules.cpp
+  src/collision/motion_parts.cpp
   src/collision/cell_world.cpp
   src/collision/move_sampling.cpp
   src/collision/motion_check.cpp
@@ -200,6 +202,7 @@ asmplan_component(asmplan_robot
   src/collision/detours.cpp
   src/taskplan/task_plan.cpp
   src/taskplan/motion.cpp
+  src/taskplan/approach_distance.cpp
   src/taskplan/joint_targets.cpp
   src/taskplan/tool_frames.cpp
   src/taskplan/cycle_time.cpp
@@ -216,7 +219,7 @@ asmplan_component(asmplan_robot
   src/robot/urscript_reader.cpp
   src/robot/jbi_reader.cpp
 )
-target_link_libraries(asmplan_robot PUBLIC asmplan_rules PRIVATE ${orocos_kdl_LIBRARIES} fcl ${ASMPLAN_OMPL_LIBRARY} Eigen3::Eigen)
+target_link_libraries(asmplan_robot PUBLIC asmplan_rules asmplan_cad PRIVATE ${orocos_kdl_LIBRARIES} fcl ${ASMPLAN_OMPL_LIBRARY} Eigen3::Eigen)
 target_include_directories(asmplan_robot SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 
 # The planning library, the one door of the faces: asmplan::asmplan.

@@ -51,6 +51,7 @@ add_executable(asmplan_tests
   kinematics/kinematics_test.cpp
   kinematics/link_capsules_test.cpp
   collision/motion_check_test.cpp
+  collision/part_check_test.cpp
   collision/joint_path_planner_test.cpp
   collision/program_audit_test.cpp
   taskplan/joint_targets_test.cpp

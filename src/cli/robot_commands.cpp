@@ -72,7 +72,8 @@ int program(const ProgramArgs& a, std::ostream& out) {
             for (const auto& f : check.files) out << fmt::format("{}: ok: {}\n", f.file, f.summary);
         return exit_ok;
     }
-    const CheckedProduct loaded = load(a.source);
+    std::shared_ptr<const CadAssembly> geometry;
+    const CheckedProduct loaded = load(a.source, &geometry);
     const Problem& pb = loaded.problem;
     const std::vector<int> seq = sequence_from_ids(pb, sequence_argument(a.sequence));
     ProgramRequest request{require_workcell(loaded.product, a.output.workcell, a.source),
@@ -80,7 +81,8 @@ int program(const ProgramArgs& a, std::ostream& out) {
                            a.output.date,
                            a.rules,
                            a.output.check_collisions,
-                           a.output.motion_seed};
+                           a.output.motion_seed,
+                           geometry};
     const Execution e = execute_sequence(pb, seq, request);
     if (a.output.out_dir.empty()) throw UsageError("--out DIR is required to write the program");
     // Under --json, stdout is one JSON document: the files written are in it.
@@ -92,14 +94,15 @@ int program(const ProgramArgs& a, std::ostream& out) {
         out << j.dump(2) << "\n";
     } else {
         out << cycle_time_report(e.cycle);
-        if (e.collisions) out << collision_check_summary(*e.collisions, e.detours);
+        if (e.collisions) out << collision_check_summary(*e.collisions, e.detours, &e.shapes);
     }
     return exit_ok;
 }
 
 int plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
     if (a.save && a.source.db.empty()) throw UsageError("--save needs --db FILE --product NAME");
-    const CheckedProduct loaded = load(a.source);
+    std::shared_ptr<const CadAssembly> geometry;
+    const CheckedProduct loaded = load(a.source, &geometry);
     PlanRequest request;
     if (a.tools.select) {
         request.catalogue = find_catalogue(a.source, a.tools.catalogue);
@@ -112,7 +115,8 @@ int plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
                        a.output.date,
                        "",
                        a.output.check_collisions,
-                       a.output.motion_seed};
+                       a.output.motion_seed,
+                       geometry};
     if (!request.program.workcell.notice.empty()) err << "asmplan: note: " << request.program.workcell.notice << "\n";
     const InterruptScope interrupt;
     request.solve.stop.stop_now = interrupt.flag();
@@ -174,7 +178,7 @@ int plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
                        e.files.size() == 1 ? "file" : "files", e.files.front().name,
                        written.empty() ? " (not written: give --out DIR to write them)" : "");
     out << cycle_time_report(e.cycle);
-    if (e.collisions) out << collision_check_summary(*e.collisions, e.detours);
+    if (e.collisions) out << collision_check_summary(*e.collisions, e.detours, &e.shapes);
     return exit_ok;
 }
 

@@ -7,11 +7,13 @@
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
+#include "cad/fcl_mesh.hpp"
 #include "kinematics/link_capsules.hpp"
 #include "taskplan/tool_frames.hpp"
 #include "util/errors.hpp"
@@ -46,10 +48,29 @@ fcl::Transform3d capsule_transform(const PosedCapsule& c) {
 double capsule_length(const LinkCapsule& c) { return std::hypot(c.to[0] - c.from[0], c.to[1] - c.from[1], c.to[2] - c.from[2]); }
 
 bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+    if (!a.getAABB().overlap(b.getAABB())) return false;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(&a, &b, request, result);
     return result.isCollision();
+}
+
+// Two part meshes cannot be grown: closer than `clearance` by a distance query.
+bool within(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double clearance) {
+    fcl::AABBd near = a.getAABB();
+    near.expand(fcl::Vector3d::Constant(clearance));
+    if (!near.overlap(b.getAABB())) return false;
+    if (collide(a, b)) return true;
+    if (clearance <= 0) return false;
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::distance(&a, &b, request, result);
+    return result.min_distance < clearance;
+}
+
+std::string part_name(const AssemblyShapes& shapes, int part, const char* where) {
+    const auto name = shapes.names.find(part);
+    return fmt::format("part {} '{}' ({})", part, name == shapes.names.end() ? std::string() : name->second, where);
 }
 
 std::string link_name(const RobotArm& arm, int link) {
@@ -75,9 +96,19 @@ struct CellWorld::Impl {
     };
     std::vector<Parked> parked;
     double clearance = 0;
+    // The parts' meshes cannot be grown by half the clearance: what they are checked against is
+    // grown by all of it instead (the same boxes and capsules, each face or radius out by it).
+    const AssemblyShapes* shapes = nullptr;
+    std::map<int, std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>>> part_models;
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> scene_for_parts;
+    std::vector<std::shared_ptr<fcl::Capsuled>> capsules_for_parts;
+    std::vector<std::vector<std::unique_ptr<fcl::CollisionObjectd>>> parked_for_parts;  // as `parked`
+
+    std::vector<Contact> part_contacts(const JointAngles& joints, const std::string& tool, const std::string& serviced,
+                                       const MotionParts& parts, const Frame3& flange) const;
 };
 
-CellWorld::CellWorld(const Workcell& cell, double clearance_mm) : impl_(std::make_unique<Impl>()) {
+CellWorld::CellWorld(const Workcell& cell, double clearance_mm, const AssemblyShapes* shapes) : impl_(std::make_unique<Impl>()) {
     if (!cell.arm)
         throw ValidationError(
             fmt::format("{}: robot.arm: a cell without an arm has no joint positions to check for collisions", cell.source));
@@ -91,6 +122,19 @@ CellWorld::CellWorld(const Workcell& cell, double clearance_mm) : impl_(std::mak
     auto box = [grow](const CellBox& b) {
         return std::make_shared<fcl::Boxd>(b.size[0] + grow, b.size[1] + grow, b.size[2] + grow);
     };
+    auto box_for_parts = [clearance_mm](const CellBox& b) {
+        return std::make_shared<fcl::Boxd>(b.size[0] + 2 * clearance_mm, b.size[1] + 2 * clearance_mm,
+                                           b.size[2] + 2 * clearance_mm);
+    };
+    if (shapes && !shapes->parts.empty()) {
+        impl_->shapes = shapes;
+        for (const auto& [part, shape] : shapes->parts)
+            impl_->part_models.emplace(part, fcl_mesh(shape.vertices, shape.triangles));
+        for (const CellBox& b : cell.scene)
+            impl_->scene_for_parts.push_back(std::make_unique<fcl::CollisionObjectd>(box_for_parts(b), transform_of(b.pose)));
+        for (const LinkCapsule& c : cell.arm->collision_capsules)
+            impl_->capsules_for_parts.push_back(std::make_shared<fcl::Capsuled>(c.radius + clearance_mm, capsule_length(c)));
+    }
     for (const CellBox& b : cell.scene)
         impl_->scene.push_back(std::make_unique<fcl::CollisionObjectd>(box(b), transform_of(b.pose)));
     for (const LinkCapsule& c : cell.arm->collision_capsules)
@@ -102,11 +146,15 @@ CellWorld::CellWorld(const Workcell& cell, double clearance_mm) : impl_(std::mak
         if (!shape) continue;
         Impl::Parked p{tool, {slot.x, slot.y, slot.z}, {}, {}};
         const fcl::Transform3d flange = transform_of(slot);
+        std::vector<std::unique_ptr<fcl::CollisionObjectd>> for_parts;
         for (const CellBox& b : *shape) {
             p.names.push_back(fmt::format("parked tool '{}' box '{}'", tool, b.name));
             p.boxes.push_back(std::make_unique<fcl::CollisionObjectd>(box(b), flange * transform_of(b.pose)));
+            if (impl_->shapes)
+                for_parts.push_back(std::make_unique<fcl::CollisionObjectd>(box_for_parts(b), flange * transform_of(b.pose)));
         }
         impl_->parked.push_back(std::move(p));
+        impl_->parked_for_parts.push_back(std::move(for_parts));
     }
 }
 
@@ -123,7 +171,8 @@ CellWorld& CellWorld::operator=(CellWorld&&) noexcept = default;
 bool CellWorld::has_scene() const { return !impl_->scene.empty(); }
 
 std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::string& tool,
-                                         const std::vector<std::string>& allowed_tool_roles, const std::string& serviced) const {
+                                         const std::vector<std::string>& allowed_tool_roles, const std::string& serviced,
+                                         const MotionParts* parts) const {
     const Workcell& cell = *impl_->cell;
     const RobotArm& arm = *impl_->arm;
     std::vector<Contact> out;
@@ -151,11 +200,12 @@ std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::s
             }
     }
 
+    const Frame3 flange_frame = forward_kinematics(arm, joints);
     if (!tool.empty()) {
         const std::vector<CellBox>* shape = cell.tool_shape(tool);
         const auto boxes = impl_->tool_boxes.find(shape);
         if (shape && boxes != impl_->tool_boxes.end()) {
-            const fcl::Transform3d flange = transform_of(forward_kinematics(arm, joints));
+            const fcl::Transform3d flange = transform_of(flange_frame);
             for (std::size_t b = 0; b < shape->size(); ++b) {
                 const fcl::CollisionObjectd box(boxes->second[b], flange * transform_of((*shape)[b].pose));
                 const std::string body = fmt::format("tool '{}' box '{}'", tool, (*shape)[b].name);
@@ -177,6 +227,68 @@ std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::s
             }
         }
     }
+    if (parts && impl_->shapes) {
+        std::vector<Contact> more = impl_->part_contacts(joints, tool, serviced, *parts, flange_frame);
+        out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+    }
+    return out;
+}
+
+std::vector<Contact> CellWorld::Impl::part_contacts(const JointAngles& joints, const std::string& tool,
+                                                    const std::string& serviced, const MotionParts& parts,
+                                                    const Frame3& flange) const {
+    std::vector<Contact> out;
+    const std::vector<PosedCapsule> posed = posed_link_capsules(*arm, joints);
+    std::vector<fcl::CollisionObjectd> links;
+    links.reserve(posed.size());
+    for (std::size_t k = 0; k < posed.size(); ++k) links.emplace_back(capsules_for_parts[k], capsule_transform(posed[k]));
+    std::vector<fcl::CollisionObjectd> placed;
+    placed.reserve(parts.placed.size());
+    for (const PartInCell& p : parts.placed) placed.emplace_back(part_models.at(p.part), transform_of(p.pose));
+
+    const auto held = part_models.find(parts.held);
+    if (parts.held != 0 && held != part_models.end()) {
+        const Frame3 tool_point = compose(flange, frame_of(tool_centre_point(*cell, tool)));
+        const fcl::CollisionObjectd carried(held->second, transform_of(compose(tool_point, parts.held_in_tool)));
+        const std::string body = part_name(*shapes, parts.held, "carried");
+        const char* allowed_role = parts.contact == PartContact::LeavesRack ? "rack"
+                                   : parts.contact == PartContact::GoesIn   ? "fixture"
+                                                                            : "";
+        for (std::size_t s = 0; s < scene_for_parts.size(); ++s) {
+            const CellBox& box = cell->scene[s];
+            if (box.role != allowed_role && collide(carried, *scene_for_parts[s]))
+                out.push_back({body, fmt::format("scene box '{}' ({})", box.name, box.role), box.role, true});
+        }
+        // It hangs from the tool as the tool hangs from the wrist's two links.
+        for (std::size_t k = 0; k < links.size(); ++k)
+            if (posed[k].link < robot_axes - 1 && collide(carried, links[k]))
+                out.push_back({body, link_name(*arm, posed[k].link), "robot", true});
+        for (std::size_t t = 0; t < parked.size(); ++t) {
+            if (parked[t].tool == tool || parked[t].tool == serviced) continue;
+            for (std::size_t q = 0; q < parked_for_parts[t].size(); ++q)
+                if (collide(carried, *parked_for_parts[t][q])) out.push_back({body, parked[t].names[q], "tool", true});
+        }
+        // Going in, it may touch its mates; it passes the parts it does not touch (the
+        // sequence's interference relation says it can) as close as the assembly has them, which
+        // is often closer than the clearance: only a contact counts on that line.
+        const bool going_in = parts.contact == PartContact::GoesIn;
+        for (std::size_t p = 0; p < placed.size(); ++p) {
+            const int other = parts.placed[p].part;
+            if (going_in && shapes->mate(parts.held, other)) continue;
+            if (within(carried, placed[p], going_in ? 0.0 : clearance))
+                out.push_back({body, part_name(*shapes, other, "in the fixture"), "part", true});
+        }
+    }
+
+    // The tool against the parts in the fixture waits for grasps from the part's geometry: the
+    // cell's tool shape stands where no grasp was chosen for it (its fingers 60 mm apart, its
+    // tips at the part's centre, whatever the part's size), and AS1's nuts, gripped so, bring
+    // the assumed 90 mm body onto the brackets beside them.
+    for (std::size_t p = 0; p < placed.size(); ++p)
+        for (std::size_t k = 0; k < links.size(); ++k)
+            if (posed[k].link != 0 && collide(links[k], placed[p]))
+                out.push_back(
+                    {link_name(*arm, posed[k].link), part_name(*shapes, parts.placed[p].part, "in the fixture"), "part", false});
     return out;
 }
 

@@ -21,10 +21,11 @@ std::string where(const Motion& m) {
 }  // namespace
 
 DetourOutcome plan_detours(MotionProgram& program, const Workcell& cell, const MotionCheck& check,
-                           const JointPathOptions& options) {
+                           const JointPathOptions& options, const AssemblyShapes* shapes) {
     DetourOutcome out;
     if (check.collisions.empty()) return out;
-    const CellWorld world(cell, options.steps.clearance_mm);
+    const CellWorld world(cell, options.steps.clearance_mm, shapes);
+    const std::vector<MotionParts> parts = shapes ? motion_parts(program, cell, *shapes) : std::vector<MotionParts>{};
     const RobotArm& arm = *cell.arm;
     std::map<std::size_t, const MotionCollision*> first_contact;
     for (const MotionCollision& c : check.collisions) first_contact.emplace(c.motion, &c);
@@ -41,7 +42,8 @@ DetourOutcome plan_detours(MotionProgram& program, const Workcell& cell, const M
         JointPathOptions move_options = options;
         move_options.seed = fnv1a_64(fmt::format("{}:{}", options.seed, index));
         const Pose tcp = tool_centre_point(cell, m.tool);
-        const JointPath path = plan_joint_path(world, arm, it->second->from, *m.joints, tcp, m.tool, move_options);
+        const JointPath path = plan_joint_path(world, arm, it->second->from, *m.joints, tcp, m.tool, move_options,
+                                               parts.empty() ? nullptr : &parts[index]);
         out.poses_checked += path.poses_checked;
         if (!path.found) {
             out.failures.push_back(fmt::format("{}: {} hits {}; {}", where(m), contact.body, contact.obstacle, path.failure));

@@ -35,9 +35,10 @@ struct DetourOutcome {
 // Re-routes every joint move `check` found colliding in `program` (solved for `cell`'s arm, as
 // check_motions needs it), inserting the via points into `program`. Each move is planned with a
 // seed drawn from options.seed and the move's place in the program, so a path does not depend on
-// which other moves collide. The program is not re-checked here: check it again.
+// which other moves collide. The program is not re-checked here: check it again. With `shapes`,
+// the parts are obstacles as check_motions puts them.
 DetourOutcome plan_detours(MotionProgram& program, const Workcell& cell, const MotionCheck& check,
-                           const JointPathOptions& options = {});
+                           const JointPathOptions& options = {}, const AssemblyShapes* shapes = nullptr);
 
 // "step 3, task 12 'move-above-fixture' with 'rivet gun 1': around scene box 'pillar' (obstacle), 3 via points".
 std::string describe(const Detour& detour);

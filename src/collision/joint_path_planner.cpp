@@ -55,10 +55,11 @@ public:
 struct PoseCheck {
     const CellWorld& world;
     const std::string& tool;
+    const MotionParts* parts;
     std::size_t poses = 0;
     bool clear(const JointAngles& q) {
         ++poses;
-        return world.contacts(q, tool).empty();
+        return world.contacts(q, tool, {}, "", parts).empty();
     }
 };
 
@@ -105,10 +106,10 @@ void quiet_ompl() {
 }  // namespace
 
 JointPath plan_joint_path(const CellWorld& world, const RobotArm& arm, const JointAngles& from, const JointAngles& to,
-                          const Pose& tcp, const std::string& tool, const JointPathOptions& options) {
+                          const Pose& tcp, const std::string& tool, const JointPathOptions& options, const MotionParts* parts) {
     JointPath out;
     for (const JointAngles* end : {&from, &to}) {
-        const std::vector<Contact> contacts = world.contacts(*end, tool);
+        const std::vector<Contact> contacts = world.contacts(*end, tool, {}, "", parts);
         if (contacts.empty()) continue;
         out.blocking = contacts.front();
         out.failure = fmt::format("the move's {} itself collides: {} hits {}", end == &from ? "start" : "target",
@@ -127,7 +128,7 @@ JointPath plan_joint_path(const CellWorld& world, const RobotArm& arm, const Joi
     space->setStateSamplerAllocator(
         [sampler_seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, sampler_seed); });
     auto si = std::make_shared<ob::SpaceInformation>(space);
-    PoseCheck check{world, tool};
+    PoseCheck check{world, tool, parts};
     const MoveSampler sampler(arm, options.steps);
     si->setStateValidityChecker(
         [&check, &si](const ob::State* s) { return si->satisfiesBounds(s) && check.clear(joints_of(s)); });

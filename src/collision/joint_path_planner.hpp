@@ -47,9 +47,12 @@ struct JointPath {
 };
 
 // The path from `from` to `to` of the arm holding `tool` (whose centre point on the flange is
-// `tcp`), every pose within the arm's joint limits and clear of the cell. `from` and `to` are
-// expected clear; when one is not, no search is made and `blocking` says what it hits.
+// `tcp`), every pose within the arm's joint limits and clear of the cell, and of the parts as
+// `parts` puts them (the part carried, the parts in the fixture; none: no part is checked).
+// `from` and `to` are expected clear; when one is not, no search is made and `blocking` says
+// what it hits.
 JointPath plan_joint_path(const CellWorld& world, const RobotArm& arm, const JointAngles& from, const JointAngles& to,
-                          const Pose& tcp, const std::string& tool, const JointPathOptions& options = {});
+                          const Pose& tcp, const std::string& tool, const JointPathOptions& options = {},
+                          const MotionParts* parts = nullptr);
 
 }  // namespace asmplan

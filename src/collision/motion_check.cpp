@@ -12,8 +12,10 @@
 
 namespace asmplan {
 
-MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, const MotionCheckOptions& options) {
-    const CellWorld world(cell, options.clearance_mm);
+MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, const MotionCheckOptions& options,
+                          const AssemblyShapes* shapes) {
+    const CellWorld world(cell, options.clearance_mm, shapes);
+    const std::vector<MotionParts> parts = shapes ? motion_parts(program, cell, *shapes) : std::vector<MotionParts>{};
     const MoveSampler sampler(*cell.arm, options);
     MotionCheck out;
     out.options = options;
@@ -53,7 +55,7 @@ MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, co
         }
         std::set<std::pair<std::string, std::string>> seen;
         for (const MoveSample& sample : samples) {
-            for (Contact& c : world.contacts(sample.joints, m.tool, allowed, serviced)) {
+            for (Contact& c : world.contacts(sample.joints, m.tool, allowed, serviced, parts.empty() ? nullptr : &parts[index])) {
                 if (!seen.insert({c.body, c.obstacle}).second) continue;
                 out.collisions.push_back({index, m.step, m.task_n, m.task, m.tool, std::move(c), sample.s, sample.joints, at});
             }

@@ -35,9 +35,12 @@ struct MotionCheck {
 // Every move of `program` from the cell's safe point, whose joints solve_joint_targets has set.
 // Contacts a move makes on purpose are allowed: the held tool against the tool changer while
 // it is picked or put back, and the wrist against the parked tool it goes onto or has just left
-// (the straight strokes of a tool change whose flange end is at a tool's slot). Throws ValidationError when
-// the cell cannot be checked (no arm, no link shapes) or a straight move cannot be followed.
-MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, const MotionCheckOptions& options = {});
+// (the straight strokes of a tool change whose flange end is at a tool's slot). With `shapes`,
+// the part carried and the parts in the fixture are checked too (collision/motion_parts.hpp),
+// with the contacts their tasks make on purpose (CellWorld::contacts). Throws ValidationError
+// when the cell cannot be checked (no arm, no link shapes) or a straight move cannot be followed.
+MotionCheck check_motions(const MotionProgram& program, const Workcell& cell, const MotionCheckOptions& options = {},
+                          const AssemblyShapes* shapes = nullptr);
 
 // "step 3, task 12 'move-above-fixture' with 'rivet gun 1': link 4 (R) hits scene box 'rack' (rack), 40% along".
 std::string describe(const MotionCollision& c);

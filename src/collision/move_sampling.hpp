@@ -16,6 +16,7 @@
 
 #include "kinematics/kinematics.hpp"
 #include "model/robot_arm.hpp"
+#include "taskplan/approach_distance.hpp"
 #include "taskplan/motion.hpp"
 
 namespace asmplan {
@@ -26,7 +27,7 @@ struct MotionCheckOptions {
     /// How far every sample must stay from whatever it could hit: half the tool-centre-point
     /// step, so that between two samples, where the arm's points travel about that far, nothing
     /// touches unseen.
-    double clearance_mm = 2.5;
+    double clearance_mm = collision_clearance_mm;
 };
 
 struct MoveSample {

@@ -2,7 +2,9 @@
 #include "planning/planner.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <set>
@@ -234,21 +236,22 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
     Execution e;
     e.metrics = feasible_metrics(problem, sequence);
     e.tasks = plan_tasks(problem, sequence, e.metrics, request.workcell, request.rules);
-    e.motions = build_motions(e.tasks, request.workcell);
+    e.shapes = assembly_shapes(*problem.product, request.geometry.get());
+    e.motions = build_motions(e.tasks, request.workcell, &e.shapes);
     if (request.check_collisions) {
-        MotionCheck check = check_motions(e.motions, request.workcell);
+        MotionCheck check = check_motions(e.motions, request.workcell, {}, &e.shapes);
         if (!check.collisions.empty()) {
             JointPathOptions options;
             options.seed = request.motion_seed;
             options.steps = check.options;
-            const DetourOutcome detours = plan_detours(e.motions, request.workcell, check, options);
+            const DetourOutcome detours = plan_detours(e.motions, request.workcell, check, options, &e.shapes);
             if (!detours.failures.empty())
                 throw ProgramCollides(
                     fmt::format("{} of the program's moves collide and cannot be re-routed:\n", detours.failures.size()) +
                     first_lines(detours.failures));
             e.detours = detours.detours;
             // The program with its detours, checked again from the start as it will be written.
-            check = check_motions(e.motions, request.workcell, check.options);
+            check = check_motions(e.motions, request.workcell, check.options, &e.shapes);
         }
         if (!check.collisions.empty()) {
             std::set<std::size_t> moves;
@@ -271,11 +274,48 @@ Execution execute_sequence(const Problem& problem, const std::vector<int>& seque
     return e;
 }
 
-std::string collision_check_summary(const MotionCheck& check, const std::vector<Detour>& detours) {
+std::string describe_part_shapes(const AssemblyShapes& shapes) {
+    std::map<std::string, int> from;
+    for (const auto& [part, shape] : shapes.parts) ++from[shape.from];
+    std::vector<std::string> kinds;
+    for (const auto& [what, count] : from)
+        kinds.push_back(what == "mesh"  ? fmt::format("{} CAD mesh{}", count, count == 1 ? "" : "es")
+                        : what == "box" ? fmt::format("{} box{} of length, breadth and height", count, count == 1 ? "" : "es")
+                                        : fmt::format("{} cylinder{} of diameter and height", count, count == 1 ? "" : "s"));
+    const std::size_t total = shapes.parts.size() + shapes.unshaped.size();
+    std::string out = fmt::format("parts in the check: {} of {}", shapes.parts.size(), total);
+    if (!kinds.empty()) out += " (" + fmt::format("{}", fmt::join(kinds, ", ")) + ")";
+    if (!shapes.parts.empty())
+        out += shapes.laid_out
+                   ? ", carried and in the fixture"
+                   : ", carried only (the product gives no mounting, so where they stand in the fixture is not known)";
+    if (!shapes.unshaped_reason.empty()) return out + "; " + shapes.unshaped_reason;
+    if (!shapes.unshaped.empty()) {
+        constexpr std::size_t shown = 6;
+        std::vector<std::string> names(shapes.unshaped.begin(), shapes.unshaped.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                                                                              shown, shapes.unshaped.size())));
+        out += fmt::format("; without a mesh or dimensions: {}{}", fmt::join(names, ", "),
+                           shapes.unshaped.size() > shown ? fmt::format(" and {} more", shapes.unshaped.size() - shown) : "");
+    }
+    return out;
+}
+
+namespace {
+
+nlohmann::json part_shapes_to_json(const AssemblyShapes& shapes) {
+    nlohmann::json shaped = nlohmann::json::array();
+    for (const auto& [part, shape] : shapes.parts) shaped.push_back({{"part", part}, {"as", shape.from}});
+    return {{"shaped", shaped}, {"unshaped", shapes.unshaped}, {"in_fixture", shapes.laid_out}};
+}
+
+}  // namespace
+
+std::string collision_check_summary(const MotionCheck& check, const std::vector<Detour>& detours, const AssemblyShapes* shapes) {
     std::string out = fmt::format(
         "collision check: {} moves, {} poses (tool centre points {:g} mm apart, joints {:g} deg), none within {:g} mm "
         "of anything\n",
         check.moves, check.samples, check.options.max_tcp_step_mm, check.options.max_joint_step_deg, check.options.clearance_mm);
+    if (shapes) out += describe_part_shapes(*shapes) + "\n";
     if (!detours.empty()) {
         out += fmt::format("{} joint move{} re-planned around an obstacle:\n", detours.size(), detours.size() == 1 ? "" : "s");
         for (const Detour& d : detours) out += "  " + describe(d) + "\n";
@@ -349,7 +389,8 @@ nlohmann::json plan_result_to_json(const PlanResult& plan) {
         j["collision_check"] = {{"moves", plan.execution.collisions->moves},
                                 {"poses", plan.execution.collisions->samples},
                                 {"collisions", 0},
-                                {"detours", detours}};
+                                {"detours", detours},
+                                {"parts", part_shapes_to_json(plan.execution.shapes)}};
     }
     if (!plan.rejected.empty()) {
         nlohmann::json rejected = nlohmann::json::array();

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@
 #include "taskplan/motion.hpp"
 #include "collision/detours.hpp"
 #include "collision/motion_check.hpp"
+#include "cad/assembly_shapes.hpp"
 #include "taskplan/task_plan.hpp"
 
 namespace asmplan {
@@ -201,6 +203,9 @@ struct ProgramRequest {
     bool check_collisions = false;
     /// The seed of the motion planner (collision/joint_path_planner.hpp).
     std::uint64_t motion_seed = default_motion_seed;
+    /// A CAD product's meshes (read_product's geometry): its parts are their meshes in the
+    /// collision check. Without them a part is a box of its dimensions (cad/assembly_shapes.hpp).
+    std::shared_ptr<const CadAssembly> geometry = nullptr;
 };
 
 /// The program of a sequence hits something in the cell (ProgramRequest::check_collisions).
@@ -220,11 +225,17 @@ struct Execution {
     std::optional<MotionCheck> collisions;
     /// The joint moves re-planned around an obstacle, in program order.
     std::vector<Detour> detours;
+    /// The parts as the collision check took them.
+    AssemblyShapes shapes;
 };
 
 /// "collision check: 182 moves, 16672 poses (tool centre points 5 mm apart, joints 2 deg), none within 2.5 mm of anything".
-/// Then each detour (collision/detours.hpp), one line each.
-std::string collision_check_summary(const MotionCheck& check, const std::vector<Detour>& detours = {});
+/// Then what the parts were taken as (`shapes`), and each detour (collision/detours.hpp), one line each.
+std::string collision_check_summary(const MotionCheck& check, const std::vector<Detour>& detours = {},
+                                    const AssemblyShapes* shapes = nullptr);
+
+/// "the parts: 16 as boxes of their dimensions, carried and in the fixture; none without a shape".
+std::string describe_part_shapes(const AssemblyShapes& shapes);
 
 /// The task plan alone; throws ValidationError when the sequence is not feasible.
 TaskPlan plan_sequence_tasks(const Problem& problem, const std::vector<int>& sequence, const Workcell& workcell,

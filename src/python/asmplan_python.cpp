@@ -154,12 +154,18 @@ json from_python(const py::handle& value, const std::string& field) {
 struct PyProduct {
     Product product;
     std::shared_ptr<const Problem> problem;
+    std::shared_ptr<const CadAssembly> geometry;  // a STEP file's meshes: its parts in the collision check
 
-    explicit PyProduct(Product p) : product(std::move(p)), problem(std::make_shared<Problem>(compile_problem(product))) {}
+    explicit PyProduct(Product p, std::shared_ptr<const CadAssembly> g = nullptr)
+        : product(std::move(p)), problem(std::make_shared<Problem>(compile_problem(product))), geometry(std::move(g)) {}
 };
 
 // A product JSON file, a TSPLIB .sop file or a STEP assembly (imported with the defaults).
-PyProduct load_product(const PathArg& path) { return PyProduct(read_product(ProductSource{path_text(path, "path"), {}, {}})); }
+PyProduct load_product(const PathArg& path) {
+    std::shared_ptr<const CadAssembly> geometry;
+    Product product = read_product(ProductSource{path_text(path, "path"), {}, {}}, &geometry);
+    return PyProduct(std::move(product), std::move(geometry));
+}
 
 // A STEP assembly with the import's options (docs/cad-import.md).
 PyProduct import_cad_file(const PathArg& path, double tolerance, const std::string& base, double density, int threads,
@@ -412,8 +418,13 @@ PyPlan py_plan(const PyProduct& p, const std::string& algorithm, const std::stri
     request.solve.options.seed = seed;
     request.solve.options.best_count = best;
     request.solve.options.threads = threads;
-    request.program = {
-        require_workcell(p.product, path_text(workcell, "workcell")), dialect, date, "", check_collisions, motion_seed};
+    request.program = {require_workcell(p.product, path_text(workcell, "workcell")),
+                       dialect,
+                       date,
+                       "",
+                       check_collisions,
+                       motion_seed,
+                       p.geometry};
     std::atomic<bool> stop_now{false};
     request.solve.stop.stop_now = &stop_now;
     PyPlan out;

@@ -7,6 +7,7 @@
 
 #include "model/direction.hpp"
 #include "util/errors.hpp"
+#include "taskplan/approach_distance.hpp"
 #include "taskplan/joint_targets.hpp"
 #include "taskplan/tool_frames.hpp"
 
@@ -48,7 +49,8 @@ const TaskType* find_task_type(const std::string& name);
 
 class Builder {
 public:
-    Builder(const TaskPlan& plan, const Workcell& cell) : plan_(plan), cell_(cell), at_(cell.safe_point) {
+    Builder(const TaskPlan& plan, const Workcell& cell, const AssemblyShapes* shapes)
+        : plan_(plan), cell_(cell), shapes_(shapes), at_(cell.safe_point) {
         program_.name = plan.product;
         program_.rotating_fixture = cell.rotating_fixture;
     }
@@ -64,6 +66,9 @@ private:
         m.task = task_;
         m.task_n = task_n_;
         m.tool = tool_;
+        m.part = held_part_;
+        m.item = held_item_;
+        m.contact = contact_;
         program_.motions.push_back(std::move(m));
     }
     Motion motion(Motion::Kind kind) const {
@@ -151,7 +156,15 @@ private:
     // direction upwards, so the robot always comes down.
     std::string approach_direction(const Task& t) const { return cell_.rotating_fixture ? "-z" : t.direction; }
     Pose approach_start(const Task& t) const {
-        return before_along(mounting_point(t), approach_direction(t), cell_.approach_mm);
+        return before_along(mounting_point(t), approach_direction(t), approach_distance(t));
+    }
+    // The cell's approach, or farther where the part goes in through parts already in
+    // (taskplan/approach_distance.hpp).
+    double approach_distance(const Task& t) const {
+        const auto direction = parse_direction(t.direction);
+        if (!shapes_ || !shapes_->laid_out || !direction) return cell_.approach_mm;
+        return clear_approach_mm(*shapes_, t.part, t.item > 0 ? t.item : 1, *direction, placed_, 2 * collision_clearance_mm,
+                                 cell_.approach_mm);
     }
     // The gripper routines drive the jaws of the tool held: calling them with a wrench on the
     // flange would switch another tool's valves.
@@ -174,6 +187,12 @@ private:
     Pose beside_axis(const Task& t) const { return before_along(approach_start(t), t.via, cell_.approach_mm); }
 
     void task(const Task& t);
+    // The part stays where it was put in: a tool that carries it (a rivet gun) lets go of it
+    // when it leaves.
+    void let_go() {
+        if (held_part_ != 0) placed_.emplace_back(held_part_, held_item_);
+        held_part_ = held_item_ = 0;
+    }
 
 public:
     // The motions of each task type (task_type_table below).
@@ -252,6 +271,8 @@ public:
 
     void task_lift(const Task& t) {
         comment(fmt::format("Move Robot's TCP above the component {}", t.part));
+        held_part_ = t.part;
+        held_item_ = t.item > 0 ? t.item : 1;
         linear(above(slot(t.part), cell_.approach_mm), cell_.v_mm_s);
     }
 
@@ -272,6 +293,7 @@ public:
 
     void task_leave_radially(const Task& t) {
         comment(fmt::format("Leave the shell radially, back along {}", t.via));
+        let_go();
         linear(beside_axis(t), cell_.v_mm_s);
     }
 
@@ -316,16 +338,20 @@ public:
         require_gripper(t);
         call(routine::open_gripper);
         gripper_closed_ = false;
+        let_go();
     }
 
     void task_retreat(const Task& t) {
         comment("Move Robot's TCP above the fixture");
+        let_go();
         linear(approach_start(t), cell_.v_mm_s);
     }
 
 private:
     const TaskPlan& plan_;
     const Workcell& cell_;
+    const AssemblyShapes* shapes_;
+    std::vector<std::pair<int, int>> placed_;  // (part, item) in the fixture
     MotionProgram program_;
     int step_ = 0;
     std::string task_;
@@ -334,6 +360,8 @@ private:
     std::string tool_;  // held since its TOOLPICK
     Pose at_;           // where the held tool's centre point is
     bool gripper_closed_ = false;
+    int held_part_ = 0, held_item_ = 0;  // carried since its lift
+    PartContact contact_ = PartContact::None;
 };
 
 // One row per task type the task-planning rules may emit (rules/task-planning.clp; the test
@@ -346,30 +374,31 @@ struct TaskType {
 
 const std::vector<TaskType>& task_type_table() {
     using enum TaskCategory;
-    static const std::vector<TaskType> table{{{"mount-tool", ToolChange}, &Builder::task_mount_tool},
-                                             {{"tool-change", ToolChange, true}, &Builder::task_tool_change},
-                                             {{"reorient-fixture", Reorientation, true}, &Builder::task_reorient_fixture},
-                                             {{"reorient-wrist", Reorientation, true}, &Builder::task_reorient_wrist},
-                                             {{"init", Motion}, &Builder::task_init},
-                                             {{"move-safe", Motion}, &Builder::task_move_safe},
-                                             {{"move-above", Motion}, &Builder::task_move_above},
-                                             {{"open-gripper", Gripper}, &Builder::task_open_gripper},
-                                             {{"approach", Motion}, &Builder::task_approach},
-                                             {{"close-gripper", Gripper}, &Builder::task_close_gripper},
-                                             {{"lift", Motion}, &Builder::task_lift},
-                                             {{"move-above-fixture", Motion}, &Builder::task_move_above_fixture},
-                                             {{"move-to-side", Motion}, &Builder::task_move_to_side},
-                                             {{"enter-radially", Motion}, &Builder::task_enter_radially},
-                                             {{"leave-radially", Motion}, &Builder::task_leave_radially},
-                                             {{"open-fixture", Fixture}, &Builder::task_open_fixture},
-                                             {{"place", Motion}, &Builder::task_place},
-                                             {{"close-fixture", Fixture}, &Builder::task_close_fixture},
-                                             {{"insert", Motion}, &Builder::task_insert},
-                                             {{"fasten", Fastening}, &Builder::task_fasten},
-                                             {{"rivet", Fastening}, &Builder::task_rivet},
-                                             {{"press", Fastening}, &Builder::task_press},
-                                             {{"release", Gripper}, &Builder::task_release},
-                                             {{"retreat", Motion}, &Builder::task_retreat}};
+    static const std::vector<TaskType> table{
+        {{"mount-tool", ToolChange}, &Builder::task_mount_tool},
+        {{"tool-change", ToolChange, true}, &Builder::task_tool_change},
+        {{"reorient-fixture", Reorientation, true}, &Builder::task_reorient_fixture},
+        {{"reorient-wrist", Reorientation, true}, &Builder::task_reorient_wrist},
+        {{"init", Motion}, &Builder::task_init},
+        {{"move-safe", Motion}, &Builder::task_move_safe},
+        {{"move-above", Motion}, &Builder::task_move_above},
+        {{"open-gripper", Gripper}, &Builder::task_open_gripper},
+        {{"approach", Motion}, &Builder::task_approach},
+        {{"close-gripper", Gripper}, &Builder::task_close_gripper},
+        {{"lift", Motion, false, PartContact::LeavesRack}, &Builder::task_lift},
+        {{"move-above-fixture", Motion}, &Builder::task_move_above_fixture},
+        {{"move-to-side", Motion}, &Builder::task_move_to_side},
+        {{"enter-radially", Motion, false, PartContact::GoesIn}, &Builder::task_enter_radially},
+        {{"leave-radially", Motion, false, PartContact::LeavesPart}, &Builder::task_leave_radially},
+        {{"open-fixture", Fixture}, &Builder::task_open_fixture},
+        {{"place", Motion, false, PartContact::GoesIn}, &Builder::task_place},
+        {{"close-fixture", Fixture}, &Builder::task_close_fixture},
+        {{"insert", Motion, false, PartContact::GoesIn}, &Builder::task_insert},
+        {{"fasten", Fastening}, &Builder::task_fasten},
+        {{"rivet", Fastening}, &Builder::task_rivet},
+        {{"press", Fastening}, &Builder::task_press},
+        {{"release", Gripper}, &Builder::task_release},
+        {{"retreat", Motion, false, PartContact::LeavesPart}, &Builder::task_retreat}};
     return table;
 }
 
@@ -386,6 +415,7 @@ void Builder::task(const Task& t) {
     const TaskType* type = find_task_type(t.type);
     if (!type) throw ValidationError(fmt::format("task {}: unknown task type '{}' from the task-planning rules", t.n, t.type));
     category_ = type->info.category;
+    contact_ = type->info.contact;
     (this->*type->motions)(t);
 }
 
@@ -425,8 +455,8 @@ std::vector<std::string> task_types() {
     return names;
 }
 
-MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell) {
-    MotionProgram program = Builder(plan, cell).build();
+MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell, const AssemblyShapes* shapes) {
+    MotionProgram program = Builder(plan, cell, shapes).build();
     solve_joint_targets(program, plan, cell);
     return program;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cad/assembly_shapes.hpp"
 #include "kinematics/kinematics.hpp"
 #include "taskplan/task_plan.hpp"
 #include "model/workcell.hpp"
@@ -21,10 +22,16 @@ std::string_view to_string(TaskCategory category);
 
 // The columns of a task type besides its motions. `change` marks the tasks that stand for a
 // change the objective counts (a tool change, a reorientation), as opposed to a first mount.
+// The contact a task's straight stroke makes on purpose with the part it handles, which the
+// collision check allows (collision/motion_parts.hpp): lifting the part off its rack slot,
+// putting it in against its mates and the fixture, and the tool leaving the part it let go of.
+enum class PartContact { None, LeavesRack, GoesIn, LeavesPart };
+
 struct TaskTypeInfo {
     std::string_view name;
     TaskCategory category = TaskCategory::Motion;
     bool change = false;
+    PartContact contact = PartContact::None;
 };
 
 // The row of a task type; nullptr for a type the table does not have.
@@ -63,6 +70,12 @@ struct Motion {
     // MoveJoint: a via point of a detour around an obstacle (collision/detours.hpp), an exact
     // stop on the way to the next move's target; `target` is its tool centre point.
     bool via = false;
+    // MoveJoint / MoveLinear: the part the robot carries (its Part::id, and which of its items,
+    // 1-based), from the lift off its rack slot until it lets go of it; 0: none.
+    int part = 0;
+    int item = 0;
+    // The task type's (TaskTypeInfo::contact).
+    PartContact contact = PartContact::None;
 };
 
 // The routines a program calls (one sub-job each in INFORM).
@@ -90,8 +103,9 @@ struct MotionProgram {
 void station_angles(const std::string& direction, double& tilt, double& roll);
 
 // Throws ValidationError naming the missing rack slot or tool slot; in a cell with a real arm,
-// also every target it cannot reach (solve_joint_targets).
-MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell);
+// also every target it cannot reach (solve_joint_targets). With the parts' shapes laid out, a
+// part's insertion starts where it is clear of the parts already in (taskplan/approach_distance.hpp).
+MotionProgram build_motions(const TaskPlan& plan, const Workcell& cell, const AssemblyShapes* shapes = nullptr);
 
 // Every task type the task-planning rules may emit, in the order of the motion table.
 std::vector<std::string> task_types();

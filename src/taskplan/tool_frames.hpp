@@ -30,4 +30,8 @@ Pose flange_pose(const Pose& target, const Pose& tcp);
 Frame3 frame_of(const Pose& pose);
 Pose pose_of(const Frame3& frame);
 
+// a x b: frame b given in a's frame, in a's parent frame.
+Frame3 compose(const Frame3& a, const Frame3& b);
+Frame3 inverse(const Frame3& frame);
+
 }  // namespace asmplan

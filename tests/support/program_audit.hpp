@@ -2,7 +2,8 @@
 // The independent audit of a planned program (issue 30): the product planned with every motion
 // checked and re-planned around what it hits, then the program as it will be written checked
 // again far more densely (1 mm of the tool's centre point, 0.5° of each joint) with the same
-// shapes, and every target compared with forward kinematics of its joints times the tool frame.
+// shapes (the part carried and the parts in the fixture included), and every target compared
+// with forward kinematics of its joints times the tool frame.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -23,14 +24,16 @@ struct AuditedPlan {
     std::size_t detours = 0;
 };
 
-inline AuditedPlan audit_planned_program(const Product& product, const Workcell& cell) {
+inline AuditedPlan audit_planned_program(const Product& product, const Workcell& cell,
+                                         std::shared_ptr<const CadAssembly> geometry = nullptr) {
     PlanRequest request;
     request.program.workcell = cell;
+    request.program.geometry = std::move(geometry);
     request.program.date = "2026/01/01 00:00";
     request.program.check_collisions = true;
     const PlanResult plan = asmplan::plan(product, request);
     const Execution& e = plan.execution;
-    const MotionCheck audit = check_motions(e.motions, cell, {1.0, 0.5, 0.0});
+    const MotionCheck audit = check_motions(e.motions, cell, {1.0, 0.5, 0.0}, &e.shapes);
     EXPECT_TRUE(audit.collisions.empty()) << cell.source << ": " << audit.collisions.size() << " collisions, the first "
                                           << (audit.collisions.empty() ? "" : describe(audit.collisions.front()));
     EXPECT_GE(audit.samples, e.collisions->samples);
