@@ -217,8 +217,11 @@ void add_plan_command(CLI::App& app, CommandTable& table, Context& context) {
     cmd->add_option("--algo,-a", a->solve.algorithm, "sequencing algorithm, or " + describe_auto_algorithm())->capture_default_str();
     cmd->add_option("--objective", a->solve.objective, "objective spec; " + describe_auto_objective())->capture_default_str();
     cmd->add_option("--seed", a->solve.options.seed, "random seed")->capture_default_str()->check(seed_validator());
-    cmd->add_option("--best", a->solve.options.best_count,
-                    "rank the K best sequences and plan the first one the cell can carry out")
+    cmd->add_option(
+           "--best", a->solve.options.best_count,
+           fmt::format("rank the K best sequences and plan the first one the cell can carry out (without it, the {} best "
+                       "when the cell cannot carry out the best)",
+                       plan_candidates))
         ->capture_default_str()
         ->check(CLI::Range(1, max_best_count));
     cmd->add_option("--threads", a->solve.options.threads, describe_solver_threads())

@@ -16,6 +16,10 @@ namespace asmplan {
 
 // --- the algorithm ---------------------------------------------------------------------------
 
+/// When the cell cannot carry out the best sequence and the request asked for one (no --best K),
+/// `plan` ranks the `plan_candidates` best and plans the first the cell can carry out.
+inline constexpr int plan_candidates = 10;
+
 /// "auto" is the exact DP up to `auto_exact_parts` parts (it proves them in well under a second
 /// and counts the optimal sequences), and the iterated local search beyond, for
 /// `auto_heuristic_seconds` when the request sets no limit of its own.

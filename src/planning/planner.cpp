@@ -334,28 +334,40 @@ PlanResult plan(const Product& product, const PlanRequest& request) {
     out.problem = compile_problem(out.product);
     out.solve = solve(out.problem, request.solve);
     if (!out.solve.feasible()) throw NoFeasibleSequence("no feasible sequence found\n");
-    SolveResult& result = out.solve.result;
-    if (result.ranked.size() < 2) {
-        out.execution = execute_sequence(out.problem, result.best, request.program);
-        return out;
-    }
-    // The execution layer asks for the next best sequence when the cell cannot carry one out
-    // (a target out of reach, a straight move through a singularity).
+    // The execution layer refuses a sequence the cell cannot carry out (a target out of reach, a
+    // straight move through a singularity, a move that collides); the plan is then the first of
+    // the next best that it can.
     std::exception_ptr first_error;
-    for (std::size_t k = 0; k < result.ranked.size(); ++k) {
-        const RankedSequence& candidate = result.ranked[k];
+    const auto carry_out = [&](const std::vector<int>& sequence, int rank) {
         try {
-            out.execution = execute_sequence(out.problem, candidate.sequence, request.program);
+            out.execution = execute_sequence(out.problem, sequence, request.program);
+            return true;
         } catch (const ValidationError& e) {
             if (!first_error) first_error = std::current_exception();
-            out.rejected.push_back(RejectedSequence{static_cast<int>(k + 1), candidate.sequence, e.what()});
-            continue;
+            out.rejected.push_back(RejectedSequence{rank, sequence, e.what()});
         } catch (const ProgramCollides& e) {
             if (!first_error) first_error = std::current_exception();
-            out.rejected.push_back(RejectedSequence{static_cast<int>(k + 1), candidate.sequence, e.what()});
-            continue;
+            out.rejected.push_back(RejectedSequence{rank, sequence, e.what()});
         }
-        if (k > 0) {
+        return false;
+    };
+    if (out.solve.result.ranked.size() < 2) {
+        if (request.solve.options.best_count > 1) {
+            out.execution = execute_sequence(out.problem, out.solve.result.best, request.program);
+            return out;
+        }
+        if (carry_out(out.solve.result.best, 1)) return out;
+        SolveRequest more = request.solve;
+        more.options.best_count = plan_candidates;
+        out.solve = solve(out.problem, more);
+    }
+    SolveResult& result = out.solve.result;
+    const std::vector<int> refused_first = out.rejected.empty() ? std::vector<int>{} : out.rejected.front().sequence;
+    for (std::size_t k = 0; k < result.ranked.size(); ++k) {
+        const RankedSequence& candidate = result.ranked[k];
+        if (!refused_first.empty() && candidate.sequence == refused_first) continue;
+        if (!carry_out(candidate.sequence, static_cast<int>(k + 1))) continue;
+        if (candidate.sequence != result.best || k > 0) {
             result.best = candidate.sequence;
             finish_result(result, out.problem, out.solve.objective);
             // What was proven optimal could not be carried out; the plan is the best that could.
@@ -363,7 +375,8 @@ PlanResult plan(const Product& product, const PlanRequest& request) {
         }
         return out;
     }
-    std::rethrow_exception(first_error);
+    if (first_error) std::rethrow_exception(first_error);
+    throw NoFeasibleSequence("no feasible sequence found\n");
 }
 
 nlohmann::json plan_result_to_json(const PlanResult& plan) {

@@ -274,7 +274,9 @@ struct PlanResult {
 
 /// Throws NoFeasibleSequence when the search finds no feasible sequence. When the request asks
 /// for the K best (solve.options.best_count), the first of them the cell can carry out is planned;
-/// when none can, the first one's ValidationError is thrown.
+/// when it asks for one and the cell cannot carry it out, the `plan_candidates` best are ranked
+/// (planning/defaults.hpp) and the first of them it can is planned. When none can, the first
+/// refusal (ValidationError or ProgramCollides) is thrown.
 PlanResult plan(const Product& product, const PlanRequest& request);
 
 /// The JSON of `asmplan plan --json`, Python's Plan.to_dict() and a server plan job

@@ -12,8 +12,10 @@
 #include "collision/motion_parts.hpp"
 #include "constraints/problem.hpp"
 #include "io/product_json.hpp"
+#include "io/result_json.hpp"
 #include "io/workcell_json.hpp"
 #include "objective/metrics.hpp"
+#include "planning/planner.hpp"
 #include "solvers/operators.hpp"
 #include "taskplan/approach_distance.hpp"
 #include "taskplan/joint_targets.hpp"
@@ -192,6 +194,61 @@ TEST(AssemblyShapes, MatrixPartsAreBoxesOrCylindersOfTheirDimensions) {
     }
     EXPECT_NEAR(nearest_side, 12.5, 1e-9);
     EXPECT_EQ(shapes.unshaped.size(), 10u);  // the ten rivets and cutters
+}
+
+}  // namespace
+}  // namespace asmplan
+
+namespace asmplan {
+namespace {
+
+// A base, a peg on it and a bridge over the peg that touches the base only. The relations say
+// nothing against putting the bridge in first, and the tools favour it (one tool change, not
+// two); the geometry does not allow it: the peg would go in down through the bridge.
+Product peg_under_a_bridge() {
+    Product p;
+    p.name = "peg under a bridge";
+    p.source = "peg_under_a_bridge";
+    const auto part = [](int id, const char* name, const char* tool, std::array<double, 3> size, std::array<double, 3> at) {
+        Part q;
+        q.id = id;
+        q.name = name;
+        q.tools = {tool};
+        q.directions = {Direction::MinusZ};
+        q.attributes.length = size[0];
+        q.attributes.breadth = size[1];
+        q.attributes.height = size[2];
+        q.mounting = {at};
+        return q;
+    };
+    p.parts = {part(1, "base", "2-finger adaptive gripper", {100, 100, 20}, {0, 0, 0}),
+               part(2, "peg", "2-finger parallel gripper", {20, 20, 20}, {0, 0, 20}),
+               part(3, "bridge", "2-finger adaptive gripper", {100, 20, 10}, {0, 0, 45})};
+    p.parts[0].base = true;
+    p.precedence = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}};  // the base first
+    p.stability = IntMatrix(3, std::vector<int>(3, 0));
+    p.contact = {{0, 1, 1}, {1, 0, 0}, {1, 0, 0}};
+    return p;
+}
+
+TEST(SequenceAndExecution, APartThatWouldGoInThroughAnotherChangesTheSequenceAndSaysWhy) {
+    const Product product = peg_under_a_bridge();
+    PlanRequest request;
+    request.program.workcell = punching_cell();
+    request.program.date = "2026/01/01 00:00";
+    const PlanResult unchecked = plan(product, request);
+    EXPECT_EQ(ids_from_sequence(unchecked.solve.result.best), (std::vector<int>{1, 3, 2}));
+    EXPECT_TRUE(unchecked.rejected.empty());
+
+    request.program.check_collisions = true;
+    const PlanResult checked = plan(product, request);
+    EXPECT_EQ(ids_from_sequence(checked.solve.result.best), (std::vector<int>{1, 2, 3}));
+    ASSERT_EQ(checked.rejected.size(), 1u);
+    EXPECT_EQ(ids_from_sequence(checked.rejected[0].sequence), (std::vector<int>{1, 3, 2}));
+    EXPECT_NE(checked.rejected[0].reason.find("'insert'"), std::string::npos) << checked.rejected[0].reason;
+    EXPECT_NE(checked.rejected[0].reason.find("part 2 'peg' (carried) hits part 3 'bridge' (in the fixture)"), std::string::npos)
+        << checked.rejected[0].reason;
+    EXPECT_EQ(checked.solve.result.metrics.tool_changes, 2);
 }
 
 }  // namespace

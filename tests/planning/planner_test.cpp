@@ -139,11 +139,23 @@ TEST(Planner, ThePlanTakesTheNextRankedSequenceWhenTheCellCannotCarryOneOut) {
         if (first > 0) ++fell_back;
     }
     EXPECT_GT(fell_back, 0);
-    // Without the ranking, a sequence that needs Z fails as before.
+    // Without the ranking, a best sequence that needs Z is refused, and the plan ranks the
+    // planning/defaults.hpp number of best ones and takes the first it can carry out.
     request.solve.options.best_count = 1;
-    request.solve.options.seed = 1;
-    const SolveOutcome alone = asmplan::solve(pb, request.solve);
-    if (uses_z(alone.result.best)) EXPECT_THROW(asmplan::plan(three, request), ValidationError);
+    int refused = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        request.solve.options.seed = seed;
+        const SolveOutcome alone = asmplan::solve(pb, request.solve);
+        const PlanResult plan = asmplan::plan(three, request);
+        EXPECT_FALSE(uses_z(plan.solve.result.best));
+        if (!uses_z(alone.result.best)) continue;
+        ++refused;
+        ASSERT_FALSE(plan.rejected.empty());
+        EXPECT_EQ(plan.rejected[0].sequence, alone.result.best);
+        EXPECT_EQ(plan.rejected[0].rank, 1);
+        for (const RejectedSequence& r : plan.rejected) EXPECT_TRUE(uses_z(r.sequence));
+    }
+    EXPECT_GT(refused, 0);
 }
 
 TEST(Planner, AFrontWithTheCycleTimeIsMeasuredInTheCell) {
