@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The collision check (collision/cell_world.hpp, collision/motion_check.hpp): poses of the
 // punching machine's cell checked per second (its GP7, a gripper and five scene boxes), and the
-// whole check of a punching machine program; a joint move planned around a box in its way
+// whole check of a punching machine program; the same poses with a part carried and parts in the
+// fixture; a joint move planned around a box in its way
 // (collision/joint_path_planner.hpp), and the whole program of the cell with a pillar between
 // the rack and the fixture planned clear (collision/detours.hpp).
 // Run: build/bench/asmplan_collision_bench
@@ -23,16 +24,22 @@ namespace {
 
 Workcell punching_cell() { return read_workcell_file(std::string(ASMPLAN_DATA_DIR) + "/workcells/punching_machine.json"); }
 
-// One pose: the arm's self-collision pairs, its capsules against the scene, the tool's three
-// boxes against the scene and the arm (the pairs counted as "pairs").
-void BM_CellPose(benchmark::State& state) {
-    const Workcell cell = punching_cell();
-    const CellWorld world(cell);
+// 1024 poses drawn within the arm's joint limits, the same every run.
+std::vector<JointAngles> random_poses(const Workcell& cell) {
     std::mt19937 rng(1);
     std::vector<JointAngles> poses(1024);
     for (JointAngles& q : poses)
         for (std::size_t k = 0; k < q.size(); ++k)
             q[k] = std::uniform_real_distribution<double>(cell.arm->joints[k].lower_deg, cell.arm->joints[k].upper_deg)(rng);
+    return poses;
+}
+
+// One pose: the arm's self-collision pairs, its capsules against the scene, the tool's three
+// boxes against the scene and the arm (the pairs counted as "pairs").
+void BM_CellPose(benchmark::State& state) {
+    const Workcell cell = punching_cell();
+    const CellWorld world(cell);
+    const std::vector<JointAngles> poses = random_poses(cell);
     std::size_t k = 0;
     for (auto _ : state) {
         benchmark::DoNotOptimize(world.contacts(poses[k++ % poses.size()], "2-finger parallel gripper"));
@@ -42,6 +49,33 @@ void BM_CellPose(benchmark::State& state) {
                          3.0 * (static_cast<double>(cell.scene.size()) + capsules);
     state.counters["poses/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * pairs, benchmark::Counter::kIsRate);
+}
+
+// The same poses with a part carried (a 60 x 40 x 30 mm box under the tool) and 16 parts in the
+// fixture (20 mm cubes on a 4 x 4 grid 30 mm apart): each against the links, the carried one
+// against the scene, the parked tools and the parts in the fixture too.
+void BM_CellPoseWithParts(benchmark::State& state) {
+    const Workcell cell = punching_cell();
+    AssemblyShapes shapes;
+    shapes.parts.emplace(1, box_shape({60, 40, 30}));
+    MotionParts parts;
+    parts.held = 1;
+    parts.held_item = 1;
+    for (int row = 0; row < 4; ++row)
+        for (int column = 0; column < 4; ++column) {
+            const int id = 2 + 4 * row + column;
+            shapes.parts.emplace(id, box_shape({20, 20, 20}));
+            Frame3 at;
+            at.p = {cell.fixture.x + 30.0 * column, cell.fixture.y + 30.0 * row, cell.fixture.z};
+            parts.placed.push_back({id, 1, at});
+        }
+    const CellWorld world(cell, 2.5, &shapes);
+    const std::vector<JointAngles> poses = random_poses(cell);
+    std::size_t k = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(world.contacts(poses[k++ % poses.size()], "2-finger parallel gripper", {}, "", &parts));
+    }
+    state.counters["poses/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_CheckProgram(benchmark::State& state) {
@@ -112,6 +146,7 @@ void BM_PlanThePillarCell(benchmark::State& state) {
 }
 
 BENCHMARK(BM_CellPose);
+BENCHMARK(BM_CellPoseWithParts);
 BENCHMARK(BM_CheckProgram)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanAroundABox)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanThePillarCell)->Unit(benchmark::kMillisecond);

@@ -278,6 +278,7 @@ std::string describe_part_shapes(const AssemblyShapes& shapes) {
     std::map<std::string, int> from;
     for (const auto& [part, shape] : shapes.parts) ++from[shape.from];
     std::vector<std::string> kinds;
+    kinds.reserve(from.size());
     for (const auto& [what, count] : from)
         kinds.push_back(what == "mesh"  ? fmt::format("{} CAD mesh{}", count, count == 1 ? "" : "es")
                         : what == "box" ? fmt::format("{} box{} of length, breadth and height", count, count == 1 ? "" : "es")

@@ -35,6 +35,22 @@ Frame3 tool_point_at(const Workcell& cell, const JointAngles& q) {
     return compose(forward_kinematics(*cell.arm, q), frame_of(tool_centre_point(cell, gripper)));
 }
 
+// Two parts by the names a contact gives them, 1 carried.
+AssemblyShapes two_parts(const std::array<double, 3>& first, const char* first_name, const char* second_name) {
+    AssemblyShapes shapes;
+    shapes.parts.emplace(1, box_shape(first));
+    shapes.parts.emplace(2, box_shape({20, 20, 20}));
+    shapes.names = {{1, first_name}, {2, second_name}};
+    return shapes;
+}
+
+MotionParts carrying_part_1() {
+    MotionParts parts;
+    parts.held = 1;
+    parts.held_item = 1;
+    return parts;
+}
+
 Frame3 moved(Frame3 f, const std::array<double, 3>& by) {
     for (std::size_t a = 0; a < 3; ++a) f.p[a] += by[a];
     return f;
@@ -43,17 +59,12 @@ Frame3 moved(Frame3 f, const std::array<double, 3>& by) {
 TEST(CarriedPart, HangsOnTheToolAndHitsWhatTheToolMisses) {
     const Workcell cell = punching_cell();
     const JointAngles home = safe_point_joints(cell);
-    AssemblyShapes shapes;
-    shapes.parts.emplace(1, box_shape({40, 40, 1000}));
-    shapes.parts.emplace(2, box_shape({20, 20, 20}));
-    shapes.names = {{1, "long bar"}, {2, "cube"}};
+    const AssemblyShapes shapes = two_parts({40, 40, 1000}, "long bar", "cube");
     const CellWorld world(cell, 2.5, &shapes);
     ASSERT_TRUE(world.contacts(home, gripper).empty());
     // The bar reaches from the tool's point 1000 mm down its axis: the safe point is 250 mm above
     // the base frame and the floor's top 700 mm below it.
-    MotionParts parts;
-    parts.held = 1;
-    parts.held_item = 1;
+    MotionParts parts = carrying_part_1();
     parts.held_in_tool.p = {0, 0, 500};
     const std::vector<Contact> contacts = world.contacts(home, gripper, {}, "", &parts);
     ASSERT_EQ(contacts.size(), 1u);
@@ -68,15 +79,10 @@ TEST(CarriedPart, HangsOnTheToolAndHitsWhatTheToolMisses) {
 TEST(CarriedPart, TouchesItsMatesOnlyWhileItGoesInAndPassesTheOthersAsCloseAsTheAssemblyHasThem) {
     const Workcell cell = punching_cell();
     const JointAngles home = safe_point_joints(cell);
-    AssemblyShapes shapes;
-    shapes.parts.emplace(1, box_shape({20, 20, 20}));
-    shapes.parts.emplace(2, box_shape({20, 20, 20}));
-    shapes.names = {{1, "peg"}, {2, "block"}};
+    AssemblyShapes shapes = two_parts({20, 20, 20}, "peg", "block");
     const CellWorld world(cell, 2.5, &shapes);
     const Frame3 point = tool_point_at(cell, home);
-    MotionParts parts;
-    parts.held = 1;
-    parts.held_item = 1;
+    MotionParts parts = carrying_part_1();
     // The block 1 mm beside the peg along the base frame's x: inside the 2.5 mm clearance.
     parts.placed = {{2, 1, moved(point, {21, 0, 0})}};
     for (PartContact contact : {PartContact::None, PartContact::LeavesRack}) {
