@@ -104,8 +104,8 @@ struct CellWorld::Impl {
     std::vector<std::shared_ptr<fcl::Capsuled>> capsules_for_parts;
     std::vector<std::vector<std::unique_ptr<fcl::CollisionObjectd>>> parked_for_parts;  // as `parked`
 
-    std::vector<Contact> part_contacts(const JointAngles& joints, const std::string& tool, const std::string& serviced,
-                                       const MotionParts& parts, const Frame3& flange) const;
+    std::vector<Contact> part_contacts(const std::vector<PosedCapsule>& posed, const std::string& tool,
+                                       const std::string& serviced, const MotionParts& parts, const Frame3& flange) const;
 };
 
 CellWorld::CellWorld(const Workcell& cell, double clearance_mm, const AssemblyShapes* shapes) : impl_(std::make_unique<Impl>()) {
@@ -228,17 +228,16 @@ std::vector<Contact> CellWorld::contacts(const JointAngles& joints, const std::s
         }
     }
     if (parts && impl_->shapes) {
-        std::vector<Contact> more = impl_->part_contacts(joints, tool, serviced, *parts, flange_frame);
+        std::vector<Contact> more = impl_->part_contacts(posed, tool, serviced, *parts, flange_frame);
         out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
     }
     return out;
 }
 
-std::vector<Contact> CellWorld::Impl::part_contacts(const JointAngles& joints, const std::string& tool,
+std::vector<Contact> CellWorld::Impl::part_contacts(const std::vector<PosedCapsule>& posed, const std::string& tool,
                                                     const std::string& serviced, const MotionParts& parts,
                                                     const Frame3& flange) const {
     std::vector<Contact> out;
-    const std::vector<PosedCapsule> posed = posed_link_capsules(*arm, joints);
     std::vector<fcl::CollisionObjectd> links;
     links.reserve(posed.size());
     for (std::size_t k = 0; k < posed.size(); ++k) links.emplace_back(capsules_for_parts[k], capsule_transform(posed[k]));

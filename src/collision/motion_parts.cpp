@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "collision/motion_parts.hpp"
 
-#include <cmath>
 #include <map>
 #include <utility>
 
@@ -17,18 +16,15 @@ struct Station {
     double tilt = 0, roll = 0;
 };
 
-// Where item `item` of `part` stands in the fixture with the positioner at `station`: the
-// rotation taskplan/motion.cpp's mounting_point turns its offset by, Rx(roll) then Ry(tilt).
+// Where item `item` of `part` stands in the fixture with the positioner at `station`, turned as
+// taskplan/motion.cpp's mounting_point turns its offset.
 Frame3 in_fixture(const Workcell& cell, const AssemblyShapes& shapes, int part, int item, const Station& station) {
     std::array<double, 3> offset{0, 0, 0};
     if (const auto at = shapes.mounting.find(part);
         at != shapes.mounting.end() && item >= 1 && item <= static_cast<int>(at->second.size()))
         offset = at->second[static_cast<std::size_t>(item - 1)];
-    const double deg = std::acos(-1.0) / 180;
-    const double ct = std::cos(station.tilt * deg), st = std::sin(station.tilt * deg);
-    const double cr = std::cos(station.roll * deg), sr = std::sin(station.roll * deg);
     Frame3 f;
-    f.r = {ct, st * sr, st * cr, 0, cr, -sr, -st, ct * sr, ct * cr};  // Ry(tilt) Rx(roll)
+    f.r = station_rotation(station.tilt, station.roll);
     const std::array<double, 3> fixture{cell.fixture.x, cell.fixture.y, cell.fixture.z};
     for (std::size_t i = 0; i < 3; ++i) {
         f.p[i] = fixture[i];

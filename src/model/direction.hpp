@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,6 +29,11 @@ std::optional<Direction> parse_direction(std::string_view text);
 inline std::uint8_t direction_bit(Direction d) {
     return static_cast<std::uint8_t>(1u << static_cast<unsigned>(d));
 }
+
+/// The axis a direction runs along (0 x, 1 y, 2 z) and its sense (+1 or -1): the enum lists each
+/// axis's + before its -.
+inline std::size_t direction_axis(Direction d) { return static_cast<std::size_t>(d) / 2; }
+inline double direction_sign(Direction d) { return static_cast<unsigned>(d) % 2 == 0 ? 1.0 : -1.0; }
 
 /// Lowest direction in a non-empty mask.
 Direction first_direction(std::uint8_t mask);

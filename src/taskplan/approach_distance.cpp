@@ -39,34 +39,8 @@ double clear_approach_mm(const AssemblyShapes& shapes, int part, int item, Direc
                          const std::vector<std::pair<int, int>>& placed, double clearance, double at_least) {
     const std::optional<Box> moving = placed_box(shapes, part, item);
     if (!moving) return at_least;
-    std::size_t axis = 0;
-    double sign = 1;
-    switch (direction) {
-        case Direction::PlusX:
-            axis = 0;
-            sign = 1;
-            break;
-        case Direction::MinusX:
-            axis = 0;
-            sign = -1;
-            break;
-        case Direction::PlusY:
-            axis = 1;
-            sign = 1;
-            break;
-        case Direction::MinusY:
-            axis = 1;
-            sign = -1;
-            break;
-        case Direction::PlusZ:
-            axis = 2;
-            sign = 1;
-            break;
-        case Direction::MinusZ:
-            axis = 2;
-            sign = -1;
-            break;
-    }
+    const std::size_t axis = direction_axis(direction);
+    const double sign = direction_sign(direction);
     // Along the direction of travel: s = sign * x[axis]; the part comes from lower s.
     const auto along = [&](const Box& b) {
         return sign > 0 ? std::pair{b.low[axis], b.high[axis]} : std::pair{-b.high[axis], -b.low[axis]};

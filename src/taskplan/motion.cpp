@@ -22,6 +22,13 @@ void station_angles(const std::string& d, double& tilt, double& roll) {
     else if (d == "-y") roll = 90;
 }
 
+std::array<double, 9> station_rotation(double tilt, double roll) {
+    const double deg = std::acos(-1.0) / 180;
+    const double ct = std::cos(tilt * deg), st = std::sin(tilt * deg);
+    const double cr = std::cos(roll * deg), sr = std::sin(roll * deg);
+    return {ct, st * sr, st * cr, 0, cr, -sr, -st, ct * sr, ct * cr};
+}
+
 namespace {
 
 Pose above(Pose p, double height) {
@@ -140,12 +147,9 @@ private:
         if (cell_.rotating_fixture) {
             double tilt = 0, roll = 0;
             station_angles(t.direction, tilt, roll);
-            const double deg = std::acos(-1.0) / 180;
-            const double cr = std::cos(roll * deg), sr = std::sin(roll * deg);
-            const double ct = std::cos(tilt * deg), st = std::sin(tilt * deg);
-            // Rx(roll), then Ry(tilt): only one of them is not zero for any direction.
-            const double y = cr * offset[1] - sr * offset[2], z1 = sr * offset[1] + cr * offset[2];
-            offset = {ct * offset[0] + st * z1, y, -st * offset[0] + ct * z1};
+            const std::array<double, 9> r = station_rotation(tilt, roll);
+            const auto a = offset;
+            for (std::size_t i = 0; i < 3; ++i) offset[i] = r[3 * i] * a[0] + r[3 * i + 1] * a[1] + r[3 * i + 2] * a[2];
         }
         p.x += offset[0];
         p.y += offset[1];
@@ -389,7 +393,7 @@ const std::vector<TaskType>& task_type_table() {
         {{"move-above-fixture", Motion}, &Builder::task_move_above_fixture},
         {{"move-to-side", Motion}, &Builder::task_move_to_side},
         {{"enter-radially", Motion, false, PartContact::GoesIn}, &Builder::task_enter_radially},
-        {{"leave-radially", Motion, false, PartContact::LeavesPart}, &Builder::task_leave_radially},
+        {{"leave-radially", Motion}, &Builder::task_leave_radially},
         {{"open-fixture", Fixture}, &Builder::task_open_fixture},
         {{"place", Motion, false, PartContact::GoesIn}, &Builder::task_place},
         {{"close-fixture", Fixture}, &Builder::task_close_fixture},
@@ -398,7 +402,7 @@ const std::vector<TaskType>& task_type_table() {
         {{"rivet", Fastening}, &Builder::task_rivet},
         {{"press", Fastening}, &Builder::task_press},
         {{"release", Gripper}, &Builder::task_release},
-        {{"retreat", Motion, false, PartContact::LeavesPart}, &Builder::task_retreat}};
+        {{"retreat", Motion}, &Builder::task_retreat}};
     return table;
 }
 

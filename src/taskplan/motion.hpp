@@ -4,6 +4,7 @@
 // time does not depend on the dialect it is written in.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,10 +23,10 @@ std::string_view to_string(TaskCategory category);
 
 // The columns of a task type besides its motions. `change` marks the tasks that stand for a
 // change the objective counts (a tool change, a reorientation), as opposed to a first mount.
-// The contact a task's straight stroke makes on purpose with the part it handles, which the
-// collision check allows (collision/motion_parts.hpp): lifting the part off its rack slot,
-// putting it in against its mates and the fixture, and the tool leaving the part it let go of.
-enum class PartContact { None, LeavesRack, GoesIn, LeavesPart };
+// The contact a task's straight stroke makes on purpose with the part it carries, which the
+// collision check allows (collision/cell_world.hpp): lifting it off its rack slot, and putting
+// it in against its mates and the fixture.
+enum class PartContact { None, LeavesRack, GoesIn };
 
 struct TaskTypeInfo {
     std::string_view name;
@@ -101,6 +102,9 @@ struct MotionProgram {
 
 // The positioner angles that present assembly direction d upwards: tilt about y, roll about x.
 void station_angles(const std::string& direction, double& tilt, double& roll);
+// The positioner's turn of the assembly frame at those angles, Ry(tilt) Rx(roll), row-major: a
+// point `a` of the assembly stands at cell.fixture + R a.
+std::array<double, 9> station_rotation(double tilt, double roll);
 
 // Throws ValidationError naming the missing rack slot or tool slot; in a cell with a real arm,
 // also every target it cannot reach (solve_joint_targets). With the parts' shapes laid out, a
